@@ -22,6 +22,7 @@
 #define REFERENCE_SAMPLES 8
 /* The GL reference: its water resolution and the most MSAA samples asked. */
 #define REFERENCE_WATER 960
+#define REFERENCE_WATER_REFINE "4"
 #define REFERENCE_MSAA 16
 /* Files the sweep reads are bounded (the scene, and cache files). */
 #define MAX_SCENE_BYTES (16 << 20)
@@ -396,6 +397,10 @@ static int gl_reference(const struct scn_session_options *base, const char *path
     bool water = info->offers & SCN_SWEEP_HAS_WATER, env = info->offers & SCN_SWEEP_HAS_ENV;
     if (water && scn_sweep_add_override(&o, "quality.water_resolution", water_text, err) < 0)
         return -1;
+    if (water && (scn_sweep_add_override(&o, "quality.water_normals", "per_pixel", err) < 0 ||
+                  scn_sweep_add_override(&o, "quality.water_refine", REFERENCE_WATER_REFINE,
+                                         err) < 0))
+        return -1;
     if (env && scn_sweep_add_override(&o, "quality.environment", "analytic", err) < 0)
         return -1;
     struct scn_session s;
@@ -416,15 +421,17 @@ static int gl_reference(const struct scn_session_options *base, const char *path
     const struct scn_quality *q = &s.scene->quality;
     snprintf(text, text_size, "the GL path at its converged highest setting (it has no CPU "
              "reference: the ray caster cannot render %s): the \"reference\" preset "
-             "(%dx%d spheres%s, %s filtering x%d, %s Fresnel, %s water normals) with "
-             "water_resolution %d, environment %s, %d MSAA samples, and rendered at %dx the "
+             "(%dx%d spheres%s, %s filtering x%d, %s Fresnel, %s water normals, %d Newton "
+             "steps) with water_resolution %d, environment %s, %d MSAA samples, and rendered at %dx the "
              "size and averaged, %d samples per pixel in all",
              why, q->sphere_slices, q->sphere_stacks,
              q->sphere_impostor ? " (impostors)" : "",
              q->filter == SCN_FILTER_ANISOTROPIC ? "anisotropic" : "mip-mapped", q->anisotropy,
              q->fresnel == SCN_FRESNEL_EXACT ? "exact" : "Schlick",
-             q->water_normals == SCN_WATER_NORMALS_ANALYTIC ? "analytic" : "finite-difference",
-             water ? REFERENCE_WATER : 0, env ? "analytic" : "as the effects ask", samples,
+             q->water_normals == SCN_WATER_NORMALS_PER_PIXEL  ? "per-pixel"
+             : q->water_normals == SCN_WATER_NORMALS_ANALYTIC ? "analytic"
+                                                              : "finite-difference",
+             q->water_refine, water ? REFERENCE_WATER : 0, env ? "analytic" : "as the effects ask", samples,
              factor, samples * factor * factor);
     struct scn_image big = {0};
     if (rc == 0)

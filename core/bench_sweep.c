@@ -61,15 +61,18 @@ struct setting {
  * are compared with it). */
 static const struct setting settings[] = {
     PRESET("default"), PRESET("draft"), PRESET("high"), PRESET("reference"),
-    SLICES(8, 4), SLICES(16, 8), SLICES(32, 16), SLICES(64, 32), SLICES(128, 64),
+    SLICES(8, 4), SLICES(16, 8), SLICES(32, 16), SLICES(48, 24), SLICES(64, 32), SLICES(128, 64),
     SLICES(256, 128), SLICES(512, 256),
     {.knob = "sphere_impostor", .value = "true", .sets = {{"quality.sphere_impostor", "true"}},
      .needs = HAS(SPHERE), .impostor = true},
-    ONE("water_resolution", "30", HAS(WATER)), ONE("water_resolution", "60", HAS(WATER)),
-    ONE("water_resolution", "120", HAS(WATER)), ONE("water_resolution", "240", HAS(WATER)),
-    ONE("water_resolution", "480", HAS(WATER)),
+    ONE("water_resolution", "15", HAS(WATER)), ONE("water_resolution", "30", HAS(WATER)),
+    ONE("water_resolution", "60", HAS(WATER)), ONE("water_resolution", "120", HAS(WATER)),
+    ONE("water_resolution", "240", HAS(WATER)), ONE("water_resolution", "480", HAS(WATER)),
     ONE("water_normals", "analytic", HAS(WATER)),
     ONE("water_normals", "finite_difference", HAS(WATER)),
+    ONE("water_normals", "per_pixel", HAS(WATER)),
+    ONE("water_refine", "0", HAS(WATER)), ONE("water_refine", "1", HAS(WATER)),
+    ONE("water_refine", "2", HAS(WATER)), ONE("water_refine", "4", HAS(WATER)),
     ONE("filter", "nearest", HAS(TEXTURE)), ONE("filter", "bilinear", HAS(TEXTURE)),
     ONE("filter", "trilinear", HAS(TEXTURE)),
     ANISO(2), ANISO(4), ANISO(8), ANISO(16),
@@ -113,22 +116,25 @@ static double load_average(void)
     return n == 1 ? v : NAN;
 }
 
-/* Two resolved quality settings draw the same frames. A water resolution
- * equal to every water object's own is the same as 0 (use each one's). */
+/* Two resolved quality settings draw the same frames. "object" (each water
+ * object's own resolution) is the same as that count when every water has
+ * the same square one; the Newton steps matter only to per-pixel normals. */
 static bool same_quality(const struct scn_quality *a, const struct scn_quality *b,
                          const struct scn_sweep_info *info)
 {
     int wa = a->water_resolution, wb = b->water_resolution;
     if (info->water_resolution[0] && info->water_resolution[0] == info->water_resolution[1]) {
-        if (wa == info->water_resolution[0])
-            wa = 0;
-        if (wb == info->water_resolution[0])
-            wb = 0;
+        if (wa <= 0)
+            wa = info->water_resolution[0];
+        if (wb <= 0)
+            wb = info->water_resolution[0];
     }
+    bool refine_same = a->water_normals != SCN_WATER_NORMALS_PER_PIXEL ||
+                       a->water_refine == b->water_refine;
     int ma = a->msaa > 1 ? a->msaa : 0, mb = b->msaa > 1 ? b->msaa : 0;
     return a->sphere_slices == b->sphere_slices && a->sphere_stacks == b->sphere_stacks &&
            a->sphere_impostor == b->sphere_impostor && wa == wb &&
-           a->water_normals == b->water_normals && a->filter == b->filter &&
+           a->water_normals == b->water_normals && refine_same && a->filter == b->filter &&
            (a->filter != SCN_FILTER_ANISOTROPIC || a->anisotropy == b->anisotropy) &&
            a->environment == b->environment && a->environment_size == b->environment_size &&
            a->fresnel == b->fresnel && a->tangents == b->tangents && ma == mb &&

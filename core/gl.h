@@ -107,6 +107,7 @@
     X(void, Uniform2f, (GLint loc, GLfloat x, GLfloat y))                            \
     X(void, Uniform3f, (GLint loc, GLfloat x, GLfloat y, GLfloat z))                 \
     X(void, Uniform4f, (GLint loc, GLfloat x, GLfloat y, GLfloat z, GLfloat w))      \
+    X(void, Uniform4fv, (GLint loc, GLsizei n, const GLfloat *v))                    \
     X(void, UniformMatrix3fv, (GLint loc, GLsizei n, GLboolean t, const GLfloat *m)) \
     X(void, UniformMatrix4fv, (GLint loc, GLsizei n, GLboolean t, const GLfloat *m)) \
     X(void, GenQueries, (GLsizei n, GLuint *ids))                                    \
@@ -217,6 +218,7 @@ int scn_gl_check(const char *what, struct scn_error *err);
 #define glUniform2f scn_gl.Uniform2f
 #define glUniform3f scn_gl.Uniform3f
 #define glUniform4f scn_gl.Uniform4f
+#define glUniform4fv scn_gl.Uniform4fv
 #define glUniformMatrix3fv scn_gl.UniformMatrix3fv
 #define glUniformMatrix4fv scn_gl.UniformMatrix4fv
 #define glGenQueries scn_gl.GenQueries

@@ -23,6 +23,8 @@ struct core_uniforms {
     GLint material_ambient, material_diffuse, material_specular, material_shininess;
     GLint material_ior, scene_ior, texture, has_texture, time, viewport;
     GLint sphere_radius; /* impostor programs: the sphere's object-space radius */
+    GLint water_wave_count, water_wave, water_phase; /* water.glsl, per-pixel water normals */
+    GLint water_eye_object, water_cell, water_refine;
 };
 
 struct param_uniforms {
@@ -153,6 +155,12 @@ static void lookup_uniforms(struct gpu_program *gp, const struct scn_plugin *plu
     u->time = glGetUniformLocation(p, "u_time");
     u->viewport = glGetUniformLocation(p, "u_viewport");
     u->sphere_radius = glGetUniformLocation(p, "u_sphere_radius");
+    u->water_wave_count = glGetUniformLocation(p, "u_water_wave_count");
+    u->water_wave = glGetUniformLocation(p, "u_water_wave");
+    u->water_phase = glGetUniformLocation(p, "u_water_phase");
+    u->water_eye_object = glGetUniformLocation(p, "u_water_eye_object");
+    u->water_cell = glGetUniformLocation(p, "u_water_cell");
+    u->water_refine = glGetUniformLocation(p, "u_water_refine");
 
     /* Unit 0 is the material's texture; parameters take the next ones, an
      * environment two (sphere map and cube map: samplers of different types
@@ -404,15 +412,22 @@ static void upload_mesh(struct gpu_mesh *gm, bool dynamic)
     glBindVertexArray(0);
 }
 
+/* The water's mesh cells along x and z: the quality's count, or the
+ * object's own "resolution" (quality.water_resolution "object"). */
+static void water_cells(const struct scene *s, const struct scn_object *o, int *rx, int *rz)
+{
+    bool own = s->quality.water_resolution <= 0;
+    *rx = own ? o->resolution[0] : s->quality.water_resolution;
+    *rz = own ? o->resolution[1] : s->quality.water_resolution;
+}
+
 static void update_water(struct scn_renderer *r, const struct scn_object *o, struct gpu_mesh *gm,
                          double t)
 {
     if (gm->last_time == t)
         return;
-    int rx = r->scene->quality.water_resolution ? r->scene->quality.water_resolution
-                                                : o->resolution[0];
-    int rz = r->scene->quality.water_resolution ? r->scene->quality.water_resolution
-                                                : o->resolution[1];
+    int rx, rz;
+    water_cells(r->scene, o, &rx, &rz);
     scn_mesh_water_update(&gm->cpu, rx, rz, o->waves, o->wave_count, t,
                           r->scene->quality.water_normals);
     if (gm->cpu.tangents && r->scene->quality.tangents == SCN_TANGENTS_PER_FACE)
@@ -506,8 +521,8 @@ static int build_mesh(struct scn_renderer *r, int index, struct scn_error *err)
         scn_mat4_translate_scale(origin, unit, gm->model);
         break;
     case SCN_OBJECT_WATER: {
-        int rx = s->quality.water_resolution ? s->quality.water_resolution : o->resolution[0];
-        int rz = s->quality.water_resolution ? s->quality.water_resolution : o->resolution[1];
+        int rx, rz;
+        water_cells(s, o, &rx, &rz);
         rc = scn_mesh_water(&gm->cpu, rx, rz, attrs, err);
         if (rc == 0)
             scn_mesh_water_update(&gm->cpu, rx, rz, o->waves, o->wave_count, s->time,
@@ -955,6 +970,54 @@ static void impostor_state(struct scn_renderer *r, bool on)
     }
 }
 
+/* water.glsl's uniforms for one object: its waves when it is water shaded
+ * with per-pixel normals, else a wave count of 0 (the interpolated vertex
+ * normal). The time phase omega t is reduced modulo 2 pi in double here so
+ * the shader's float keeps its precision however long the scene runs. */
+static void bind_water_waves(struct scn_renderer *r, const struct gpu_program *gp,
+                             const struct scn_object *obj, const struct gpu_mesh *gm, double t)
+{
+    if (gp->u.water_wave_count < 0)
+        return;
+    bool per_pixel = obj->type == SCN_OBJECT_WATER &&
+                     r->scene->quality.water_normals == SCN_WATER_NORMALS_PER_PIXEL;
+    int n = per_pixel ? obj->wave_count : 0;
+    if (n > SCN_MAX_WAVES)
+        n = SCN_MAX_WAVES;
+    if (n > 0) {
+        float wave[4 * SCN_MAX_WAVES], phase[4 * SCN_MAX_WAVES];
+        for (int w = 0; w < n; w++) {
+            const struct scn_wave *wv = &obj->waves[w];
+            wave[4 * w + 0] = (float)wv->origin[0];
+            wave[4 * w + 1] = (float)wv->origin[1];
+            wave[4 * w + 2] = (float)wv->falloff;
+            wave[4 * w + 3] = (float)wv->amplitude;
+            phase[4 * w + 0] = (float)wv->frequency;
+            phase[4 * w + 1] = (float)fmod(wv->time_rate * t, 6.283185307179586);
+            phase[4 * w + 2] = phase[4 * w + 3] = 0.0f;
+        }
+        if (gp->u.water_wave >= 0)
+            glUniform4fv(gp->u.water_wave, n, wave);
+        if (gp->u.water_phase >= 0)
+            glUniform4fv(gp->u.water_phase, n, phase);
+        /* The camera in the water's object space, for the ray that the
+         * refinement follows onto the surface. */
+        double inv[16], eye[3] = {0, 0, 0};
+        if (scn_mat4_invert(gm->model, inv) == 0)
+            scn_mat4_apply(inv, r->view.eye_world, 1.0, eye);
+        if (gp->u.water_eye_object >= 0)
+            glUniform4f(gp->u.water_eye_object, (float)eye[0], (float)eye[1], (float)eye[2], 1.0f);
+        int rx, rz;
+        water_cells(r->scene, obj, &rx, &rz);
+        int coarse = rx < rz ? rx : rz;
+        if (gp->u.water_cell >= 0)
+            glUniform1f(gp->u.water_cell, 2.0f / (float)(coarse > 0 ? coarse : 1));
+        if (gp->u.water_refine >= 0)
+            glUniform1i(gp->u.water_refine, r->scene->quality.water_refine);
+    }
+    glUniform1i(gp->u.water_wave_count, n);
+}
+
 /* One effect's objects: the meshes with its normal program, or (impostor)
  * the impostor spheres with its SCN_SPHERE_IMPOSTOR program. */
 static void draw_objects(struct scn_renderer *r, int e, bool impostor, double t)
@@ -1005,6 +1068,7 @@ static void draw_objects(struct scn_renderer *r, int e, bool impostor, double t)
         uniform_mat3(gp->u.normal_matrix, nm);
         if (gp->u.sphere_radius >= 0)
             glUniform1f(gp->u.sphere_radius, (float)gm->radius);
+        bind_water_waves(r, gp, obj, gm, t);
         /* A mirroring model-view reverses the cube's on-screen winding. */
         if (impostor && r->front_face)
             r->front_face(det3(mv) < 0 ? GL_CW : GL_CCW);

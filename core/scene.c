@@ -248,14 +248,28 @@ static int check_background(const struct scn_check *c, const struct scn_doc_node
 
 void scn_quality_defaults(struct scn_quality *q)
 {
+    /* docs/tradeoffs.md: 48 x 24 keeps the earth's chordal error under
+     * 0.4 px (above 40 dB against the exact sphere) at about 1.15x the cost
+     * of the fastest setting that reaches 40 dB. */
     if (q->sphere_slices == 0)
-        q->sphere_slices = 64;
+        q->sphere_slices = 48;
     if (q->sphere_stacks == 0)
-        q->sphere_stacks = 32;
+        q->sphere_stacks = 24;
     if (q->filter == SCN_FILTER_DEFAULT)
         q->filter = SCN_FILTER_TRILINEAR;
     if (q->anisotropy == 0)
         q->anisotropy = q->filter == SCN_FILTER_ANISOTROPIC ? 8 : 1;
+    /* docs/tradeoffs.md: per-pixel normals with one Newton step on a 30-cell
+     * mesh shade the pool's water better than per-vertex normals on the
+     * staff's 240 cells, in half the frame time on llvmpipe. */
+    if (q->water_resolution == 0)
+        q->water_resolution = 30;
+    if (q->water_normals == SCN_WATER_NORMALS_DEFAULT)
+        q->water_normals = SCN_WATER_NORMALS_PER_PIXEL;
+    if (!q->water_refine_set) {
+        q->water_refine = 1;
+        q->water_refine_set = true;
+    }
 }
 
 int scn_quality_preset(const char *name, struct scn_quality *q)
@@ -267,6 +281,10 @@ int scn_quality_preset(const char *name, struct scn_quality *q)
     if (strcmp(name, "draft") == 0) {
         q->sphere_slices = 24;
         q->sphere_stacks = 12;
+        q->water_resolution = 20;
+        q->water_normals = SCN_WATER_NORMALS_PER_PIXEL;
+        q->water_refine = 0;
+        q->water_refine_set = true;
         q->filter = SCN_FILTER_BILINEAR;
         q->anisotropy = 1;
         q->msaa = 0;
@@ -275,6 +293,10 @@ int scn_quality_preset(const char *name, struct scn_quality *q)
     if (strcmp(name, "high") == 0) {
         q->sphere_slices = 128;
         q->sphere_stacks = 64;
+        q->water_resolution = 120;
+        q->water_normals = SCN_WATER_NORMALS_PER_PIXEL;
+        q->water_refine = 2;
+        q->water_refine_set = true;
         q->filter = SCN_FILTER_ANISOTROPIC;
         q->anisotropy = 16;
         q->msaa = 4;
@@ -287,7 +309,10 @@ int scn_quality_preset(const char *name, struct scn_quality *q)
         q->anisotropy = 16;
         q->msaa = 8;
         q->fresnel = SCN_FRESNEL_EXACT;
-        q->water_normals = SCN_WATER_NORMALS_ANALYTIC;
+        q->water_resolution = 480;
+        q->water_normals = SCN_WATER_NORMALS_PER_PIXEL;
+        q->water_refine = 4;
+        q->water_refine_set = true;
         return 0;
     }
     return -1;
@@ -298,10 +323,12 @@ static int check_quality(const struct scn_check *c, const struct scn_doc_node *n
 {
     static const char *const keys[] = {
         "sphere_slices", "sphere_stacks",    "sphere_impostor", "water_resolution",
-        "water_normals", "filter",           "anisotropy",      "environment",
+        "water_normals", "water_refine",     "filter",          "anisotropy",
+        "environment",
         "environment_size", "fresnel",       "tangents",        "msaa",
         "lighting",      NULL};
-    static const char *const water_normals[] = {"analytic", "finite_difference", NULL};
+    static const char *const water_normals[] = {"analytic", "finite_difference", "per_pixel",
+                                                NULL};
     static const char *const environments[] = {"effect", "spheremap", "cubemap", "analytic",
                                                NULL};
     static const char *const fresnels[] = {"schlick", "exact", NULL};
@@ -320,8 +347,26 @@ static int check_quality(const struct scn_check *c, const struct scn_doc_node *n
             rc = scn_chk_int(c, v, path, 2, SCN_MAX_SPHERE_SLICES, &q->sphere_stacks);
         else if (strcmp(k, "sphere_impostor") == 0)
             rc = scn_chk_bool(c, v, path, &q->sphere_impostor);
-        else if (strcmp(k, "water_resolution") == 0)
-            rc = scn_chk_int(c, v, path, 0, SCN_MAX_WATER_RESOLUTION, &q->water_resolution);
+        else if (strcmp(k, "water_resolution") == 0) {
+            /* A cell count, or "object": each water's own resolution. */
+            double cells = 0;
+            bool object = scn_doc_kind(v) == SCN_KIND_STRING && strcmp(v->text, "object") == 0;
+            bool count = scn_doc_kind(v) == SCN_KIND_NUMBER &&
+                         scn_chk_number(c, v, path, &cells) == 0 && cells == floor(cells) && cells >= 1 &&
+                         cells <= SCN_MAX_WATER_RESOLUTION;
+            if (object)
+                q->water_resolution = SCN_WATER_RESOLUTION_OBJECT;
+            else if (count)
+                q->water_resolution = (int)cells;
+            rc = object || count ? 0
+                                 : scn_chk_fail(c, v, false, path,
+                                                "must be an integer in [1, %d] or \"object\", "
+                                                "got %s",
+                                                SCN_MAX_WATER_RESOLUTION, v->text);
+        } else if (strcmp(k, "water_refine") == 0) {
+            rc = scn_chk_int(c, v, path, 0, SCN_MAX_WATER_REFINE, &q->water_refine);
+            q->water_refine_set = rc == 0;
+        }
         else if (strcmp(k, "anisotropy") == 0)
             rc = scn_chk_int(c, v, path, 1, 16, &q->anisotropy);
         else if (strcmp(k, "environment_size") == 0)
@@ -333,7 +378,7 @@ static int check_quality(const struct scn_check *c, const struct scn_doc_node *n
                                   "must be one of 0, 1, 2, 4, 8, 16, got %s", v->text);
         } else if (strcmp(k, "water_normals") == 0) {
             if ((rc = scn_chk_enum(c, v, path, water_normals, &e)) == 0)
-                q->water_normals = (enum scn_water_normals)e;
+                q->water_normals = (enum scn_water_normals)(SCN_WATER_NORMALS_ANALYTIC + e);
         } else if (strcmp(k, "filter") == 0) {
             if ((rc = scn_chk_enum(c, v, path, scn_chk_filter_names, &e)) == 0)
                 q->filter = (enum scn_filter)(SCN_FILTER_NEAREST + e);
@@ -456,6 +501,37 @@ int scn_scene_parse(const char *text, size_t length, const char *name, const cha
     }
     *out = s;
     return 0;
+}
+
+int scn_scene_apply_quality_overrides(struct scene *scene, const struct scn_override *overrides,
+                                      int override_count, struct scn_error *err)
+{
+    if (!scene || override_count <= 0 || !overrides)
+        return 0;
+    /* Only the quality.* overrides, applied to an empty document: the same
+     * parser and checks (and messages) as when they were applied to the
+     * scene, now on top of the preset. */
+    struct scn_doc *doc;
+    if (scn_doc_parse("{}", 2, scene->path, true, &doc, err) != 0)
+        return -1;
+    bool any = false;
+    for (int i = 0; i < override_count; i++) {
+        if (strncmp(overrides[i].key_path, "quality.", 8) != 0)
+            continue;
+        if (scn_doc_override(doc, &overrides[i], i, err) != 0) {
+            scn_doc_free(doc);
+            return -1;
+        }
+        any = true;
+    }
+    int rc = 0;
+    const struct scn_doc_node *v;
+    struct scn_check c = {scene->path, scene->dir, overrides, override_count, err};
+    if (any && (v = scn_doc_get(scn_doc_root(doc), "quality")))
+        rc = check_quality(&c, v, &scene->quality);
+    scn_doc_free(doc);
+    scn_quality_defaults(&scene->quality);
+    return rc;
 }
 
 /* The whole file, bounded: a FIFO or /dev/zero must not read forever. */

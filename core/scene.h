@@ -150,7 +150,22 @@ struct scn_object {
     int wave_count;
 };
 
-enum scn_water_normals { SCN_WATER_NORMALS_ANALYTIC = 0, SCN_WATER_NORMALS_FINITE_DIFFERENCE };
+/* How the water's normals are found. analytic and finite_difference: per
+ * vertex, interpolated across each triangle; per_pixel: the exact normal of
+ * the height field evaluated in the fragment shader (core/glsl/water.glsl),
+ * after water_refine Newton steps along the eye ray onto the true surface,
+ * by effects that include it (the analytic vertex normals for the others).
+ * DEFAULT (0) means unset: scn_quality_defaults makes it per_pixel. */
+enum scn_water_normals {
+    SCN_WATER_NORMALS_DEFAULT = 0,
+    SCN_WATER_NORMALS_ANALYTIC,
+    SCN_WATER_NORMALS_FINITE_DIFFERENCE,
+    SCN_WATER_NORMALS_PER_PIXEL
+};
+/* quality.water_resolution "object": keep each water object's own
+ * "resolution" instead of the quality's cell count. */
+#define SCN_WATER_RESOLUTION_OBJECT (-1)
+#define SCN_MAX_WATER_REFINE 8
 enum scn_tangents { SCN_TANGENTS_PER_VERTEX = 0, SCN_TANGENTS_PER_FACE };
 enum scn_lighting { SCN_LIGHTING_PER_PIXEL = 0, SCN_LIGHTING_PER_VERTEX };
 enum scn_fresnel { SCN_FRESNEL_SCHLICK = 0, SCN_FRESNEL_EXACT };
@@ -159,10 +174,13 @@ enum scn_env_choice { SCN_ENV_AS_EFFECT = 0, SCN_ENV_SPHEREMAP, SCN_ENV_CUBEMAP,
 /* Speed against accuracy; every field a key under "quality". Zero-valued
  * fields mean "default", resolved by scn_quality_defaults(). */
 struct scn_quality {
-    int sphere_slices, sphere_stacks;  /* default 64, 32 */
+    int sphere_slices, sphere_stacks;  /* default 48, 24 */
     bool sphere_impostor;              /* ray-cast spheres instead of meshes */
-    int water_resolution;              /* 0: each water object's own */
-    enum scn_water_normals water_normals;
+    int water_resolution;              /* cells per side of every water; default 30;
+                                          SCN_WATER_RESOLUTION_OBJECT: each one's own */
+    enum scn_water_normals water_normals; /* default per_pixel */
+    int water_refine;                  /* per_pixel: Newton steps onto the surface */
+    bool water_refine_set;             /* water_refine given (0 is a valid count) */
     enum scn_filter filter;            /* default trilinear */
     int anisotropy;                    /* 2..16, with filter anisotropic */
     enum scn_env_choice environment;   /* override an effect's kind */
@@ -228,8 +246,15 @@ void scn_scene_free(struct scene *scene);
 void scn_quality_defaults(struct scn_quality *q);
 
 /* Named presets for --quality: "draft", "default", "high", "reference".
- * Returns -1 for an unknown name. Applied as overrides under the scene's
- * own quality keys. */
+ * Returns -1 for an unknown name. A preset replaces the scene file's own
+ * quality keys; `--set quality.KEY=VALUE` replaces the preset's (apply
+ * them again with scn_scene_apply_quality_overrides after the preset). */
 int scn_quality_preset(const char *name, struct scn_quality *q);
+
+/* Apply the quality.* entries of overrides (the others are ignored) to
+ * scene->quality again, after a preset: the command line's most specific
+ * choice wins. Returns -1 with err set for a bad value. */
+int scn_scene_apply_quality_overrides(struct scene *scene, const struct scn_override *overrides,
+                                      int override_count, struct scn_error *err);
 
 #endif /* SCN_SCENE_H */

@@ -104,6 +104,11 @@ int scn_session_prepare(struct scn_session *s, const struct scn_session_options 
         scn_session_close(s);
         return -1;
     }
+    if (o->quality &&
+        scn_scene_apply_quality_overrides(s->scene, o->overrides, o->override_count, err) < 0) {
+        scn_session_close(s);
+        return -1;
+    }
     s->base_quality = s->scene->quality;
     s->keep_assets = o->keep_assets;
     s->width = o->width ? o->width : s->scene->width;

@@ -23,6 +23,10 @@
 // Inputs (from fresnel.vert):
 //   v_position_eye  eye space
 //   v_normal_eye    eye space, interpolated (renormalised here)
+//   v_position_object  object space; on water shaded per pixel
+//                   (quality.water_normals = per_pixel) water.glsl replaces
+//                   the interpolated normal by the height field's exact one
+//                   at this point
 // Uniforms (core): u_material_diffuse (linear RGB), u_material_ior,
 //   u_scene_ior; from the `environment` parameter: environment_kind (1
 //   sphere map, 3 analytic), environment_from_eye (eye -> the sphere map's
@@ -30,13 +34,16 @@
 // Parameters: exact, r0_override, environment_intensity.
 // Output: linear RGB, alpha 1.
 #include "common.glsl"
+#include "water.glsl"
 #include "fresnel.glsl"
 #include "spheremap.glsl"
 #include "sky.glsl"
 
 in vec3 v_position_eye;
 in vec3 v_normal_eye;
+in vec3 v_position_object;
 
+uniform mat3 u_normal_matrix;          // object -> eye for normals (water.glsl)
 uniform vec3 u_material_diffuse;       // c_d, the seed's "uniform exposing the diffuse colour"
 uniform float u_material_ior;          // n2, the surface's medium (water 1.33)
 uniform float u_scene_ior;             // n1, the medium the eye is in (air 1)
@@ -55,7 +62,9 @@ void main()
     // eye vector, N the unit normal facing the viewer, cos_theta = N . V.
     vec3 N;
     float cos_theta;
-    vec3 R = scn_reflection_eye(v_position_eye, v_normal_eye, N, cos_theta);
+    vec3 normal_eye = scn_water_normal_eye(u_normal_matrix, v_position_object,
+                                           v_normal_eye);   // eye space, not unit
+    vec3 R = scn_reflection_eye(v_position_eye, normal_eye, N, cos_theta);
 
     // Into the environment's frame: a rotation, so R_env stays unit. Its
     // screen-space derivatives are taken here, in uniform control flow

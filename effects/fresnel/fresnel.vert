@@ -14,6 +14,9 @@
 //   v_position_eye   eye space (the camera at the origin, looking down -z)
 //   v_normal_eye     eye space, not unit after interpolation (renormalised
 //                    per fragment)
+//   v_position_object  object space, for water.glsl's per-pixel water
+//                    normal (the water's x and z pick the height field's
+//                    point)
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -24,11 +27,13 @@ uniform mat4 u_projection;
 
 out vec3 v_position_eye;
 out vec3 v_normal_eye;
+out vec3 v_position_object;
 
 void main()
 {
     vec4 position_eye = u_model_view * vec4(a_position, 1.0);   // object -> eye, a point (w = 1)
     v_position_eye = position_eye.xyz;                          // affine: w stays 1
+    v_position_object = a_position;                             // object space
     // Normals transform with the inverse transpose so they stay
     // perpendicular to the surface under non-uniform and mirroring scales
     // (the water's scale (5, 0.4, 5), the earth's (-1, 1, 1)).

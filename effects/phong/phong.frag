@@ -38,6 +38,9 @@
 // puts around an included file, and every error line after it would be
 // reported off by the snippet's length.
 #include "impostor.glsl"
+// Per-pixel water normals (quality.water_normals = per_pixel); unconditional
+// for the same reason.
+#include "water.glsl"
 
 #if SCN_SPHERE_IMPOSTOR
 in vec3 v_position_object;
@@ -52,6 +55,8 @@ in vec3 v_position_eye;
 in vec3 v_normal_eye;
 in vec2 v_uv;
 in vec2 v_terms;
+in vec3 v_position_object;       // object space: on per-pixel water, water.glsl's normal
+uniform mat3 u_normal_matrix;    // object -> eye, for normals (water.glsl)
 #endif
 
 uniform vec3 u_light_position;   // eye space
@@ -95,7 +100,9 @@ void main()
     vec3 b = textureGrad(u_texture, uv, duv_dx, duv_dy).rgb;
 #else
     vec3 position_eye = v_position_eye;   // eye space
-    vec3 normal_eye = v_normal_eye;       // eye space, interpolated
+    // Eye space: interpolated, or on water shaded per pixel the height
+    // field's exact normal where this pixel's ray meets it (water.glsl).
+    vec3 normal_eye = scn_water_normal_eye(u_normal_matrix, v_position_object, v_normal_eye);
     vec3 b = texture(u_texture, v_uv).rgb;
 #endif
     vec3 color = u_ambient * u_material_ambient * b;

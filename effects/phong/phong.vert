@@ -62,6 +62,7 @@ out vec3 v_position_eye;
 out vec3 v_normal_eye;
 out vec2 v_uv;
 out vec2 v_terms;
+out vec3 v_position_object;   // object space, for water.glsl's per-pixel water normal
 
 void main()
 {
@@ -71,6 +72,7 @@ void main()
     // perpendicular under non-uniform (and mirroring) scales.
     v_normal_eye = u_normal_matrix * a_normal;
     v_uv = a_uv;
+    v_position_object = a_position;
     v_terms = vec2(0.0);
 #if SCN_LIGHTING_PER_VERTEX
     // Gouraud: the light terms once per vertex, interpolated; cheaper, and

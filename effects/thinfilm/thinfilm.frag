@@ -33,6 +33,7 @@
 //   wavelengths, lit, transmit.
 // Output: linear RGB, alpha 1.
 #include "common.glsl"
+#include "water.glsl"
 #include "environment.glsl"
 #include "thinfilm.glsl"
 
@@ -40,6 +41,9 @@ in vec3 v_position_eye;
 in vec3 v_normal_eye;
 in vec3 v_position_world;
 in vec2 v_uv;
+in vec3 v_position_object;     // object space: on per-pixel water, water.glsl's normal
+
+uniform mat3 u_normal_matrix;  // object -> eye for normals (water.glsl)
 
 uniform float u_scene_ior;
 uniform float u_material_ior;
@@ -84,7 +88,10 @@ void main()
 {
     // Eye space: the camera at the origin.
     vec3 V = scn_safe_normalize(-v_position_eye, vec3(0.0, 0.0, 1.0));
-    vec3 N = scn_safe_normalize(v_normal_eye, V);
+    // On water shaded per pixel, the height field's exact normal where this
+    // pixel's ray meets it (water.glsl); elsewhere the interpolated one.
+    vec3 normal_eye = scn_water_normal_eye(u_normal_matrix, v_position_object, v_normal_eye);
+    vec3 N = scn_safe_normalize(normal_eye, V);
     // The core draws both faces (no culling) and mirrored objects turn
     // their normals inward: the film faces whoever looks at it.
     if (dot(N, V) < 0.0)

@@ -18,6 +18,7 @@
 //                     world, so it flows over moving water consistently and
 //                     two objects of one material do not repeat it
 //   v_uv              texture space
+//   v_position_object object space (water.glsl: the water's per-pixel normal)
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -32,6 +33,7 @@ out vec3 v_position_eye;
 out vec3 v_normal_eye;
 out vec3 v_position_world;
 out vec2 v_uv;
+out vec3 v_position_object;   // object space, for water.glsl's per-pixel water normal
 
 void main()
 {
@@ -42,5 +44,6 @@ void main()
     v_normal_eye = u_normal_matrix * a_normal;
     v_position_world = (u_model * vec4(a_position, 1.0)).xyz;
     v_uv = a_uv;
+    v_position_object = a_position;
     gl_Position = u_projection * position_eye;
 }

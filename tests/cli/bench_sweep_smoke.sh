@@ -39,16 +39,18 @@ EOF
 
 # The rows each scene must have: presets, and the knobs it can use.
 earth_rows='preset,default preset,draft preset,high preset,reference
-sphere_slices,8/4 sphere_slices,16/8 sphere_slices,32/16 sphere_slices,64/32
+sphere_slices,8/4 sphere_slices,16/8 sphere_slices,32/16 sphere_slices,48/24 sphere_slices,64/32
 sphere_slices,128/64 sphere_slices,256/128 sphere_slices,512/256 sphere_impostor,true
 filter,nearest filter,bilinear filter,trilinear filter,anisotropic_2 filter,anisotropic_4
 filter,anisotropic_8 filter,anisotropic_16 msaa,0 msaa,2 msaa,4 msaa,8
 lighting,per_pixel lighting,per_vertex'
 tiny_rows='preset,default preset,draft preset,high preset,reference
-sphere_slices,8/4 sphere_slices,16/8 sphere_slices,32/16 sphere_slices,64/32
+sphere_slices,8/4 sphere_slices,16/8 sphere_slices,32/16 sphere_slices,48/24 sphere_slices,64/32
 sphere_slices,128/64 sphere_slices,256/128 sphere_slices,512/256 sphere_impostor,true
-water_resolution,30 water_resolution,60 water_resolution,120 water_resolution,240
-water_resolution,480 water_normals,analytic water_normals,finite_difference
+water_resolution,15 water_resolution,30 water_resolution,60 water_resolution,120
+water_resolution,240 water_resolution,480 water_normals,analytic
+water_normals,finite_difference water_normals,per_pixel water_refine,0 water_refine,1
+water_refine,2 water_refine,4
 msaa,0 msaa,2 msaa,4 msaa,8 lighting,per_pixel lighting,per_vertex'
 
 # check_sweep NAME DIR EXPECTED_ROWS REFERENCE

@@ -123,8 +123,11 @@ static void test_earth_values_and_defaults(void **state)
     assert_int_equal(o->pos.col, 5);
 
     /* quality defaults */
-    assert_int_equal(s->quality.sphere_slices, 64);
-    assert_int_equal(s->quality.sphere_stacks, 32);
+    assert_int_equal(s->quality.sphere_slices, 48);
+    assert_int_equal(s->quality.sphere_stacks, 24);
+    assert_int_equal(s->quality.water_resolution, 30);
+    assert_int_equal(s->quality.water_normals, SCN_WATER_NORMALS_PER_PIXEL);
+    assert_int_equal(s->quality.water_refine, 1);
     assert_int_equal(s->quality.filter, SCN_FILTER_TRILINEAR);
     assert_int_equal(s->quality.anisotropy, 1);
     assert_int_equal(s->quality.msaa, 0);
@@ -414,7 +417,7 @@ static void test_overrides(void **state)
     struct scene *s = parse_ok_with(earth_json, "earth.json", ov, 7);
     assert_true(s->camera.fov_degrees == 45);
     assert_int_equal(s->quality.sphere_slices, 100);
-    assert_int_equal(s->quality.sphere_stacks, 32);
+    assert_int_equal(s->quality.sphere_stacks, 24);
     assert_true(s->objects[0].radius == 2);
     assert_true(s->camera.position[0] == 1 && s->camera.position[2] == 3);
     assert_string_equal(s->materials[0].effect.name, "bump");
@@ -858,12 +861,43 @@ static void test_dir_and_name_defaults(void **state)
     scn_scene_free(s);
 }
 
+/* `--set quality.KEY` wins over --quality PRESET: applied again after it. */
+static void test_quality_overrides_after_preset(void **state)
+{
+    (void)state;
+    const struct scn_override ov[] = {
+        {"quality.water_normals", "analytic"},
+        {"quality.water_resolution", "object"},
+        {"quality.water_refine", "0"},
+        {"camera.fov", "45"},
+    };
+    struct scene *s = parse_ok_with(earth_json, "earth.json", ov, 4);
+    assert_int_equal(s->quality.water_resolution, SCN_WATER_RESOLUTION_OBJECT);
+    assert_int_equal(scn_quality_preset("reference", &s->quality), 0);
+    assert_int_equal(s->quality.water_normals, SCN_WATER_NORMALS_PER_PIXEL);
+    struct scn_error err = {0};
+    assert_int_equal(scn_scene_apply_quality_overrides(s, ov, 4, &err), 0);
+    assert_int_equal(s->quality.water_normals, SCN_WATER_NORMALS_ANALYTIC);
+    assert_int_equal(s->quality.water_resolution, SCN_WATER_RESOLUTION_OBJECT);
+    assert_int_equal(s->quality.water_refine, 0);
+    assert_int_equal(s->quality.sphere_slices, 512); /* the preset's, not overridden */
+    const struct scn_override bad[] = {{"quality.water_resolution", "fine"}};
+    assert_int_equal(scn_scene_apply_quality_overrides(s, bad, 1, &err), -1);
+    assert_string_equal(err.message,
+                        "--set quality.water_resolution=fine: quality.water_resolution: must be "
+                        "an integer in [1, 4096] or \"object\", got fine");
+    scn_scene_free(s);
+}
+
 static void test_quality_presets(void **state)
 {
     struct scn_quality q = {0};
     scn_quality_defaults(&q);
-    assert_int_equal(q.sphere_slices, 64);
-    assert_int_equal(q.sphere_stacks, 32);
+    assert_int_equal(q.sphere_slices, 48);
+    assert_int_equal(q.sphere_stacks, 24);
+    assert_int_equal(q.water_resolution, 30);
+    assert_int_equal(q.water_normals, SCN_WATER_NORMALS_PER_PIXEL);
+    assert_int_equal(q.water_refine, 1);
     assert_int_equal(q.filter, SCN_FILTER_TRILINEAR);
     assert_int_equal(q.anisotropy, 1);
     assert_int_equal(q.msaa, 0);
@@ -892,7 +926,9 @@ static void test_quality_presets(void **state)
     assert_int_equal(q.sphere_stacks, 256);
     assert_int_equal(q.msaa, 8);
     assert_int_equal(q.fresnel, SCN_FRESNEL_EXACT);
-    assert_int_equal(q.water_normals, SCN_WATER_NORMALS_ANALYTIC);
+    assert_int_equal(q.water_normals, SCN_WATER_NORMALS_PER_PIXEL);
+    assert_int_equal(q.water_resolution, 480);
+    assert_int_equal(q.water_refine, 4);
 
     struct scn_quality before = q;
     assert_int_equal(scn_quality_preset("ultra", &q), -1);
@@ -923,6 +959,7 @@ int main(void)
         cmocka_unit_test(test_files),
         cmocka_unit_test(test_dir_and_name_defaults),
         cmocka_unit_test(test_quality_presets),
+        cmocka_unit_test(test_quality_overrides_after_preset),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
