@@ -60,16 +60,19 @@ struct scn_renderer {
     char snippet_dir[4096]; /* a copy: options.snippet_dir may not outlive create */
     char defines[1024];          /* the quality defines, SCN_SPHERE_IMPOSTOR 0 */
     char impostor_defines[1100]; /* the same with SCN_SPHERE_IMPOSTOR 1 */
+    char water_defines[1100];    /* defines with SCN_WATER_PER_PIXEL 1 */
     const char *compile_defines; /* what fx_host.compile uses right now */
     struct gpu_program programs[SCN_MAX_EFFECTS];
     /* Per effect: its SCN_SPHERE_IMPOSTOR 1 program, built only when some
      * sphere of the scene is drawn as an impostor with it. */
     bool effect_impostor[SCN_MAX_EFFECTS];
+    bool effect_water[SCN_MAX_EFFECTS]; /* draws water with per-pixel normals */
     struct gpu_program impostors[SCN_MAX_EFFECTS];
     /* glCullFace/glFrontFace are not in gl.h's table; fetched from the
      * backend. NULL: impostor cubes are drawn unculled (correct, each pixel
      * shaded twice). */
     scn_cull_face_fn cull_face, front_face;
+    double near_plane;           /* the camera of the frame being drawn */
     GLuint *textures;    /* per scene texture (0 when unused) */
     GLuint *env_sphere;  /* per environment */
     GLuint *env_cube;
@@ -223,7 +226,9 @@ static int build_program(struct scn_renderer *r, int e, bool impostor, struct gp
     const char *what = impostor ? " (sphere impostor program)" : "";
     struct gpu_program gp;
     memset(&gp, 0, sizeof gp);
-    r->compile_defines = impostor ? r->impostor_defines : r->defines;
+    r->compile_defines = impostor              ? r->impostor_defines
+                         : r->effect_water[e] ? r->water_defines
+                                              : r->defines;
     if (scn_shader_build(plugin->dir, r->options.snippet_dir, plugin->fx.vertex_shader,
                          plugin->fx.fragment_shader, r->compile_defines, &gp.program, &gp.files,
                          err) < 0) {
@@ -608,12 +613,20 @@ static void make_defines(struct scn_renderer *r)
              SCN_MAX_LIGHTS);
     /* Every program sees SCN_SPHERE_IMPOSTOR defined (0 or 1), so an effect
      * may test it with #if whatever its flags. */
-    snprintf(r->defines, sizeof r->defines, "%s#define SCN_SPHERE_IMPOSTOR 0\n", base);
+    snprintf(r->defines, sizeof r->defines,
+             "%s#define SCN_SPHERE_IMPOSTOR 0\n#define SCN_WATER_PER_PIXEL 0\n", base);
+    /* water.glsl's per-pixel normal is compiled in only for the effects
+     * that draw water with quality.water_normals = per_pixel: every other
+     * program keeps the interpolated normal at no cost (llvmpipe runs both
+     * sides of a uniform branch under a mask). */
+    snprintf(r->water_defines, sizeof r->water_defines,
+             "%s#define SCN_SPHERE_IMPOSTOR 0\n#define SCN_WATER_PER_PIXEL 1\n", base);
     /* On a multisampled target the impostor's alpha is its coverage of the
      * pixel (alpha-to-coverage, impostor.glsl): needs r->samples, so this
      * runs after create_targets. */
     snprintf(r->impostor_defines, sizeof r->impostor_defines,
-             "%s#define SCN_SPHERE_IMPOSTOR 1\n#define SCN_IMPOSTOR_COVERAGE %d\n", base,
+             "%s#define SCN_SPHERE_IMPOSTOR 1\n#define SCN_IMPOSTOR_COVERAGE %d\n"
+             "#define SCN_WATER_PER_PIXEL 0\n", base,
              r->samples ? 1 : 0);
     r->compile_defines = r->defines;
 }
@@ -679,8 +692,12 @@ int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
     }
     for (int o = 0; o < scene->object_count && rc == 0; o++) {
         rc = build_mesh(r, o, err);
+        int e = plan->materials[scene->objects[o].material].effect;
         if (rc == 0 && r->meshes[o].impostor)
-            r->effect_impostor[plan->materials[scene->objects[o].material].effect] = true;
+            r->effect_impostor[e] = true;
+        if (scene->objects[o].type == SCN_OBJECT_WATER &&
+            scene->quality.water_normals == SCN_WATER_NORMALS_PER_PIXEL)
+            r->effect_water[e] = true;
     }
     if (rc == 0)
         glGenVertexArrays(1, &r->empty_vao);
@@ -1018,6 +1035,28 @@ static void bind_water_waves(struct scn_renderer *r, const struct gpu_program *g
     glUniform1i(gp->u.water_wave_count, n);
 }
 
+/* Whether a sphere mesh may be drawn with its back faces culled: only
+ * when all of it lies beyond the near plane. Then the eye is outside it and
+ * sees only its outside, and culling changes no pixel -- it only skips the
+ * far half's triangles, which llvmpipe would otherwise set up and, where
+ * they come first in the index order, shade before the near half hides
+ * them. A sphere the near plane cuts open shows its inner far side through
+ * the cut, as the impostor does too: drawn without culling. mv: object ->
+ * eye. */
+static bool sphere_cull_safe(const struct scn_renderer *r, const double mv[16], double radius)
+{
+    double scale = 0.0;
+    for (int c = 0; c < 3; c++) {
+        double len = sqrt(mv[4 * c] * mv[4 * c] + mv[4 * c + 1] * mv[4 * c + 1] +
+                          mv[4 * c + 2] * mv[4 * c + 2]);
+        if (len > scale)
+            scale = len;
+    }
+    double bound = radius * scale;   /* eye-space radius of a sphere holding the object */
+    double depth = -mv[14];          /* the centre's distance in front of the eye */
+    return isfinite(bound) && isfinite(depth) && depth - bound > r->near_plane;
+}
+
 /* One effect's objects: the meshes with its normal program, or (impostor)
  * the impostor spheres with its SCN_SPHERE_IMPOSTOR program. */
 static void draw_objects(struct scn_renderer *r, int e, bool impostor, double t)
@@ -1081,7 +1120,20 @@ static void draw_objects(struct scn_renderer *r, int e, bool impostor, double t)
             glVertexAttrib4f(FX_LOCATION_UV, 0, 0, 0, 1);
         if (!gm->cpu.tangents)
             glVertexAttrib4f(FX_LOCATION_TANGENT, 1, 0, 0, 1);
+        bool cull = !impostor && obj->type == SCN_OBJECT_SPHERE && r->cull_face &&
+                    sphere_cull_safe(r, mv, obj->radius);
+        if (cull) {
+            /* The sphere mesh winds counter-clockwise seen from outside; a
+             * mirroring model-view turns that around on screen. */
+            glEnable(GL_CULL_FACE);
+            r->cull_face(GL_BACK);
+            r->front_face(det3(mv) < 0 ? GL_CW : GL_CCW);
+        }
         glDrawElements(GL_TRIANGLES, gm->index_count, GL_UNSIGNED_INT, NULL);
+        if (cull) {
+            glDisable(GL_CULL_FACE);
+            r->front_face(GL_CCW);
+        }
     }
     glBindVertexArray(0);
     if (impostor)
@@ -1094,6 +1146,7 @@ int scn_renderer_draw(struct scn_renderer *r, double t, const struct scn_camera 
     const struct scene *s = r->scene;
     scn_camera_matrices(camera ? camera : &s->camera,
                         (double)r->options.width / (double)r->options.height, &r->view);
+    r->near_plane = (camera ? camera : &s->camera)->near_plane;
     glBindFramebuffer(GL_FRAMEBUFFER, r->samples ? r->msaa_fbo : r->fbo);
     glViewport(0, 0, r->options.width, r->options.height);
     const double *bg = s->background.color;

@@ -30,6 +30,13 @@
 #ifndef SCN_WATER_GLSL
 #define SCN_WATER_GLSL
 
+// The core defines SCN_WATER_PER_PIXEL 1 only in the programs of effects
+// that draw water with per-pixel normals; elsewhere the function below is
+// the identity and costs nothing.
+#ifndef SCN_WATER_PER_PIXEL
+#define SCN_WATER_PER_PIXEL 0
+#endif
+
 #define SCN_WATER_MAX_WAVES 64      // scene.h SCN_MAX_WAVES
 
 uniform int u_water_wave_count;
@@ -81,6 +88,10 @@ uniform int u_water_refine;        // Newton steps onto the surface
 
 vec3 scn_water_normal_eye(mat3 normal_matrix, vec3 position_object, vec3 normal_eye)
 {
+#if !SCN_WATER_PER_PIXEL
+    // This program draws no per-pixel water: nothing is compiled in.
+    return normal_eye;
+#else
     if (u_water_wave_count <= 0)
         return normal_eye;
     vec3 e = u_water_eye_object.xyz;
@@ -100,6 +111,7 @@ vec3 scn_water_normal_eye(mat3 normal_matrix, vec3 position_object, vec3 normal_
     }
     // Normal of the graph, object space, then to eye space as a normal.
     return normal_matrix * vec3(-hg.y, 1.0, -hg.z);
+#endif
 }
 
 #endif
