@@ -186,6 +186,27 @@ void scn_plan_describe(const struct scn_plan *plan, const struct scene *scene, F
                 a & FX_ATTR_NORMAL ? " normal" : "", a & FX_ATTR_UV ? " uv" : "",
                 a & FX_ATTR_TANGENT ? " tangent" : "");
     }
+    for (int o = 0; o < scene->object_count; o++) {
+        const struct scn_object *w = &scene->objects[o];
+        if (w->type != SCN_OBJECT_WATER)
+            continue;
+        const struct scn_quality *q = &scene->quality;
+        bool own = q->water_resolution <= 0;
+        int rx = own ? w->resolution[0] : q->water_resolution;
+        int rz = own ? w->resolution[1] : q->water_resolution;
+        int e = plan->materials[w->material].effect;
+        if (q->water_normals == SCN_WATER_NORMALS_PER_PIXEL)
+            fprintf(out, "  object %d (water): %dx%d cells%s; per-pixel normals, %d Newton "
+                    "step%s onto the surface, where effect %s calls water.glsl "
+                    "(else the vertex normals)\n",
+                    o, rx, rz, own ? " (its own resolution)" : "", q->water_refine,
+                    q->water_refine == 1 ? "" : "s", e >= 0 ? plan->effects[e].name : "?");
+        else
+            fprintf(out, "  object %d (water): %dx%d cells%s; %s vertex normals\n", o, rx, rz,
+                    own ? " (its own resolution)" : "",
+                    q->water_normals == SCN_WATER_NORMALS_FINITE_DIFFERENCE ? "finite-difference"
+                                                                             : "analytic");
+    }
     if (scene->quality.sphere_impostor) {
         int spheres = 0, impostors = 0;
         for (int o = 0; o < scene->object_count; o++)
