@@ -365,8 +365,17 @@ static int first_pass(struct sweep *sw, const char *path, const struct scn_sweep
     }
     predict(st, &q, info, row);
     if (have_default && same_quality(&q, default_quality, info)) {
+        /* Timed again (not scored: the picture is the default's), so the
+         * default's time is the median of several independent timings. */
         p->copy_of_default = true;
         append_note(row, "the default's settings: its figures");
+        if (measure(&p->ro, (sw->frames + 1) / 2, sw->warmup, &p->pass[0], NULL, NULL, NULL,
+                    &sw->gl, &err) < 0)
+            goto fail;
+        p->measured = true;
+        p->passes = 1;
+        fprintf(stderr, "sweep: %s %s=%s (the default's settings): pass 1: %.2f ms\n", name,
+                st->knob, st->value, p->pass[0].median);
         return 0;
     }
     double t0 = now_seconds();
@@ -523,6 +532,29 @@ static int sweep_scene(struct sweep *sw, const char *path, int scene_index,
     if (default_index >= 0 && pend[default_index].measured) {
         const struct pending *dp = &pend[default_index];
         struct scn_sweep_row *d = &rows[dp->row];
+        /* The default's time: the median over the rows with its settings
+         * (each the better of its two passes), the figure the targets
+         * compare, so one disturbed row cannot decide them. */
+        int sharing[SETTING_COUNT], m = 0;
+        for (int i = 0; i < n; i++)
+            if ((i == default_index || pend[i].copy_of_default) && pend[i].measured)
+                sharing[m++] = pend[i].row;
+        for (int a = 1; a < m; a++)   /* insertion sort by median time */
+            for (int b = a; b > 0 && rows[sharing[b]].ms_median < rows[sharing[b - 1]].ms_median;
+                 b--) {
+                int t = sharing[b];
+                sharing[b] = sharing[b - 1];
+                sharing[b - 1] = t;
+            }
+        if (m > 1) {
+            const struct scn_sweep_row *mid = &rows[sharing[(m - 1) / 2]];
+            d->ms_median = mid->ms_median;
+            d->ms_p10 = mid->ms_p10;
+            d->ms_p90 = mid->ms_p90;
+            d->gl_ms = mid->gl_ms;
+            append_note(d, "the median of %d timings of these settings (the rows marked "
+                        "\"the default's settings\" are timed too)", m);
+        }
         for (int i = 0; i < n; i++) {
             if (!pend[i].copy_of_default)
                 continue;

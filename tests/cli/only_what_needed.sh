@@ -50,7 +50,7 @@ fi
 
 # --- the pool: tangents on exactly the bump (pool material) objects -----
 if [ -f scenes/pool.json ] && plan pool scenes/pool.json; then
-    objects=$(count pool '^  object ')
+    objects=$(count pool '^  object [0-9]* ([a-z]*, material ')
     pool_objects=$(count pool '^  object [0-9]* ([a-z]*, material pool): ')
     with_tangents=$(count pool ' tangent$')
     pool_with=$(grep '^  object [0-9]* ([a-z]*, material pool): ' "$tmp/pool.log" | grep -c ' tangent$')
