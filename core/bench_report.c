@@ -14,9 +14,9 @@
 #include <unistd.h>
 
 /* The targets. */
-#define TARGET_FRAME_MS 16.7
-#define TARGET_PSNR_DB 40.0
-#define TARGET_SLOWDOWN 1.3
+#define TARGET_FRAME_MS SCN_SWEEP_TARGET_FRAME_MS
+#define TARGET_PSNR_DB SCN_SWEEP_TARGET_PSNR_DB
+#define TARGET_SLOWDOWN SCN_SWEEP_TARGET_SLOWDOWN
 /* Markdown files larger than this are not ours to splice. */
 #define MAX_MARKDOWN_BYTES (4 << 20)
 
@@ -242,7 +242,20 @@ static void md_targets(struct text *t, const struct scn_sweep_report *report, in
             (!fast || r->ms_median < fast->ms_median))
             fast = r;
     }
-    if (fast)
+    const struct scn_sweep_scene *sc = &report->scenes[scene];
+    if (fast && sc->ab_rounds > 0 && sc->ab_row >= 0 && sc->ab_row < report->row_count) {
+        const struct scn_sweep_row *ab = &report->rows[sc->ab_row];
+        text_add(t, "- fastest row reaching %.0f dB: %s = %s at %.2f ms (%.2f dB); the table's "
+                 "figures give the default %.2fx its time. Timed alternately with the default "
+                 "(%d rounds, fresh sessions): medians %.2f and %.2f ms, the default %.2fx "
+                 "(rounds %.2f–%.2f); target <= %.1fx: %s\n",
+                 TARGET_PSNR_DB, fast->knob, fast->value, fast->ms_median, fast->score.psnr,
+                 d->ms_median / fast->ms_median, sc->ab_rounds, sc->ab_default_ms,
+                 sc->ab_fast_ms, sc->ab_ratio, sc->ab_ratio_min, sc->ab_ratio_max,
+                 TARGET_SLOWDOWN, met(sc->ab_ratio <= TARGET_SLOWDOWN));
+        if (ab != fast)
+            text_add(t, "  (the alternate timing used %s = %s)\n", ab->knob, ab->value);
+    } else if (fast)
         text_add(t, "- fastest row reaching %.0f dB: %s = %s at %.2f ms (%.2f dB); the default "
                  "takes %.2fx its time; target <= %.1fx: %s\n", TARGET_PSNR_DB, fast->knob,
                  fast->value, fast->ms_median, fast->score.psnr, d->ms_median / fast->ms_median,

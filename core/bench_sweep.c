@@ -443,6 +443,70 @@ static void combine_passes(const struct pending *p, struct scn_sweep_row *row, i
         append_note(row, "%d timed frames (a slow row)", best->frames);
 }
 
+static int compare_doubles(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+static double median_of(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, compare_doubles);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/* The slowdown target divides two timings: the default's and that of the
+ * fastest row reaching the PSNR target. Taken in different moments of a
+ * sweep on a shared machine, their ratio carries both moments' load. So
+ * the two are timed again, alternately (default, row, default, row...),
+ * each round in fresh sessions, and the ratio of the medians is what the
+ * target is judged by; the per-round ratios show the spread. */
+static void alternate_timing(struct sweep *sw, struct scn_sweep_scene *sc,
+                             const struct pending *pend, int n, int default_index,
+                             const struct scn_sweep_row *rows)
+{
+    int fast = -1;
+    for (int i = 0; i < n; i++) {
+        const struct scn_sweep_row *r = &rows[pend[i].row];
+        if (!pend[i].measured || pend[i].copy_of_default || i == default_index ||
+            !(r->score.psnr >= SCN_SWEEP_TARGET_PSNR_DB) || isnan(r->ms_median))
+            continue;
+        if (fast < 0 || r->ms_median < rows[pend[fast].row].ms_median)
+            fast = i;
+    }
+    if (fast < 0 || rows[pend[fast].row].ms_median >= rows[pend[default_index].row].ms_median)
+        return; /* none, or the default is itself the fastest */
+    double dms[SCN_SWEEP_AB_ROUNDS], fms[SCN_SWEEP_AB_ROUNDS], ratio[SCN_SWEEP_AB_ROUNDS];
+    int rounds = 0;
+    struct scn_error err;
+    for (int k = 0; k < SCN_SWEEP_AB_ROUNDS; k++) {
+        struct timing a, b;
+        if (measure(&pend[default_index].ro, sw->frames, sw->warmup, &a, NULL, NULL, NULL,
+                    &sw->gl, &err) < 0 ||
+            measure(&pend[fast].ro, sw->frames, sw->warmup, &b, NULL, NULL, NULL, &sw->gl,
+                    &err) < 0) {
+            fprintf(stderr, "sweep: %s: alternate timing failed: %s\n", sc->name, err.message);
+            sw->failures++;
+            return;
+        }
+        dms[rounds] = a.median;
+        fms[rounds] = b.median;
+        ratio[rounds] = a.median / b.median;
+        rounds++;
+    }
+    sc->ab_rounds = rounds;
+    sc->ab_row = pend[fast].row;
+    sc->ab_default_ms = median_of(dms, rounds);
+    sc->ab_fast_ms = median_of(fms, rounds);
+    median_of(ratio, rounds); /* sorts */
+    sc->ab_ratio_min = ratio[0];
+    sc->ab_ratio_max = ratio[rounds - 1];
+    sc->ab_ratio = sc->ab_default_ms / sc->ab_fast_ms;
+    fprintf(stderr, "sweep: %s: the default against %s=%s, %d alternate rounds: %.2f and "
+            "%.2f ms, %.2fx\n", sc->name, pend[fast].st->knob, pend[fast].st->value, rounds,
+            sc->ab_default_ms, sc->ab_fast_ms, sc->ab_ratio);
+}
+
 static int sweep_scene(struct sweep *sw, const char *path, int scene_index,
                        struct scn_sweep_row *rows, int *row_count)
 {
@@ -529,6 +593,8 @@ static int sweep_scene(struct sweep *sw, const char *path, int scene_index,
         if (pend[i].measured)
             combine_passes(&pend[i], &rows[pend[i].row], sw->frames);
     int rc = 0;
+    sc->ab_rounds = 0;
+    sc->ab_row = -1;
     if (default_index >= 0 && pend[default_index].measured) {
         const struct pending *dp = &pend[default_index];
         struct scn_sweep_row *d = &rows[dp->row];
@@ -565,6 +631,7 @@ static int sweep_scene(struct sweep *sw, const char *path, int scene_index,
             r->gl_ms = d->gl_ms;
             r->score = d->score;
         }
+        alternate_timing(sw, sc, pend, n, default_index, rows);
     } else {
         rc = -1;
     }

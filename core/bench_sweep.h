@@ -47,7 +47,24 @@ struct scn_sweep_row {
     char note[200];       /* e.g. "same picture as the default", or the error */
 };
 
+/* The targets, which the report checks. */
+#define SCN_SWEEP_TARGET_FRAME_MS 16.7
+#define SCN_SWEEP_TARGET_PSNR_DB 40.0
+#define SCN_SWEEP_TARGET_SLOWDOWN 1.3
+/* Rounds of the interleaved timing of the default against the fastest row
+ * that reaches the PSNR target. */
+#define SCN_SWEEP_AB_ROUNDS 7
+
 struct scn_sweep_scene {
+    /* The default and the fastest row reaching SCN_SWEEP_TARGET_PSNR_DB,
+     * timed alternately (fresh sessions, SCN_SWEEP_AB_ROUNDS rounds) after
+     * the passes, for the slowdown target: a ratio is only as good as the
+     * two timings it divides, so both are taken under the same load.
+     * ab_rounds 0: not done (no such row, or it is the default). */
+    int ab_rounds;
+    int ab_row;                  /* index into scn_sweep_report.rows */
+    double ab_default_ms, ab_fast_ms; /* medians over the rounds */
+    double ab_ratio, ab_ratio_min, ab_ratio_max; /* median, least and most per-round ratio */
     char name[64];        /* "earth": the file's base name */
     char path[512];
     char reference[48];   /* short, for the CSV: "cpu 64spp", "gl converged" */
