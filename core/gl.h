@@ -20,6 +20,8 @@
     X(void, GetFloatv, (GLenum pname, GLfloat *data))                                \
     X(GLenum, GetError, (void))                                                      \
     X(void, Enable, (GLenum cap))                                                    \
+    X(void, CullFace, (GLenum mode))                                                 \
+    X(void, FrontFace, (GLenum mode))                                                \
     X(void, Disable, (GLenum cap))                                                   \
     X(void, Viewport, (GLint x, GLint y, GLsizei w, GLsizei h))                      \
     X(void, Clear, (GLbitfield mask))                                                \
@@ -148,6 +150,8 @@ int scn_gl_check(const char *what, struct scn_error *err);
 #define glGetFloatv scn_gl.GetFloatv
 #define glGetError scn_gl.GetError
 #define glEnable scn_gl.Enable
+#define glCullFace scn_gl.CullFace
+#define glFrontFace scn_gl.FrontFace
 #define glDisable scn_gl.Disable
 #define glViewport scn_gl.Viewport
 #define glClear scn_gl.Clear

@@ -51,8 +51,6 @@ struct gpu_mesh {
     double radius;       /* the sphere's, for u_sphere_radius */
 };
 
-typedef void(APIENTRYP scn_cull_face_fn)(GLenum mode);
-
 struct scn_renderer {
     const struct scene *scene;
     const struct scn_plan *plan;
@@ -71,7 +69,6 @@ struct scn_renderer {
     /* glCullFace/glFrontFace are not in gl.h's table; fetched from the
      * backend. NULL: impostor cubes are drawn unculled (correct, each pixel
      * shaded twice). */
-    scn_cull_face_fn cull_face, front_face;
     double near_plane;           /* the camera of the frame being drawn */
     GLuint *textures;    /* per scene texture (0 when unused) */
     GLuint *env_sphere;  /* per environment */
@@ -651,11 +648,6 @@ int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
     r->host.log = host_log;
     r->host.compile = host_compile;
     r->host.host_data = r;
-    void *cull = host_gl_proc("glCullFace"), *front = host_gl_proc("glFrontFace");
-    if (cull && front) {
-        memcpy(&r->cull_face, &cull, sizeof cull);
-        memcpy(&r->front_face, &front, sizeof front);
-    }
     r->textures = calloc((size_t)scene->texture_count + 1, sizeof *r->textures);
     r->env_sphere = calloc((size_t)scene->environment_count + 1, sizeof *r->env_sphere);
     r->env_cube = calloc((size_t)scene->environment_count + 1, sizeof *r->env_cube);
@@ -973,17 +965,13 @@ static void impostor_state(struct scn_renderer *r, bool on)
     }
     if (on) {
         glEnable(GL_DEPTH_CLAMP);
-        if (r->cull_face) {
-            glEnable(GL_CULL_FACE);
-            r->cull_face(GL_FRONT);
-        }
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_FRONT);
     } else {
         glDisable(GL_DEPTH_CLAMP);
-        if (r->cull_face) {
-            glDisable(GL_CULL_FACE);
-            r->cull_face(GL_BACK);
-            r->front_face(GL_CCW);
-        }
+        glDisable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        glFrontFace(GL_CCW);
     }
 }
 
@@ -1109,8 +1097,8 @@ static void draw_objects(struct scn_renderer *r, int e, bool impostor, double t)
             glUniform1f(gp->u.sphere_radius, (float)gm->radius);
         bind_water_waves(r, gp, obj, gm, t);
         /* A mirroring model-view reverses the cube's on-screen winding. */
-        if (impostor && r->front_face)
-            r->front_face(det3(mv) < 0 ? GL_CW : GL_CCW);
+        if (impostor)
+            glFrontFace(det3(mv) < 0 ? GL_CW : GL_CCW);
         glBindVertexArray(gm->vao);
         /* Attributes the effect did not ask for were never built: give the
          * shader defined constants instead of stale state. */
@@ -1120,19 +1108,19 @@ static void draw_objects(struct scn_renderer *r, int e, bool impostor, double t)
             glVertexAttrib4f(FX_LOCATION_UV, 0, 0, 0, 1);
         if (!gm->cpu.tangents)
             glVertexAttrib4f(FX_LOCATION_TANGENT, 1, 0, 0, 1);
-        bool cull = !impostor && obj->type == SCN_OBJECT_SPHERE && r->cull_face &&
+        bool cull = !impostor && obj->type == SCN_OBJECT_SPHERE &&
                     sphere_cull_safe(r, mv, obj->radius);
         if (cull) {
             /* The sphere mesh winds counter-clockwise seen from outside; a
              * mirroring model-view turns that around on screen. */
             glEnable(GL_CULL_FACE);
-            r->cull_face(GL_BACK);
-            r->front_face(det3(mv) < 0 ? GL_CW : GL_CCW);
+            glCullFace(GL_BACK);
+            glFrontFace(det3(mv) < 0 ? GL_CW : GL_CCW);
         }
         glDrawElements(GL_TRIANGLES, gm->index_count, GL_UNSIGNED_INT, NULL);
         if (cull) {
             glDisable(GL_CULL_FACE);
-            r->front_face(GL_CCW);
+            glFrontFace(GL_CCW);
         }
     }
     glBindVertexArray(0);
