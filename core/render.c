@@ -13,6 +13,7 @@
 #include "gl.h"
 #include "mesh.h"
 #include "shader.h"
+#include "textures.h"
 
 /* Uniforms the core provides to every program (effects/README.md lists
  * them with their spaces). A location of -1 means the GLSL does not use it. */
@@ -262,120 +263,6 @@ static void destroy_program(struct scn_renderer *r, int e, struct gpu_program *g
         glDeleteProgram(gp->program);
     scn_shader_files_free(&gp->files);
     memset(gp, 0, sizeof *gp);
-}
-
-/* --- textures ------------------------------------------------------------ */
-
-static void set_filter(GLenum target, enum scn_filter filter, int anisotropy, bool mipmaps)
-{
-    GLint min = GL_LINEAR_MIPMAP_LINEAR, mag = GL_LINEAR;
-    switch (filter) {
-    case SCN_FILTER_NEAREST:
-        min = mipmaps ? GL_NEAREST_MIPMAP_NEAREST : GL_NEAREST;
-        mag = GL_NEAREST;
-        break;
-    case SCN_FILTER_BILINEAR:
-        min = mipmaps ? GL_LINEAR_MIPMAP_NEAREST : GL_LINEAR;
-        break;
-    case SCN_FILTER_DEFAULT:
-    case SCN_FILTER_TRILINEAR:
-    case SCN_FILTER_ANISOTROPIC:
-        min = mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR;
-        break;
-    }
-    glTexParameteri(target, GL_TEXTURE_MIN_FILTER, min);
-    glTexParameteri(target, GL_TEXTURE_MAG_FILTER, mag);
-    /* GL_TEXTURE_MAX_ANISOTROPY (core in 4.6, ARB/EXT before) has the same
-     * value in every spelling; a driver without it just records an error,
-     * which we clear. */
-    float aniso = filter == SCN_FILTER_ANISOTROPIC && anisotropy > 1 ? (float)anisotropy : 1.0f;
-    glTexParameterf(target, 0x84FE /* GL_TEXTURE_MAX_ANISOTROPY */, aniso);
-    while (glGetError() != GL_NO_ERROR) {
-    }
-}
-
-/* Upload an image with rows top first so that v = 0 is its bottom row:
- * GL's first row is t = 0, so the rows go in reversed. Cube faces are the
- * exception (their t = 0 is the top row by the GL convention). */
-static int upload_2d(GLenum target, const struct scn_image *img, bool flip,
-                     struct scn_error *err)
-{
-    size_t row = (size_t)img->width * 4 * (img->is_float ? sizeof(float) : 1);
-    const unsigned char *src =
-        img->is_float ? (const unsigned char *)img->pixelsf : img->pixels8;
-    unsigned char *tmp = NULL;
-    if (flip) {
-        tmp = malloc(row * (size_t)img->height);
-        if (!tmp)
-            return scn_fail(err, "out of memory uploading a %dx%d texture", img->width,
-                            img->height);
-        for (int y = 0; y < img->height; y++)
-            memcpy(tmp + row * (size_t)y, src + row * (size_t)(img->height - 1 - y), row);
-        src = tmp;
-    }
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(target, 0, img->is_float ? GL_RGBA32F : GL_RGBA8, img->width, img->height, 0,
-                 GL_RGBA, img->is_float ? GL_FLOAT : GL_UNSIGNED_BYTE, src);
-    free(tmp);
-    return 0;
-}
-
-static int upload_texture(const struct scn_image *img, enum scn_filter filter,
-                          const struct scn_quality *q, GLuint *out, struct scn_error *err)
-{
-    GLuint tex;
-    glGenTextures(1, &tex);
-    glBindTexture(GL_TEXTURE_2D, tex);
-    if (upload_2d(GL_TEXTURE_2D, img, true, err) < 0) {
-        glDeleteTextures(1, &tex);
-        return -1;
-    }
-    glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    set_filter(GL_TEXTURE_2D, filter ? filter : q->filter, q->anisotropy, true);
-    *out = tex;
-    return scn_gl_check("texture upload", err);
-}
-
-static int upload_spheremap(const struct scn_image *img, const struct scn_quality *q,
-                            GLuint *out, struct scn_error *err)
-{
-    GLuint tex;
-    glGenTextures(1, &tex);
-    glBindTexture(GL_TEXTURE_2D, tex);
-    if (upload_2d(GL_TEXTURE_2D, img, true, err) < 0) {
-        glDeleteTextures(1, &tex);
-        return -1;
-    }
-    glGenerateMipmap(GL_TEXTURE_2D);
-    /* The disc never reaches the border; clamping keeps the rim texels from
-     * wrapping round to the opposite side. */
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    set_filter(GL_TEXTURE_2D, q->filter, q->anisotropy, true);
-    *out = tex;
-    return scn_gl_check("sphere-map upload", err);
-}
-
-static int upload_cubemap(const struct scn_image faces[6], const struct scn_quality *q,
-                          GLuint *out, struct scn_error *err)
-{
-    GLuint tex;
-    glGenTextures(1, &tex);
-    glBindTexture(GL_TEXTURE_CUBE_MAP, tex);
-    for (int f = 0; f < 6; f++)
-        if (upload_2d((GLenum)(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), &faces[f], false, err) < 0) {
-            glDeleteTextures(1, &tex);
-            return -1;
-        }
-    glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
-    set_filter(GL_TEXTURE_CUBE_MAP, q->filter, q->anisotropy, true);
-    *out = tex;
-    return scn_gl_check("cube-map upload", err);
 }
 
 /* --- meshes -------------------------------------------------------------- */
@@ -672,15 +559,15 @@ int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
     }
     for (int t = 0; t < scene->texture_count && rc == 0; t++)
         if (plan->texture_used[t])
-            rc = upload_texture(&assets->textures[t], scene->textures[t].filter, &scene->quality,
-                                &r->textures[t], err);
+            rc = scn_texture_upload_2d(&assets->textures[t], scene->textures[t].filter,
+                                       &scene->quality, &r->textures[t], err);
     for (int e = 0; e < scene->environment_count && rc == 0; e++) {
         if (plan->environment_kinds[e] & (1u << FX_ENV_SPHEREMAP))
-            rc = upload_spheremap(&assets->environments[e].spheremap, &scene->quality,
-                                  &r->env_sphere[e], err);
+            rc = scn_texture_upload_spheremap(&assets->environments[e].spheremap,
+                                              &scene->quality, &r->env_sphere[e], err);
         if (rc == 0 && (plan->environment_kinds[e] & (1u << FX_ENV_CUBEMAP)))
-            rc = upload_cubemap(assets->environments[e].faces, &scene->quality, &r->env_cube[e],
-                                err);
+            rc = scn_texture_upload_cubemap(assets->environments[e].faces, &scene->quality,
+                                            &r->env_cube[e], err);
     }
     for (int o = 0; o < scene->object_count && rc == 0; o++) {
         rc = build_mesh(r, o, err);

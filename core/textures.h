@@ -1,0 +1,28 @@
+/* textures.h -- images into GL textures, with the quality's filtering.
+ *
+ * Each function makes a new texture object bound to its target, uploads the
+ * image(s) with a full mip chain, sets wrap and filter modes, and returns 0
+ * with *out set, or -1 with err set (no texture left behind). Images are
+ * rows top first; 2D textures are stored so that v = 0 is the image's
+ * bottom row (the seed's uv convention), cube faces as GL expects them. */
+#ifndef SCN_TEXTURES_H
+#define SCN_TEXTURES_H
+
+#include "error.h"
+#include "image.h"
+#include "scene.h"
+
+/* A material's texture: repeat wrapping; filter (SCN_FILTER_DEFAULT: the
+ * quality's) with the quality's anisotropy. */
+int scn_texture_upload_2d(const struct scn_image *img, enum scn_filter filter,
+                          const struct scn_quality *q, unsigned int *out, struct scn_error *err);
+
+/* A sphere map: clamped to the edge (the disc never reaches the border). */
+int scn_texture_upload_spheremap(const struct scn_image *img, const struct scn_quality *q,
+                                 unsigned int *out, struct scn_error *err);
+
+/* A cube map from faces +x, -x, +y, -y, +z, -z. */
+int scn_texture_upload_cubemap(const struct scn_image faces[6], const struct scn_quality *q,
+                               unsigned int *out, struct scn_error *err);
+
+#endif /* SCN_TEXTURES_H */
