@@ -67,10 +67,7 @@ struct scn_renderer {
     bool effect_impostor[SCN_MAX_EFFECTS];
     bool effect_water[SCN_MAX_EFFECTS]; /* draws water with per-pixel normals */
     struct gpu_program impostors[SCN_MAX_EFFECTS];
-    /* glCullFace/glFrontFace are not in gl.h's table; fetched from the
-     * backend. NULL: impostor cubes are drawn unculled (correct, each pixel
-     * shaded twice). */
-    double near_plane;           /* the camera of the frame being drawn */
+    double near_plane;           /* of the camera of the frame being drawn */
     GLuint *textures;    /* per scene texture (0 when unused) */
     GLuint *env_sphere;  /* per environment */
     GLuint *env_cube;
