@@ -422,7 +422,8 @@ static int gl_reference(const struct scn_session_options *base, const char *path
     snprintf(text, text_size, "the GL path at its converged highest setting (it has no CPU "
              "reference: the ray caster cannot render %s): the \"reference\" preset "
              "(%dx%d spheres%s, %s filtering x%d, %s Fresnel, %s water normals, %d Newton "
-             "steps) with water_resolution %d, environment %s, %d MSAA samples, and rendered at %dx the "
+             "steps) with water_resolution %d, environment %s, %d MSAA samples, and rendered "
+             "at %dx the "
              "size and averaged, %d samples per pixel in all",
              why, q->sphere_slices, q->sphere_stacks,
              q->sphere_impostor ? " (impostors)" : "",
@@ -431,7 +432,8 @@ static int gl_reference(const struct scn_session_options *base, const char *path
              q->water_normals == SCN_WATER_NORMALS_PER_PIXEL  ? "per-pixel"
              : q->water_normals == SCN_WATER_NORMALS_ANALYTIC ? "analytic"
                                                               : "finite-difference",
-             q->water_refine, water ? REFERENCE_WATER : 0, env ? "analytic" : "as the effects ask", samples,
+             q->water_refine, water ? REFERENCE_WATER : 0, env ? "analytic" : "as the effects ask",
+             samples,
              factor, samples * factor * factor);
     struct scn_image big = {0};
     if (rc == 0)

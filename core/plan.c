@@ -192,8 +192,8 @@ void scn_plan_describe(const struct scn_plan *plan, const struct scene *scene, F
             continue;
         const struct scn_quality *q = &scene->quality;
         bool own = q->water_resolution <= 0;
-        int rx = own ? w->resolution[0] : q->water_resolution;
-        int rz = own ? w->resolution[1] : q->water_resolution;
+        int rx, rz;
+        scn_water_cells(q, w, &rx, &rz);
         int e = plan->materials[w->material].effect;
         if (q->water_normals == SCN_WATER_NORMALS_PER_PIXEL)
             fprintf(out, "  object %d (water): %dx%d cells%s; per-pixel normals, %d Newton "

@@ -298,22 +298,13 @@ static void upload_mesh(struct gpu_mesh *gm, bool dynamic)
     glBindVertexArray(0);
 }
 
-/* The water's mesh cells along x and z: the quality's count, or the
- * object's own "resolution" (quality.water_resolution "object"). */
-static void water_cells(const struct scene *s, const struct scn_object *o, int *rx, int *rz)
-{
-    bool own = s->quality.water_resolution <= 0;
-    *rx = own ? o->resolution[0] : s->quality.water_resolution;
-    *rz = own ? o->resolution[1] : s->quality.water_resolution;
-}
-
 static void update_water(struct scn_renderer *r, const struct scn_object *o, struct gpu_mesh *gm,
                          double t)
 {
     if (gm->last_time == t)
         return;
     int rx, rz;
-    water_cells(r->scene, o, &rx, &rz);
+    scn_water_cells(&r->scene->quality, o, &rx, &rz);
     scn_mesh_water_update(&gm->cpu, rx, rz, o->waves, o->wave_count, t,
                           r->scene->quality.water_normals);
     if (gm->cpu.tangents && r->scene->quality.tangents == SCN_TANGENTS_PER_FACE)
@@ -408,7 +399,7 @@ static int build_mesh(struct scn_renderer *r, int index, struct scn_error *err)
         break;
     case SCN_OBJECT_WATER: {
         int rx, rz;
-        water_cells(s, o, &rx, &rz);
+        scn_water_cells(&s->quality, o, &rx, &rz);
         rc = scn_mesh_water(&gm->cpu, rx, rz, attrs, err);
         if (rc == 0)
             scn_mesh_water_update(&gm->cpu, rx, rz, o->waves, o->wave_count, s->time,
@@ -895,9 +886,10 @@ static void bind_water_waves(struct scn_renderer *r, const struct gpu_program *g
         if (scn_mat4_invert(gm->model, inv) == 0)
             scn_mat4_apply(inv, r->view.eye_world, 1.0, eye);
         if (gp->u.water_eye_object >= 0)
-            glUniform4f(gp->u.water_eye_object, (float)eye[0], (float)eye[1], (float)eye[2], 1.0f);
+            glUniform4f(gp->u.water_eye_object, (float)eye[0], (float)eye[1], (float)eye[2],
+                        1.0f);
         int rx, rz;
-        water_cells(r->scene, obj, &rx, &rz);
+        scn_water_cells(&r->scene->quality, obj, &rx, &rz);
         int coarse = rx < rz ? rx : rz;
         if (gp->u.water_cell >= 0)
             glUniform1f(gp->u.water_cell, 2.0f / (float)(coarse > 0 ? coarse : 1));

@@ -249,8 +249,8 @@ static int check_background(const struct scn_check *c, const struct scn_doc_node
 void scn_quality_defaults(struct scn_quality *q)
 {
     /* docs/tradeoffs.md: 48 x 24 keeps the earth's chordal error under
-     * 0.4 px (above 40 dB against the exact sphere) at about 1.15x the cost
-     * of the fastest setting that reaches 40 dB. */
+     * 0.4 px (44.7 dB against the exact sphere) within 1.3x the cost of the
+     * fastest setting that reaches 40 dB. */
     if (q->sphere_slices == 0)
         q->sphere_slices = 48;
     if (q->sphere_stacks == 0)
@@ -260,8 +260,9 @@ void scn_quality_defaults(struct scn_quality *q)
     if (q->anisotropy == 0)
         q->anisotropy = q->filter == SCN_FILTER_ANISOTROPIC ? 8 : 1;
     /* docs/tradeoffs.md: per-pixel normals with one Newton step on a 30-cell
-     * mesh shade the pool's water better than per-vertex normals on the
-     * staff's 240 cells, in half the frame time on llvmpipe. */
+     * mesh shade the pool's water better than per-vertex normals on 60
+     * cells, and within 2.8 dB of the staff's 240 cells at a third of the
+     * frame time on llvmpipe. */
     if (q->water_resolution == 0)
         q->water_resolution = 30;
     if (q->water_normals == SCN_WATER_NORMALS_DEFAULT)
@@ -270,6 +271,14 @@ void scn_quality_defaults(struct scn_quality *q)
         q->water_refine = 1;
         q->water_refine_set = true;
     }
+}
+
+void scn_water_cells(const struct scn_quality *q, const struct scn_object *o, int *cells_x,
+                     int *cells_z)
+{
+    bool own = q->water_resolution <= 0;
+    *cells_x = own ? o->resolution[0] : q->water_resolution;
+    *cells_z = own ? o->resolution[1] : q->water_resolution;
 }
 
 int scn_quality_preset(const char *name, struct scn_quality *q)
@@ -352,8 +361,8 @@ static int check_quality(const struct scn_check *c, const struct scn_doc_node *n
             double cells = 0;
             bool object = scn_doc_kind(v) == SCN_KIND_STRING && strcmp(v->text, "object") == 0;
             bool count = scn_doc_kind(v) == SCN_KIND_NUMBER &&
-                         scn_chk_number(c, v, path, &cells) == 0 && cells == floor(cells) && cells >= 1 &&
-                         cells <= SCN_MAX_WATER_RESOLUTION;
+                         scn_chk_number(c, v, path, &cells) == 0 && cells == floor(cells) &&
+                         cells >= 1 && cells <= SCN_MAX_WATER_RESOLUTION;
             if (object)
                 q->water_resolution = SCN_WATER_RESOLUTION_OBJECT;
             else if (count)
@@ -516,7 +525,8 @@ int scn_scene_apply_quality_overrides(struct scene *scene, const struct scn_over
         return -1;
     bool any = false;
     for (int i = 0; i < override_count; i++) {
-        if (strncmp(overrides[i].key_path, "quality.", 8) != 0)
+        const char *key = overrides[i].key_path;
+        if (strcmp(key, "quality") != 0 && strncmp(key, "quality.", 8) != 0)
             continue;
         if (scn_doc_override(doc, &overrides[i], i, err) != 0) {
             scn_doc_free(doc);

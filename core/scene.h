@@ -251,6 +251,11 @@ void scn_quality_defaults(struct scn_quality *q);
  * them again with scn_scene_apply_quality_overrides after the preset). */
 int scn_quality_preset(const char *name, struct scn_quality *q);
 
+/* The mesh cells along x and z of water object o under quality q: the
+ * quality's count, or the object's own "resolution" when q says "object". */
+void scn_water_cells(const struct scn_quality *q, const struct scn_object *o, int *cells_x,
+                     int *cells_z);
+
 /* Apply the quality.* entries of overrides (the others are ignored) to
  * scene->quality again, after a preset: the command line's most specific
  * choice wins. Returns -1 with err set for a bad value. */

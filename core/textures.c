@@ -61,60 +61,54 @@ static int upload_2d(GLenum target, const struct scn_image *img, bool flip,
     return 0;
 }
 
-int scn_texture_upload_2d(const struct scn_image *img, enum scn_filter filter,
-                          const struct scn_quality *q, GLuint *out, struct scn_error *err)
+/* One texture object on target: the images (one, or the six cube faces in
+ * GL's order), a full mip chain, the wrap mode on every axis the target
+ * has, and the filter. what names it in a GL error. */
+static int make_texture(GLenum target, const struct scn_image *images, int count, bool flip,
+                        GLint wrap, enum scn_filter filter, int anisotropy, const char *what,
+                        GLuint *out, struct scn_error *err)
 {
     GLuint tex;
     glGenTextures(1, &tex);
-    glBindTexture(GL_TEXTURE_2D, tex);
-    if (upload_2d(GL_TEXTURE_2D, img, true, err) < 0) {
-        glDeleteTextures(1, &tex);
-        return -1;
+    glBindTexture(target, tex);
+    for (int i = 0; i < count; i++) {
+        GLenum image_target =
+            target == GL_TEXTURE_CUBE_MAP ? (GLenum)(GL_TEXTURE_CUBE_MAP_POSITIVE_X + i) : target;
+        if (upload_2d(image_target, &images[i], flip, err) < 0) {
+            glDeleteTextures(1, &tex);
+            return -1;
+        }
     }
-    glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    set_filter(GL_TEXTURE_2D, filter ? filter : q->filter, q->anisotropy, true);
+    glGenerateMipmap(target);
+    glTexParameteri(target, GL_TEXTURE_WRAP_S, wrap);
+    glTexParameteri(target, GL_TEXTURE_WRAP_T, wrap);
+    if (target == GL_TEXTURE_CUBE_MAP)
+        glTexParameteri(target, GL_TEXTURE_WRAP_R, wrap);
+    set_filter(target, filter, anisotropy, true);
     *out = tex;
-    return scn_gl_check("texture upload", err);
+    return scn_gl_check(what, err);
+}
+
+int scn_texture_upload_2d(const struct scn_image *img, enum scn_filter filter,
+                          const struct scn_quality *q, GLuint *out, struct scn_error *err)
+{
+    return make_texture(GL_TEXTURE_2D, img, 1, true, GL_REPEAT, filter ? filter : q->filter,
+                        q->anisotropy, "texture upload", out, err);
 }
 
 int scn_texture_upload_spheremap(const struct scn_image *img, const struct scn_quality *q,
                                  GLuint *out, struct scn_error *err)
 {
-    GLuint tex;
-    glGenTextures(1, &tex);
-    glBindTexture(GL_TEXTURE_2D, tex);
-    if (upload_2d(GL_TEXTURE_2D, img, true, err) < 0) {
-        glDeleteTextures(1, &tex);
-        return -1;
-    }
-    glGenerateMipmap(GL_TEXTURE_2D);
     /* The disc never reaches the border; clamping keeps the rim texels from
      * wrapping round to the opposite side. */
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    set_filter(GL_TEXTURE_2D, q->filter, q->anisotropy, true);
-    *out = tex;
-    return scn_gl_check("sphere-map upload", err);
+    return make_texture(GL_TEXTURE_2D, img, 1, true, GL_CLAMP_TO_EDGE, q->filter, q->anisotropy,
+                        "sphere-map upload", out, err);
 }
 
 int scn_texture_upload_cubemap(const struct scn_image faces[6], const struct scn_quality *q,
                                GLuint *out, struct scn_error *err)
 {
-    GLuint tex;
-    glGenTextures(1, &tex);
-    glBindTexture(GL_TEXTURE_CUBE_MAP, tex);
-    for (int f = 0; f < 6; f++)
-        if (upload_2d((GLenum)(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), &faces[f], false, err) < 0) {
-            glDeleteTextures(1, &tex);
-            return -1;
-        }
-    glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
-    set_filter(GL_TEXTURE_CUBE_MAP, q->filter, q->anisotropy, true);
-    *out = tex;
-    return scn_gl_check("cube-map upload", err);
+    /* Cube faces keep their rows: GL's t = 0 is a face's top row. */
+    return make_texture(GL_TEXTURE_CUBE_MAP, faces, 6, false, GL_CLAMP_TO_EDGE, q->filter,
+                        q->anisotropy, "cube-map upload", out, err);
 }

@@ -881,6 +881,11 @@ static void test_quality_overrides_after_preset(void **state)
     assert_int_equal(s->quality.water_resolution, SCN_WATER_RESOLUTION_OBJECT);
     assert_int_equal(s->quality.water_refine, 0);
     assert_int_equal(s->quality.sphere_slices, 512); /* the preset's, not overridden */
+    /* The whole block at once counts as quality keys too. */
+    const struct scn_override block[] = {{"quality", "{\"msaa\": 2, \"water_refine\": 3}"}};
+    assert_int_equal(scn_scene_apply_quality_overrides(s, block, 1, &err), 0);
+    assert_int_equal(s->quality.msaa, 2);
+    assert_int_equal(s->quality.water_refine, 3);
     const struct scn_override bad[] = {{"quality.water_resolution", "fine"}};
     assert_int_equal(scn_scene_apply_quality_overrides(s, bad, 1, &err), -1);
     assert_string_equal(err.message,
