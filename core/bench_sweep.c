@@ -449,6 +449,17 @@ static int compare_doubles(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
+/* A row's median time, to sort rows by it. */
+struct row_time {
+    double ms;
+    int row;
+};
+
+static int compare_row_times(const void *a, const void *b)
+{
+    return compare_doubles(&((const struct row_time *)a)->ms, &((const struct row_time *)b)->ms);
+}
+
 static double median_of(double *v, int n)
 {
     qsort(v, (size_t)n, sizeof *v, compare_doubles);
@@ -601,19 +612,16 @@ static int sweep_scene(struct sweep *sw, const char *path, int scene_index,
         /* The default's time: the median over the rows with its settings
          * (each the better of its two passes), the figure the targets
          * compare, so one disturbed row cannot decide them. */
-        int sharing[SETTING_COUNT], m = 0;
+        struct row_time sharing[SETTING_COUNT];
+        int m = 0;
         for (int i = 0; i < n; i++)
-            if ((i == default_index || pend[i].copy_of_default) && pend[i].measured)
-                sharing[m++] = pend[i].row;
-        for (int a = 1; a < m; a++)   /* insertion sort by median time */
-            for (int b = a; b > 0 && rows[sharing[b]].ms_median < rows[sharing[b - 1]].ms_median;
-                 b--) {
-                int t = sharing[b];
-                sharing[b] = sharing[b - 1];
-                sharing[b - 1] = t;
+            if ((i == default_index || pend[i].copy_of_default) && pend[i].measured) {
+                sharing[m].ms = rows[pend[i].row].ms_median;
+                sharing[m++].row = pend[i].row;
             }
+        qsort(sharing, (size_t)m, sizeof *sharing, compare_row_times);
         if (m > 1) {
-            const struct scn_sweep_row *mid = &rows[sharing[(m - 1) / 2]];
+            const struct scn_sweep_row *mid = &rows[sharing[(m - 1) / 2].row];
             d->ms_median = mid->ms_median;
             d->ms_p10 = mid->ms_p10;
             d->ms_p90 = mid->ms_p90;
