@@ -29,6 +29,7 @@
     X(void, ClearDepth, (GLdouble d))                                                \
     X(void, DepthFunc, (GLenum func))                                                \
     X(void, DepthMask, (GLboolean flag))                                             \
+    X(void, DepthRange, (GLdouble n, GLdouble f))                                    \
     X(void, ColorMask, (GLboolean r, GLboolean g, GLboolean b, GLboolean a))         \
     X(void, Finish, (void))                                                          \
     X(void, Flush, (void))                                                           \
@@ -159,6 +160,7 @@ int scn_gl_check(const char *what, struct scn_error *err);
 #define glClearDepth scn_gl.ClearDepth
 #define glDepthFunc scn_gl.DepthFunc
 #define glDepthMask scn_gl.DepthMask
+#define glDepthRange scn_gl.DepthRange
 #define glColorMask scn_gl.ColorMask
 #define glFinish scn_gl.Finish
 #define glFlush scn_gl.Flush

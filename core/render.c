@@ -803,12 +803,19 @@ static void draw_background(struct scn_renderer *r, double t)
     bind_frame_uniforms(r, gp, t);
     bind_params(r, &r->plan->effects[e], gp, r->plan->background_params);
     call_bind(r, &r->plan->effects[e], gp, r->plan->background_params, t);
-    glDisable(GL_DEPTH_TEST);
+    /* Drawn after the objects, at the far plane: glDepthRange(1, 1) puts
+     * every fragment of the triangle at depth 1 whatever z the effect's
+     * vertex shader writes, so GL_LEQUAL passes exactly where the clear's
+     * 1.0 is still there (no object) and the pixels the objects cover are
+     * never shaded for the background only to be painted over. */
+    glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
+    glDepthRange(1.0, 1.0);
     glBindVertexArray(r->empty_vao);
     glDrawArrays(GL_TRIANGLES, 0, 3); /* one triangle covering the screen */
+    glDepthRange(0.0, 1.0);
     glDepthMask(GL_TRUE);
-    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
 }
 
 /* Determinant of the upper 3x3 of a column-major 4x4: negative when the
@@ -1024,14 +1031,14 @@ int scn_renderer_draw(struct scn_renderer *r, double t, const struct scn_camera 
     glDisable(GL_CULL_FACE);
     if (r->samples)
         glEnable(GL_MULTISAMPLE);
-    if (r->plan->background_effect >= 0)
-        draw_background(r, t);
     for (int e = 0; e < r->plan->effect_count; e++)
         if (e != r->plan->background_effect) {
             draw_objects(r, e, false, t);
             if (r->effect_impostor[e])
                 draw_objects(r, e, true, t);
         }
+    if (r->plan->background_effect >= 0)
+        draw_background(r, t);
     glUseProgram(0);
     if (r->samples) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, r->msaa_fbo);

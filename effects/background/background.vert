@@ -36,6 +36,10 @@ void main()
     vec4 far_eye = clip_to_eye * vec4(ndc, 1.0, 1.0);
     v_dir_eye = far_eye.xyz / far_eye.w - near_eye.xyz / near_eye.w;
 
-    // z = 0: inside the clip volume; depth is neither tested nor written.
+    // z = 0: inside the clip volume, so nothing is clipped. The core draws
+    // the background after the objects with glDepthRange(1, 1), which puts
+    // every fragment at the far plane whatever z says, and depth test
+    // GL_LEQUAL without depth writes: only the pixels no object covers are
+    // shaded.
     gl_Position = vec4(ndc, 0.0, 1.0);
 }
