@@ -1,0 +1,421 @@
+/* render_draw.c -- one frame (scn_renderer_draw, render.h): the core's
+ * uniforms, each effect's objects, the impostor pass and the background,
+ * with the GL state each needs. */
+#include "render_internal.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <string.h>
+
+static void uniform_mat4(GLint loc, const double m[16])
+{
+    if (loc < 0)
+        return;
+    float f[16];
+    scn_mat4_to_float(m, f);
+    glUniformMatrix4fv(loc, 1, GL_FALSE, f);
+}
+
+static void uniform_mat3(GLint loc, const double m[9])
+{
+    if (loc < 0)
+        return;
+    float f[9];
+    for (int i = 0; i < 9; i++)
+        f[i] = (float)m[i];
+    glUniformMatrix3fv(loc, 1, GL_FALSE, f);
+}
+
+static void uniform_vec3(GLint loc, const double v[3])
+{
+    if (loc >= 0)
+        glUniform3f(loc, (float)v[0], (float)v[1], (float)v[2]);
+}
+
+/* The rotation part of eye -> world (column-major 3x3). */
+static void eye_to_world3(const struct scn_view_matrices *v, double out[9])
+{
+    for (int c = 0; c < 3; c++)
+        for (int row = 0; row < 3; row++)
+            out[c * 3 + row] = v->view_inverse[c * 4 + row];
+}
+
+/* Eye space -> an environment's own frame: world space for cube maps and
+ * the analytic sky; for sphere maps the map frame of envmap.h (map x =
+ * world x, map y = world -z, map z = world y). */
+static void env_from_eye(const struct scn_view_matrices *v, int kind, double out[9])
+{
+    double e2w[9];
+    eye_to_world3(v, e2w);
+    if (kind != FX_ENV_SPHEREMAP) {
+        memcpy(out, e2w, sizeof e2w);
+        return;
+    }
+    for (int c = 0; c < 3; c++) {
+        double wx = e2w[c * 3 + 0], wy = e2w[c * 3 + 1], wz = e2w[c * 3 + 2];
+        out[c * 3 + 0] = wx;
+        out[c * 3 + 1] = -wz;
+        out[c * 3 + 2] = wy;
+    }
+}
+
+static void bind_frame_uniforms(struct scn_renderer *r, const struct gpu_program *gp, double t)
+{
+    const struct scene *s = r->scene;
+    const struct core_uniforms *u = &gp->u;
+    uniform_mat4(u->view, r->view.view);
+    uniform_mat4(u->projection, r->view.projection);
+    double e2w[9];
+    eye_to_world3(&r->view, e2w);
+    uniform_mat3(u->eye_to_world, e2w);
+    if (u->inverse_view_projection >= 0) {
+        double vp[16], inv[16];
+        scn_mat4_multiply(r->view.projection, r->view.view, vp);
+        if (scn_mat4_invert(vp, inv) == 0)
+            uniform_mat4(u->inverse_view_projection, inv);
+    }
+    uniform_vec3(u->camera_position, r->view.eye_world);
+    if (s->light_count > 0) {
+        double eye[3];
+        scn_mat4_apply(r->view.view, s->lights[0].position, 1.0, eye);
+        uniform_vec3(u->light_position, eye);
+        uniform_vec3(u->light_color, s->lights[0].color);
+    } else {
+        const double zero[3] = {0, 0, 0};
+        uniform_vec3(u->light_position, zero);
+        uniform_vec3(u->light_color, zero);
+    }
+    if (u->light_count >= 0)
+        glUniform1i(u->light_count, s->light_count);
+    uniform_vec3(u->ambient, s->ambient);
+    if (u->scene_ior >= 0)
+        glUniform1f(u->scene_ior, (float)s->ior);
+    if (u->time >= 0)
+        glUniform1f(u->time, (float)t);
+    if (u->viewport >= 0)
+        glUniform2f(u->viewport, (float)r->options.width, (float)r->options.height);
+}
+
+static void bind_params(struct scn_renderer *r, const struct scn_plugin *plugin,
+                        const struct gpu_program *gp, const struct scn_param_binding *params)
+{
+    for (uint32_t i = 0; i < plugin->fx.param_count; i++) {
+        const struct fx_param *fp = &plugin->fx.params[i];
+        const struct param_uniforms *pu = &gp->p[i];
+        const struct scn_param_binding *b = &params[i];
+        switch (fp->type) {
+        case FX_PARAM_FLOAT:
+            if (pu->value >= 0)
+                glUniform1f(pu->value, b->v[0]);
+            break;
+        case FX_PARAM_INT:
+        case FX_PARAM_BOOL:
+            if (pu->value >= 0)
+                glUniform1i(pu->value, (GLint)b->v[0]);
+            break;
+        case FX_PARAM_VEC3:
+        case FX_PARAM_COLOR:
+            if (pu->value >= 0)
+                glUniform3f(pu->value, b->v[0], b->v[1], b->v[2]);
+            break;
+        case FX_PARAM_TEXTURE2D:
+            glActiveTexture((GLenum)(GL_TEXTURE0 + pu->unit));
+            glBindTexture(GL_TEXTURE_2D, b->texture >= 0 ? r->textures[b->texture] : r->white);
+            break;
+        case FX_PARAM_ENVIRONMENT: {
+            int e = b->environment;
+            glActiveTexture((GLenum)(GL_TEXTURE0 + pu->unit));
+            glBindTexture(GL_TEXTURE_2D, e >= 0 ? r->env_sphere[e] : 0);
+            glActiveTexture((GLenum)(GL_TEXTURE0 + pu->cube_unit));
+            glBindTexture(GL_TEXTURE_CUBE_MAP, e >= 0 ? r->env_cube[e] : 0);
+            if (pu->kind >= 0)
+                glUniform1i(pu->kind, b->env_kind);
+            if (pu->from_eye >= 0) {
+                double m[9];
+                env_from_eye(&r->view, b->env_kind, m);
+                uniform_mat3(pu->from_eye, m);
+            }
+            break;
+        }
+        }
+    }
+    glActiveTexture(GL_TEXTURE0);
+}
+
+static void call_bind(struct scn_renderer *r, const struct scn_plugin *plugin,
+                      const struct gpu_program *gp, const struct scn_param_binding *params,
+                      double t)
+{
+    if (plugin->fx.size < offsetof(struct fx_effect, bind) + sizeof(void *) || !plugin->fx.bind)
+        return;
+    struct fx_value values[SCN_MAX_PARAMS];
+    for (uint32_t i = 0; i < plugin->fx.param_count; i++) {
+        memcpy(values[i].v, params[i].v, sizeof values[i].v);
+        values[i].texture = 0;
+        if (params[i].texture >= 0)
+            values[i].texture = r->textures[params[i].texture];
+        if (params[i].environment >= 0)
+            values[i].texture = params[i].env_kind == FX_ENV_CUBEMAP
+                                    ? r->env_cube[params[i].environment]
+                                    : r->env_sphere[params[i].environment];
+        values[i].env_kind = params[i].env_kind;
+    }
+    struct fx_draw draw = {gp->program, values, (float)t, r->options.width, r->options.height};
+    r->host.effect_dir = plugin->dir;
+    plugin->fx.bind(gp->state, &r->host, &draw);
+}
+
+static void draw_background(struct scn_renderer *r, double t)
+{
+    int e = r->plan->background_effect;
+    const struct gpu_program *gp = &r->programs[e];
+    glUseProgram(gp->program);
+    bind_frame_uniforms(r, gp, t);
+    bind_params(r, &r->plan->effects[e], gp, r->plan->background_params);
+    call_bind(r, &r->plan->effects[e], gp, r->plan->background_params, t);
+    /* Drawn after the objects, at the far plane: glDepthRange(1, 1) puts
+     * every fragment of the triangle at depth 1 whatever z the effect's
+     * vertex shader writes, so GL_LEQUAL passes exactly where the clear's
+     * 1.0 is still there (no object) and the pixels the objects cover are
+     * never shaded for the background only to be painted over. */
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    glDepthRange(1.0, 1.0);
+    glBindVertexArray(r->empty_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3); /* one triangle covering the screen */
+    glDepthRange(0.0, 1.0);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+}
+
+/* Determinant of the upper 3x3 of a column-major 4x4: negative when the
+ * transform mirrors, which turns a triangle's winding around on screen. */
+static double det3(const double m[16])
+{
+    return m[0] * (m[5] * m[10] - m[9] * m[6]) - m[4] * (m[1] * m[10] - m[9] * m[2]) +
+           m[8] * (m[1] * m[6] - m[5] * m[2]);
+}
+
+/* GL state of the impostor pass. Depth clamping turns the near and far
+ * clip planes off for the cubes (the fragment shader clips the sphere
+ * itself, exactly where a mesh would be clipped: a cube face in front of
+ * the near plane can hold sphere points behind it). Culling the faces that
+ * look at the eye leaves the far ones, which cover every ray through the
+ * cube whether the eye is outside it or inside: one fragment per pixel. */
+static void impostor_state(struct scn_renderer *r, bool on)
+{
+    /* Multisampled: the fragment's alpha (its coverage of the pixel) picks
+     * the samples it writes; the alpha channel itself stays as it was. */
+    if (r->samples) {
+        if (on) {
+            glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+            glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+        } else {
+            glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+            glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        }
+    }
+    if (on) {
+        glEnable(GL_DEPTH_CLAMP);
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_FRONT);
+    } else {
+        glDisable(GL_DEPTH_CLAMP);
+        glDisable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
+        glFrontFace(GL_CCW);
+    }
+}
+
+/* water.glsl's uniforms for one object: its waves when it is water shaded
+ * with per-pixel normals, else a wave count of 0 (the interpolated vertex
+ * normal). The time phase omega t is reduced modulo 2 pi in double here so
+ * the shader's float keeps its precision however long the scene runs. */
+static void bind_water_waves(struct scn_renderer *r, const struct gpu_program *gp,
+                             const struct scn_object *obj, const struct gpu_mesh *gm, double t)
+{
+    if (gp->u.water_wave_count < 0)
+        return;
+    bool per_pixel = obj->type == SCN_OBJECT_WATER &&
+                     r->scene->quality.water_normals == SCN_WATER_NORMALS_PER_PIXEL;
+    int n = per_pixel ? obj->wave_count : 0;
+    if (n > SCN_MAX_WAVES)
+        n = SCN_MAX_WAVES;
+    if (n > 0) {
+        float wave[4 * SCN_MAX_WAVES], phase[4 * SCN_MAX_WAVES];
+        for (int w = 0; w < n; w++) {
+            const struct scn_wave *wv = &obj->waves[w];
+            wave[4 * w + 0] = (float)wv->origin[0];
+            wave[4 * w + 1] = (float)wv->origin[1];
+            wave[4 * w + 2] = (float)wv->falloff;
+            wave[4 * w + 3] = (float)wv->amplitude;
+            phase[4 * w + 0] = (float)wv->frequency;
+            phase[4 * w + 1] = (float)fmod(wv->time_rate * t, 6.283185307179586);
+            phase[4 * w + 2] = phase[4 * w + 3] = 0.0f;
+        }
+        if (gp->u.water_wave >= 0)
+            glUniform4fv(gp->u.water_wave, n, wave);
+        if (gp->u.water_phase >= 0)
+            glUniform4fv(gp->u.water_phase, n, phase);
+        /* The camera in the water's object space, for the ray that the
+         * refinement follows onto the surface. */
+        double inv[16], eye[3] = {0, 0, 0};
+        if (scn_mat4_invert(gm->model, inv) == 0)
+            scn_mat4_apply(inv, r->view.eye_world, 1.0, eye);
+        if (gp->u.water_eye_object >= 0)
+            glUniform4f(gp->u.water_eye_object, (float)eye[0], (float)eye[1], (float)eye[2],
+                        1.0f);
+        int rx, rz;
+        scn_water_cells(&r->scene->quality, obj, &rx, &rz);
+        int coarse = rx < rz ? rx : rz;
+        if (gp->u.water_cell >= 0)
+            glUniform1f(gp->u.water_cell, 2.0f / (float)(coarse > 0 ? coarse : 1));
+        if (gp->u.water_refine >= 0)
+            glUniform1i(gp->u.water_refine, r->scene->quality.water_refine);
+    }
+    glUniform1i(gp->u.water_wave_count, n);
+}
+
+/* Whether a sphere mesh may be drawn with its back faces culled: only
+ * when all of it lies beyond the near plane. Then the eye is outside it and
+ * sees only its outside, and culling changes no pixel -- it only skips the
+ * far half's triangles, which llvmpipe would otherwise set up and, where
+ * they come first in the index order, shade before the near half hides
+ * them. A sphere the near plane cuts open shows its inner far side through
+ * the cut, as the impostor does too: drawn without culling. mv: object ->
+ * eye. */
+static bool sphere_cull_safe(const struct scn_renderer *r, const double mv[16], double radius)
+{
+    double scale = 0.0;
+    for (int c = 0; c < 3; c++) {
+        double len = sqrt(mv[4 * c] * mv[4 * c] + mv[4 * c + 1] * mv[4 * c + 1] +
+                          mv[4 * c + 2] * mv[4 * c + 2]);
+        if (len > scale)
+            scale = len;
+    }
+    double bound = radius * scale;   /* eye-space radius of a sphere holding the object */
+    double depth = -mv[14];          /* the centre's distance in front of the eye */
+    return isfinite(bound) && isfinite(depth) && depth - bound > r->near_plane;
+}
+
+/* One effect's objects: the meshes with its normal program, or (impostor)
+ * the impostor spheres with its SCN_SPHERE_IMPOSTOR program. */
+static void draw_objects(struct scn_renderer *r, int e, bool impostor, double t)
+{
+    const struct scene *s = r->scene;
+    const struct gpu_program *gp = impostor ? &r->impostors[e] : &r->programs[e];
+    const struct scn_plugin *plugin = &r->plan->effects[e];
+    if (!gp->program)
+        return;
+    glUseProgram(gp->program);
+    bind_frame_uniforms(r, gp, t);
+    if (impostor)
+        impostor_state(r, true);
+    int bound_material = -1;
+    for (int o = 0; o < s->object_count; o++) {
+        const struct scn_object *obj = &s->objects[o];
+        int m = obj->material;
+        if (r->plan->materials[m].effect != e)
+            continue;
+        struct gpu_mesh *gm = &r->meshes[o];
+        if (gm->impostor != impostor)
+            continue;
+        if (obj->type == SCN_OBJECT_WATER)
+            scn_render_update_water(r, obj, gm, t);
+        if (m != bound_material) {
+            const struct scn_material *mat = &s->materials[m];
+            const struct core_uniforms *u = &gp->u;
+            uniform_vec3(u->material_ambient, mat->ambient);
+            uniform_vec3(u->material_diffuse, mat->diffuse);
+            uniform_vec3(u->material_specular, mat->specular);
+            if (u->material_shininess >= 0)
+                glUniform1f(u->material_shininess, (float)mat->shininess);
+            if (u->material_ior >= 0)
+                glUniform1f(u->material_ior, (float)mat->ior);
+            if (u->has_texture >= 0)
+                glUniform1i(u->has_texture, mat->texture >= 0);
+            glActiveTexture(GL_TEXTURE0);
+            glBindTexture(GL_TEXTURE_2D, mat->texture >= 0 ? r->textures[mat->texture] : r->white);
+            bind_params(r, plugin, gp, r->plan->materials[m].params);
+            call_bind(r, plugin, gp, r->plan->materials[m].params, t);
+            bound_material = m;
+        }
+        double mv[16], nm[9];
+        scn_mat4_multiply(r->view.view, gm->model, mv);
+        scn_mat3_normal(mv, nm);
+        uniform_mat4(gp->u.model, gm->model);
+        uniform_mat4(gp->u.model_view, mv);
+        uniform_mat3(gp->u.normal_matrix, nm);
+        if (gp->u.sphere_radius >= 0)
+            glUniform1f(gp->u.sphere_radius, (float)gm->radius);
+        bind_water_waves(r, gp, obj, gm, t);
+        /* A mirroring model-view reverses the cube's on-screen winding. */
+        if (impostor)
+            glFrontFace(det3(mv) < 0 ? GL_CW : GL_CCW);
+        glBindVertexArray(gm->vao);
+        /* Attributes the effect did not ask for were never built: give the
+         * shader defined constants instead of stale state. */
+        if (!gm->cpu.normals)
+            glVertexAttrib4f(FX_LOCATION_NORMAL, 0, 0, 1, 0);
+        if (!gm->cpu.uvs)
+            glVertexAttrib4f(FX_LOCATION_UV, 0, 0, 0, 1);
+        if (!gm->cpu.tangents)
+            glVertexAttrib4f(FX_LOCATION_TANGENT, 1, 0, 0, 1);
+        bool cull = !impostor && obj->type == SCN_OBJECT_SPHERE &&
+                    sphere_cull_safe(r, mv, obj->radius);
+        if (cull) {
+            /* The sphere mesh winds counter-clockwise seen from outside; a
+             * mirroring model-view turns that around on screen. */
+            glEnable(GL_CULL_FACE);
+            glCullFace(GL_BACK);
+            glFrontFace(det3(mv) < 0 ? GL_CW : GL_CCW);
+        }
+        glDrawElements(GL_TRIANGLES, gm->index_count, GL_UNSIGNED_INT, NULL);
+        if (cull) {
+            glDisable(GL_CULL_FACE);
+            glFrontFace(GL_CCW);
+        }
+    }
+    glBindVertexArray(0);
+    if (impostor)
+        impostor_state(r, false);
+}
+
+int scn_renderer_draw(struct scn_renderer *r, double t, const struct scn_camera *camera,
+                      struct scn_error *err)
+{
+    const struct scene *s = r->scene;
+    scn_camera_matrices(camera ? camera : &s->camera,
+                        (double)r->options.width / (double)r->options.height, &r->view);
+    r->near_plane = (camera ? camera : &s->camera)->near_plane;
+    glBindFramebuffer(GL_FRAMEBUFFER, r->samples ? r->msaa_fbo : r->fbo);
+    glViewport(0, 0, r->options.width, r->options.height);
+    const double *bg = s->background.color;
+    glClearColor((float)bg[0], (float)bg[1], (float)bg[2], 1.0f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    /* No culling: the course's triangles do not agree on a winding, and a
+     * mirrored sphere (scale -1) turns its own inside out. */
+    glDisable(GL_CULL_FACE);
+    if (r->samples)
+        glEnable(GL_MULTISAMPLE);
+    for (int e = 0; e < r->plan->effect_count; e++)
+        if (e != r->plan->background_effect) {
+            draw_objects(r, e, false, t);
+            if (r->effect_impostor[e])
+                draw_objects(r, e, true, t);
+        }
+    if (r->plan->background_effect >= 0)
+        draw_background(r, t);
+    glUseProgram(0);
+    if (r->samples) {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, r->msaa_fbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo);
+        glBlitFramebuffer(0, 0, r->options.width, r->options.height, 0, 0, r->options.width,
+                          r->options.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return scn_gl_check("drawing the frame", err);
+}

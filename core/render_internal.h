@@ -1,0 +1,113 @@
+/* render_internal.h -- what the renderer's files share: its GPU objects
+ * (programs, meshes, targets) and the functions one file provides to the
+ * others. Not part of the core's interface: render.h is.
+ *
+ *   render.c           create and destroy, framebuffers, read-back
+ *   render_programs.c  the effects' programs, host services for plugins,
+ *                      GLSL hot reload
+ *   render_meshes.c    the objects' meshes and their upload, the water's
+ *                      per-frame rebuild
+ *   render_draw.c      one frame: uniforms, the passes and their GL state
+ */
+#ifndef SCN_RENDER_INTERNAL_H
+#define SCN_RENDER_INTERNAL_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "effect.h"
+#include "gl.h"
+#include "mesh.h"
+#include "render.h"
+#include "shader.h"
+
+/* Uniforms the core provides to every program (effects/README.md lists
+ * them with their spaces). A location of -1 means the GLSL does not use it. */
+struct core_uniforms {
+    GLint model, view, projection, model_view, normal_matrix, eye_to_world;
+    GLint inverse_view_projection, camera_position;
+    GLint light_position, light_color, light_count, ambient;
+    GLint material_ambient, material_diffuse, material_specular, material_shininess;
+    GLint material_ior, scene_ior, texture, has_texture, time, viewport;
+    GLint sphere_radius; /* impostor programs: the sphere's object-space radius */
+    GLint water_wave_count, water_wave, water_phase; /* water.glsl, per-pixel water normals */
+    GLint water_eye_object, water_cell, water_refine;
+};
+
+struct param_uniforms {
+    GLint value;     /* the parameter's own uniform (numbers, texture2d) */
+    GLint spheremap, cube, kind, from_eye; /* environment parameters */
+    int unit, cube_unit;
+};
+
+struct gpu_program {
+    GLuint program;
+    struct core_uniforms u;
+    struct param_uniforms p[SCN_MAX_PARAMS];
+    struct scn_shader_files files;
+    void *state; /* the plugin's, from its create callback */
+};
+
+struct gpu_mesh {
+    GLuint vao, buffers[4], index_buffer;
+    GLsizei index_count;
+    struct scn_mesh cpu; /* kept for water, which changes every frame */
+    double model[16];
+    double last_time;
+    bool impostor;       /* a sphere drawn as its ray-cast bounding cube */
+    double radius;       /* the sphere's, for u_sphere_radius */
+};
+
+struct scn_renderer {
+    const struct scene *scene;
+    const struct scn_plan *plan;
+    struct scn_render_options options;
+    char snippet_dir[4096]; /* a copy: options.snippet_dir may not outlive create */
+    char defines[1024];          /* the quality defines, SCN_SPHERE_IMPOSTOR 0 */
+    char impostor_defines[1100]; /* the same with SCN_SPHERE_IMPOSTOR 1 */
+    char water_defines[1100];    /* defines with SCN_WATER_PER_PIXEL 1 */
+    const char *compile_defines; /* what fx_host.compile uses right now */
+    struct gpu_program programs[SCN_MAX_EFFECTS];
+    /* Per effect: its SCN_SPHERE_IMPOSTOR 1 program, built only when some
+     * sphere of the scene is drawn as an impostor with it. */
+    bool effect_impostor[SCN_MAX_EFFECTS];
+    bool effect_water[SCN_MAX_EFFECTS]; /* draws water with per-pixel normals */
+    struct gpu_program impostors[SCN_MAX_EFFECTS];
+    double near_plane;           /* of the camera of the frame being drawn */
+    GLuint *textures;    /* per scene texture (0 when unused) */
+    GLuint *env_sphere;  /* per environment */
+    GLuint *env_cube;
+    GLuint white;        /* bound for materials without a texture */
+    struct gpu_mesh *meshes; /* per object */
+    GLuint fbo, color, depth;           /* resolved target */
+    GLuint msaa_fbo, msaa_color, msaa_depth;
+    int samples;
+    GLuint empty_vao;    /* for the background's full-screen triangle */
+    double compile_seconds, upload_seconds;
+    struct scn_view_matrices view;
+    struct fx_host host;
+};
+
+/* render_programs.c */
+/* Fill r->host (the services plugins call) for this backend's context. */
+void scn_render_host_init(struct scn_renderer *r);
+/* The quality's #defines for the three kinds of program (plain, impostor,
+ * per-pixel water). Needs r->samples: call after the framebuffers exist. */
+void scn_render_make_defines(struct scn_renderer *r);
+/* Effect e's program, or (impostor) its SCN_SPHERE_IMPOSTOR 1 variant. */
+int scn_render_build_program(struct scn_renderer *r, int e, bool impostor,
+                             struct gpu_program *out, struct scn_error *err);
+void scn_render_destroy_program(struct scn_renderer *r, int e, struct gpu_program *gp);
+/* ABI 1.1 flags of a plugin (0 for a 1.0 plugin). */
+uint32_t scn_render_effect_flags(const struct scn_plugin *plugin);
+
+/* render_meshes.c */
+/* Build and upload object `index`'s mesh into r->meshes[index]. */
+int scn_render_build_mesh(struct scn_renderer *r, int index, struct scn_error *err);
+/* Rebuild a water mesh for time t (nothing when it already shows t). */
+void scn_render_update_water(struct scn_renderer *r, const struct scn_object *o,
+                             struct gpu_mesh *gm, double t);
+/* The GL buffers and the CPU copy of one mesh. */
+void scn_render_free_mesh(struct gpu_mesh *gm);
+
+#endif /* SCN_RENDER_INTERNAL_H */

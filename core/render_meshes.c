@@ -1,0 +1,178 @@
+/* render_meshes.c -- each object's mesh on the GPU (see
+ * render_internal.h): spheres (tessellated, or the bounding cube of a
+ * ray-cast impostor), triangles and water grids, with only the vertex
+ * attributes their effect asked for; the water's rebuild at each new time. */
+#include "render_internal.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static void upload_attribute(GLuint buffer, GLuint location, int components,
+                             const float *data, uint32_t count, bool dynamic)
+{
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)((size_t)count * (size_t)components * sizeof(float)),
+                 data, dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, 0, NULL);
+}
+
+static void upload_mesh(struct gpu_mesh *gm, bool dynamic)
+{
+    const struct scn_mesh *m = &gm->cpu;
+    glGenVertexArrays(1, &gm->vao);
+    glBindVertexArray(gm->vao);
+    glGenBuffers(4, gm->buffers);
+    upload_attribute(gm->buffers[0], FX_LOCATION_POSITION, 3, m->positions, m->vertex_count,
+                     dynamic);
+    if (m->normals)
+        upload_attribute(gm->buffers[1], FX_LOCATION_NORMAL, 3, m->normals, m->vertex_count,
+                         dynamic);
+    if (m->uvs)
+        upload_attribute(gm->buffers[2], FX_LOCATION_UV, 2, m->uvs, m->vertex_count, false);
+    if (m->tangents)
+        upload_attribute(gm->buffers[3], FX_LOCATION_TANGENT, 4, m->tangents, m->vertex_count,
+                         dynamic);
+    glGenBuffers(1, &gm->index_buffer);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gm->index_buffer);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)((size_t)m->index_count * sizeof(uint32_t)),
+                 m->indices, GL_STATIC_DRAW);
+    gm->index_count = (GLsizei)m->index_count;
+    glBindVertexArray(0);
+}
+
+void scn_render_update_water(struct scn_renderer *r, const struct scn_object *o,
+                             struct gpu_mesh *gm, double t)
+{
+    if (gm->last_time == t)
+        return;
+    int rx, rz;
+    scn_water_cells(&r->scene->quality, o, &rx, &rz);
+    scn_mesh_water_update(&gm->cpu, rx, rz, o->waves, o->wave_count, t,
+                          r->scene->quality.water_normals);
+    if (gm->cpu.tangents && r->scene->quality.tangents == SCN_TANGENTS_PER_FACE)
+        scn_mesh_compute_tangents(&gm->cpu, SCN_TANGENTS_PER_FACE, NULL);
+    const struct scn_mesh *m = &gm->cpu;
+    size_t n = m->vertex_count;
+    glBindBuffer(GL_ARRAY_BUFFER, gm->buffers[0]);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, (GLsizeiptr)(n * 3 * sizeof(float)), m->positions);
+    if (m->normals) {
+        glBindBuffer(GL_ARRAY_BUFFER, gm->buffers[1]);
+        glBufferSubData(GL_ARRAY_BUFFER, 0, (GLsizeiptr)(n * 3 * sizeof(float)), m->normals);
+    }
+    if (m->tangents) {
+        glBindBuffer(GL_ARRAY_BUFFER, gm->buffers[3]);
+        glBufferSubData(GL_ARRAY_BUFFER, 0, (GLsizeiptr)(n * 4 * sizeof(float)), m->tangents);
+    }
+    gm->last_time = t;
+}
+
+/* The bounding cube [-r, r]^3 of a sphere of radius r, object space:
+ * 8 corners (corner i has x = +r when bit 0 of i is set, y bit 1, z bit 2),
+ * 12 triangles wound counter-clockwise seen from outside. Positions only:
+ * the impostor program computes everything else from the ray. */
+static int impostor_cube(struct scn_mesh *m, double radius, struct scn_error *err)
+{
+    static const uint32_t cube_indices[36] = {
+        4, 6, 2, 4, 2, 0, /* -x */ 1, 3, 7, 1, 7, 5, /* +x */
+        0, 1, 5, 0, 5, 4, /* -y */ 6, 7, 3, 6, 3, 2, /* +y */
+        2, 3, 1, 2, 1, 0, /* -z */ 4, 5, 7, 4, 7, 6, /* +z */
+    };
+    memset(m, 0, sizeof *m);
+    m->positions = malloc(8 * 3 * sizeof *m->positions);
+    m->indices = malloc(sizeof cube_indices);
+    if (!m->positions || !m->indices) {
+        scn_mesh_free(m);
+        return scn_fail(err, "out of memory building a sphere impostor");
+    }
+    for (int i = 0; i < 8; i++)
+        for (int k = 0; k < 3; k++)
+            m->positions[i * 3 + k] = (float)((i >> k) & 1 ? radius : -radius);
+    memcpy(m->indices, cube_indices, sizeof cube_indices);
+    m->vertex_count = 8;
+    m->index_count = 36;
+    return 0;
+}
+
+/* Is this object drawn as a ray-cast impostor? A sphere, with the quality
+ * knob on, of an effect whose GLSL supports it. */
+static bool object_is_impostor(const struct scn_renderer *r, int index)
+{
+    const struct scn_object *o = &r->scene->objects[index];
+    if (!r->scene->quality.sphere_impostor || o->type != SCN_OBJECT_SPHERE)
+        return false;
+    int e = r->plan->materials[o->material].effect;
+    return e >= 0 && (scn_render_effect_flags(&r->plan->effects[e]) & FX_FLAG_SPHERE_IMPOSTOR);
+}
+
+int scn_render_build_mesh(struct scn_renderer *r, int index, struct scn_error *err)
+{
+    const struct scene *s = r->scene;
+    const struct scn_object *o = &s->objects[index];
+    struct gpu_mesh *gm = &r->meshes[index];
+    uint32_t fx_attrs = r->plan->object_attributes[index];
+    uint32_t attrs = 0;
+    if (fx_attrs & FX_ATTR_NORMAL)
+        attrs |= SCN_MESH_NORMALS;
+    if (fx_attrs & FX_ATTR_UV)
+        attrs |= SCN_MESH_UVS;
+    if (fx_attrs & FX_ATTR_TANGENT)
+        attrs |= SCN_MESH_TANGENTS;
+    int rc = 0;
+    const double unit[3] = {1, 1, 1}, origin[3] = {0, 0, 0};
+    switch (o->type) {
+    case SCN_OBJECT_SPHERE:
+        gm->impostor = object_is_impostor(r, index);
+        gm->radius = o->radius;
+        if (gm->impostor) {
+            rc = impostor_cube(&gm->cpu, o->radius, err);
+            attrs = 0; /* no tangents to compute */
+        } else {
+            rc = scn_mesh_sphere(&gm->cpu, s->quality.sphere_slices, s->quality.sphere_stacks,
+                                 o->radius, attrs, err);
+        }
+        scn_mat4_translate_scale(o->center, o->scale, gm->model);
+        break;
+    case SCN_OBJECT_TRIANGLES:
+        rc = scn_mesh_triangles(&gm->cpu, o->triangle_count,
+                                (const double(*)[3])o->positions,
+                                (const double(*)[3])o->normals, (const double(*)[2])o->uvs,
+                                attrs, err);
+        scn_mat4_translate_scale(origin, unit, gm->model);
+        break;
+    case SCN_OBJECT_WATER: {
+        int rx, rz;
+        scn_water_cells(&s->quality, o, &rx, &rz);
+        rc = scn_mesh_water(&gm->cpu, rx, rz, attrs, err);
+        if (rc == 0)
+            scn_mesh_water_update(&gm->cpu, rx, rz, o->waves, o->wave_count, s->time,
+                                  s->quality.water_normals);
+        scn_mat4_translate_scale(o->position, o->scale, gm->model);
+        gm->last_time = s->time;
+        break;
+    }
+    }
+    /* The water's update already wrote exact per-vertex frames from the
+     * height field's gradient (and rewrites them every frame); averaging
+     * them here would make the first frame differ from every later one. */
+    bool water_frames_done = o->type == SCN_OBJECT_WATER &&
+                             s->quality.tangents == SCN_TANGENTS_PER_VERTEX;
+    if (rc == 0 && (attrs & SCN_MESH_TANGENTS) && !water_frames_done)
+        rc = scn_mesh_compute_tangents(&gm->cpu, s->quality.tangents, err);
+    if (rc < 0)
+        return scn_fail_prefix(err, "%s:%d:%d: objects[%d]", s->path, o->pos.line, o->pos.col,
+                               index);
+    upload_mesh(gm, o->type == SCN_OBJECT_WATER);
+    return 0;
+}
+
+void scn_render_free_mesh(struct gpu_mesh *gm)
+{
+    if (gm->vao) {
+        glDeleteVertexArrays(1, &gm->vao);
+        glDeleteBuffers(4, gm->buffers);
+        glDeleteBuffers(1, &gm->index_buffer);
+    }
+    scn_mesh_free(&gm->cpu);
+    memset(gm, 0, sizeof *gm);
+}
