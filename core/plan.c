@@ -19,14 +19,16 @@ static int plan_effect(struct scn_plan *plan, const char *name, const char *why,
     return plan->effect_count++;
 }
 
-static void note_resources(struct scn_plan *plan, const struct scn_plugin *plugin,
-                           const struct scn_param_binding *params)
+static void note_resources(struct scn_plan *plan, int e, const struct scn_param_binding *params)
 {
+    const struct scn_plugin *plugin = &plan->effects[e];
     for (uint32_t i = 0; i < plugin->fx.param_count; i++) {
         if (params[i].texture >= 0)
             plan->texture_used[params[i].texture] = true;
         if (params[i].environment >= 0)
             plan->environment_kinds[params[i].environment] |= 1u << params[i].env_kind;
+        if (plugin->fx.params[i].type == FX_PARAM_ENVIRONMENT)
+            plan->effect_env_kinds[e] |= 1u << params[i].env_kind;
     }
 }
 
@@ -86,7 +88,7 @@ int scn_plan_build(const struct scene *scene, const struct scn_effect_path *path
             mp->effect = e;
             if (mat->texture >= 0)
                 plan.texture_used[mat->texture] = true;
-            note_resources(&plan, plugin, mp->params);
+            note_resources(&plan, e, mp->params);
         }
         plan.object_attributes[o] = plan.effects[mp->effect].fx.attributes;
     }
@@ -111,7 +113,7 @@ int scn_plan_build(const struct scene *scene, const struct scn_effect_path *path
             scn_plan_free(&plan);
             return -1;
         }
-        note_resources(&plan, &plan.effects[e], plan.background_params);
+        note_resources(&plan, e, plan.background_params);
         plan.background_effect = e;
     }
     *out = plan;

@@ -30,6 +30,10 @@ struct scn_plan {
     struct scn_param_binding background_params[SCN_MAX_PARAMS];
     bool *texture_used;        /* per scene texture */
     uint32_t *environment_kinds; /* per scene environment: bits 1 << FX_ENV_* */
+    /* Per effect: the kinds (bits 1 << FX_ENV_*) its environment parameters
+     * are bound to anywhere in the scene. The core compiles each program
+     * with only these lookups (SCN_ENV_KINDS, effects/README.md). */
+    uint32_t effect_env_kinds[SCN_MAX_EFFECTS];
     uint32_t *object_attributes; /* per object: FX_ATTR_* bits */
 };
 

@@ -66,6 +66,7 @@ struct scn_renderer {
     char defines[1024];          /* the quality defines, SCN_SPHERE_IMPOSTOR 0 */
     char impostor_defines[1100]; /* the same with SCN_SPHERE_IMPOSTOR 1 */
     char water_defines[1100];    /* defines with SCN_WATER_PER_PIXEL 1 */
+    char program_defines[1200];  /* one of the above plus the program's SCN_ENV_KINDS */
     const char *compile_defines; /* what fx_host.compile uses right now */
     struct gpu_program programs[SCN_MAX_EFFECTS];
     /* Per effect: its SCN_SPHERE_IMPOSTOR 1 program, built only when some

@@ -152,9 +152,16 @@ int scn_render_build_program(struct scn_renderer *r, int e, bool impostor,
     const char *what = impostor ? " (sphere impostor program)" : "";
     struct gpu_program gp;
     memset(&gp, 0, sizeof gp);
-    r->compile_defines = impostor              ? r->impostor_defines
-                         : r->effect_water[e] ? r->water_defines
-                                              : r->defines;
+    const char *base = impostor              ? r->impostor_defines
+                       : r->effect_water[e] ? r->water_defines
+                                            : r->defines;
+    /* Only the environment kinds this effect is bound to are compiled in
+     * (common.glsl's SCN_ENV_MAY_BE): llvmpipe runs both sides of a branch
+     * on a uniform kind, so the fresnel water paid for the analytic sky on
+     * every pixel it looked up a sphere map for. */
+    snprintf(r->program_defines, sizeof r->program_defines, "%s#define SCN_ENV_KINDS %u\n", base,
+             (unsigned)r->plan->effect_env_kinds[e]);
+    r->compile_defines = r->program_defines;
     if (scn_shader_build(plugin->dir, r->options.snippet_dir, plugin->fx.vertex_shader,
                          plugin->fx.fragment_shader, r->compile_defines, &gp.program, &gp.files,
                          err) < 0) {

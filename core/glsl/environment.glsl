@@ -31,11 +31,11 @@
 vec3 scn_environment_color(int kind, sampler2D spheremap, samplerCube cube, vec3 d,
                            vec3 d_dx, vec3 d_dy, vec3 fallback)
 {
-    if (kind == 1)
+    if (SCN_ENV_MAY_BE(1) && kind == 1)
         return scn_spheremap_lookup(spheremap, d, d_dx, d_dy);   // spheremap.glsl
-    if (kind == 2)
+    if (SCN_ENV_MAY_BE(2) && kind == 2)
         return texture(cube, d).rgb;
-    if (kind == 3)
+    if (SCN_ENV_MAY_BE(3) && kind == 3)
         return scn_sky_radiance(d);
     return fallback;
 }

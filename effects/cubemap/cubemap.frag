@@ -74,9 +74,11 @@ void main()
 
     // c_e, the environment colour in the mirror direction. The kind is a
     // uniform, so this branch is uniform control flow and texture()'s
-    // implicit derivatives (for the mip level) are defined.
+    // implicit derivatives (for the mip level) are defined. SCN_ENV_MAY_BE
+    // (common.glsl) compiles the sky out where the scene binds no analytic
+    // environment to this effect.
     vec3 c_e;
-    if (environment_kind == 3)
+    if (SCN_ENV_MAY_BE(3) && environment_kind == 3)
         c_e = scn_sky_radiance(R_world);
     else
         c_e = texture(environment_cube, R_world).rgb;

@@ -75,9 +75,11 @@ void main()
     vec3 R_env_dy = dFdy(R_env);
 
     // c_e, the environment colour in the mirror direction. The kind is a
-    // uniform, so this branch is uniform control flow.
+    // uniform, so this branch is uniform control flow; SCN_ENV_MAY_BE
+    // (common.glsl) compiles the sky out where the scene binds no analytic
+    // environment to this effect.
     vec3 c_e;
-    if (environment_kind == 3)
+    if (SCN_ENV_MAY_BE(3) && environment_kind == 3)
         c_e = scn_sky_radiance(R_env);                                      // world space
     else
         c_e = scn_spheremap_lookup(environment_spheremap, R_env, R_env_dx, R_env_dy);   // map frame

@@ -138,6 +138,33 @@ if [ -f scenes/thinfilm.json ]; then
     done
 fi
 
+# --- and only the lookups of the kinds bound: SCN_ENV_KINDS ---------------
+# A copy of the fresnel effect whose fragment shader refuses to compile
+# when the analytic sky's branch is compiled in: the pool binds a sphere
+# map to it, so it must render; with quality.environment=analytic it must
+# fail with that message (the define follows the binding, not a constant).
+mkdir -p "$tmp/fx/fresnel"
+cp build/lib/scene/effects/fresnel/* "$tmp/fx/fresnel/"
+{
+    printf '#include "common.glsl"\n#if SCN_ENV_MAY_BE(3)\n'
+    printf '#error the analytic sky compiled in\n#endif\n'
+    cat build/lib/scene/effects/fresnel/fresnel.frag
+} > "$tmp/fx/fresnel/fresnel.frag"
+if "$bin" render scenes/pool.json --effects "$tmp/fx" --size 80x60 -o "$tmp/kinds.png" \
+    >"$tmp/kinds.log" 2>&1; then
+    ok "pool: the sphere-mapped water's program has no analytic-sky branch"
+else
+    bad "pool with the sky-refusing fresnel: $(cat "$tmp/kinds.log")"
+fi
+if "$bin" render scenes/pool.json --effects "$tmp/fx" --size 80x60 -o "$tmp/kinds_sky.png" \
+    --set quality.environment=analytic >"$tmp/kinds_sky.log" 2>&1; then
+    bad "quality.environment=analytic compiled the fresnel program without the sky"
+elif grep -q "the analytic sky compiled in" "$tmp/kinds_sky.log" && [ ! -e "$tmp/kinds_sky.png" ]; then
+    ok "pool with quality.environment=analytic: the sky's branch is compiled in"
+else
+    bad "analytic: unexpected failure: $(cat "$tmp/kinds_sky.log")"
+fi
+
 if [ $failures -ne 0 ]; then
     echo "only_what_needed: $failures check(s) failed"
     exit 1
