@@ -423,8 +423,7 @@ static int gl_reference(const struct scn_session_options *base, const char *path
              "reference: the ray caster cannot render %s): the \"reference\" preset "
              "(%dx%d spheres%s, %s filtering x%d, %s Fresnel, %s water normals, %d Newton "
              "steps) with water_resolution %d, environment %s, %d MSAA samples, and rendered "
-             "at %dx the "
-             "size and averaged, %d samples per pixel in all",
+             "at %dx the size and averaged, %d samples per pixel in all",
              why, q->sphere_slices, q->sphere_stacks,
              q->sphere_impostor ? " (impostors)" : "",
              q->filter == SCN_FILTER_ANISOTROPIC ? "anisotropic" : "mip-mapped", q->anisotropy,
