@@ -296,8 +296,10 @@ static const char check_help[] =
     "usage: scene check SCENE [options]\n"
     "\n"
     "Parse and validate SCENE, load the effects it names and validate their\n"
-    "parameters, read every image file it uses as render would; render nothing.\n"
-    "Exits 0 when valid, 1 with one message naming file:line:col otherwise.\n"
+    "parameters, read every image file it uses as render would, compile and link\n"
+    "every program render would build (in a small headless context) and check\n"
+    "each against its effect's parameters; render nothing. Exits 0 when valid,\n"
+    "1 with the message render would give otherwise.\n"
     "\n" SCN_COMMON_OPTIONS_HELP;
 
 int scn_cmd_check(int argc, char **argv)
@@ -332,6 +334,8 @@ int scn_cmd_check(int argc, char **argv)
         return SCN_EXIT_FAILURE;
     }
     int rc = scn_assets_check_files(s.scene, &s.plan, &err);
+    if (rc == 0)
+        rc = scn_session_check_programs(&s, &o, &err);
     if (rc < 0)
         fprintf(stderr, "%s\n", err.message);
     if (rc == 0)

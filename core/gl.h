@@ -111,6 +111,9 @@
     X(void, DeleteProgram, (GLuint program))                                         \
     X(void, UseProgram, (GLuint program))                                            \
     X(GLint, GetUniformLocation, (GLuint program, const GLchar *name))               \
+    X(void, GetActiveUniform, (GLuint program, GLuint index, GLsizei size,           \
+                               GLsizei *length, GLint *count, GLenum *type,          \
+                               GLchar *name))                                        \
     X(void, Uniform1i, (GLint loc, GLint v))                                         \
     X(void, Uniform1f, (GLint loc, GLfloat v))                                       \
     X(void, Uniform2f, (GLint loc, GLfloat x, GLfloat y))                            \
@@ -235,6 +238,7 @@ int scn_gl_check(const char *what, struct scn_error *err);
 #define glDeleteProgram scn_gl.DeleteProgram
 #define glUseProgram scn_gl.UseProgram
 #define glGetUniformLocation scn_gl.GetUniformLocation
+#define glGetActiveUniform scn_gl.GetActiveUniform
 #define glUniform1i scn_gl.Uniform1i
 #define glUniform1f scn_gl.Uniform1f
 #define glUniform2f scn_gl.Uniform2f

@@ -20,6 +20,18 @@ static double now_seconds(void)
 
 /* --- framebuffers -------------------------------------------------------- */
 
+int scn_render_samples(const struct scene *scene)
+{
+    int samples = scene->quality.msaa;
+    if (samples > 1) {
+        GLint max_samples = 0;
+        glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+        if (samples > max_samples)
+            samples = max_samples;
+    }
+    return samples > 1 ? samples : 0;
+}
+
 static int create_targets(struct scn_renderer *r, struct scn_error *err)
 {
     int w = r->options.width, h = r->options.height;
@@ -37,14 +49,7 @@ static int create_targets(struct scn_renderer *r, struct scn_error *err)
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         return scn_fail(err, "the %dx%d framebuffer is incomplete", w, h);
 
-    int samples = r->scene->quality.msaa;
-    if (samples > 1) {
-        GLint max_samples = 0;
-        glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-        if (samples > max_samples)
-            samples = max_samples;
-    }
-    r->samples = samples > 1 ? samples : 0;
+    r->samples = scn_render_samples(r->scene);
     if (r->samples) {
         glGenFramebuffers(1, &r->msaa_fbo);
         glBindFramebuffer(GL_FRAMEBUFFER, r->msaa_fbo);
@@ -67,6 +72,23 @@ static int create_targets(struct scn_renderer *r, struct scn_error *err)
 }
 
 /* --- create / destroy ---------------------------------------------------- */
+
+struct scn_renderer *scn_render_alloc(const struct scene *scene, const struct scn_plan *plan,
+                                      const struct scn_render_options *options)
+{
+    struct scn_renderer *r = calloc(1, sizeof *r);
+    if (!r)
+        return NULL;
+    r->scene = scene;
+    r->plan = plan;
+    r->options = *options;
+    snprintf(r->snippet_dir, sizeof r->snippet_dir, "%s",
+             options->snippet_dir ? options->snippet_dir : "");
+    r->options.snippet_dir = r->snippet_dir;
+    r->contract_notes = options->verbose;
+    scn_render_host_init(r);
+    return r;
+}
 
 /* The filter the textures get: the quality's, except that a preset's
  * anisotropic filter (`high`, `reference`) falls back to trilinear where
@@ -93,16 +115,9 @@ int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
                         const struct scn_assets *assets, const struct scn_render_options *options,
                         struct scn_renderer **out, struct scn_error *err)
 {
-    struct scn_renderer *r = calloc(1, sizeof *r);
+    struct scn_renderer *r = scn_render_alloc(scene, plan, options);
     if (!r)
         return scn_fail(err, "out of memory");
-    r->scene = scene;
-    r->plan = plan;
-    r->options = *options;
-    snprintf(r->snippet_dir, sizeof r->snippet_dir, "%s",
-             options->snippet_dir ? options->snippet_dir : "");
-    r->options.snippet_dir = r->snippet_dir;
-    scn_render_host_init(r);
     r->textures = calloc((size_t)scene->texture_count + 1, sizeof *r->textures);
     r->latlong = calloc((size_t)scene->texture_count + 1, sizeof *r->latlong);
     r->latlong_gradients =
@@ -160,28 +175,15 @@ int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
             rc = scn_texture_upload_cubemap(assets->environments[e].faces, &r->filter,
                                             &r->env_cube[e], err);
     }
-    for (int o = 0; o < scene->object_count && rc == 0; o++) {
+    scn_render_mark_variants(r);
+    for (int o = 0; o < scene->object_count && rc == 0; o++)
         rc = scn_render_build_mesh(r, o, err);
-        int e = plan->materials[scene->objects[o].material].effect;
-        if (rc == 0 && r->meshes[o].impostor)
-            r->effect_impostor[e] = true;
-        if (scene->objects[o].type == SCN_OBJECT_WATER &&
-            scene->quality.water_normals == SCN_WATER_NORMALS_PER_PIXEL &&
-            (scn_render_effect_caps(&plan->effects[e]) & FX_CAP_WATER_PER_PIXEL))
-            r->effect_water[e] = true;
-    }
     if (rc == 0)
         glGenVertexArrays(1, &r->empty_vao);
     r->upload_seconds = now_seconds() - t0;
     double t1 = now_seconds();
-    for (int e = 0; e < plan->effect_count && rc == 0; e++) {
-        struct scn_program_key key = scn_render_program_key(r, e, false);
-        rc = scn_render_program(r, e, &key, &r->programs[e], err);
-        if (rc == 0 && r->effect_impostor[e]) {
-            key = scn_render_program_key(r, e, true);
-            rc = scn_render_program(r, e, &key, &r->impostors[e], err);
-        }
-    }
+    if (rc == 0)
+        rc = scn_render_build_programs(r, err);
     r->compile_seconds = now_seconds() - t1;
     if (rc == 0)
         rc = scn_gl_check("scene setup", err);

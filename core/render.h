@@ -40,6 +40,16 @@ int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
                         struct scn_renderer **out, struct scn_error *err);
 void scn_renderer_destroy(struct scn_renderer *r);
 
+/* Compile and link every program scn_renderer_create would build for this
+ * scene (each effect's, with its impostor and water variants and
+ * environment kinds), check each against the effect contract
+ * (program_contract.h; its notes go to options->log whatever
+ * options->verbose says), run and undo each effect's create callback, and
+ * draw nothing: render refuses nothing here that this does not. */
+int scn_renderer_check_programs(const struct scene *scene, const struct scn_plan *plan,
+                                const struct scn_render_options *options,
+                                struct scn_error *err);
+
 /* Draw one frame at scene time t with this camera (NULL: the scene's). */
 int scn_renderer_draw(struct scn_renderer *r, double t, const struct scn_camera *camera,
                       struct scn_error *err);

@@ -113,7 +113,19 @@ struct scn_renderer {
     double compile_seconds, upload_seconds;
     struct scn_view_matrices view;
     struct fx_host host;
+    /* Print the effect contract's notes (program_contract.h) to
+     * options.log: with -v, and always for scene check. */
+    bool contract_notes;
 };
+
+/* render.c */
+/* A renderer holding only its scene, plan, options and host services
+ * (scn_renderer_create adds the rest); NULL when out of memory. */
+struct scn_renderer *scn_render_alloc(const struct scene *scene, const struct scn_plan *plan,
+                                      const struct scn_render_options *options);
+/* The samples of the multisampled target: quality.msaa within the
+ * driver's GL_MAX_SAMPLES, 0 for none. */
+int scn_render_samples(const struct scene *scene);
 
 /* render_programs.c */
 /* Fill r->host (the services plugins call) for this backend's context. */
@@ -125,6 +137,12 @@ int scn_render_make_defines(struct scn_renderer *r, struct scn_error *err);
  * SCN_SPHERE_IMPOSTOR 1 program. Needs r->samples and r->effect_water:
  * call after the framebuffers and the meshes exist. */
 struct scn_program_key scn_render_program_key(const struct scn_renderer *r, int e, bool impostor);
+/* Which effects need their impostor or per-pixel water variant
+ * (r->effect_impostor, r->effect_water), from the scene's objects alone. */
+void scn_render_mark_variants(struct scn_renderer *r);
+/* Every program the scene draws with: each effect's, and its impostor
+ * one where marked. Needs r->samples and scn_render_mark_variants. */
+int scn_render_build_programs(struct scn_renderer *r, struct scn_error *err);
 /* The program of (e, key): the cached one, else compiled once and cached.
  * *out stays valid until scn_render_destroy_programs. */
 int scn_render_program(struct scn_renderer *r, int e, const struct scn_program_key *key,
@@ -144,6 +162,9 @@ void scn_render_init_env_frames(struct scn_renderer *r);
 void scn_render_free_env_bakes(struct scn_renderer *r);
 
 /* render_meshes.c */
+/* Is object `index` drawn as a ray-cast impostor? A sphere, with
+ * quality.sphere_impostor on, of an effect whose GLSL supports it. */
+bool scn_render_object_is_impostor(const struct scn_renderer *r, int index);
 /* Build and upload object `index`'s mesh into r->meshes[index]. */
 int scn_render_build_mesh(struct scn_renderer *r, int index, struct scn_error *err);
 /* Rebuild a water mesh for time t (nothing when it already shows t). */

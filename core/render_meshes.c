@@ -96,7 +96,7 @@ static int impostor_cube(struct scn_mesh *m, double radius, struct scn_error *er
 
 /* Is this object drawn as a ray-cast impostor? A sphere, with the quality
  * knob on, of an effect whose GLSL supports it. */
-static bool object_is_impostor(const struct scn_renderer *r, int index)
+bool scn_render_object_is_impostor(const struct scn_renderer *r, int index)
 {
     const struct scn_object *o = &r->scene->objects[index];
     if (!r->scene->quality.sphere_impostor || o->type != SCN_OBJECT_SPHERE)
@@ -123,7 +123,7 @@ int scn_render_build_mesh(struct scn_renderer *r, int index, struct scn_error *e
     const double unit[3] = {1, 1, 1}, origin[3] = {0, 0, 0};
     switch (o->type) {
     case SCN_OBJECT_SPHERE:
-        gm->impostor = object_is_impostor(r, index);
+        gm->impostor = scn_render_object_is_impostor(r, index);
         gm->radius = o->radius;
         if (gm->impostor) {
             rc = impostor_cube(&gm->cpu, o->radius, err);

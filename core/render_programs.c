@@ -4,6 +4,8 @@
  * and rebuilding programs whose files changed (scene view's hot reload). */
 #include "render_internal.h"
 
+#include "program_contract.h"
+
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -166,6 +168,34 @@ struct scn_program_key scn_render_program_key(const struct scn_renderer *r, int 
     return key;
 }
 
+void scn_render_mark_variants(struct scn_renderer *r)
+{
+    const struct scene *scene = r->scene;
+    for (int o = 0; o < scene->object_count; o++) {
+        int e = r->plan->materials[scene->objects[o].material].effect;
+        if (scn_render_object_is_impostor(r, o))
+            r->effect_impostor[e] = true;
+        if (scene->objects[o].type == SCN_OBJECT_WATER &&
+            scene->quality.water_normals == SCN_WATER_NORMALS_PER_PIXEL &&
+            (scn_render_effect_caps(&r->plan->effects[e]) & FX_CAP_WATER_PER_PIXEL))
+            r->effect_water[e] = true;
+    }
+}
+
+int scn_render_build_programs(struct scn_renderer *r, struct scn_error *err)
+{
+    int rc = 0;
+    for (int e = 0; e < r->plan->effect_count && rc == 0; e++) {
+        struct scn_program_key key = scn_render_program_key(r, e, false);
+        rc = scn_render_program(r, e, &key, &r->programs[e], err);
+        if (rc == 0 && r->effect_impostor[e]) {
+            key = scn_render_program_key(r, e, true);
+            rc = scn_render_program(r, e, &key, &r->impostors[e], err);
+        }
+    }
+    return rc;
+}
+
 /* Effect e's program of this variant. Each gets its own create state: the
  * callback looks up uniforms in the program it is given. */
 static int build_program(struct scn_renderer *r, int e, const struct scn_program_key *key,
@@ -185,6 +215,15 @@ static int build_program(struct scn_renderer *r, int e, const struct scn_program
                          plugin->fx.fragment_shader, r->compile_defines, &gp.program, &gp.files,
                          err) < 0) {
         rc = scn_fail_prefix(err, "effect '%s'%s", plugin->name, what);
+        goto done;
+    }
+    /* Before any uniform is set: a uniform of the wrong type would fail
+     * only at the first draw, as a bare GL error naming nothing. */
+    if (scn_program_contract_check(&plugin->fx, plugin->name, what, gp.program, &gp.files,
+                                   r->contract_notes ? r->options.log : NULL, err) < 0) {
+        glDeleteProgram(gp.program);
+        scn_shader_files_free(&gp.files);
+        rc = -1;
         goto done;
     }
     lookup_uniforms(&gp, plugin);

@@ -178,6 +178,36 @@ int scn_session_open(struct scn_session *s, const struct scn_session_options *o,
     return scn_session_start(s, o, err);
 }
 
+/* The backend's context of this size, current, with GL loaded; on failure
+ * what was made stays in s for scn_session_close. */
+static int open_context(struct scn_session *s, const struct scn_session_options *o, int width,
+                        int height, struct scn_error *err)
+{
+    const char *backend = o->backend ? o->backend : "osmesa";
+    if (scn_backend_load(backend, &s->backend, &s->backend_handle, err) < 0)
+        return -1;
+    char msg[512] = "";
+    struct scn_backend_options bo = {width, height, s->scene->path, o->window_visible};
+    s->ctx = s->backend->create(&bo, msg, sizeof msg);
+    if (!s->ctx)
+        return scn_fail(err, "backend %s: %s", backend, msg);
+    current_api = s->backend;
+    return scn_gl_load(get_proc_trampoline, s->ctx, err);
+}
+
+int scn_session_check_programs(struct scn_session *s, const struct scn_session_options *o,
+                               struct scn_error *err)
+{
+    /* The context only compiles: its framebuffer is never drawn into. */
+    if (open_context(s, o, 16, 16, err) < 0)
+        return -1;
+    char snippets[PATH_MAX + 128];
+    snprintf(snippets, sizeof snippets, "%s/glsl", scn_libdir());
+    struct scn_render_options ro = {s->width, s->height, o->float_target, snippets,
+                                    get_proc_trampoline, s->ctx, o->verbose, o->log};
+    return scn_renderer_check_programs(s->scene, &s->plan, &ro, err);
+}
+
 int scn_session_start(struct scn_session *s, const struct scn_session_options *o,
                       struct scn_error *err)
 {
@@ -189,18 +219,7 @@ int scn_session_start(struct scn_session *s, const struct scn_session_options *o
         fprintf(o->log, "assets: %.1f ms (image module %s)\n", s->assets.load_seconds * 1e3,
                 scn_image_module_loaded() ? "loaded" : "not loaded");
     double t1 = now_seconds();
-    const char *backend = o->backend ? o->backend : "osmesa";
-    if (scn_backend_load(backend, &s->backend, &s->backend_handle, err) < 0)
-        goto fail;
-    char msg[512] = "";
-    struct scn_backend_options bo = {s->width, s->height, s->scene->path, o->window_visible};
-    s->ctx = s->backend->create(&bo, msg, sizeof msg);
-    if (!s->ctx) {
-        scn_fail(err, "backend %s: %s", backend, msg);
-        goto fail;
-    }
-    current_api = s->backend;
-    if (scn_gl_load(get_proc_trampoline, s->ctx, err) < 0)
+    if (open_context(s, o, s->width, s->height, err) < 0)
         goto fail;
     s->context_seconds = now_seconds() - t1;
     if (o->verbose && o->log)

@@ -67,6 +67,11 @@ int scn_session_prepare(struct scn_session *s, const struct scn_session_options 
  * the session is closed. */
 int scn_session_start(struct scn_session *s, const struct scn_session_options *o,
                       struct scn_error *err);
+/* scene check's GL half, after a successful prepare: a small context of
+ * the backend's, every program the render would build compiled and checked
+ * (scn_renderer_check_programs), no asset read. Close the session after. */
+int scn_session_check_programs(struct scn_session *s, const struct scn_session_options *o,
+                               struct scn_error *err);
 /* prepare + start. */
 int scn_session_open(struct scn_session *s, const struct scn_session_options *o,
                      struct scn_error *err);
