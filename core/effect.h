@@ -6,8 +6,13 @@
  * data: what the effect is, which vertex attributes and parameters it needs,
  * which GLSL files make its program. The core reads it, validates the scene's
  * values against it, compiles the GLSL and binds every parameter to the
- * uniform of the same name. Callbacks are optional; an effect with none is
- * pure data.
+ * uniform of the same name. After linking it checks that uniform's type
+ * against the parameter's (the types of enum fx_param_type below, the only
+ * ones accepted): a uniform of another type, or a parameter no uniform
+ * declaration in the GLSL names (misspelt?), refuses the render, and
+ * `scene check` too; a declared uniform the compiler removed as unused is
+ * only a note (effects/README.md, "The GLSL side of the contract").
+ * Callbacks are optional; an effect with none is pure data.
  *
  * A minimal effect (built with the `cc` line in effects/README.md):
  *
@@ -97,12 +102,15 @@ enum fx_kind {
     FX_KIND_BACKGROUND = 1, /* draws one full-screen pass behind everything */
 };
 
+/* Each type with the GLSL type(s) its uniform must have: the core sets it
+ * with glUniform1f (float), glUniform1i (int, bool, a sampler's unit) or
+ * glUniform3f (vec3), which GL refuses on any other type; not an array. */
 enum fx_param_type {
     FX_PARAM_FLOAT = 0,   /* float uniform; def[0], range [min, max] */
     FX_PARAM_INT = 1,     /* int uniform; def[0], range [min, max] */
-    FX_PARAM_BOOL = 2,    /* bool uniform (JSON true/false); def[0] 0 or 1 */
+    FX_PARAM_BOOL = 2,    /* bool or int uniform (JSON true/false); def[0] 0 or 1 */
     FX_PARAM_VEC3 = 3,    /* vec3 uniform; def[0..2], each in [min, max] */
-    FX_PARAM_COLOR = 4,   /* vec3 uniform, linear RGB; each in [min, max] */
+    FX_PARAM_COLOR = 4,   /* vec3 uniform (not vec4), linear RGB; each in [min, max] */
     FX_PARAM_TEXTURE2D = 5,   /* sampler2D; the scene names a texture */
     FX_PARAM_ENVIRONMENT = 6, /* the scene names an environment; see below */
 };

@@ -9,6 +9,7 @@
  *                      per-frame rebuild
  *   render_draw.c      one frame: uniforms, the passes and their GL state
  *   render_envbake.c   generated sphere maps re-baked for a moving camera
+ *   render_check.c     scene check's build of the programs alone
  */
 #ifndef SCN_RENDER_INTERNAL_H
 #define SCN_RENDER_INTERNAL_H

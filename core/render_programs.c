@@ -1,6 +1,8 @@
 /* render_programs.c -- the effects' GL programs (see render_internal.h):
- * each program's variant key (program_key.h) and its cache, compiling each
- * effect's GLSL and looking up the uniforms the core sets, the services a plugin may call back (fx_host),
+ * each program's variant key (program_key.h) and its cache, which variants
+ * a scene needs, compiling each effect's GLSL, holding it to the effect
+ * contract (program_contract.h) and looking up the uniforms the core sets,
+ * the services a plugin may call back (fx_host),
  * and rebuilding programs whose files changed (scene view's hot reload). */
 #include "render_internal.h"
 
