@@ -9,12 +9,9 @@
 # without a note (no false alarms). Run from the repository root
 # (tests/run-all.sh sets SCENE_BIN).
 . "$(dirname "$0")/prelude.sh"
-CC=${CC:-cc}
 unset SCENE_EFFECT_PATH
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT INT TERM
-mkdir -p "$tmp/include" "$tmp/fx"
-cp core/effect.h "$tmp/include/"
 fx=$tmp/fx
 
 VERT='layout(location = 0) in vec3 a_position;
@@ -22,15 +19,20 @@ uniform mat4 u_model_view;
 uniform mat4 u_projection;
 void main() { gl_Position = u_projection * (u_model_view * vec4(a_position, 1.0)); }'
 
-# make_effect NAME PARAMS FLAGS FRAG: a surface effect with the parameter
-# table PARAMS (C initializers), capability FLAGS, VERT and FRAG.
+# make_effect NAME PARAMS FLAGS FRAG [FIELDS]: a surface effect with the
+# parameter table PARAMS (C initializers), capability FLAGS, VERT and FRAG,
+# and more descriptor FIELDS (such as ".bind = bind_nothing,").
 make_effect() {
     d=$fx/$1
     mkdir -p "$d"
     cat > "$d/$1.c" <<EOF
 #include "effect.h"
+static void bind_nothing(void *state, const struct fx_host *host, const struct fx_draw *draw)
+{
+    (void)state, (void)host, (void)draw;
+}
 static const struct fx_param params[] = { $2 };
-static const struct fx_effect effect = FX_EFFECT_DESCRIPTOR(
+static const struct fx_effect effect = FX_EFFECT_DESCRIPTOR(${5:-}
     .name = "$1", .summary = "an effect-contract test effect",
     .kind = FX_KIND_SURFACE, .params = params,
     .param_count = sizeof params / sizeof params[0], .flags = $3,
@@ -39,8 +41,7 @@ FX_EXPORT const struct fx_effect *fx_effect_v1(void) { return &effect; }
 EOF
     printf '%s\n' "$VERT" > "$d/$1.vert"
     printf '%s\n' "$4" > "$d/$1.frag"
-    (cd "$fx" && $CC -shared -fPIC -fvisibility=hidden -I../include -o "$1/$1.so" \
-        "$1/$1.c" -Wl,-z,defs) || bad "building $1"
+    fx_compile "$fx" "$1"
 }
 
 # scene NAME [QUALITY]: a sphere of effect NAME (with environment "sky"
@@ -98,6 +99,32 @@ void main() { frag_color = vec4(vec3(float(bandz) / 16.0), 1.0); }'
 scene misspelt
 refused misspelt "effect 'misspelt': parameter 'bands' has no uniform in the GLSL (misspelt?): declare 'uniform int bands;'" \
     "a misspelt uniform"
+
+# --- the same in an effect with a bind callback, which gets every value
+# and may use the parameter itself: a note, not an error
+make_effect bindmisspelt '{ .name = "bands", .type = FX_PARAM_INT, .def = {4}, .min = 1, .max = 16,
+    .doc = "colour bands" }' 0 'uniform int bandz;
+layout(location = 0) out vec4 frag_color;
+void main() { frag_color = vec4(vec3(float(bandz) / 16.0), 1.0); }' '.bind = bind_nothing,'
+scene bindmisspelt
+NOTE="effect 'bindmisspelt': note: parameter 'bands' has no uniform in the GLSL; only the effect's bind callback can use it"
+if "$bin" check "$tmp/bindmisspelt.json" --effects "$fx" >"$tmp/c.log" 2>"$tmp/c.err" &&
+   [ "$(cat "$tmp/c.err")" = "$NOTE" ] &&
+   "$bin" render "$tmp/bindmisspelt.json" --effects "$fx" -o "$tmp/b.png" 2>"$tmp/r.log" &&
+   [ ! -s "$tmp/r.log" ]; then
+    ok "a misspelt uniform in an effect with bind: check notes it, render draws silently"
+else
+    bad "a misspelt uniform in an effect with bind: $(cat "$tmp/c.log" "$tmp/c.err" "$tmp/r.log") (expected: $NOTE)"
+fi
+
+# --- an environment parameter none of whose uniforms is declared
+make_effect envnone '{ .name = "env", .type = FX_PARAM_ENVIRONMENT, .env_kinds = FX_ENV_ACCEPTS_ANALYTIC,
+    .doc = "the sky" }' 0 'uniform int environment_kind;
+layout(location = 0) out vec4 frag_color;
+void main() { frag_color = vec4(vec3(float(environment_kind)), 1.0); }'
+scene envnone
+refused envnone "effect 'envnone': parameter 'env' has no uniform in the GLSL (misspelt?): declare one of 'sampler2D env_spheremap', 'samplerCube env_cube', 'int env_kind', 'mat3 env_from_eye'" \
+    "an environment parameter with none of its uniforms"
 
 # --- a colour parameter whose uniform is a vec4
 make_effect colorvec4 '{ .name = "tint", .type = FX_PARAM_COLOR, .def = {1, 1, 1}, .min = 0,

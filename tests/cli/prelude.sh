@@ -14,3 +14,9 @@ root=$(pwd)
 failures=0
 ok() { echo "ok: $*"; }
 bad() { echo "FAIL: $*"; failures=$((failures + 1)); }
+# fx_compile DIR NAME: the test effect DIR/NAME/NAME.c into DIR/NAME/NAME.so,
+# against core/effect.h alone, with effects/README.md's one build line.
+fx_compile() {
+    ${CC:-cc} -shared -fPIC -fvisibility=hidden -I"$root/core" -o "$1/$2/$2.so" "$1/$2/$2.c" \
+        -Wl,-z,defs || bad "building the test effect $2"
+}
