@@ -36,8 +36,9 @@ LDFLAGS_ALL := $(SAN_FLAGS) $(LDFLAGS)
 pc_cflags = $(shell $(PKG_CONFIG) --cflags $(1) 2>/dev/null)
 pc_libs = $(shell $(PKG_CONFIG) --libs $(1) 2>/dev/null)
 
-CORE_CFLAGS := $(call pc_cflags,libfyaml)
-CORE_LIBS := $(call pc_libs,libfyaml) -ldl -lm
+# libpng: PNG output without loading OpenImageIO (core/png_encode.h).
+CORE_CFLAGS := $(call pc_cflags,libfyaml libpng)
+CORE_LIBS := $(call pc_libs,libfyaml libpng) -ldl -lm
 
 # --- three layers, one way: app/ -> bench/ -> core/. Each folder's objects
 # see only their own headers and those of the layers below (LAYER_INC), so an

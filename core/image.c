@@ -11,6 +11,7 @@
 #include "file_read.h"
 #include "file_write.h"
 #include "image_module.h"
+#include "png_encode.h"
 
 #include <dlfcn.h>
 #include <errno.h>
@@ -20,6 +21,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -429,13 +431,20 @@ int scn_image_write(const char *path, const struct scn_image *img, struct scn_er
     if (!dot || dot == base || !dot[1])
         return scn_fail(err, "%s: no extension to choose the format by (.png, .exr)", path);
 
-    const struct scn_image_module *m = load_module(err);
-    if (!m)
-        return scn_fail_prefix(err, "%s", path);
     void *bytes = NULL;
     size_t size = 0;
-    if (m->encode(path, img, &bytes, &size, err) != 0)
-        return scn_fail_prefix(err, "%s", path);
+    /* PNG without OpenImageIO: loading it would cost more than the render
+     * (png_encode.h). */
+    if (strcasecmp(dot, ".png") == 0) {
+        if (scn_png_encode(img, &bytes, &size, err) != 0)
+            return scn_fail_prefix(err, "%s", path);
+    } else {
+        const struct scn_image_module *m = load_module(err);
+        if (!m)
+            return scn_fail_prefix(err, "%s", path);
+        if (m->encode(path, img, &bytes, &size, err) != 0)
+            return scn_fail_prefix(err, "%s", path);
+    }
     int rc = scn_file_replace(path, bytes, size, err);
     free(bytes);
     return rc;

@@ -1,0 +1,121 @@
+/* png_encode.c -- PNG encoding through libpng (see png_encode.h). */
+#include "png_encode.h"
+
+#include <png.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* The encoded file grows in one buffer, doubled as needed. */
+struct png_buffer {
+    unsigned char *data;
+    size_t size, capacity;
+    bool out_of_memory;
+};
+
+static void buffer_write(png_structp png, png_bytep chunk, png_size_t length)
+{
+    struct png_buffer *b = png_get_io_ptr(png);
+    if (b->size + length > b->capacity) {
+        size_t capacity = b->capacity ? b->capacity : 1 << 16;
+        while (capacity < b->size + length)
+            capacity *= 2;
+        unsigned char *grown = realloc(b->data, capacity);
+        if (!grown) {
+            b->out_of_memory = true;
+            png_error(png, "out of memory");
+        }
+        b->data = grown;
+        b->capacity = capacity;
+    }
+    memcpy(b->data + b->size, chunk, length);
+    b->size += length;
+}
+
+static void buffer_flush(png_structp png)
+{
+    (void)png;
+}
+
+/* libpng reports through longjmp; the message is kept for our one line
+ * instead of libpng's default print to stderr. */
+struct png_failure {
+    char message[200];
+};
+
+static void on_error(png_structp png, png_const_charp message)
+{
+    struct png_failure *f = png_get_error_ptr(png);
+    snprintf(f->message, sizeof f->message, "%s", message ? message : "libpng error");
+    png_longjmp(png, 1);
+}
+
+static void on_warning(png_structp png, png_const_charp message)
+{
+    (void)png;
+    (void)message; /* a warning leaves a valid file: nothing to say */
+}
+
+/* Float to 8-bit as image.h promises (the same rule as image_oiio.cc). */
+static uint8_t to_u8(float v)
+{
+    if (!(v > 0.0f))
+        return 0;
+    if (v >= 1.0f)
+        return 255;
+    return (uint8_t)(v * 255.0f + 0.5f);
+}
+
+int scn_png_encode(const struct scn_image *img, void **bytes, size_t *size,
+                   struct scn_error *err)
+{
+    size_t row = (size_t)img->width * 4;
+    /* volatile: read after a longjmp out of libpng. */
+    uint8_t *volatile converted = NULL;
+    png_bytep *volatile rows = NULL;
+    struct png_buffer buffer = { 0 };
+    struct png_failure failure = { "" };
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &failure, on_error,
+                                              on_warning);
+    png_infop info = png ? png_create_info_struct(png) : NULL;
+    if (!png || !info) {
+        png_destroy_write_struct(&png, &info);
+        return scn_fail(err, "cannot encode: out of memory");
+    }
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        free(buffer.data);
+        free(converted);
+        free(rows);
+        return scn_fail(err, "cannot encode: %s",
+                        buffer.out_of_memory ? "out of memory" : failure.message);
+    }
+    const uint8_t *pixels = img->pixels8;
+    if (img->is_float) {
+        converted = malloc(row * (size_t)img->height);
+        if (!converted)
+            png_error(png, "out of memory");
+        for (size_t i = 0; i < row * (size_t)img->height; i++)
+            converted[i] = to_u8(img->pixelsf[i]);
+        pixels = converted;
+    }
+    rows = malloc(sizeof *rows * (size_t)img->height);
+    if (!rows)
+        png_error(png, "out of memory");
+    for (int y = 0; y < img->height; y++)
+        rows[y] = (png_bytep)(uintptr_t)(pixels + row * (size_t)y);
+    png_set_write_fn(png, &buffer, buffer_write, buffer_flush);
+    png_set_IHDR(png, info, (png_uint_32)img->width, (png_uint_32)img->height, 8,
+                 PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+                 PNG_FILTER_TYPE_DEFAULT);
+    png_set_rows(png, info, rows);
+    png_write_png(png, info, PNG_TRANSFORM_IDENTITY, NULL);
+    png_destroy_write_struct(&png, &info);
+    free(converted);
+    free(rows);
+    *bytes = buffer.data;
+    *size = buffer.size;
+    return 0;
+}

@@ -1,0 +1,25 @@
+/* png_encode.h -- RGBA images encoded as PNG through libpng, in memory.
+ *
+ * Every `scene render` writes a PNG, and OpenImageIO (image_oiio.so) costs
+ * a process about 0.3 s of dynamic loading and 117 MB of its ~260 libraries
+ * before it encodes a byte: more than the whole rest of a render. libpng
+ * alone, the library OpenImageIO's own PNG writer calls, loads in a
+ * millisecond, so image.c encodes .png here and keeps OpenImageIO for the
+ * other formats. The pixels written are the same: 8-bit RGBA as stored
+ * (straight alpha), float converted by the rule image.h states (clamp to
+ * [0,1], round half up, NaN to 0).
+ */
+#ifndef SCN_PNG_ENCODE_H
+#define SCN_PNG_ENCODE_H
+
+#include <stddef.h>
+
+#include "error.h"
+#include "image.h"
+
+/* *bytes (malloc'd, the caller frees) holds *size bytes of a complete PNG
+ * file: 8-bit RGBA, non-interlaced. */
+int scn_png_encode(const struct scn_image *img, void **bytes, size_t *size,
+                   struct scn_error *err);
+
+#endif /* SCN_PNG_ENCODE_H */
