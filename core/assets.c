@@ -8,6 +8,7 @@
 #include "camera.h"
 #include "envframe.h"
 #include "envmap.h"
+#include "texcache.h"
 #include "texgen.h"
 
 static double now_seconds(void)
@@ -17,12 +18,30 @@ static double now_seconds(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* An image file: with its mip levels through the texture cache when mips
+ * is given (counted in a), else decoded alone (scene check). */
+static int read_file(const char *path, struct scn_image *img, struct scn_mips *mips,
+                     struct scn_assets *a, struct scn_error *err)
+{
+    if (!mips)
+        return scn_image_read(path, false, SCN_MAX_IMAGE_SIDE, img, err);
+    enum scn_texcache_outcome outcome;
+    if (scn_texcache_read(path, SCN_MAX_IMAGE_SIDE, img, mips, &outcome, err) < 0)
+        return -1;
+    if (outcome == SCN_TEXCACHE_HIT)
+        a->cache_hits++;
+    else
+        a->cache_misses++;
+    return 0;
+}
+
 static int load_texture(const struct scene *scene, const struct scn_texture *tex,
-                        struct scn_image *img, struct scn_error *err)
+                        struct scn_image *img, struct scn_mips *mips, struct scn_assets *a,
+                        struct scn_error *err)
 {
     char where[4200]; /* for scn_scene_where */
     if (tex->path) {
-        if (scn_image_read(tex->path, false, SCN_MAX_IMAGE_SIDE, img, err) < 0)
+        if (read_file(tex->path, img, mips, a, err) < 0)
             return scn_fail_prefix(err, "%s: textures.%s",
                                    scn_scene_where(scene, tex->pos, where, sizeof where),
                                    tex->name);
@@ -64,14 +83,14 @@ static int bake_spheremap(const struct scene *scene, const struct scn_environmen
 /* files_only: skip what a generator would make (for scn_assets_check_files). */
 static int load_environment(const struct scene *scene, const struct scn_environment *env,
                             uint32_t kinds, bool files_only, struct scn_env_assets *out,
-                            struct scn_error *err)
+                            struct scn_assets *a, struct scn_error *err)
 {
     char where[4200]; /* for scn_scene_where */
     int size = scene->quality.environment_size ? scene->quality.environment_size : env->gen_size;
     if ((kinds & (1u << FX_ENV_SPHEREMAP)) && !(files_only && !env->spheremap_path)) {
         int rc = env->spheremap_path
-                     ? scn_image_read(env->spheremap_path, false, SCN_MAX_IMAGE_SIDE,
-                                      &out->spheremap, err)
+                     ? read_file(env->spheremap_path, &out->spheremap,
+                                 files_only ? NULL : &out->spheremap_mips, a, err)
                      : bake_spheremap(scene, env, size, &out->spheremap, err);
         if (rc < 0)
             return scn_fail_prefix(err, "%s: environments.%s.spheremap",
@@ -88,8 +107,8 @@ static int load_environment(const struct scene *scene, const struct scn_environm
             face_size = scene->quality.environment_size;
         for (int f = 0; f < 6; f++) {
             int rc = env->cube_paths[0]
-                         ? scn_image_read(env->cube_paths[f], false, SCN_MAX_IMAGE_SIDE,
-                                          &out->faces[f], err)
+                         ? read_file(env->cube_paths[f], &out->faces[f],
+                                     files_only ? NULL : &out->face_mips[f], a, err)
                          : scn_texgen(cube_generators[f], face_size, face_size, &out->faces[f],
                                       err);
             if (rc < 0)
@@ -114,20 +133,23 @@ int scn_assets_load(const struct scene *scene, const struct scn_plan *plan,
     struct scn_assets a;
     memset(&a, 0, sizeof a);
     a.textures = calloc((size_t)scene->texture_count + 1, sizeof *a.textures);
+    a.texture_mips = calloc((size_t)scene->texture_count + 1, sizeof *a.texture_mips);
     a.environments = calloc((size_t)scene->environment_count + 1, sizeof *a.environments);
-    if (!a.textures || !a.environments) {
+    if (!a.textures || !a.texture_mips || !a.environments) {
         free(a.textures);
+        free(a.texture_mips);
         free(a.environments);
         return scn_fail(err, "out of memory");
     }
     int rc = 0;
     for (int t = 0; t < scene->texture_count && rc == 0; t++)
         if (plan->texture_used[t])
-            rc = load_texture(scene, &scene->textures[t], &a.textures[t], err);
+            rc = load_texture(scene, &scene->textures[t], &a.textures[t], &a.texture_mips[t],
+                              &a, err);
     for (int e = 0; e < scene->environment_count && rc == 0; e++)
         if (plan->environment_kinds[e])
             rc = load_environment(scene, &scene->environments[e], plan->environment_kinds[e],
-                                  false, &a.environments[e], err);
+                                  false, &a.environments[e], &a, err);
     if (rc < 0) {
         scn_assets_free(&a, scene);
         return -1;
@@ -145,7 +167,7 @@ int scn_assets_check_files(const struct scene *scene, const struct scn_plan *pla
         if (!plan->texture_used[t] || !scene->textures[t].path)
             continue;
         struct scn_image img = { 0 };
-        int rc = load_texture(scene, &scene->textures[t], &img, err);
+        int rc = load_texture(scene, &scene->textures[t], &img, NULL, NULL, err);
         scn_image_free(&img);
         if (rc < 0)
             return -1;
@@ -156,7 +178,7 @@ int scn_assets_check_files(const struct scene *scene, const struct scn_plan *pla
         struct scn_env_assets env;
         memset(&env, 0, sizeof env);
         int rc = load_environment(scene, &scene->environments[e], plan->environment_kinds[e],
-                                  true, &env, err);
+                                  true, &env, NULL, err);
         scn_image_free(&env.spheremap);
         for (int f = 0; f < 6; f++)
             scn_image_free(&env.faces[f]);
@@ -171,13 +193,20 @@ void scn_assets_free(struct scn_assets *assets, const struct scene *scene)
     if (assets->textures)
         for (int t = 0; t < scene->texture_count; t++)
             scn_image_free(&assets->textures[t]);
+    if (assets->texture_mips)
+        for (int t = 0; t < scene->texture_count; t++)
+            scn_mips_free(&assets->texture_mips[t]);
     if (assets->environments)
         for (int e = 0; e < scene->environment_count; e++) {
             scn_image_free(&assets->environments[e].spheremap);
-            for (int f = 0; f < 6; f++)
+            scn_mips_free(&assets->environments[e].spheremap_mips);
+            for (int f = 0; f < 6; f++) {
                 scn_image_free(&assets->environments[e].faces[f]);
+                scn_mips_free(&assets->environments[e].face_mips[f]);
+            }
         }
     free(assets->textures);
+    free(assets->texture_mips);
     free(assets->environments);
     memset(assets, 0, sizeof *assets);
 }

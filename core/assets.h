@@ -5,18 +5,24 @@
 #define SCN_ASSETS_H
 
 #include "image.h"
+#include "mipmap.h"
 #include "plan.h"
 #include "scene.h"
 
 struct scn_env_assets {
     struct scn_image spheremap; /* width 0 when not loaded */
     struct scn_image faces[6];  /* +x -x +y -y +z -z; width 0 when not loaded */
+    /* Their levels below level 0 where made on the CPU (mipmap.h: files
+     * only, with sides that halve evenly); count 0 otherwise. */
+    struct scn_mips spheremap_mips, face_mips[6];
 };
 
 struct scn_assets {
     struct scn_image *textures;     /* per scene texture; width 0 when unused */
+    struct scn_mips *texture_mips;  /* per scene texture, as the environments' */
     struct scn_env_assets *environments; /* per scene environment */
     double load_seconds;            /* wall time spent reading/generating */
+    int cache_hits, cache_misses;   /* image files from / not from texcache.h */
 };
 
 int scn_assets_load(const struct scene *scene, const struct scn_plan *plan,

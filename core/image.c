@@ -390,6 +390,28 @@ int scn_image_read(const char *path, bool as_float, int max_side, struct scn_ima
     return 0;
 }
 
+/* The width and height in a PNG's IHDR, the chunk the format puts first;
+ * false for anything else (OpenImageIO then reads the header). */
+static bool png_header_size(const char *path, int *width, int *height)
+{
+    static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    struct scn_error ignored;
+    FILE *f = scn_file_open_regular(path, &ignored);
+    if (!f)
+        return false;
+    unsigned char head[24];
+    bool ok = fread(head, 1, sizeof head, f) == sizeof head &&
+              memcmp(head, signature, 8) == 0 && be32(head + 8) == 13 &&
+              memcmp(head + 12, "IHDR", 4) == 0;
+    fclose(f);
+    uint32_t w = ok ? be32(head + 16) : 0, h = ok ? be32(head + 20) : 0;
+    if (w < 1 || w > 0x7fffffffu || h < 1 || h > 0x7fffffffu)
+        return false;
+    *width = (int)w;
+    *height = (int)h;
+    return true;
+}
+
 int scn_image_probe(const char *path, int *width, int *height, struct scn_error *err)
 {
     if (!path || !*path)
@@ -401,12 +423,20 @@ int scn_image_probe(const char *path, int *width, int *height, struct scn_error 
         return scn_fail(err, "%s: not a regular file", path);
     if (st.st_size == 0)
         return scn_fail(err, "%s: empty file", path);
+    int w = 0, h = 0;
+    /* A PNG's size without OpenImageIO: the memory estimate probes every
+     * texture before anything is read, and loading the module for that
+     * would cost more than the render (png_encode.h). */
+    if (png_header_size(path, &w, &h)) {
+        *width = w;
+        *height = h;
+        return 0;
+    }
     const struct scn_image_module *m = load_module(err);
     if (!m)
         return scn_fail_prefix(err, "%s", path);
     struct stderr_capture capture;
     capture_stderr_begin(&capture);
-    int w = 0, h = 0;
     int rc = m->probe(path, &w, &h, err);
     char printed[SCN_ERROR_SIZE / 2];
     capture_stderr_end(&capture, printed, sizeof printed);

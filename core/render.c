@@ -136,8 +136,9 @@ int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
         if (plan->texture_used[t]) {
             enum scn_filter f = scene->textures[t].filter ? scene->textures[t].filter
                                                           : r->filter.filter;
-            rc = scn_texture_upload_2d(&assets->textures[t], f, &r->filter, &r->textures[t],
-                                       err);
+            rc = scn_texture_upload_2d(&assets->textures[t],
+                                       assets->texture_mips ? &assets->texture_mips[t] : NULL,
+                                       f, &r->filter, &r->textures[t], err);
             if (rc == 0)
                 rc = scn_sampler_create_latlong(f, r->filter.anisotropy,
                                                 assets->textures[t].height, &r->latlong[t], err);
@@ -152,12 +153,14 @@ int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
     scn_render_init_env_frames(r);
     for (int e = 0; e < scene->environment_count && rc == 0; e++) {
         if (plan->environment_kinds[e] & (1u << FX_ENV_SPHEREMAP)) {
-            rc = scn_texture_upload_spheremap(&assets->environments[e].spheremap, &r->filter,
-                                              &r->env_sphere[e], err);
+            rc = scn_texture_upload_spheremap(&assets->environments[e].spheremap,
+                                              &assets->environments[e].spheremap_mips,
+                                              &r->filter, &r->env_sphere[e], err);
             r->env_maps[e].size = assets->environments[e].spheremap.width;
         }
         if (rc == 0 && (plan->environment_kinds[e] & (1u << FX_ENV_CUBEMAP)))
-            rc = scn_texture_upload_cubemap(assets->environments[e].faces, &r->filter,
+            rc = scn_texture_upload_cubemap(assets->environments[e].faces,
+                                            assets->environments[e].face_mips, &r->filter,
                                             &r->env_cube[e], err);
     }
     for (int o = 0; o < scene->object_count && rc == 0; o++) {

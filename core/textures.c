@@ -47,17 +47,18 @@ static void set_filter(GLenum target, enum scn_filter filter, int anisotropy, bo
     }
 }
 
-/* Upload an image with rows top first so that v = 0 is its bottom row:
- * GL's first row is t = 0, so the rows go in reversed. Cube faces are the
- * exception (their t = 0 is the top row by the GL convention). */
-static int upload_2d(GLenum target, const struct scn_image *img, bool flip,
+/* Upload an image as mip level `level` with rows top first so that v = 0
+ * is its bottom row: GL's first row is t = 0, so the rows go in reversed.
+ * Cube faces are the exception (their t = 0 is the top row by the GL
+ * convention). */
+static int upload_2d(GLenum target, GLint level, const struct scn_image *img, bool flip,
                      struct scn_error *err)
 {
     size_t row = (size_t)img->width * 4 * (img->is_float ? sizeof(float) : 1);
     const unsigned char *src =
         img->is_float ? (const unsigned char *)img->pixelsf : img->pixels8;
     unsigned char *tmp = NULL;
-    if (flip) {
+    if (flip && img->height > 1) {
         tmp = malloc(row * (size_t)img->height);
         if (!tmp)
             return scn_fail(err, "out of memory uploading a %dx%d texture", img->width,
@@ -67,31 +68,56 @@ static int upload_2d(GLenum target, const struct scn_image *img, bool flip,
         src = tmp;
     }
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(target, 0, img->is_float ? GL_RGBA32F : GL_RGBA8, img->width, img->height, 0,
-                 GL_RGBA, img->is_float ? GL_FLOAT : GL_UNSIGNED_BYTE, src);
+    glTexImage2D(target, level, img->is_float ? GL_RGBA32F : GL_RGBA8, img->width,
+                 img->height, 0, GL_RGBA, img->is_float ? GL_FLOAT : GL_UNSIGNED_BYTE, src);
     free(tmp);
     return 0;
 }
 
+/* One image and, when it has them, its smaller levels made on the CPU
+ * (mipmap.h). Returns whether the chain is complete. */
+static int upload_chain(GLenum target, const struct scn_image *img, const struct scn_mips *mips,
+                        bool flip, bool *complete, struct scn_error *err)
+{
+    if (upload_2d(target, 0, img, flip, err) < 0)
+        return -1;
+    *complete = mips && mips->count > 0 &&
+                mips->count == scn_mips_count(img->width, img->height);
+    if (!*complete)
+        return 0;
+    for (int i = 0; i < mips->count; i++)
+        if (upload_2d(target, i + 1, &mips->level[i], flip, err) < 0)
+            return -1;
+    return 0;
+}
+
 /* One texture object on target: the images (one, or the six cube faces in
- * GL's order), a full mip chain, the wrap mode on every axis the target
- * has, and the filter. what names it in a GL error. */
-static int make_texture(GLenum target, const struct scn_image *images, int count, bool flip,
-                        GLint wrap, enum scn_filter filter, int anisotropy, const char *what,
-                        GLuint *out, struct scn_error *err)
+ * GL's order), a full mip chain (the images' own levels where each has
+ * them, else glGenerateMipmap's), the wrap mode on every axis the target
+ * has, and the filter. mips: one per image, or NULL. what names it in a GL
+ * error. */
+static int make_texture(GLenum target, const struct scn_image *images,
+                        const struct scn_mips *mips, int count, bool flip, GLint wrap,
+                        enum scn_filter filter, int anisotropy, const char *what, GLuint *out,
+                        struct scn_error *err)
 {
     GLuint tex;
     glGenTextures(1, &tex);
     glBindTexture(target, tex);
+    bool all_complete = true;
     for (int i = 0; i < count; i++) {
         GLenum image_target =
             target == GL_TEXTURE_CUBE_MAP ? (GLenum)(GL_TEXTURE_CUBE_MAP_POSITIVE_X + i) : target;
-        if (upload_2d(image_target, &images[i], flip, err) < 0) {
+        bool complete;
+        if (upload_chain(image_target, &images[i], mips ? &mips[i] : NULL, flip, &complete,
+                         err) < 0) {
             glDeleteTextures(1, &tex);
             return -1;
         }
+        all_complete = all_complete && complete;
     }
-    glGenerateMipmap(target);
+    if (!all_complete)
+        glGenerateMipmap(target);
     glTexParameteri(target, GL_TEXTURE_WRAP_S, wrap);
     glTexParameteri(target, GL_TEXTURE_WRAP_T, wrap);
     if (target == GL_TEXTURE_CUBE_MAP)
@@ -101,19 +127,21 @@ static int make_texture(GLenum target, const struct scn_image *images, int count
     return scn_gl_check(what, err);
 }
 
-int scn_texture_upload_2d(const struct scn_image *img, enum scn_filter filter,
-                          const struct scn_quality *q, GLuint *out, struct scn_error *err)
+int scn_texture_upload_2d(const struct scn_image *img, const struct scn_mips *mips,
+                          enum scn_filter filter, const struct scn_quality *q, GLuint *out,
+                          struct scn_error *err)
 {
-    return make_texture(GL_TEXTURE_2D, img, 1, true, GL_REPEAT, filter ? filter : q->filter,
+    return make_texture(GL_TEXTURE_2D, img, mips, 1, true, GL_REPEAT, filter ? filter : q->filter,
                         q->anisotropy, "texture upload", out, err);
 }
 
-int scn_texture_upload_spheremap(const struct scn_image *img, const struct scn_quality *q,
-                                 GLuint *out, struct scn_error *err)
+int scn_texture_upload_spheremap(const struct scn_image *img, const struct scn_mips *mips,
+                                 const struct scn_quality *q, GLuint *out,
+                                 struct scn_error *err)
 {
     /* The disc never reaches the border; clamping keeps the rim texels from
      * wrapping round to the opposite side. */
-    return make_texture(GL_TEXTURE_2D, img, 1, true, GL_CLAMP_TO_EDGE, q->filter, q->anisotropy,
+    return make_texture(GL_TEXTURE_2D, img, mips, 1, true, GL_CLAMP_TO_EDGE, q->filter, q->anisotropy,
                         "sphere-map upload", out, err);
 }
 
@@ -121,17 +149,18 @@ int scn_texture_replace_spheremap(unsigned int texture, const struct scn_image *
                                   struct scn_error *err)
 {
     glBindTexture(GL_TEXTURE_2D, texture);
-    if (upload_2d(GL_TEXTURE_2D, img, true, err) < 0)
+    if (upload_2d(GL_TEXTURE_2D, 0, img, true, err) < 0)
         return -1;
     glGenerateMipmap(GL_TEXTURE_2D);
     return scn_gl_check("sphere-map re-bake upload", err);
 }
 
-int scn_texture_upload_cubemap(const struct scn_image faces[6], const struct scn_quality *q,
-                               GLuint *out, struct scn_error *err)
+int scn_texture_upload_cubemap(const struct scn_image faces[6], const struct scn_mips mips[6],
+                               const struct scn_quality *q, GLuint *out,
+                               struct scn_error *err)
 {
     /* Cube faces keep their rows: GL's t = 0 is a face's top row. */
-    return make_texture(GL_TEXTURE_CUBE_MAP, faces, 6, false, GL_CLAMP_TO_EDGE, q->filter,
+    return make_texture(GL_TEXTURE_CUBE_MAP, faces, mips, 6, false, GL_CLAMP_TO_EDGE, q->filter,
                         q->anisotropy, "cube-map upload", out, err);
 }
 

@@ -10,16 +10,22 @@
 
 #include "error.h"
 #include "image.h"
+#include "mipmap.h"
 #include "scene.h"
+
+/* mips: an image's levels below level 0 made on the CPU (mipmap.h), or
+ * NULL (or count 0): then glGenerateMipmap makes the chain. */
 
 /* A material's texture: repeat wrapping; filter (SCN_FILTER_DEFAULT: the
  * quality's) with the quality's anisotropy. */
-int scn_texture_upload_2d(const struct scn_image *img, enum scn_filter filter,
-                          const struct scn_quality *q, unsigned int *out, struct scn_error *err);
+int scn_texture_upload_2d(const struct scn_image *img, const struct scn_mips *mips,
+                          enum scn_filter filter, const struct scn_quality *q, unsigned int *out,
+                          struct scn_error *err);
 
 /* A sphere map: clamped to the edge (the disc never reaches the border). */
-int scn_texture_upload_spheremap(const struct scn_image *img, const struct scn_quality *q,
-                                 unsigned int *out, struct scn_error *err);
+int scn_texture_upload_spheremap(const struct scn_image *img, const struct scn_mips *mips,
+                                 const struct scn_quality *q, unsigned int *out,
+                                 struct scn_error *err);
 
 /* New pixels (same size) for a sphere map made by
  * scn_texture_upload_spheremap, its mip chain rebuilt. */
@@ -27,8 +33,9 @@ int scn_texture_replace_spheremap(unsigned int texture, const struct scn_image *
                                   struct scn_error *err);
 
 /* A cube map from faces +x, -x, +y, -y, +z, -z. */
-int scn_texture_upload_cubemap(const struct scn_image faces[6], const struct scn_quality *q,
-                               unsigned int *out, struct scn_error *err);
+int scn_texture_upload_cubemap(const struct scn_image faces[6], const struct scn_mips mips[6],
+                               const struct scn_quality *q, unsigned int *out,
+                               struct scn_error *err);
 
 /* A sampler object for a material texture on a sphere (docs/spec.md §2's lat/long
  * mapping): repeat in u, clamp to the edge in v, and no mip level with a

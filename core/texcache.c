@@ -1,0 +1,247 @@
+/* texcache.c -- the decoded-texture cache (see texcache.h for its rule). */
+#include "texcache.h"
+
+#include <errno.h>
+#include <inttypes.h>
+#include <limits.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "file_read.h"
+#include "file_write.h"
+#include "hash64.h"
+
+/* Bump when the layout or the levels' filter changes: old entries miss. */
+#define CACHE_VERSION 1u
+#define CACHE_ORDER 0x01020304u /* read back otherwise on another byte order */
+static const char cache_magic[8] = {'S', 'C', 'N', 'T', 'E', 'X', '\r', '\n'};
+
+/* The entry's first bytes; the pixels follow: level 0, then each smaller
+ * level, RGBA8, rows top first. */
+struct cache_header {
+    char magic[8];
+    uint32_t version, order;
+    uint64_t source_size, source_hash;
+    int32_t width, height, levels, reserved;
+    uint64_t payload_size, payload_hash;
+};
+
+bool scn_texcache_dir(char *dir, size_t size)
+{
+    const char *set = getenv("SCENE_TEXTURE_CACHE");
+    int n;
+    if (set && (strcmp(set, "off") == 0 || strcmp(set, "0") == 0))
+        return false;
+    if (set && *set) {
+        n = snprintf(dir, size, "%s", set);
+    } else {
+        const char *xdg = getenv("XDG_CACHE_HOME"), *home = getenv("HOME");
+        if (xdg && *xdg)
+            n = snprintf(dir, size, "%s/scene/textures", xdg);
+        else if (home && *home)
+            n = snprintf(dir, size, "%s/.cache/scene/textures", home);
+        else
+            return false;
+    }
+    return n > 0 && (size_t)n < size;
+}
+
+/* The source's size and content hash; false when it cannot be read whole
+ * (the decode that follows says why). */
+static bool hash_source(const char *path, uint64_t *size, uint64_t *hash)
+{
+    struct scn_error ignored;
+    FILE *f = scn_file_open_regular(path, &ignored);
+    if (!f)
+        return false;
+    struct scn_hash64 h;
+    scn_hash64_begin(&h);
+    unsigned char buf[1 << 16];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof buf, f)) > 0)
+        scn_hash64_add(&h, buf, n);
+    bool ok = !ferror(f);
+    fclose(f);
+    *size = h.total;
+    *hash = scn_hash64_end(&h);
+    return ok;
+}
+
+static uint64_t level_bytes(const struct scn_image *img)
+{
+    return (uint64_t)img->width * (uint64_t)img->height * 4;
+}
+
+/* The levels a width x height image has in an entry. */
+static int entry_levels(int width, int height)
+{
+    return scn_mips_box_exact(width, height, false) ? scn_mips_count(width, height) : 0;
+}
+
+/* Allocate the image and its levels as the header describes them. */
+static int alloc_levels(const struct cache_header *hd, struct scn_image *img,
+                        struct scn_mips *mips)
+{
+    struct scn_error ignored;
+    if (scn_image_alloc(img, hd->width, hd->height, false, &ignored) < 0)
+        return -1;
+    int w = hd->width, h = hd->height;
+    for (int i = 0; i < hd->levels; i++) {
+        w = w > 1 ? w / 2 : 1;
+        h = h > 1 ? h / 2 : 1;
+        if (scn_image_alloc(&mips->level[i], w, h, false, &ignored) < 0) {
+            scn_mips_free(mips);
+            scn_image_free(img);
+            return -1;
+        }
+        mips->count = i + 1;
+    }
+    return 0;
+}
+
+static bool read_entry(const char *entry, uint64_t source_size, uint64_t source_hash,
+                       int max_side, struct scn_image *img, struct scn_mips *mips)
+{
+    struct scn_error ignored;
+    FILE *f = scn_file_open_regular(entry, &ignored);
+    if (!f)
+        return false;
+    struct cache_header hd;
+    struct stat st;
+    bool ok = fread(&hd, sizeof hd, 1, f) == 1 && fstat(fileno(f), &st) == 0 &&
+              memcmp(hd.magic, cache_magic, sizeof cache_magic) == 0 &&
+              hd.version == CACHE_VERSION && hd.order == CACHE_ORDER &&
+              hd.source_size == source_size && hd.source_hash == source_hash &&
+              hd.width >= 1 && hd.width <= max_side && hd.height >= 1 &&
+              hd.height <= max_side && hd.levels == entry_levels(hd.width, hd.height);
+    if (ok) {
+        /* The payload's size follows from the header; the file must hold
+         * exactly that much. */
+        uint64_t want = (uint64_t)hd.width * (uint64_t)hd.height * 4, w = (uint64_t)hd.width,
+                 h = (uint64_t)hd.height;
+        for (int i = 0; i < hd.levels; i++) {
+            w = w > 1 ? w / 2 : 1;
+            h = h > 1 ? h / 2 : 1;
+            want += w * h * 4;
+        }
+        ok = hd.payload_size == want && (uint64_t)st.st_size == sizeof hd + want;
+    }
+    memset(mips, 0, sizeof *mips);
+    if (ok)
+        ok = alloc_levels(&hd, img, mips) == 0;
+    if (ok) {
+        struct scn_hash64 h;
+        scn_hash64_begin(&h);
+        ok = fread(img->pixels8, 1, level_bytes(img), f) == level_bytes(img);
+        if (ok)
+            scn_hash64_add(&h, img->pixels8, level_bytes(img));
+        for (int i = 0; ok && i < mips->count; i++) {
+            const struct scn_image *l = &mips->level[i];
+            ok = fread(l->pixels8, 1, level_bytes(l), f) == level_bytes(l);
+            if (ok)
+                scn_hash64_add(&h, l->pixels8, level_bytes(l));
+        }
+        ok = ok && scn_hash64_end(&h) == hd.payload_hash;
+        if (!ok) {
+            scn_mips_free(mips);
+            scn_image_free(img);
+        }
+    }
+    fclose(f);
+    return ok;
+}
+
+/* mkdir -p, 0700 for what it makes. */
+static bool make_folder(const char *dir)
+{
+    char path[PATH_MAX];
+    if (snprintf(path, sizeof path, "%s", dir) >= (int)sizeof path)
+        return false;
+    for (char *p = path + 1;; p++) {
+        if (*p == '/' || *p == '\0') {
+            char c = *p;
+            *p = '\0';
+            if (mkdir(path, 0700) != 0 && errno != EEXIST)
+                return false;
+            *p = c;
+            if (!c)
+                break;
+        }
+    }
+    return true;
+}
+
+static bool write_entry(const char *dir, const char *entry, uint64_t source_size,
+                        uint64_t source_hash, const struct scn_image *img,
+                        const struct scn_mips *mips)
+{
+    if (!make_folder(dir))
+        return false;
+    struct cache_header hd;
+    memset(&hd, 0, sizeof hd);
+    memcpy(hd.magic, cache_magic, sizeof cache_magic);
+    hd.version = CACHE_VERSION;
+    hd.order = CACHE_ORDER;
+    hd.source_size = source_size;
+    hd.source_hash = source_hash;
+    hd.width = img->width;
+    hd.height = img->height;
+    hd.levels = mips->count;
+    const void *parts[SCN_MIPS_MAX + 2] = {&hd, img->pixels8};
+    size_t sizes[SCN_MIPS_MAX + 2] = {sizeof hd, (size_t)level_bytes(img)};
+    struct scn_hash64 h;
+    scn_hash64_begin(&h);
+    scn_hash64_add(&h, img->pixels8, sizes[1]);
+    hd.payload_size = sizes[1];
+    for (int i = 0; i < mips->count; i++) {
+        parts[i + 2] = mips->level[i].pixels8;
+        sizes[i + 2] = (size_t)level_bytes(&mips->level[i]);
+        scn_hash64_add(&h, parts[i + 2], sizes[i + 2]);
+        hd.payload_size += sizes[i + 2];
+    }
+    hd.payload_hash = scn_hash64_end(&h);
+    struct scn_error ignored;
+    return scn_file_replace_parts(entry, parts, sizes, mips->count + 2, &ignored) == 0;
+}
+
+int scn_texcache_read(const char *path, int max_side, struct scn_image *img,
+                      struct scn_mips *mips, enum scn_texcache_outcome *outcome,
+                      struct scn_error *err)
+{
+    enum scn_texcache_outcome dummy;
+    if (!outcome)
+        outcome = &dummy;
+    *outcome = SCN_TEXCACHE_OFF;
+    memset(mips, 0, sizeof *mips);
+    if (max_side <= 0 || max_side > SCN_IMAGE_MAX_SIDE)
+        max_side = SCN_IMAGE_MAX_SIDE;
+    char dir[PATH_MAX], entry[PATH_MAX + 64];
+    uint64_t size = 0, hash = 0;
+    bool cached = scn_texcache_dir(dir, sizeof dir) && hash_source(path, &size, &hash);
+    if (cached) {
+        snprintf(entry, sizeof entry, "%s/%016" PRIx64 "-%" PRIu64 ".tex", dir, hash, size);
+        if (read_entry(entry, size, hash, max_side, img, mips)) {
+            *outcome = SCN_TEXCACHE_HIT;
+            return 0;
+        }
+    }
+    if (scn_image_read(path, false, max_side, img, err) < 0)
+        return -1;
+    if (scn_mips_build(img, mips, err) < 0) {
+        scn_image_free(img);
+        return -1;
+    }
+    /* Kept only when the file still holds the bytes hashed before the
+     * decode: one rewritten meanwhile would file its pixels under the old
+     * content's key. */
+    uint64_t size_after = 0, hash_after = 0;
+    if (cached)
+        *outcome = hash_source(path, &size_after, &hash_after) && size_after == size &&
+                           hash_after == hash && write_entry(dir, entry, size, hash, img, mips)
+                       ? SCN_TEXCACHE_STORED
+                       : SCN_TEXCACHE_UNSAVED;
+    return 0;
+}

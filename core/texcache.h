@@ -1,0 +1,54 @@
+/* texcache.h -- decoded texture files and their mip levels, kept on disk.
+ *
+ * Decoding a PNG needs OpenImageIO, whose ~260 libraries take a process
+ * about 0.3 s to load, and the levels below it took llvmpipe's
+ * glGenerateMipmap most of an upload. A texture file read once is kept
+ * decoded, with its levels (mipmap.h), in one file of the cache; later
+ * reads of the same bytes take that file and load nothing.
+ *
+ * The rule:
+ * - Where: $SCENE_TEXTURE_CACHE when set to a folder; "off" (or "0")
+ *   turns the cache off; unset or empty, $XDG_CACHE_HOME/scene/textures,
+ *   else $HOME/.cache/scene/textures (neither set: off). The folder is made
+ *   (0700) on the first write. Delete it, or any file in it, at any time.
+ * - Key: the source file's content (its size and a 64-bit hash of every
+ *   byte, hash64.h), never its name or time: each read hashes the source
+ *   again, so an edited file misses and a renamed or copied one hits.
+ * - Never trusted without a check: an entry is used only when its magic,
+ *   format version, byte order, source size and hash, sizes, level count
+ *   and file size are what they must be and the hash of its pixels matches
+ *   the one stored with them; anything else is a miss, and the file is
+ *   decoded (with every message a decode gives) and the entry rewritten.
+ * - Written atomically (file_write.h); a failed write (read-only or full
+ *   disk) costs nothing but the next read's decode.
+ * Only 8-bit reads are kept (what textures and environments read).
+ */
+#ifndef SCN_TEXCACHE_H
+#define SCN_TEXCACHE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "error.h"
+#include "image.h"
+#include "mipmap.h"
+
+/* The folder in use, written into dir; false when the cache is off. */
+bool scn_texcache_dir(char *dir, size_t size);
+
+enum scn_texcache_outcome {
+    SCN_TEXCACHE_OFF,     /* no cache: decoded */
+    SCN_TEXCACHE_HIT,     /* from the cache: nothing decoded */
+    SCN_TEXCACHE_STORED,  /* decoded, then kept */
+    SCN_TEXCACHE_UNSAVED, /* decoded; the entry could not be written */
+};
+
+/* scn_image_read(path, false, max_side, img) with the image's levels in
+ * *mips (count 0 where mipmap.h makes none): from the cache when it holds
+ * the file's content, else decoded and stored. Failures are
+ * scn_image_read's, with its messages. outcome may be NULL. */
+int scn_texcache_read(const char *path, int max_side, struct scn_image *img,
+                      struct scn_mips *mips, enum scn_texcache_outcome *outcome,
+                      struct scn_error *err);
+
+#endif /* SCN_TEXCACHE_H */
