@@ -90,10 +90,12 @@ static void object_mesh(const struct scene *scene, const struct scn_plan *plan, 
 /* An RGBA8 image of w x h decoded (or baked) on the CPU, and its GL copy
  * with the full mip chain (4/3 of the base level): both exist while it is
  * uploaded. */
-static uint64_t image_bytes(uint64_t w, uint64_t h, uint64_t count)
+/* Decoded, and uploaded with a 4/3 mip chain; an image file also keeps
+ * its levels made on the CPU (mipmap.h) until the upload. */
+static uint64_t image_bytes(uint64_t w, uint64_t h, uint64_t count, bool file)
 {
     uint64_t base = mul(mul(w, h), mul(4, count));
-    return add(base, add(base, base / 3));
+    return add(add(base, file ? base / 3 : 0), add(base, base / 3));
 }
 
 /* The generators' largest default size (texgen.h: uvgrid 1024x512). */
@@ -128,7 +130,7 @@ static int environment_bytes(const struct scene *scene, const struct scn_environ
             w = h = (uint64_t)(size ? size : 512);
             *bake = add(*bake, mul(w, h));
         }
-        *bytes = add(*bytes, image_bytes(w, h, 1));
+        *bytes = add(*bytes, image_bytes(w, h, 1, env->spheremap_path != NULL));
     }
     if (kinds & (1u << FX_ENV_CUBEMAP)) {
         uint64_t w = 0, h = 0;
@@ -141,7 +143,7 @@ static int environment_bytes(const struct scene *scene, const struct scn_environ
             w = h = (uint64_t)(face > 0 ? face : 256);
             *bake = add(*bake, mul(6, mul(w, h)));
         }
-        *bytes = add(*bytes, image_bytes(w, h, 6));
+        *bytes = add(*bytes, image_bytes(w, h, 6, env->cube_paths[0] != NULL));
     }
     return 0;
 }
@@ -177,7 +179,7 @@ int scn_estimate_scene(const struct scene *scene, const struct scn_plan *plan, i
             w = DEFAULT_GENERATED_PIXELS;
             h = 1;
         }
-        e.textures = add(e.textures, image_bytes(w, h, 1));
+        e.textures = add(e.textures, image_bytes(w, h, 1, tex->path != NULL));
     }
     for (int i = 0; i < scene->environment_count; i++) {
         uint64_t bytes, bake;

@@ -107,6 +107,10 @@ int scn_png_encode(const struct scn_image *img, void **bytes, size_t *size,
     for (int y = 0; y < img->height; y++)
         rows[y] = (png_bytep)(uintptr_t)(pixels + row * (size_t)y);
     png_set_write_fn(png, &buffer, buffer_write, buffer_flush);
+    /* One row filter (Up) instead of libpng's default of trying all five on
+     * every row: about 0.7x the encode time of an 800x600 render for files
+     * 2% larger (docs/tradeoffs.md); zlib keeps its default level, 6. */
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
     png_set_IHDR(png, info, (png_uint_32)img->width, (png_uint_32)img->height, 8,
                  PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);

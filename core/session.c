@@ -12,6 +12,7 @@
 #include "gl.h"
 #include "image.h"
 #include "quality.h"
+#include "texcache.h"
 
 /* Under AddressSanitizer a backend stays mapped after dlclose(), and the
  * driver under it: LeakSanitizer names the library of each leak when the
@@ -188,6 +189,14 @@ int scn_session_start(struct scn_session *s, const struct scn_session_options *o
     if (o->verbose && o->log)
         fprintf(o->log, "assets: %.1f ms (image module %s)\n", s->assets.load_seconds * 1e3,
                 scn_image_module_loaded() ? "loaded" : "not loaded");
+    if (o->verbose && o->log && s->assets.cache_hits + s->assets.cache_misses > 0) {
+        char dir[PATH_MAX];
+        if (scn_texcache_dir(dir, sizeof dir))
+            fprintf(o->log, "texture cache: %d of %d image files from %s\n", s->assets.cache_hits,
+                    s->assets.cache_hits + s->assets.cache_misses, dir);
+        else
+            fprintf(o->log, "texture cache: off\n");
+    }
     double t1 = now_seconds();
     const char *backend = o->backend ? o->backend : "osmesa";
     if (scn_backend_load(backend, &s->backend, &s->backend_handle, err) < 0)

@@ -8,6 +8,9 @@ B=${1:-build}
 export SCENE_BIN="$B/bin/scene"
 export SCENE_BUILD="$B"
 export SCENE_MODULE_DIR="$B/lib/scene/modules"
+# No test may depend on, or fill, the user's texture cache (core/texcache.h):
+# off, except where tests/cli/texture_cache.sh points it at its own folder.
+export SCENE_TEXTURE_CACHE=off
 # For the sanitizer build (make test SANITIZE=1): Mesa's own leaks are
 # suppressed (tests/lsan.supp), suppression statistics would break the
 # one-line message checks, and GCC 12's LSan crashes at exit in its TLS

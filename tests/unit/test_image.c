@@ -223,15 +223,25 @@ static void test_module_missing(void **state)
     struct scn_image img;
     char p[512];
     make_pattern8(&img, 4, 4);
-    pathf(p, sizeof p, "never.png");
+    pathf(p, sizeof p, "never.exr");
     int before = count_entries(NULL);
 
     scn_image_set_module_dir("/nonexistent-scene-modules");
     assert_int_equal(scn_image_write(p, &img, &err), -1);
     assert_non_null(strstr(err.message, "/nonexistent-scene-modules/image_oiio.so"));
-    assert_non_null(strstr(err.message, "never.png"));
+    assert_non_null(strstr(err.message, "never.exr"));
     assert_false(scn_image_module_loaded());
     assert_int_equal(count_entries(NULL), before);
+    /* PNG is written through libpng alone (core/png_encode.h), and its size
+     * read from its header: neither needs the module. */
+    int w = 0, h = 0;
+    pathf(p, sizeof p, "without_module.png");
+    assert_int_equal(scn_image_write(p, &img, &err), 0);
+    assert_int_equal(scn_image_probe(p, &w, &h, &err), 0);
+    assert_int_equal(w, 4);
+    assert_int_equal(h, 4);
+    assert_false(scn_image_module_loaded());
+    assert_int_equal(unlink(p), 0);
     scn_image_set_module_dir(NULL); /* back to SCENE_MODULE_DIR */
     scn_image_free(&img);
 }
@@ -246,13 +256,14 @@ static void test_png_roundtrip_8bit(void **state)
     make_pattern8(&img, 37, 23);
     pathf(p, sizeof p, "rt.png");
     assert_int_equal(scn_image_write(p, &img, &err), 0);
-    assert_true(scn_image_module_loaded());
 
     uint8_t head[8];
     assert_int_equal(read_bytes(p, head, 8), 8);
     assert_memory_equal(head, "\x89PNG\r\n\x1a\n", 8);
 
+    /* Written by libpng, read back by OpenImageIO: the same bytes. */
     assert_int_equal(scn_image_read(p, false, 0, &back, &err), 0);
+    assert_true(scn_image_module_loaded());
     assert_int_equal(back.width, 37);
     assert_int_equal(back.height, 23);
     assert_false(back.is_float);
