@@ -148,8 +148,9 @@ int scn_file_replace(const char *path, const void *bytes, size_t size, struct sc
     return scn_file_replace_parts(path, &bytes, &size, 1, err);
 }
 
-int scn_file_replace_parts(const char *path, const void *const *parts, const size_t *sizes,
-                           int count, struct scn_error *err)
+/* durable: fsync the file before the rename and the folder after it. */
+static int replace_parts(const char *path, const void *const *parts, const size_t *sizes,
+                         int count, bool durable, struct scn_error *err)
 {
     if (scn_file_check_target(path, err) != 0)
         return -1;
@@ -184,7 +185,7 @@ int scn_file_replace_parts(const char *path, const void *const *parts, const siz
         }
     /* A delayed write error (EIO, ENOSPC on a network or thin file system)
      * shows only at fsync or close. */
-    if (fsync(fd) != 0 && errno != EINVAL) {
+    if (durable && fsync(fd) != 0 && errno != EINVAL) {
         int e = errno;
         close(fd);
         return fail_removing(path, "cannot write", e, err);
@@ -198,8 +199,20 @@ int scn_file_replace_parts(const char *path, const void *const *parts, const siz
         return fail_removing(path, "cannot move the written file into place", e, err);
     }
     pending_tmp_set = 0;
-    if (sync_folder(dir) != 0)
+    if (durable && sync_folder(dir) != 0)
         return scn_fail(err, "%s: written, but the folder %s could not be synced: %s", path,
                         dir, strerror(errno));
     return 0;
+}
+
+int scn_file_replace_parts(const char *path, const void *const *parts, const size_t *sizes,
+                           int count, struct scn_error *err)
+{
+    return replace_parts(path, parts, sizes, count, true, err);
+}
+
+int scn_file_replace_parts_unsynced(const char *path, const void *const *parts,
+                                    const size_t *sizes, int count, struct scn_error *err)
+{
+    return replace_parts(path, parts, sizes, count, false, err);
 }

@@ -29,6 +29,13 @@ int scn_file_replace(const char *path, const void *bytes, size_t size, struct sc
 int scn_file_replace_parts(const char *path, const void *const *parts, const size_t *sizes,
                            int count, struct scn_error *err);
 
+/* The same without the fsync of the file and its folder, for a file whose
+ * every reader checks its content (the texture cache, texcache.h): the
+ * syncs cost a cold render about 0.1 s for an 11 MB entry, and what a crash
+ * may leave under the name (nothing, or a part) fails that check. */
+int scn_file_replace_parts_unsynced(const char *path, const void *const *parts,
+                                    const size_t *sizes, int count, struct scn_error *err);
+
 void scn_file_install_signal_cleanup(void);
 
 #endif /* SCN_FILE_WRITE_H */

@@ -12,6 +12,10 @@
 
 #include "image_module.h"
 
+// Float to 8-bit as image.h promises, done here rather than by OpenImageIO
+// so the bytes of a written file do not depend on its conversion rules.
+#include "float_u8.h"
+
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/filesystem.h>
@@ -75,18 +79,6 @@ std::string global_error(void)
 {
     std::string e = OIIO::geterror();
     return e.empty() ? std::string("unknown OpenImageIO error") : e;
-}
-
-// Float to 8-bit as image.h promises: clamp to [0,1], round half up, NaN
-// to 0. Done here rather than by OpenImageIO so the bytes of a written PNG
-// do not depend on its conversion rules.
-inline uint8_t to_u8(float v)
-{
-    if (!(v > 0.0f))
-        return 0;
-    if (v >= 1.0f)
-        return 255;
-    return (uint8_t)(v * 255.0f + 0.5f);
 }
 
 size_t pixel_count(const struct scn_image *img)
@@ -239,7 +231,7 @@ int encode_impl(const char *format_name, const struct scn_image *img, void **byt
     if (img->is_float && !exr) {
         std::vector<uint8_t> px(4 * pixel_count(img));
         for (size_t i = 0; i < px.size(); i++)
-            px[i] = to_u8(img->pixelsf[i]);
+            px[i] = scn_float_to_u8(img->pixelsf[i]);
         ok = out->write_image(TypeDesc::UINT8, px.data(), 4);
     } else if (img->is_float) {
         ok = out->write_image(TypeDesc::FLOAT, img->pixelsf, 4 * sizeof(float));
@@ -319,7 +311,7 @@ int difference_impl(const struct scn_image *a, const struct scn_image *b, double
         memcpy(out->pixelsf, p, n * sizeof(float));
     else
         for (size_t i = 0; i < n; i++)
-            out->pixels8[i] = to_u8(p[i]);
+            out->pixels8[i] = scn_float_to_u8(p[i]);
     return 0;
 }
 

@@ -1,6 +1,8 @@
 /* png_encode.c -- PNG encoding through libpng (see png_encode.h). */
 #include "png_encode.h"
 
+#include "float_u8.h"
+
 #include <png.h>
 #include <setjmp.h>
 #include <stdint.h>
@@ -58,16 +60,6 @@ static void on_warning(png_structp png, png_const_charp message)
     (void)message; /* a warning leaves a valid file: nothing to say */
 }
 
-/* Float to 8-bit as image.h promises (the same rule as image_oiio.cc). */
-static uint8_t to_u8(float v)
-{
-    if (!(v > 0.0f))
-        return 0;
-    if (v >= 1.0f)
-        return 255;
-    return (uint8_t)(v * 255.0f + 0.5f);
-}
-
 int scn_png_encode(const struct scn_image *img, void **bytes, size_t *size,
                    struct scn_error *err)
 {
@@ -98,7 +90,7 @@ int scn_png_encode(const struct scn_image *img, void **bytes, size_t *size,
         if (!converted)
             png_error(png, "out of memory");
         for (size_t i = 0; i < row * (size_t)img->height; i++)
-            converted[i] = to_u8(img->pixelsf[i]);
+            converted[i] = scn_float_to_u8(img->pixelsf[i]);
         pixels = converted;
     }
     rows = malloc(sizeof *rows * (size_t)img->height);

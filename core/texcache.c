@@ -204,7 +204,7 @@ static bool write_entry(const char *dir, const char *entry, uint64_t source_size
     }
     hd.payload_hash = scn_hash64_end(&h);
     struct scn_error ignored;
-    return scn_file_replace_parts(entry, parts, sizes, mips->count + 2, &ignored) == 0;
+    return scn_file_replace_parts_unsynced(entry, parts, sizes, mips->count + 2, &ignored) == 0;
 }
 
 int scn_texcache_read(const char *path, int max_side, struct scn_image *img,

@@ -19,7 +19,8 @@
  *   and file size are what they must be and the hash of its pixels matches
  *   the one stored with them; anything else is a miss, and the file is
  *   decoded (with every message a decode gives) and the entry rewritten.
- * - Written atomically (file_write.h); a failed write (read-only or full
+ * - Written atomically but not synced (file_write.h: a crash may leave a
+ *   part, which the check refuses); a failed write (read-only or full
  *   disk) costs nothing but the next read's decode.
  * Only 8-bit reads are kept (what textures and environments read).
  */
