@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <zlib.h>
 
 /* The encoded file grows in one buffer, doubled as needed. */
 struct png_buffer {
@@ -100,9 +101,13 @@ int scn_png_encode(const struct scn_image *img, void **bytes, size_t *size,
         rows[y] = (png_bytep)(uintptr_t)(pixels + row * (size_t)y);
     png_set_write_fn(png, &buffer, buffer_write, buffer_flush);
     /* One row filter (Up) instead of libpng's default of trying all five on
-     * every row: about 0.7x the encode time of an 800x600 render for files
-     * 2% larger (docs/tradeoffs.md); zlib keeps its default level, 6. */
+     * every row, and zlib's run-length strategy instead of its level-6
+     * search: renders are mostly runs of equal bytes after the Up filter.
+     * The encode of an 800x600 render took a third of a cached render's
+     * CPU; this makes it 4 to 6 times faster for files 10% (earth) to 25%
+     * (pool) larger than OpenImageIO wrote (docs/tradeoffs.md, "Start-up"). */
     png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+    png_set_compression_strategy(png, Z_RLE);
     png_set_IHDR(png, info, (png_uint_32)img->width, (png_uint_32)img->height, 8,
                  PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
