@@ -16,6 +16,7 @@ int scn_cmd_compare(int argc, char **argv);
 int scn_cmd_bench(int argc, char **argv);
 int scn_cmd_reference(int argc, char **argv);
 int scn_cmd_quality(int argc, char **argv);
+int scn_cmd_format(int argc, char **argv);
 
 /* The options every scene-taking command understands. parse_common
  * consumes argv[*i] (and its value) when it is one of them: returns 1 when

@@ -1,5 +1,5 @@
 /* main.c -- the `scene` command line: dispatch to render, view, check,
- * effects, compare, bench, reference and quality, each with its own --help. */
+ * effects, compare, bench, reference, quality and format, each with its own --help. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,6 +20,7 @@ static void usage(FILE *out)
           "  bench SCENE            time frames; --sweep for the speed/accuracy table\n"
           "  reference SCENE -o F   the CPU reference image (double precision, no GL)\n"
           "  quality                the quality knobs, their presets and docs (Markdown)\n"
+          "  format                 the scene file format, every key (Markdown)\n"
           "\n"
           "`scene COMMAND --help` describes each command's options.\n",
           out);
@@ -46,6 +47,7 @@ int main(int argc, char **argv)
         {"render", scn_cmd_render},   {"view", scn_cmd_view},       {"check", scn_cmd_check},
         {"effects", scn_cmd_effects}, {"compare", scn_cmd_compare}, {"bench", scn_cmd_bench},
         {"reference", scn_cmd_reference}, {"quality", scn_cmd_quality},
+        {"format", scn_cmd_format},
     };
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (strcmp(cmd, commands[i].name) == 0)

@@ -29,6 +29,7 @@
 #include "plugin.h"
 #include "quality.h"
 #include "scene.h"
+#include "scene_schema.h"
 
 /* Pixels: images in memory and on disk, generated textures, the assets. */
 #include "assets.h"

@@ -17,6 +17,7 @@
 #include "quality.h"
 #include "scene_check.h"
 #include "scene_doc.h"
+#include "scene_schema.h"
 #include "vec3.h"
 
 /* ------------------------------------------------------------------ free */
@@ -77,16 +78,12 @@ void scn_scene_free(struct scene *s)
 static int check_camera(const struct scn_check *c, const struct scn_doc_node *n,
                         struct scn_camera *cam)
 {
-    static const char *const keys[] = {"position", "look_at", "up", "orientation",
-                                       "fov", "near", "far", NULL};
+    const struct scn_section *S = &scn_schema_camera;
     const char *path = "camera";
-    if (scn_chk_keys(c, n, path, keys) != 0)
+    if (scn_chk_section_keys(c, n, path, S) != 0)
         return -1;
-    *cam = (struct scn_camera){
-        .up = {0, 1, 0}, .fov_degrees = 60, .near_plane = 0.1, .far_plane = 100};
-
-    const struct scn_doc_node *v = scn_chk_required(c, n, path, "position");
-    if (!v || scn_chk_vec(c, v, "camera.position", 3, cam->position) != 0)
+    *cam = (struct scn_camera){0};
+    if (scn_chk_key(c, n, path, S, "position", cam->position) < 0)
         return -1;
 
     const struct scn_doc_node *look = scn_doc_get(n, "look_at");
@@ -99,10 +96,13 @@ static int check_camera(const struct scn_check *c, const struct scn_doc_node *n,
         return scn_chk_fail(c, up, true, "camera.up",
                             "not used with 'orientation' (the quaternion gives the up "
                             "direction)");
+    /* look_at and up keep their defaults with an orientation too. */
+    if (scn_chk_key(c, n, path, S, "look_at", cam->look_at) < 0 ||
+        scn_chk_key(c, n, path, S, "up", cam->up) < 0 ||
+        scn_chk_key(c, n, path, S, "orientation", cam->orientation) < 0)
+        return -1;
     if (orient) {
         double *q = cam->orientation;
-        if (scn_chk_vec(c, orient, "camera.orientation", 4, q) != 0)
-            return -1;
         double len = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
         /* Written with 5 or 6 digits, a unit quaternion is unit to ~1e-5;
          * anything further off is a mistake, not rounding. */
@@ -114,10 +114,6 @@ static int check_camera(const struct scn_check *c, const struct scn_doc_node *n,
             q[i] /= len;
         cam->has_orientation = true;
     } else {
-        if (look && scn_chk_vec(c, look, "camera.look_at", 3, cam->look_at) != 0)
-            return -1;
-        if (up && scn_chk_vec(c, up, "camera.up", 3, cam->up) != 0)
-            return -1;
         double d[3] = {cam->look_at[0] - cam->position[0], cam->look_at[1] - cam->position[1],
                        cam->look_at[2] - cam->position[2]};
         double dl = sqrt(scn_dot3(d, d)), ul = sqrt(scn_dot3(cam->up, cam->up));
@@ -134,24 +130,11 @@ static int check_camera(const struct scn_check *c, const struct scn_doc_node *n,
                                 "up is parallel to the view direction");
     }
 
-    if ((v = scn_doc_get(n, "fov")) != NULL) {
-        if (scn_chk_number(c, v, "camera.fov", &cam->fov_degrees) != 0)
-            return -1;
-        if (!(cam->fov_degrees >= SCN_MIN_FOV_DEGREES && cam->fov_degrees < 180))
-            return scn_chk_fail(c, v, false, "camera.fov",
-                                "must be in [%g, 180) degrees, got %s", SCN_MIN_FOV_DEGREES,
-                                v->text);
-    }
-    const struct scn_doc_node *nearn = scn_doc_get(n, "near"), *farn = scn_doc_get(n, "far");
-    if (nearn) {
-        if (scn_chk_number(c, nearn, "camera.near", &cam->near_plane) != 0)
-            return -1;
-        if (!(cam->near_plane > 0))
-            return scn_chk_fail(c, nearn, false, "camera.near", "must be > 0, got %s",
-                                nearn->text);
-    }
-    if (farn && scn_chk_number(c, farn, "camera.far", &cam->far_plane) != 0)
+    if (scn_chk_key(c, n, path, S, "fov", &cam->fov_degrees) < 0 ||
+        scn_chk_key(c, n, path, S, "near", &cam->near_plane) < 0 ||
+        scn_chk_key(c, n, path, S, "far", &cam->far_plane) < 0)
         return -1;
+    const struct scn_doc_node *nearn = scn_doc_get(n, "near"), *farn = scn_doc_get(n, "far");
     if (!(cam->far_plane > cam->near_plane)) {
         if (farn)
             return scn_chk_fail(c, farn, false, "camera.far", "must be > near (%g), got %s",
@@ -172,15 +155,10 @@ static int check_camera(const struct scn_check *c, const struct scn_doc_node *n,
 static int check_image(const struct scn_check *c, const struct scn_doc_node *n,
                        struct scene *s)
 {
-    static const char *const keys[] = {"width", "height", NULL};
-    if (scn_chk_keys(c, n, "image", keys) != 0)
-        return -1;
-    const struct scn_doc_node *v;
-    if ((v = scn_doc_get(n, "width")) &&
-        scn_chk_int(c, v, "image.width", 1, SCN_MAX_IMAGE_SIDE, &s->width) != 0)
-        return -1;
-    if ((v = scn_doc_get(n, "height")) &&
-        scn_chk_int(c, v, "image.height", 1, SCN_MAX_IMAGE_SIDE, &s->height) != 0)
+    const struct scn_section *S = &scn_schema_image;
+    if (scn_chk_section_keys(c, n, "image", S) != 0 ||
+        scn_chk_key(c, n, "image", S, "width", &s->width) < 0 ||
+        scn_chk_key(c, n, "image", S, "height", &s->height) < 0)
         return -1;
     return 0;
 }
@@ -188,7 +166,7 @@ static int check_image(const struct scn_check *c, const struct scn_doc_node *n,
 static int check_lights(const struct scn_check *c, const struct scn_doc_node *n,
                         struct scene *s)
 {
-    static const char *const keys[] = {"position", "color", NULL};
+    const struct scn_section *S = &scn_schema_light;
     if (n->type != SCN_DOC_SEQ)
         return scn_chk_fail(c, n, false, "lights", "expected an array of lights, got %s",
                             scn_doc_kind_name(scn_doc_kind(n)));
@@ -202,18 +180,12 @@ static int check_lights(const struct scn_check *c, const struct scn_doc_node *n,
         return scn_chk_fail(c, n, false, "lights", "out of memory");
     int i = 0;
     for (const struct scn_doc_node *l = n->first; l; l = l->next, i++) {
-        char path[SCN_CHECK_PATH_SIZE], sub[SCN_CHECK_PATH_SIZE];
+        char path[SCN_CHECK_PATH_SIZE];
         scn_chk_path_index(path, "lights", i);
         struct scn_light *light = &s->lights[i];
-        light->color[0] = light->color[1] = light->color[2] = 1;
-        if (scn_chk_keys(c, l, path, keys) != 0)
-            return -1;
-        const struct scn_doc_node *v = scn_chk_required(c, l, path, "position");
-        scn_chk_path_key(sub, path, "position");
-        if (!v || scn_chk_vec(c, v, sub, 3, light->position) != 0)
-            return -1;
-        scn_chk_path_key(sub, path, "color");
-        if ((v = scn_doc_get(l, "color")) && scn_chk_color(c, v, sub, light->color) != 0)
+        if (scn_chk_section_keys(c, l, path, S) != 0 ||
+            scn_chk_key(c, l, path, S, "position", light->position) < 0 ||
+            scn_chk_key(c, l, path, S, "color", light->color) < 0)
             return -1;
         s->light_count = i + 1;
     }
@@ -237,7 +209,7 @@ static int check_background(const struct scn_check *c, const struct scn_doc_node
         if (scn_chk_keys(c, n, path, keys) != 0)
             return -1;
         bg->type = SCN_BACKGROUND_COLOR;
-        return scn_chk_color(c, scn_doc_get(n, "color"), "background.color", bg->color);
+        return scn_chk_key(c, n, path, &scn_schema_background, "color", bg->color) < 0 ? -1 : 0;
     }
     return scn_chk_fail(c, n, false, path,
                         "expected a colour [r, g, b], {\"color\": [r, g, b]} or "
@@ -261,32 +233,26 @@ void scn_water_cells(const struct scn_quality *q, const struct scn_object *o, in
 static int check_scene(const struct scn_check *c, const struct scn_doc_node *root,
                        struct scene *s)
 {
-    static const char *const keys[] = {"camera",       "image",     "ambient", "ior",
-                                       "time",         "background", "lights", "textures",
-                                       "environments", "materials", "objects", "quality",
-                                       NULL};
+    const struct scn_section *S = &scn_schema_top;
     if (root->type != SCN_DOC_MAP)
         return scn_chk_fail(c, root, false, "",
                             "the top level must be a mapping of sections, got %s",
                             scn_doc_kind_name(scn_doc_kind(root)));
-    if (scn_chk_keys(c, root, "", keys) != 0)
+    if (scn_chk_section_keys(c, root, "", S) != 0)
         return -1;
 
-    s->width = 800;
-    s->height = 600;
-    s->ambient[0] = s->ambient[1] = s->ambient[2] = 0.2;
-    s->ior = 1;
-
-    const struct scn_doc_node *v = scn_chk_required(c, root, "", "camera");
-    if (!v || check_camera(c, v, &s->camera) != 0)
+    s->width = (int)scn_schema_key(&scn_schema_image, "width")->dflt[0];
+    s->height = (int)scn_schema_key(&scn_schema_image, "height")->dflt[0];
+    if (scn_chk_key(c, root, "", S, "camera", NULL) < 0)
+        return -1;
+    const struct scn_doc_node *v = scn_doc_get(root, "camera");
+    if (check_camera(c, v, &s->camera) != 0)
         return -1;
     if ((v = scn_doc_get(root, "image")) && check_image(c, v, s) != 0)
         return -1;
-    if ((v = scn_doc_get(root, "ambient")) && scn_chk_color(c, v, "ambient", s->ambient) != 0)
-        return -1;
-    if ((v = scn_doc_get(root, "ior")) && scn_chk_positive(c, v, "ior", &s->ior) != 0)
-        return -1;
-    if ((v = scn_doc_get(root, "time")) && scn_chk_number(c, v, "time", &s->time) != 0)
+    if (scn_chk_key(c, root, "", S, "ambient", s->ambient) < 0 ||
+        scn_chk_key(c, root, "", S, "ior", &s->ior) < 0 ||
+        scn_chk_key(c, root, "", S, "time", &s->time) < 0)
         return -1;
     if ((v = scn_doc_get(root, "background")) && check_background(c, v, &s->background) != 0)
         return -1;

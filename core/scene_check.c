@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "suggest.h"
+
 struct scn_pos scn_chk_pos(const struct scn_doc_node *n)
 {
     /* A value from --set has no place in the file: it keeps which --set. */
@@ -82,9 +84,11 @@ int scn_chk_keys(const struct scn_check *c, const struct scn_doc_node *n, const 
             for (int j = 0; allowed[j] && used < sizeof list; j++)
                 used += (size_t)snprintf(list + used, sizeof list - used, "%s%s",
                                          j ? ", " : "", allowed[j]);
-            char sub[SCN_CHECK_PATH_SIZE];
+            char sub[SCN_CHECK_PATH_SIZE], hint[SCN_CHECK_PATH_SIZE];
             scn_chk_path_key(sub, path, k->key);
-            return scn_chk_fail(c, k, true, sub, "unknown key (expected one of: %s)", list);
+            scn_suggest_text(scn_suggest_list(k->key, allowed), hint, sizeof hint);
+            return scn_chk_fail(c, k, true, sub, "unknown key (%sexpected one of: %s)", hint,
+                                list);
         }
         if (i < 32 && (seen & (UINT32_C(1) << i)))
             return scn_chk_fail(c, k, true, path, "duplicate key '%s'", k->key);
@@ -220,6 +224,10 @@ int scn_chk_enum(const struct scn_check *c, const struct scn_doc_node *n, const 
     for (int j = 0; names[j] && used < sizeof list; j++)
         used += (size_t)snprintf(list + used, sizeof list - used, "%s%s", j ? ", " : "",
                                  names[j]);
+    const char *near = scn_suggest_list(s, names);
+    if (near)
+        return scn_chk_fail(c, n, false, path, "must be one of: %s; got '%s' (did you mean "
+                            "'%s'?)", list, s, near);
     return scn_chk_fail(c, n, false, path, "must be one of: %s; got '%s'", list, s);
 }
 
@@ -340,4 +348,158 @@ void scn_chk_names_free(struct scn_chk_names *names)
     free(names->entries);
     names->entries = NULL;
     names->count = 0;
+}
+
+int scn_chk_unknown_name(const struct scn_check *c, const struct scn_doc_node *n,
+                         const char *path, const char *what, const char *name,
+                         const struct scn_chk_names *known)
+{
+    const char *near = NULL;
+    const char **list = known->count > 0 ? malloc((size_t)known->count * sizeof *list) : NULL;
+    if (list) {
+        for (int i = 0; i < known->count; i++)
+            list[i] = known->entries[i].name;
+        /* sorted by name: of equally close names, the first alphabetically */
+        near = scn_suggest(name, list, known->count);
+    }
+    free(list);
+    if (near)
+        return scn_chk_fail(c, n, false, path, "no %s named '%s' (did you mean '%s'?)", what,
+                            name, near);
+    return scn_chk_fail(c, n, false, path, "no %s named '%s'", what, name);
+}
+
+/* ------------------------------------------------------ the tables' keys */
+
+int scn_chk_section_keys(const struct scn_check *c, const struct scn_doc_node *n,
+                         const char *path, const struct scn_section *section)
+{
+    const char *keys[33];
+    int count = 0;
+    const struct scn_section *both[2] = {section->common, section};
+    for (int b = 0; b < 2; b++)
+        for (int i = 0; both[b] && i < both[b]->key_count && count < 32; i++)
+            keys[count++] = both[b]->keys[i].name;
+    keys[count] = NULL;
+    return scn_chk_keys(c, n, path, keys);
+}
+
+const char *const *scn_chk_key_names(const struct scn_key *k, const char **names, int max)
+{
+    if (!k->object_types)
+        return k->names;
+    int count = 0;
+    for (int i = 0; i < scn_schema_object_type_count && count < max - 1; i++)
+        names[count++] = scn_schema_object_types[i].name;
+    names[count] = NULL;
+    return names;
+}
+
+/* A number within the key's range, each range with its message. */
+static int check_range(const struct scn_check *c, const struct scn_doc_node *n,
+                       const char *path, const struct scn_key *k, double v)
+{
+    const char *sp = k->unit ? " " : "", *unit = k->unit ? k->unit : "";
+    switch (k->range) {
+    case SCN_RANGE_ANY:
+        return 0;
+    case SCN_RANGE_POSITIVE:
+        if (!(v > 0))
+            return scn_chk_fail(c, n, false, path, "must be > 0, got %s", n->text);
+        if (k->min > 0 && v < k->min)
+            return scn_chk_fail(c, n, false, path, "must be at least %g, got %s", k->min,
+                                n->text);
+        return 0;
+    case SCN_RANGE_NONNEGATIVE:
+        if (!(v >= 0))
+            return scn_chk_fail(c, n, false, path, "must be >= 0, got %s", n->text);
+        return 0;
+    case SCN_RANGE_CLOSED:
+        if (!(v >= k->min && v <= k->max))
+            return scn_chk_fail(c, n, false, path, "must be in [%g, %g]%s%s, got %s", k->min,
+                                k->max, sp, unit, n->text);
+        return 0;
+    case SCN_RANGE_HALF_OPEN:
+        if (!(v >= k->min && v < k->max))
+            return scn_chk_fail(c, n, false, path, "must be in [%g, %g)%s%s, got %s", k->min,
+                                k->max, sp, unit, n->text);
+        return 0;
+    }
+    return 0;
+}
+
+static void write_default(const struct scn_key *k, void *out)
+{
+    if (!k->has_default)
+        return;
+    switch (k->type) {
+    case SCN_KEY_NUMBER:
+        *(double *)out = k->dflt[0];
+        break;
+    case SCN_KEY_INT:
+        *(int *)out = (int)k->dflt[0];
+        break;
+    case SCN_KEY_BOOL:
+        *(bool *)out = k->dflt[0] != 0;
+        break;
+    case SCN_KEY_VEC:
+    case SCN_KEY_COLOR:
+        memcpy(out, k->dflt, (size_t)(k->type == SCN_KEY_COLOR ? 3 : k->dim) * sizeof(double));
+        break;
+    default:
+        break;
+    }
+}
+
+int scn_chk_key(const struct scn_check *c, const struct scn_doc_node *map, const char *path,
+                const struct scn_section *section, const char *key, void *out)
+{
+    const struct scn_key *k = scn_schema_key(section, key);
+    if (!k) /* a key the code reads that its table lacks: the table is wrong */
+        return scn_chk_fail(c, map, false, path, "internal error: '%s' is not in the "
+                            "table of %s", key, section->name);
+    const struct scn_doc_node *v = scn_doc_get(map, key);
+    if (!v) {
+        if (k->required)
+            return scn_chk_required(c, map, path, key) ? 0 : -1;
+        write_default(k, out);
+        return 0;
+    }
+    char sub[SCN_CHECK_PATH_SIZE];
+    scn_chk_path_key(sub, path, key);
+    int rc = 0;
+    switch (k->type) {
+    case SCN_KEY_NUMBER:
+        rc = scn_chk_number(c, v, sub, out);
+        if (rc == 0)
+            rc = check_range(c, v, sub, k, *(double *)out);
+        break;
+    case SCN_KEY_INT:
+        rc = scn_chk_int(c, v, sub, (int)k->min, (int)k->max, out);
+        break;
+    case SCN_KEY_BOOL:
+        rc = scn_chk_bool(c, v, sub, out);
+        break;
+    case SCN_KEY_VEC:
+        rc = scn_chk_vec(c, v, sub, k->dim, out);
+        break;
+    case SCN_KEY_COLOR:
+        rc = scn_chk_color(c, v, sub, out);
+        break;
+    case SCN_KEY_STRING:
+        rc = scn_chk_string(c, v, sub, k->max > 0 ? (size_t)k->max : SCN_CHECK_MAX_PATH, out);
+        break;
+    case SCN_KEY_NAME:
+        rc = scn_chk_string(c, v, sub, SCN_CHECK_MAX_NAME, out);
+        break;
+    case SCN_KEY_ENUM: {
+        const char *names[SCN_SCHEMA_MAX_OBJECT_TYPES + 1];
+        rc = scn_chk_enum(c, v, sub, scn_chk_key_names(k, names, SCN_SCHEMA_MAX_OBJECT_TYPES + 1),
+                          out);
+        break;
+    }
+    case SCN_KEY_OTHER:
+        break;
+    }
+    return rc != 0 ? -1 : 1;
 }

@@ -15,6 +15,7 @@
 #include "error.h"
 #include "scene.h"
 #include "scene_doc.h"
+#include "scene_schema.h"
 
 /* Longest key path kept for messages ("objects[12].waves[3].origin"). */
 #define SCN_CHECK_PATH_SIZE 256
@@ -47,9 +48,27 @@ int scn_chk_fail(const struct scn_check *c, const struct scn_doc_node *n, bool a
     __attribute__((format(printf, 5, 6)));
 
 /* n must be a mapping whose keys are all in `allowed` (NULL-terminated, at
- * most 32), none repeated. */
+ * most 32), none repeated. An unknown key close to an allowed one gets "did
+ * you mean" (suggest.h). */
 int scn_chk_keys(const struct scn_check *c, const struct scn_doc_node *n, const char *path,
                  const char *const *allowed);
+/* The same with the keys of a section's table (its common keys first). */
+int scn_chk_section_keys(const struct scn_check *c, const struct scn_doc_node *n,
+                         const char *path, const struct scn_section *section);
+
+/* The key `key` of `section`'s table read from the mapping map (path is the
+ * mapping's) as the table says: its type, its range, whether required.
+ * *out takes the value (double for a number, int for an integer or a name's
+ * index among names, bool, double[dim] for a vector or colour, const char *
+ * for a string or a name); an absent key writes the table's default, if it
+ * has one. Returns 1 when the key is there, 0 when it is not, -1 (message
+ * written) when it is wrong or required and missing. SCN_KEY_OTHER keys are
+ * only looked up (their section's code reads them). */
+int scn_chk_key(const struct scn_check *c, const struct scn_doc_node *map, const char *path,
+                const struct scn_section *section, const char *key, void *out);
+/* The names a key of type SCN_KEY_ENUM takes, NULL-terminated, into
+ * names[max]: its own, or the object types'. */
+const char *const *scn_chk_key_names(const struct scn_key *k, const char **names, int max);
 /* The value of a key that must be there: NULL and the message "path:
  * missing required key 'key'" at the mapping when it is not. */
 const struct scn_doc_node *scn_chk_required(const struct scn_check *c,
@@ -111,6 +130,11 @@ int scn_chk_names_build(struct scn_chk_names *out, const char *const *names, int
 /* The index of name, or -1. */
 int scn_chk_names_find(const struct scn_chk_names *names, const char *name);
 void scn_chk_names_free(struct scn_chk_names *names);
+/* "no WHAT named 'NAME'", with "(did you mean 'X'?)" when one of the known
+ * names is close. Always returns -1. */
+int scn_chk_unknown_name(const struct scn_check *c, const struct scn_doc_node *n,
+                         const char *path, const char *what, const char *name,
+                         const struct scn_chk_names *known);
 
 /* scene_materials.c: the named sections, each into its scene arrays; the
  * names of textures and materials come back sorted for lookups. */

@@ -194,7 +194,7 @@ static int index_names(const struct scn_check *c, const struct scn_doc_node *sec
 static int check_texture(const struct scn_check *c, const struct scn_doc_node *n,
                          const char *path, struct scn_texture *t)
 {
-    static const char *const keys[] = {"file", "generate", "width", "height", "filter", NULL};
+    const struct scn_section *S = &scn_schema_texture;
     char sub[SCN_CHECK_PATH_SIZE];
     const char *s;
     t->pos = scn_chk_pos(n);
@@ -209,7 +209,7 @@ static int check_texture(const struct scn_check *c, const struct scn_doc_node *n
         t->path = scn_chk_join_path(c, n, path, s);
         return t->path ? 0 : -1;
     }
-    if (scn_chk_keys(c, n, path, keys) != 0)
+    if (scn_chk_section_keys(c, n, path, S) != 0)
         return -1;
     const struct scn_doc_node *file = scn_doc_get(n, "file");
     const struct scn_doc_node *gen = scn_doc_get(n, "generate");
@@ -220,7 +220,7 @@ static int check_texture(const struct scn_check *c, const struct scn_doc_node *n
         return scn_chk_fail(c, n, false, path, "missing required key 'file' (or 'generate')");
     if (file) {
         scn_chk_path_key(sub, path, "file");
-        if (scn_chk_string(c, file, sub, SCN_CHECK_MAX_PATH, &s) != 0)
+        if (scn_chk_key(c, n, path, S, "file", &s) < 0)
             return -1;
         if ((v = scn_doc_get(n, "width")) || (v = scn_doc_get(n, "height"))) {
             scn_chk_path_key(sub, path, v->key);
@@ -229,26 +229,21 @@ static int check_texture(const struct scn_check *c, const struct scn_doc_node *n
         if (!(t->path = scn_chk_join_path(c, file, sub, s)))
             return -1;
     } else {
+        /* The name is checked by the generator when the texture is made
+         * (texgen.h), against the names the table lists. */
         scn_chk_path_key(sub, path, "generate");
         if (scn_chk_ident(c, gen, sub, "generator name", &s) != 0 ||
             !(t->generator = scn_chk_keep(c, gen, sub, s)))
             return -1;
-        scn_chk_path_key(sub, path, "width");
-        if ((v = scn_doc_get(n, "width")) &&
-            scn_chk_int(c, v, sub, 1, SCN_MAX_IMAGE_SIDE, &t->gen_width) != 0)
-            return -1;
-        scn_chk_path_key(sub, path, "height");
-        if ((v = scn_doc_get(n, "height")) &&
-            scn_chk_int(c, v, sub, 1, SCN_MAX_IMAGE_SIDE, &t->gen_height) != 0)
+        if (scn_chk_key(c, n, path, S, "width", &t->gen_width) < 0 ||
+            scn_chk_key(c, n, path, S, "height", &t->gen_height) < 0)
             return -1;
     }
-    scn_chk_path_key(sub, path, "filter");
-    int f;
-    if ((v = scn_doc_get(n, "filter"))) {
-        if (scn_chk_enum(c, v, sub, scn_chk_filter_names, &f) != 0)
-            return -1;
+    int f = 0, given = scn_chk_key(c, n, path, S, "filter", &f);
+    if (given < 0)
+        return -1;
+    if (given)
         t->filter = (enum scn_filter)(SCN_FILTER_NEAREST + f);
-    }
     return 0;
 }
 
@@ -286,21 +281,10 @@ int scn_scene_check_textures(const struct scn_check *c, const struct scn_doc_nod
 static int check_spheremap_axes(const struct scn_check *c, const struct scn_doc_node *n,
                                 const char *path, struct scn_environment *e)
 {
-    static const char *const keys[] = {"center", "up", NULL};
-    char sub[SCN_CHECK_PATH_SIZE];
-    if (scn_chk_keys(c, n, path, keys) != 0)
-        return -1;
-    const struct scn_doc_node *center = scn_chk_required(c, n, path, "center");
-    if (!center)
-        return -1;
-    scn_chk_path_key(sub, path, "center");
-    if (scn_chk_vec(c, center, sub, 3, e->spheremap_center) != 0)
-        return -1;
-    const struct scn_doc_node *up = scn_chk_required(c, n, path, "up");
-    if (!up)
-        return -1;
-    scn_chk_path_key(sub, path, "up");
-    if (scn_chk_vec(c, up, sub, 3, e->spheremap_up) != 0)
+    const struct scn_section *S = &scn_schema_spheremap_axes;
+    if (scn_chk_section_keys(c, n, path, S) != 0 ||
+        scn_chk_key(c, n, path, S, "center", e->spheremap_center) < 0 ||
+        scn_chk_key(c, n, path, S, "up", e->spheremap_up) < 0)
         return -1;
     double frame[9];
     if (scn_spheremap_frame_from_axes(e->spheremap_center, e->spheremap_up, frame) != 0)
@@ -314,22 +298,24 @@ static int check_spheremap_axes(const struct scn_check *c, const struct scn_doc_
 static int check_environment(const struct scn_check *c, const struct scn_doc_node *n,
                              const char *path, struct scn_environment *e)
 {
-    static const char *const keys[] = {"spheremap", "cubemap", "generate", "size",
-                                       "spheremap_axes", NULL};
+    const struct scn_section *S = &scn_schema_environment;
     char sub[SCN_CHECK_PATH_SIZE];
     const char *s;
     const struct scn_doc_node *v;
     e->pos = scn_chk_pos(n);
-    if (scn_chk_keys(c, n, path, keys) != 0)
+    if (scn_chk_section_keys(c, n, path, S) != 0)
         return -1;
     if (!scn_doc_get(n, "spheremap") && !scn_doc_get(n, "cubemap") &&
         !scn_doc_get(n, "generate"))
         return scn_chk_fail(c, n, false, path,
                             "needs 'spheremap', 'cubemap' or 'generate'");
-    if ((v = scn_doc_get(n, "spheremap"))) {
+    int given = scn_chk_key(c, n, path, S, "spheremap", &s);
+    if (given < 0)
+        return -1;
+    if (given) {
+        v = scn_doc_get(n, "spheremap");
         scn_chk_path_key(sub, path, "spheremap");
-        if (scn_chk_string(c, v, sub, SCN_CHECK_MAX_PATH, &s) != 0 ||
-            !(e->spheremap_path = scn_chk_join_path(c, v, sub, s)))
+        if (!(e->spheremap_path = scn_chk_join_path(c, v, sub, s)))
             return -1;
     }
     if ((v = scn_doc_get(n, "cubemap"))) {
@@ -355,16 +341,19 @@ static int check_environment(const struct scn_check *c, const struct scn_doc_nod
         scn_chk_path_key(sub, path, "generate");
         if (scn_chk_ident(c, v, sub, "generator name", &s) != 0)
             return -1;
-        /* The one environment generator; any other name had been taken
-         * for it without a word. */
-        if (strcmp(s, "sky") != 0)
-            return scn_chk_fail(c, v, false, sub, "unknown generator \"%s\" (expected \"sky\")",
-                                s);
+        /* The table's generators (the one, "sky"); any other name had been
+         * taken for it without a word. */
+        const char *const *names = scn_schema_key(S, "generate")->names;
+        int g = 0;
+        while (names[g] && strcmp(s, names[g]) != 0)
+            g++;
+        if (!names[g])
+            return scn_chk_fail(c, v, false, sub, "unknown generator \"%s\" (expected \"%s\")",
+                                s, names[0]);
         if (!(e->generator = scn_chk_keep(c, v, sub, s)))
             return -1;
     }
-    scn_chk_path_key(sub, path, "size");
-    if ((v = scn_doc_get(n, "size")) && scn_chk_int(c, v, sub, 1, 8192, &e->gen_size) != 0)
+    if (scn_chk_key(c, n, path, S, "size", &e->gen_size) < 0)
         return -1;
     if ((v = scn_doc_get(n, "spheremap_axes"))) {
         scn_chk_path_key(sub, path, "spheremap_axes");
@@ -413,44 +402,25 @@ static int check_material(const struct scn_check *c, const struct scn_doc_node *
                           const char *path, const struct scn_chk_names *textures,
                           struct scn_material *m)
 {
-    static const char *const keys[] = {"ambient",   "diffuse", "specular", "shininess",
-                                       "ior",       "texture", "effect",   NULL};
+    const struct scn_section *S = &scn_schema_material;
     char sub[SCN_CHECK_PATH_SIZE];
     const struct scn_doc_node *v;
+    const char *texture;
     m->pos = scn_chk_pos(n);
     m->texture = -1;
-    for (int i = 0; i < 3; i++) {
-        m->ambient[i] = 0.2;
-        m->diffuse[i] = 0.8;
-        m->specular[i] = 0;
-    }
-    m->ior = 1;
-    if (scn_chk_keys(c, n, path, keys) != 0)
+    int given;
+    if (scn_chk_section_keys(c, n, path, S) != 0 ||
+        scn_chk_key(c, n, path, S, "ambient", m->ambient) < 0 ||
+        scn_chk_key(c, n, path, S, "diffuse", m->diffuse) < 0 ||
+        scn_chk_key(c, n, path, S, "specular", m->specular) < 0 ||
+        scn_chk_key(c, n, path, S, "shininess", &m->shininess) < 0 ||
+        scn_chk_key(c, n, path, S, "ior", &m->ior) < 0 ||
+        (given = scn_chk_key(c, n, path, S, "texture", &texture)) < 0)
         return -1;
-    static const char *const colours[] = {"ambient", "diffuse", "specular"};
-    double *dst[] = {m->ambient, m->diffuse, m->specular};
-    for (int i = 0; i < 3; i++) {
-        scn_chk_path_key(sub, path, colours[i]);
-        if ((v = scn_doc_get(n, colours[i])) && scn_chk_color(c, v, sub, dst[i]) != 0)
-            return -1;
-    }
-    scn_chk_path_key(sub, path, "shininess");
-    if ((v = scn_doc_get(n, "shininess"))) {
-        if (scn_chk_number(c, v, sub, &m->shininess) != 0)
-            return -1;
-        if (!(m->shininess >= 0 && m->shininess <= 128))
-            return scn_chk_fail(c, v, false, sub, "must be in [0, 128], got %s", v->text);
-    }
-    scn_chk_path_key(sub, path, "ior");
-    if ((v = scn_doc_get(n, "ior")) && scn_chk_positive(c, v, sub, &m->ior) != 0)
-        return -1;
-    scn_chk_path_key(sub, path, "texture");
-    if ((v = scn_doc_get(n, "texture"))) {
-        const char *s;
-        if (scn_chk_string(c, v, sub, SCN_CHECK_MAX_NAME, &s) != 0)
-            return -1;
-        if ((m->texture = scn_chk_names_find(textures, s)) < 0)
-            return scn_chk_fail(c, v, false, sub, "no texture named '%s'", s);
+    if (given && (m->texture = scn_chk_names_find(textures, texture)) < 0) {
+        scn_chk_path_key(sub, path, "texture");
+        return scn_chk_unknown_name(c, scn_doc_get(n, "texture"), sub, "texture", texture,
+                                    textures);
     }
     scn_chk_path_key(sub, path, "effect");
     if ((v = scn_doc_get(n, "effect")) && check_effect(c, v, sub, &m->effect) != 0)

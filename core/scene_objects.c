@@ -46,34 +46,14 @@ static int check_vecs(const struct scn_check *c, const struct scn_doc_node *n, c
     return 0;
 }
 
-/* A scale: three numbers, none zero (a zero would flatten the object and
- * make its normal matrix singular). */
+/* A scale read (n, NULL when absent) must have no zero component: a zero
+ * would flatten the object and make its normal matrix singular. */
 static int check_scale(const struct scn_check *c, const struct scn_doc_node *n,
-                       const char *path, double out[3])
+                       const char *path, const double scale[3])
 {
-    if (scn_chk_vec(c, n, path, 3, out) != 0)
-        return -1;
-    if (out[0] == 0 || out[1] == 0 || out[2] == 0)
+    if (n && (scale[0] == 0 || scale[1] == 0 || scale[2] == 0))
         return scn_chk_fail(c, n, false, path, "components must not be zero");
     return 0;
-}
-
-static int optional_vec(const struct scn_check *c, const struct scn_doc_node *obj,
-                        const char *path, const char *key, int dim, double *out)
-{
-    const struct scn_doc_node *v = scn_doc_get(obj, key);
-    char sub[SCN_CHECK_PATH_SIZE];
-    scn_chk_path_key(sub, path, key);
-    return v ? scn_chk_vec(c, v, sub, dim, out) : 0;
-}
-
-static int required_vec(const struct scn_check *c, const struct scn_doc_node *obj,
-                        const char *path, const char *key, int dim, double *out)
-{
-    const struct scn_doc_node *v = scn_chk_required(c, obj, path, key);
-    char sub[SCN_CHECK_PATH_SIZE];
-    scn_chk_path_key(sub, path, key);
-    return v ? scn_chk_vec(c, v, sub, dim, out) : -1;
 }
 
 static int alloc_triangles(const struct scn_check *c, const struct scn_doc_node *n,
@@ -90,35 +70,27 @@ static int alloc_triangles(const struct scn_check *c, const struct scn_doc_node 
 }
 
 static int check_sphere(const struct scn_check *c, const struct scn_doc_node *n,
-                        const char *path, struct scn_object *o)
+                        const char *path, const struct scn_section *S, struct scn_object *o)
 {
     char sub[SCN_CHECK_PATH_SIZE];
-    if (optional_vec(c, n, path, "center", 3, o->center) != 0)
+    if (scn_chk_key(c, n, path, S, "center", o->center) < 0 ||
+        scn_chk_key(c, n, path, S, "radius", &o->radius) < 0 ||
+        scn_chk_key(c, n, path, S, "scale", o->scale) < 0)
         return -1;
-    const struct scn_doc_node *v = scn_chk_required(c, n, path, "radius");
-    scn_chk_path_key(sub, path, "radius");
-    if (!v || scn_chk_number(c, v, sub, &o->radius) != 0)
-        return -1;
-    if (!(o->radius > 0))
-        return scn_chk_fail(c, v, false, sub, "must be > 0, got %s", v->text);
-    if (o->radius < SCN_MIN_SPHERE_RADIUS)
-        return scn_chk_fail(c, v, false, sub, "must be at least %g, got %s",
-                            SCN_MIN_SPHERE_RADIUS, v->text);
     scn_chk_path_key(sub, path, "scale");
-    if ((v = scn_doc_get(n, "scale")) && check_scale(c, v, sub, o->scale) != 0)
-        return -1;
-    return 0;
+    return check_scale(c, scn_doc_get(n, "scale"), sub, o->scale);
 }
 
 static int check_triangle(const struct scn_check *c, const struct scn_doc_node *n,
-                          const char *path, struct scn_object *o)
+                          const char *path, const struct scn_section *S, struct scn_object *o)
 {
     char sub[SCN_CHECK_PATH_SIZE];
-    if (alloc_triangles(c, n, path, 1, o) != 0)
+    if (alloc_triangles(c, n, path, 1, o) != 0 ||
+        scn_chk_key(c, n, path, S, "vertices", NULL) < 0)
         return -1;
-    const struct scn_doc_node *v = scn_chk_required(c, n, path, "vertices");
+    const struct scn_doc_node *v = scn_doc_get(n, "vertices");
     scn_chk_path_key(sub, path, "vertices");
-    if (!v || check_vecs(c, v, sub, 3, 3, &o->positions[0][0]) != 0)
+    if (check_vecs(c, v, sub, 3, 3, &o->positions[0][0]) != 0)
         return -1;
 
     if ((v = scn_doc_get(n, "normals"))) {
@@ -164,13 +136,13 @@ static int check_triangle(const struct scn_check *c, const struct scn_doc_node *
  * uv(c+b) = (su,0), uv(c+a) = (0,sv), uv(c+a+b) = (su,sv); one flat normal,
  * by default normalize(b x a), which is that winding's front face. */
 static int check_quad(const struct scn_check *c, const struct scn_doc_node *n,
-                      const char *path, struct scn_object *o)
+                      const char *path, const struct scn_section *S, struct scn_object *o)
 {
     char sub[SCN_CHECK_PATH_SIZE];
     double corner[3], a[3], b[3], scale[2] = {1, 1}, normal[3];
-    if (required_vec(c, n, path, "corner", 3, corner) != 0 ||
-        required_vec(c, n, path, "edge_u", 3, b) != 0 ||
-        required_vec(c, n, path, "edge_v", 3, a) != 0)
+    if (scn_chk_key(c, n, path, S, "corner", corner) < 0 ||
+        scn_chk_key(c, n, path, S, "edge_u", b) < 0 ||
+        scn_chk_key(c, n, path, S, "edge_v", a) < 0)
         return -1;
     const struct scn_doc_node *v;
     if ((v = scn_doc_get(n, "uv_scale"))) {
@@ -187,10 +159,12 @@ static int check_quad(const struct scn_check *c, const struct scn_doc_node *n,
                                 scn_doc_kind_name(scn_doc_kind(v)));
         }
     }
-    if ((v = scn_doc_get(n, "normal"))) {
+    int given = scn_chk_key(c, n, path, S, "normal", normal);
+    if (given < 0)
+        return -1;
+    if (given) {
+        v = scn_doc_get(n, "normal");
         scn_chk_path_key(sub, path, "normal");
-        if (scn_chk_vec(c, v, sub, 3, normal) != 0)
-            return -1;
         if (normalize_unless_degenerate(normal, 0) != 0)
             return scn_chk_fail(c, v, false, sub, "a normal must not be zero");
     } else {
@@ -226,46 +200,27 @@ static int check_quad(const struct scn_check *c, const struct scn_doc_node *n,
 static int check_wave(const struct scn_check *c, const struct scn_doc_node *n,
                       const char *path, struct scn_wave *w)
 {
-    static const char *const keys[] = {"origin", "falloff", "amplitude", "time_rate",
-                                       "frequency", NULL};
-    char sub[SCN_CHECK_PATH_SIZE];
-    if (scn_chk_keys(c, n, path, keys) != 0 ||
-        optional_vec(c, n, path, "origin", 2, w->origin) != 0)
+    const struct scn_section *S = &scn_schema_wave;
+    if (scn_chk_section_keys(c, n, path, S) != 0 ||
+        scn_chk_key(c, n, path, S, "origin", w->origin) < 0 ||
+        scn_chk_key(c, n, path, S, "falloff", &w->falloff) < 0 ||
+        scn_chk_key(c, n, path, S, "amplitude", &w->amplitude) < 0 ||
+        scn_chk_key(c, n, path, S, "time_rate", &w->time_rate) < 0 ||
+        scn_chk_key(c, n, path, S, "frequency", &w->frequency) < 0)
         return -1;
-    const struct scn_doc_node *v;
-    scn_chk_path_key(sub, path, "falloff");
-    if ((v = scn_doc_get(n, "falloff"))) {
-        if (scn_chk_number(c, v, sub, &w->falloff) != 0)
-            return -1;
-        if (!(w->falloff >= 0))
-            return scn_chk_fail(c, v, false, sub, "must be >= 0, got %s", v->text);
-    }
-    scn_chk_path_key(sub, path, "amplitude");
-    if (!(v = scn_chk_required(c, n, path, "amplitude")) ||
-        scn_chk_number(c, v, sub, &w->amplitude) != 0)
-        return -1;
-    scn_chk_path_key(sub, path, "time_rate");
-    if ((v = scn_doc_get(n, "time_rate")) && scn_chk_number(c, v, sub, &w->time_rate) != 0)
-        return -1;
-    scn_chk_path_key(sub, path, "frequency");
-    if (!(v = scn_chk_required(c, n, path, "frequency")) ||
-        scn_chk_number(c, v, sub, &w->frequency) != 0)
-        return -1;
-    if (!(w->frequency >= 0))
-        return scn_chk_fail(c, v, false, sub, "must be >= 0, got %s", v->text);
     return 0;
 }
 
 static int check_water(const struct scn_check *c, const struct scn_doc_node *n,
-                       const char *path, struct scn_object *o)
+                       const char *path, const struct scn_section *S, struct scn_object *o)
 {
     char sub[SCN_CHECK_PATH_SIZE];
     const struct scn_doc_node *v;
     o->resolution[0] = o->resolution[1] = 64;
-    if (optional_vec(c, n, path, "position", 3, o->position) != 0)
-        return -1;
     scn_chk_path_key(sub, path, "scale");
-    if ((v = scn_doc_get(n, "scale")) && check_scale(c, v, sub, o->scale) != 0)
+    if (scn_chk_key(c, n, path, S, "position", o->position) < 0 ||
+        scn_chk_key(c, n, path, S, "scale", o->scale) < 0 ||
+        check_scale(c, scn_doc_get(n, "scale"), sub, o->scale) != 0)
         return -1;
     scn_chk_path_key(sub, path, "resolution");
     if ((v = scn_doc_get(n, "resolution"))) {
@@ -305,61 +260,58 @@ static int check_water(const struct scn_check *c, const struct scn_doc_node *n,
     return 0;
 }
 
-enum { SPHERE = 0, TRIANGLE, QUAD, WATER };
+/* The code of each object type of scene_schema.c's table, by name: a new
+ * type is its key table there and its row here. */
+typedef int (*check_fn)(const struct scn_check *c, const struct scn_doc_node *n,
+                        const char *path, const struct scn_section *keys, struct scn_object *o);
+static const struct {
+    const char *type;
+    enum scn_object_type kind;
+    check_fn check;
+} handlers[] = {
+    {"sphere", SCN_OBJECT_SPHERE, check_sphere},
+    {"triangle", SCN_OBJECT_TRIANGLES, check_triangle},
+    {"quad", SCN_OBJECT_TRIANGLES, check_quad},
+    {"water", SCN_OBJECT_WATER, check_water},
+};
 
 static int check_object(const struct scn_check *c, const struct scn_doc_node *n,
                         const char *path, const struct scn_chk_names *materials,
                         struct scn_object *o)
 {
-    static const char *const types[] = {"sphere", "triangle", "quad", "water", NULL};
-    static const char *const keys[4][10] = {
-        [SPHERE] = {"type", "name", "material", "center", "radius", "scale", NULL},
-        [TRIANGLE] = {"type", "name", "material", "vertices", "normals", "uvs", NULL},
-        [QUAD] = {"type", "name", "material", "corner", "edge_u", "edge_v", "uv_scale",
-                  "normal", NULL},
-        [WATER] = {"type", "name", "material", "position", "scale", "resolution", "waves",
-                   NULL},
-    };
-    char sub[SCN_CHECK_PATH_SIZE];
+    const struct scn_section *common = &scn_schema_object_common;
     o->pos = scn_chk_pos(n);
     o->scale[0] = o->scale[1] = o->scale[2] = 1;
     o->material = -1;
     if (n->type != SCN_DOC_MAP)
         return scn_chk_fail(c, n, false, path, "expected a mapping, got %s",
                             scn_doc_kind_name(scn_doc_kind(n)));
-    const struct scn_doc_node *v = scn_chk_required(c, n, path, "type");
     int type;
-    scn_chk_path_key(sub, path, "type");
-    if (!v || scn_chk_enum(c, v, sub, types, &type) != 0)
+    if (scn_chk_key(c, n, path, common, "type", &type) < 0)
         return -1;
-    if (scn_chk_keys(c, n, path, keys[type]) != 0)
+    const struct scn_section *S = &scn_schema_object_types[type];
+    if (scn_chk_section_keys(c, n, path, S) != 0)
         return -1;
 
     const char *s;
-    scn_chk_path_key(sub, path, "name");
-    if ((v = scn_doc_get(n, "name")) && scn_chk_string(c, v, sub, SCN_CHECK_MAX_NAME, &s) != 0)
+    if (scn_chk_key(c, n, path, common, "name", &s) < 0 ||
+        scn_chk_key(c, n, path, common, "material", &s) < 0)
         return -1;
-    scn_chk_path_key(sub, path, "material");
-    if (!(v = scn_chk_required(c, n, path, "material")) ||
-        scn_chk_string(c, v, sub, SCN_CHECK_MAX_NAME, &s) != 0)
-        return -1;
-    if ((o->material = scn_chk_names_find(materials, s)) < 0)
-        return scn_chk_fail(c, v, false, sub, "no material named '%s'", s);
-
-    switch (type) {
-    case SPHERE:
-        o->type = SCN_OBJECT_SPHERE;
-        return check_sphere(c, n, path, o);
-    case TRIANGLE:
-        o->type = SCN_OBJECT_TRIANGLES;
-        return check_triangle(c, n, path, o);
-    case QUAD:
-        o->type = SCN_OBJECT_TRIANGLES;
-        return check_quad(c, n, path, o);
-    default:
-        o->type = SCN_OBJECT_WATER;
-        return check_water(c, n, path, o);
+    if ((o->material = scn_chk_names_find(materials, s)) < 0) {
+        char sub[SCN_CHECK_PATH_SIZE];
+        scn_chk_path_key(sub, path, "material");
+        return scn_chk_unknown_name(c, scn_doc_get(n, "material"), sub, "material", s,
+                                    materials);
     }
+
+    for (size_t i = 0; i < sizeof handlers / sizeof handlers[0]; i++)
+        if (strcmp(handlers[i].type, S->name) == 0) {
+            o->type = handlers[i].kind;
+            return handlers[i].check(c, n, path, S, o);
+        }
+    /* A type in the table without its code here. */
+    return scn_chk_fail(c, n, false, path, "internal error: no code for object type '%s'",
+                        S->name);
 }
 
 int scn_scene_check_objects(const struct scn_check *c, const struct scn_doc_node *objects,

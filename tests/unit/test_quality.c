@@ -152,7 +152,7 @@ static void test_presets_as_the_table_says(void **state)
 static void test_errors_with_place(void **state)
 {
     (void)state;
-    char expected[1024] = "x.json:1:49: quality.lightning: unknown key (expected one of: ";
+    char expected[1024] = "x.json:1:49: quality.lightning: unknown key (did you mean 'lighting'? expected one of: ";
     for (int i = 0; i < scn_quality_knob_count; i++)
         snprintf(expected + strlen(expected), sizeof expected - strlen(expected), "%s%s",
                  i ? ", " : "", scn_quality_knobs[i].name);

@@ -451,7 +451,7 @@ static void test_overrides(void **state)
                       "--set camera.fov=: missing value (expected --set key.path=value)");
     const struct scn_override unknown[] = {{"camera.fovv", "1"}};
     expect_error_with(earth_json, "earth.json", unknown, 1,
-                      "--set camera.fovv=1: camera.fovv: unknown key (expected one of: "
+                      "--set camera.fovv=1: camera.fovv: unknown key (did you mean 'fov'? expected one of: "
                       "position, look_at, up, orientation, fov, near, far)");
     const struct scn_override dots[] = {{"camera..fov", "1"}};
     expect_error_with(earth_json, "earth.json", dots, 1,
@@ -570,11 +570,11 @@ static void test_type_errors(void **state)
 static void test_unknown_and_missing_keys(void **state)
 {
     expect_error("{\"camera\": {\"position\": [0, 0, 1]}, \"cameras\": 1}", "x.json",
-                 "x.json:1:37: cameras: unknown key (expected one of: camera, image, ambient, "
+                 "x.json:1:37: cameras: unknown key (did you mean 'camera'? expected one of: camera, image, ambient, "
                  "ior, time, background, lights, textures, environments, materials, objects, "
                  "quality)");
     expect_error("{\n  \"camera\": {\"position\": [0, 0, 1],\n    \"fovv\": 60}}", "x.json",
-                 "x.json:3:5: camera.fovv: unknown key (expected one of: position, look_at, up, "
+                 "x.json:3:5: camera.fovv: unknown key (did you mean 'fov'? expected one of: position, look_at, up, "
                  "orientation, fov, near, far)");
     expect_error("{\"camera\": {\"position\": [0, 0, 1]}, \"materials\": {\"m\": {}},\n"
                  " \"objects\": [{\"type\": \"sphere\", \"radius\": 1, \"material\": \"m\", "

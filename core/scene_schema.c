@@ -1,0 +1,347 @@
+/* scene_schema.c -- the tables of the scene format (scene_schema.h): one
+ * per section, in the order the validator reads the keys (and so the order
+ * of "expected one of" in its messages). */
+#include "scene_schema.h"
+
+#include <string.h>
+
+#include "scene.h"
+#include "scene_check.h"
+#include "texgen.h"
+
+#define COUNT(a) ((int)(sizeof(a) / sizeof((a)[0])))
+#define SECTION_KEYS(k) .keys = (k), .key_count = COUNT(k)
+#define DFLT(...) .has_default = true, .dflt = {__VA_ARGS__}
+
+/* ------------------------------------------------------------ top level */
+
+static const struct scn_key top_keys[] = {
+    {.name = "camera", .type = SCN_KEY_OTHER, .required = true, .shape = "a mapping",
+     .doc = "where the scene is seen from (section camera)"},
+    {.name = "image", .type = SCN_KEY_OTHER, .shape = "a mapping",
+     .default_text = "800 x 600", .doc = "the image size (section image; --size overrides it)"},
+    {.name = "ambient", .type = SCN_KEY_COLOR, DFLT(0.2, 0.2, 0.2),
+     .doc = "the scene's ambient light, multiplied by each material's ambient"},
+    {.name = "ior", .type = SCN_KEY_NUMBER, .range = SCN_RANGE_POSITIVE, DFLT(1),
+     .doc = "the refraction index of the space between objects (air)"},
+    {.name = "time", .type = SCN_KEY_NUMBER, DFLT(0),
+     .doc = "seconds; animates the water's waves (--time overrides it)"},
+    {.name = "background", .type = SCN_KEY_OTHER,
+     .shape = "[r, g, b], or a mapping (section background)", .default_text = "black",
+     .doc = "what is drawn where no object is"},
+    {.name = "lights", .type = SCN_KEY_OTHER, .shape = "an array of lights",
+     .default_text = "none",
+     .doc = "positional lights, at most 8 (section lights[i])"},
+    {.name = "textures", .type = SCN_KEY_OTHER, .shape = "a mapping of names",
+     .default_text = "none", .doc = "named images, read or generated (section textures.NAME)"},
+    {.name = "environments", .type = SCN_KEY_OTHER, .shape = "a mapping of names",
+     .default_text = "none",
+     .doc = "named surroundings for reflections and backgrounds (section environments.NAME)"},
+    {.name = "materials", .type = SCN_KEY_OTHER, .shape = "a mapping of names",
+     .default_text = "none", .doc = "named surface descriptions (section materials.NAME)"},
+    {.name = "objects", .type = SCN_KEY_OTHER, .shape = "an array of objects",
+     .default_text = "none", .doc = "what is drawn; each has a \"type\" (section objects[i])"},
+    {.name = "quality", .type = SCN_KEY_OTHER, .shape = "a mapping",
+     .default_text = "the default preset",
+     .doc = "speed against accuracy (section quality; --quality and --set quality.KEY)"},
+};
+_Static_assert(SCN_MAX_LIGHTS == 8, "the lights row says 8");
+
+const struct scn_section scn_schema_top = {
+    .name = "top level", .path = "",
+    .doc = "A scene file is one mapping of these sections, in any order; only camera is "
+           "required.",
+    SECTION_KEYS(top_keys)};
+
+/* ---------------------------------------------------------------- camera */
+
+static const struct scn_key camera_keys[] = {
+    {.name = "position", .type = SCN_KEY_VEC, .dim = 3, .required = true,
+     .doc = "the eye, in world space"},
+    {.name = "look_at", .type = SCN_KEY_VEC, .dim = 3, DFLT(0, 0, 0),
+     .doc = "the point seen at the image's centre; not with orientation"},
+    {.name = "up", .type = SCN_KEY_VEC, .dim = 3, DFLT(0, 1, 0),
+     .doc = "the world direction seen as up, not zero nor along the view; not with "
+            "orientation"},
+    {.name = "orientation", .type = SCN_KEY_VEC, .dim = 4, .default_text = "from look_at",
+     .doc = "a unit quaternion [w, x, y, z] (length within 1e-3 of 1) turning the "
+            "camera's -z to the view direction and +y to up; instead of look_at and up"},
+    {.name = "fov", .type = SCN_KEY_NUMBER, .range = SCN_RANGE_HALF_OPEN,
+     .min = SCN_MIN_FOV_DEGREES, .max = 180, .unit = "degrees", DFLT(60),
+     .doc = "the vertical field of view"},
+    {.name = "near", .type = SCN_KEY_NUMBER, .range = SCN_RANGE_POSITIVE, DFLT(0.1),
+     .doc = "the near clipping distance; far / near at most 1e9"},
+    {.name = "far", .type = SCN_KEY_NUMBER, DFLT(100),
+     .doc = "the far clipping distance, > near"},
+};
+_Static_assert(SCN_MAX_DEPTH_RATIO == 1e9, "the near row says 1e9");
+
+const struct scn_section scn_schema_camera = {
+    .name = "camera", .path = "camera",
+    .doc = "A perspective camera, aimed by look_at and up or by orientation.",
+    SECTION_KEYS(camera_keys)};
+
+/* ----------------------------------------------------------------- image */
+
+static const struct scn_key image_keys[] = {
+    {.name = "width", .type = SCN_KEY_INT, .min = 1, .max = SCN_MAX_IMAGE_SIDE, DFLT(800),
+     .doc = "pixels across"},
+    {.name = "height", .type = SCN_KEY_INT, .min = 1, .max = SCN_MAX_IMAGE_SIDE, DFLT(600),
+     .doc = "pixels down"},
+};
+
+const struct scn_section scn_schema_image = {
+    .name = "image", .path = "image", .doc = "The size of the rendered image.",
+    SECTION_KEYS(image_keys)};
+
+/* ------------------------------------------------------------ background */
+
+static const struct scn_key background_keys[] = {
+    {.name = "color", .type = SCN_KEY_COLOR, DFLT(0, 0, 0),
+     .doc = "a plain colour (the same as writing background: [r, g, b])"},
+    {.name = "effect", .type = SCN_KEY_OTHER, .shape = "an effect name",
+     .doc = "a background effect (of kind background, as effects/background); every "
+            "other key is one of its parameters (scene effects lists them)"},
+};
+
+const struct scn_section scn_schema_background = {
+    .name = "background", .path = "background",
+    .doc = "A colour [r, g, b], {color: [r, g, b]}, or {effect: NAME, parameters...}.",
+    SECTION_KEYS(background_keys)};
+
+/* ---------------------------------------------------------------- lights */
+
+static const struct scn_key light_keys[] = {
+    {.name = "position", .type = SCN_KEY_VEC, .dim = 3, .required = true,
+     .doc = "where the light is, in world space"},
+    {.name = "color", .type = SCN_KEY_COLOR, DFLT(1, 1, 1),
+     .doc = "its diffuse and specular colour"},
+};
+
+const struct scn_section scn_schema_light = {
+    .name = "lights", .path = "lights[i]",
+    .doc = "An array of at most 8 positional lights.", SECTION_KEYS(light_keys)};
+
+/* -------------------------------------------------------------- textures */
+
+static const struct scn_key texture_keys[] = {
+    {.name = "file", .type = SCN_KEY_STRING,
+     .doc = "an image file (any format OpenImageIO reads); a texture may also be "
+            "written as this file name alone"},
+    {.name = "generate", .type = SCN_KEY_ENUM, .names = scn_texgen_names,
+     .doc = "a texture generated in memory instead of a file (texgen.h says what each "
+            "draws)"},
+    {.name = "width", .type = SCN_KEY_INT, .min = 1, .max = SCN_MAX_IMAGE_SIDE,
+     .default_text = "the generator's",
+     .doc = "with generate: the generated width (give both or neither)"},
+    {.name = "height", .type = SCN_KEY_INT, .min = 1, .max = SCN_MAX_IMAGE_SIDE,
+     .default_text = "the generator's",
+     .doc = "with generate: the generated height"},
+    {.name = "filter", .type = SCN_KEY_ENUM, .names = scn_chk_filter_names,
+     .default_text = "quality.filter", .doc = "this texture's filtering"},
+};
+
+const struct scn_section scn_schema_texture = {
+    .name = "textures", .path = "textures.NAME",
+    .doc = "Each texture has a name (its key) and either file or generate. Materials and "
+           "effect parameters refer to it by name.",
+    SECTION_KEYS(texture_keys)};
+
+/* ---------------------------------------------------------- environments */
+
+static const char *const environment_generators[] = {"sky", NULL};
+
+static const struct scn_key environment_keys[] = {
+    {.name = "spheremap", .type = SCN_KEY_STRING, .doc = "a square sphere-map image file"},
+    {.name = "cubemap", .type = SCN_KEY_OTHER, .shape = "an array of 6 files",
+     .doc = "the cube map's faces, in the order +x -x +y -y +z -z"},
+    {.name = "generate", .type = SCN_KEY_ENUM, .names = environment_generators,
+     .doc = "the analytic sky, baked in memory (as a sphere map and cube faces)"},
+    {.name = "size", .type = SCN_KEY_INT, .min = 1, .max = 8192,
+     .default_text = "512 (sphere map), 256 (cube face)",
+     .doc = "with generate: texels per side (quality.environment_size overrides it)"},
+    {.name = "spheremap_axes", .type = SCN_KEY_OTHER, .shape = "a mapping",
+     .default_text = "read in eye space",
+     .doc = "the sphere map fixed in the world (section spheremap_axes); needs spheremap "
+            "or generate"},
+};
+
+const struct scn_section scn_schema_environment = {
+    .name = "environments", .path = "environments.NAME",
+    .doc = "Each environment has a name (its key) and at least one of spheremap, cubemap "
+           "and generate: the views of one surrounding world. Only the kind an effect "
+           "samples is loaded.",
+    SECTION_KEYS(environment_keys)};
+
+static const struct scn_key spheremap_axes_keys[] = {
+    {.name = "center", .type = SCN_KEY_VEC, .dim = 3, .required = true,
+     .doc = "the world direction seen at the map's centre"},
+    {.name = "up", .type = SCN_KEY_VEC, .dim = 3, .required = true,
+     .doc = "the world direction up the image; not zero nor parallel to center"},
+};
+
+const struct scn_section scn_schema_spheremap_axes = {
+    .name = "spheremap_axes", .path = "environments.NAME.spheremap_axes",
+    .doc = "A sphere map fixed in the world instead of read in eye space (GL_SPHERE_MAP).",
+    SECTION_KEYS(spheremap_axes_keys)};
+
+/* ------------------------------------------------------------- materials */
+
+static const struct scn_key material_keys[] = {
+    {.name = "ambient", .type = SCN_KEY_COLOR, DFLT(0.2, 0.2, 0.2),
+     .doc = "the ambient reflectance (OpenGL's default)"},
+    {.name = "diffuse", .type = SCN_KEY_COLOR, DFLT(0.8, 0.8, 0.8),
+     .doc = "the diffuse reflectance"},
+    {.name = "specular", .type = SCN_KEY_COLOR, DFLT(0, 0, 0),
+     .doc = "the specular reflectance"},
+    {.name = "shininess", .type = SCN_KEY_NUMBER, .range = SCN_RANGE_CLOSED, .min = 0,
+     .max = 128, DFLT(0), .doc = "the Phong exponent"},
+    {.name = "ior", .type = SCN_KEY_NUMBER, .range = SCN_RANGE_POSITIVE, DFLT(1),
+     .doc = "the refraction index (fresnel and the effects that refract)"},
+    {.name = "texture", .type = SCN_KEY_NAME, .refers = "textures", .default_text = "none",
+     .doc = "a texture modulating the diffuse colour"},
+    {.name = "effect", .type = SCN_KEY_OTHER,
+     .shape = "an effect name, or a mapping (section effect)", .default_text = "phong",
+     .doc = "the effect that draws the surfaces of this material"},
+};
+
+const struct scn_section scn_schema_material = {
+    .name = "materials", .path = "materials.NAME",
+    .doc = "Each material has a name (its key); objects refer to it by name.",
+    SECTION_KEYS(material_keys)};
+
+static const struct scn_key effect_keys[] = {
+    {.name = "name", .type = SCN_KEY_OTHER, .required = true,
+     .shape = "an effect name ([a-z0-9_]+)",
+     .doc = "the effect (its folder under effects/; scene effects lists them); every other "
+            "key is one of its parameters, checked against the effect's own table"},
+};
+
+const struct scn_section scn_schema_effect = {
+    .name = "effect", .path = "materials.NAME.effect",
+    .doc = "A material's effect with parameters: {name: NAME, PARAMETER: value, ...}. A "
+           "parameter is a number, an array of 1 to 3 numbers, true, false, or a texture "
+           "or environment name.",
+    SECTION_KEYS(effect_keys)};
+
+/* --------------------------------------------------------------- objects */
+
+static const struct scn_key object_common_keys[] = {
+    {.name = "type", .type = SCN_KEY_ENUM, .object_types = true, .required = true,
+     .doc = "the object type; the keys it takes are its section's"},
+    {.name = "name", .type = SCN_KEY_STRING, .max = SCN_CHECK_MAX_NAME, .default_text = "none",
+     .doc = "a label for people; not used by the renderer"},
+    {.name = "material", .type = SCN_KEY_NAME, .refers = "materials", .required = true,
+     .doc = "the material it is drawn with"},
+};
+
+const struct scn_section scn_schema_object_common = {
+    .name = "objects", .path = "objects[i]",
+    .doc = "An array of objects; every object has these keys, then those of its type.",
+    SECTION_KEYS(object_common_keys)};
+
+static const struct scn_key sphere_keys[] = {
+    {.name = "center", .type = SCN_KEY_VEC, .dim = 3, DFLT(0, 0, 0),
+     .doc = "the centre, in world space"},
+    {.name = "radius", .type = SCN_KEY_NUMBER, .required = true, .range = SCN_RANGE_POSITIVE,
+     .min = SCN_MIN_SPHERE_RADIUS, .doc = "the radius"},
+    {.name = "scale", .type = SCN_KEY_VEC, .dim = 3, DFLT(1, 1, 1),
+     .doc = "scales the sphere about its centre into an ellipsoid; no component zero"},
+};
+
+static const struct scn_key triangle_keys[] = {
+    {.name = "vertices", .type = SCN_KEY_OTHER, .required = true,
+     .shape = "3 arrays of 3 numbers", .doc = "the corners, counter-clockwise seen from the front"},
+    {.name = "normals", .type = SCN_KEY_OTHER, .shape = "3 arrays of 3 numbers",
+     .default_text = "the face normal", .doc = "a normal per vertex, none zero"},
+    {.name = "uvs", .type = SCN_KEY_OTHER, .shape = "3 arrays of 2 numbers",
+     .default_text = "(0,0) (1,0) (0,1)", .doc = "texture coordinates per vertex"},
+};
+
+static const struct scn_key quad_keys[] = {
+    {.name = "corner", .type = SCN_KEY_VEC, .dim = 3, .required = true,
+     .doc = "one corner, where uv is (0, 0)"},
+    {.name = "edge_u", .type = SCN_KEY_VEC, .dim = 3, .required = true,
+     .doc = "the edge from corner along which u grows"},
+    {.name = "edge_v", .type = SCN_KEY_VEC, .dim = 3, .required = true,
+     .doc = "the edge from corner along which v grows; not parallel to edge_u"},
+    {.name = "uv_scale", .type = SCN_KEY_OTHER, .shape = "a number or [u, v]",
+     .default_text = "[1, 1]", .doc = "uv at the far corner (a texture repeats that often)"},
+    {.name = "normal", .type = SCN_KEY_VEC, .dim = 3,
+     .default_text = "normalize(edge_u x edge_v)", .doc = "the one flat normal, not zero"},
+};
+
+static const struct scn_key water_keys[] = {
+    {.name = "position", .type = SCN_KEY_VEC, .dim = 3, DFLT(0, 0, 0),
+     .doc = "the centre of the surface at rest"},
+    {.name = "scale", .type = SCN_KEY_VEC, .dim = 3, DFLT(1, 1, 1),
+     .doc = "scales the [-1, 1] square in x and z and the heights in y; no component "
+            "zero"},
+    {.name = "resolution", .type = SCN_KEY_OTHER, .shape = "[nx, nz], integers 1 to 4096",
+     .default_text = "[64, 64]",
+     .doc = "mesh cells along x and z, used when quality.water_resolution is \"object\""},
+    {.name = "waves", .type = SCN_KEY_OTHER, .shape = "an array of at most 64 waves",
+     .default_text = "none (flat)", .doc = "circular waves summed into the height (section waves[i])"},
+};
+_Static_assert(SCN_MAX_WAVES == 64 && SCN_MAX_WATER_RESOLUTION == 4096,
+               "the water rows say 64 and 4096");
+
+const struct scn_section scn_schema_object_types[] = {
+    {.name = "sphere", .path = "objects[i] (type sphere)", .common = &scn_schema_object_common,
+     .doc = "A sphere (a mesh of quality.sphere_slices x sphere_stacks, or ray-cast with "
+            "quality.sphere_impostor).",
+     SECTION_KEYS(sphere_keys)},
+    {.name = "triangle", .path = "objects[i] (type triangle)",
+     .common = &scn_schema_object_common, .doc = "One triangle.",
+     SECTION_KEYS(triangle_keys)},
+    {.name = "quad", .path = "objects[i] (type quad)", .common = &scn_schema_object_common,
+     .doc = "A parallelogram, drawn as two triangles: corner, corner + edge_u, corner + "
+            "edge_u + edge_v, corner + edge_v.",
+     SECTION_KEYS(quad_keys)},
+    {.name = "water", .path = "objects[i] (type water)", .common = &scn_schema_object_common,
+     .doc = "A height field y = sum of waves over the [-1, 1] square in x and z, animated "
+            "by time.",
+     SECTION_KEYS(water_keys)},
+};
+const int scn_schema_object_type_count = COUNT(scn_schema_object_types);
+_Static_assert(COUNT(scn_schema_object_types) <= SCN_SCHEMA_MAX_OBJECT_TYPES,
+               "more object types than SCN_SCHEMA_MAX_OBJECT_TYPES");
+
+static const struct scn_key wave_keys[] = {
+    {.name = "origin", .type = SCN_KEY_VEC, .dim = 2, DFLT(0, 0),
+     .doc = "the centre of the circles, in the water's [-1, 1] square"},
+    {.name = "falloff", .type = SCN_KEY_NUMBER, .range = SCN_RANGE_NONNEGATIVE, DFLT(0),
+     .doc = "how fast the amplitude decays with the distance from origin"},
+    {.name = "amplitude", .type = SCN_KEY_NUMBER, .required = true,
+     .doc = "the height of the crests (in the water's units, before scale)"},
+    {.name = "time_rate", .type = SCN_KEY_NUMBER, DFLT(0),
+     .doc = "radians of phase per second of time"},
+    {.name = "frequency", .type = SCN_KEY_NUMBER, .required = true,
+     .range = SCN_RANGE_NONNEGATIVE, .doc = "radians of phase per unit of distance"},
+};
+
+const struct scn_section scn_schema_wave = {
+    .name = "waves", .path = "objects[i].waves[j]",
+    .doc = "One circular wave of a water object: its height is amplitude e^(-falloff d) "
+           "sin(frequency d + time_rate t), d the distance from origin.",
+    SECTION_KEYS(wave_keys)};
+
+/* ---------------------------------------------------------------- lookup */
+
+const struct scn_key *scn_schema_key(const struct scn_section *s, const char *name)
+{
+    const struct scn_section *both[2] = {s, s ? s->common : NULL};
+    for (int b = 0; b < 2; b++)
+        for (int i = 0; both[b] && i < both[b]->key_count; i++)
+            if (strcmp(both[b]->keys[i].name, name) == 0)
+                return &both[b]->keys[i];
+    return NULL;
+}
+
+const struct scn_section *scn_schema_object_type(const char *name)
+{
+    for (int i = 0; i < scn_schema_object_type_count; i++)
+        if (strcmp(scn_schema_object_types[i].name, name) == 0)
+            return &scn_schema_object_types[i];
+    return NULL;
+}
