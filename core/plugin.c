@@ -11,6 +11,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "suggest.h"
+
 /* The smallest descriptor loaded is effect.h's FX_EFFECT_MIN_SIZE; it is
  * checked here only (scn_plugin_load_file, scn_descriptor_validate): the
  * copy in struct scn_plugin is zero beyond the plugin's size, so the rest
@@ -333,6 +335,56 @@ fail:
     return -1;
 }
 
+static int compare_names(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+/* The effects of one folder of the path (sub-folders NAME holding
+ * NAME.so), sorted, malloc'd into names; their count. */
+#define MAX_EFFECTS_IN_DIR 256
+static int effect_names_in(const char *dir, char *names[MAX_EFFECTS_IN_DIR])
+{
+    DIR *d = opendir(dir);
+    if (!d)
+        return 0;
+    int count = 0;
+    struct dirent *ent;
+    while ((ent = readdir(d)) && count < MAX_EFFECTS_IN_DIR) {
+        if (!scn_effect_name_valid(ent->d_name))
+            continue;
+        char *sub = join_path(dir, ent->d_name);
+        char so[4096];
+        int n = snprintf(so, sizeof so, "%s/%s.so", sub ? sub : "", ent->d_name);
+        bool ok = sub && n > 0 && (size_t)n < sizeof so && is_directory(sub) &&
+                  is_regular_file(so);
+        free(sub);
+        if (ok && (names[count] = strdup(ent->d_name)))
+            count++;
+    }
+    closedir(d);
+    qsort(names, (size_t)count, sizeof names[0], compare_names);
+    return count;
+}
+
+/* The effect along the path whose name is closest to name, into buf ("" when
+ * none is close). */
+static const char *nearest_effect(const struct scn_effect_path *path, const char *name,
+                                  char *buf, size_t size)
+{
+    buf[0] = '\0';
+    for (int i = 0; i < path->count && !buf[0]; i++) {
+        char *names[MAX_EFFECTS_IN_DIR];
+        int count = effect_names_in(path->dirs[i], names);
+        const char *near = scn_suggest(name, (const char *const *)names, count);
+        if (near)
+            snprintf(buf, size, "%s", near);
+        for (int k = 0; k < count; k++)
+            free(names[k]);
+    }
+    return buf;
+}
+
 int scn_plugin_load(const char *name, const struct scn_effect_path *path,
                     struct scn_plugin *plugin, struct scn_error *err)
 {
@@ -354,7 +406,10 @@ int scn_plugin_load(const char *name, const struct scn_effect_path *path,
     for (int i = 0; i < path->count && used < sizeof searched; i++)
         used += (size_t)snprintf(searched + used, sizeof searched - used, "%s%s",
                                  i ? ", " : "", path->dirs[i]);
-    return scn_fail(err, "no effect named '%s' (searched: %s)", name,
+    char near[SCN_SUGGEST_MAX_LEN + 1], hint[SCN_SUGGEST_MAX_LEN + 32];
+    scn_suggest_text(nearest_effect(path, name, near, sizeof near)[0] ? near : NULL, hint,
+                     sizeof hint);
+    return scn_fail(err, "no effect named '%s' (%ssearched: %s)", name, hint,
                     path->count ? searched : "nothing");
 }
 
@@ -386,6 +441,30 @@ static int param_fail(const struct scene *scene, const struct scn_param_value *v
     va_end(ap);
     return scn_fail(err, "%s:%d:%d: %s.%s: effect '%s': %s", scene->path, v->pos.line,
                     v->pos.col, context, v->key, plugin->name, msg);
+}
+
+/* "no texture named 'x'", with the closest name when one is close. */
+static int unknown_name(const struct scene *scene, const struct scn_param_value *v,
+                        const char *context, const struct scn_plugin *plugin,
+                        struct scn_error *err, const char *what, const char *near)
+{
+    if (near)
+        return param_fail(scene, v, context, plugin, err,
+                          "no %s named '%s' (did you mean '%s'?)", what, v->string, near);
+    return param_fail(scene, v, context, plugin, err, "no %s named '%s'", what, v->string);
+}
+
+/* The name fields of the scene's textures and environments, for
+ * scn_suggest_in (NULL when there are none). */
+static const char *const *texture_names(const struct scene *scene)
+{
+    return scene->texture_count ? (const char *const *)&scene->textures[0].name : NULL;
+}
+
+static const char *const *environment_names(const struct scene *scene)
+{
+    return scene->environment_count ? (const char *const *)&scene->environments[0].name
+                                    : NULL;
 }
 
 static int find_texture(const struct scene *scene, const char *name)
@@ -458,8 +537,12 @@ int scn_plugin_bind_params(const struct scn_plugin *plugin, const struct scn_eff
             for (uint32_t j = 0; j < fx->param_count && used < sizeof names; j++)
                 used += (size_t)snprintf(names + used, sizeof names - used, "%s%s",
                                          j ? ", " : "", fx->params[j].name);
+            char hint[SCN_SUGGEST_MAX_LEN + 32];
+            scn_suggest_text(scn_suggest_in(v->key, &fx->params[0].name, sizeof fx->params[0],
+                                            (int)fx->param_count),
+                             hint, sizeof hint);
             return param_fail(scene, v, context, plugin, err,
-                              "unknown parameter (expected one of: %s)",
+                              "unknown parameter (%sexpected one of: %s)", hint,
                               fx->param_count ? names : "none");
         }
         const struct fx_param *p = &fx->params[i];
@@ -502,8 +585,11 @@ int scn_plugin_bind_params(const struct scn_plugin *plugin, const struct scn_eff
                 return param_fail(scene, v, context, plugin, err, "expected a texture name");
             tmp[i].texture = find_texture(scene, v->string);
             if (tmp[i].texture < 0)
-                return param_fail(scene, v, context, plugin, err, "no texture named '%s'",
-                                  v->string);
+                return unknown_name(scene, v, context, plugin, err, "texture",
+                                    scn_suggest_in(v->string,
+                                                   texture_names(scene),
+                                                   sizeof scene->textures[0],
+                                                   scene->texture_count));
             break;
         case FX_PARAM_ENVIRONMENT: {
             if (v->kind != SCN_VALUE_STRING)
@@ -511,8 +597,10 @@ int scn_plugin_bind_params(const struct scn_plugin *plugin, const struct scn_eff
                                   "expected an environment name");
             int e = find_environment(scene, v->string);
             if (e < 0)
-                return param_fail(scene, v, context, plugin, err,
-                                  "no environment named '%s'", v->string);
+                return unknown_name(scene, v, context, plugin, err, "environment",
+                                    scn_suggest_in(v->string, environment_names(scene),
+                                                   sizeof scene->environments[0],
+                                                   scene->environment_count));
             int kind = choose_env_kind(&scene->environments[e], p->env_kinds,
                                        scene->quality.environment,
                                        fx->kind == FX_KIND_BACKGROUND);
@@ -537,10 +625,6 @@ int scn_plugin_bind_params(const struct scn_plugin *plugin, const struct scn_eff
 
 /* --- listing ------------------------------------------------------------- */
 
-static int compare_names(const void *a, const void *b)
-{
-    return strcmp(*(char *const *)a, *(char *const *)b);
-}
 
 void scn_plugin_foreach(const struct scn_effect_path *path,
                         void (*fn)(const struct scn_plugin *plugin, const char *name,
@@ -550,26 +634,8 @@ void scn_plugin_foreach(const struct scn_effect_path *path,
     char *seen[256];
     int seen_count = 0;
     for (int i = 0; i < path->count; i++) {
-        DIR *d = opendir(path->dirs[i]);
-        if (!d)
-            continue;
-        char *names[256];
-        int count = 0;
-        struct dirent *ent;
-        while ((ent = readdir(d)) && count < 256) {
-            if (!scn_effect_name_valid(ent->d_name))
-                continue;
-            char *sub = join_path(path->dirs[i], ent->d_name);
-            char so[4096];
-            int n = snprintf(so, sizeof so, "%s/%s.so", sub ? sub : "", ent->d_name);
-            bool ok = sub && n > 0 && (size_t)n < sizeof so && is_directory(sub) &&
-                      is_regular_file(so);
-            free(sub);
-            if (ok)
-                names[count++] = strdup(ent->d_name);
-        }
-        closedir(d);
-        qsort(names, (size_t)count, sizeof names[0], compare_names);
+        char *names[MAX_EFFECTS_IN_DIR];
+        int count = effect_names_in(path->dirs[i], names);
         for (int k = 0; k < count; k++) {
             bool dup = false;
             for (int s = 0; s < seen_count; s++)

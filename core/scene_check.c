@@ -354,15 +354,11 @@ int scn_chk_unknown_name(const struct scn_check *c, const struct scn_doc_node *n
                          const char *path, const char *what, const char *name,
                          const struct scn_chk_names *known)
 {
-    const char *near = NULL;
-    const char **list = known->count > 0 ? malloc((size_t)known->count * sizeof *list) : NULL;
-    if (list) {
-        for (int i = 0; i < known->count; i++)
-            list[i] = known->entries[i].name;
-        /* sorted by name: of equally close names, the first alphabetically */
-        near = scn_suggest(name, list, known->count);
-    }
-    free(list);
+    /* sorted by name: of equally close names, the first alphabetically */
+    const char *near = known->count > 0
+                           ? scn_suggest_in(name, &known->entries[0].name,
+                                            sizeof known->entries[0], known->count)
+                           : NULL;
     if (near)
         return scn_chk_fail(c, n, false, path, "no %s named '%s' (did you mean '%s'?)", what,
                             name, near);

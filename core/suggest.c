@@ -37,25 +37,34 @@ size_t scn_suggest_threshold(size_t length)
     return length / 3 > 1 ? length / 3 : 1;
 }
 
-const char *scn_suggest(const char *name, const char *const *names, int count)
+const char *scn_suggest_in(const char *name, const char *const *first, size_t stride,
+                           int count)
 {
-    if (!name)
+    if (!name || !first)
         return NULL;
     size_t limit = scn_suggest_threshold(strlen(name));
     const char *best = NULL;
     size_t best_d = SIZE_MAX;
-    for (int i = 0; i < count; i++) {
-        if (!names[i])
+    const char *record = (const char *)first;
+    for (int i = 0; i < count; i++, record += stride) {
+        const char *candidate;
+        memcpy(&candidate, record, sizeof candidate);
+        if (!candidate)
             continue;
-        size_t d = scn_edit_distance(name, names[i]);
+        size_t d = scn_edit_distance(name, candidate);
         if (d == 0)
             return NULL; /* known: nothing to suggest */
         if (d <= limit && d < best_d) {
-            best = names[i];
+            best = candidate;
             best_d = d;
         }
     }
     return best;
+}
+
+const char *scn_suggest(const char *name, const char *const *names, int count)
+{
+    return scn_suggest_in(name, names, sizeof *names, count);
 }
 
 const char *scn_suggest_list(const char *name, const char *const *names)

@@ -29,6 +29,11 @@ size_t scn_suggest_threshold(size_t length);
  * or name is itself among them. */
 const char *scn_suggest(const char *name, const char *const *names, int count);
 
+/* The same over names kept in records: first points at the name field of
+ * the first of count records, stride bytes apart (an array of structs). */
+const char *scn_suggest_in(const char *name, const char *const *first, size_t stride,
+                           int count);
+
 /* The same for a NULL-terminated list. */
 const char *scn_suggest_list(const char *name, const char *const *names);
 
