@@ -240,8 +240,8 @@ goldens: all
 run: deps
 	$(Q)$(MAKE) --no-print-directory all
 	$(Q)mkdir -p out
-	$(Q)for s in $(basename $(notdir $(wildcard scenes/*.json))); do \
-	    ./scene render scenes/$$s.json -o out/$$s.png && echo "rendered out/$$s.png"; done
+	$(Q)for f in $(wildcard scenes/*.json scenes/*.yaml scenes/*.yml); do s=$$(basename "$${f%.*}"); \
+	    ./scene render $$f -o out/$$s.png && echo "rendered out/$$s.png"; done
 
 bench: all
 	$(Q)tools/bench.sh $(B)

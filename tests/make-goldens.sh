@@ -7,9 +7,9 @@ set -eu
 B=${1:-build}
 bin="$B/bin/scene"
 mkdir -p tests/goldens
-for scene in scenes/*.json tests/scenes/*.json; do
+for scene in scenes/*.json scenes/*.yaml scenes/*.yml tests/scenes/*.json tests/scenes/*.yaml tests/scenes/*.yml; do
     [ -f "$scene" ] || continue
-    name=$(echo "$scene" | sed 's|/|_|g; s|\.json$||')
+    name=$(echo "$scene" | sed 's|/|_|g; s|\.json$||; s|\.ya*ml$||')
     "$bin" render "$scene" -o "tests/goldens/$name.png"
     echo "golden tests/goldens/$name.png"
 done

@@ -16,9 +16,9 @@ pass=0
 fail=0
 missing=0
 golden_renderer=$(cat tests/goldens/RENDERER 2>/dev/null || echo unknown)
-for scene in scenes/*.json tests/scenes/*.json; do
+for scene in scenes/*.json scenes/*.yaml scenes/*.yml tests/scenes/*.json tests/scenes/*.yaml tests/scenes/*.yml; do
     [ -f "$scene" ] || continue
-    name=$(echo "$scene" | sed 's|/|_|g; s|\.json$||')
+    name=$(echo "$scene" | sed 's|/|_|g; s|\.json$||; s|\.ya*ml$||')
     golden="tests/goldens/$name.png"
     if [ ! -f "$golden" ]; then
         echo "snapshot $scene: no golden $golden (run make goldens)"
