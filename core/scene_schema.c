@@ -12,6 +12,9 @@
 #define COUNT(a) ((int)(sizeof(a) / sizeof((a)[0])))
 #define SECTION_KEYS(k) .keys = (k), .key_count = COUNT(k)
 #define DFLT(...) .has_default = true, .dflt = {__VA_ARGS__}
+/* A bound's macro as text, so the doc says the number the parser uses. */
+#define TEXT_OF(x) #x
+#define TEXT(x) TEXT_OF(x)
 
 /* ------------------------------------------------------------ top level */
 
@@ -31,7 +34,7 @@ static const struct scn_key top_keys[] = {
      .doc = "what is drawn where no object is"},
     {.name = "lights", .type = SCN_KEY_OTHER, .shape = "an array of lights",
      .default_text = "none",
-     .doc = "positional lights, at most 8 (section lights[i])"},
+     .doc = "positional lights, at most " TEXT(SCN_MAX_LIGHTS) " (section lights[i])"},
     {.name = "textures", .type = SCN_KEY_OTHER, .shape = "a mapping of names",
      .default_text = "none", .doc = "named images, read or generated (section textures.NAME)"},
     {.name = "environments", .type = SCN_KEY_OTHER, .shape = "a mapping of names",
@@ -45,7 +48,6 @@ static const struct scn_key top_keys[] = {
      .default_text = "the default preset",
      .doc = "speed against accuracy (section quality; --quality and --set quality.KEY)"},
 };
-_Static_assert(SCN_MAX_LIGHTS == 8, "the lights row says 8");
 
 const struct scn_section scn_schema_top = {
     .name = "top level", .path = "",
@@ -70,11 +72,10 @@ static const struct scn_key camera_keys[] = {
      .min = SCN_MIN_FOV_DEGREES, .max = 180, .unit = "degrees", DFLT(60),
      .doc = "the vertical field of view"},
     {.name = "near", .type = SCN_KEY_NUMBER, .range = SCN_RANGE_POSITIVE, DFLT(0.1),
-     .doc = "the near clipping distance; far / near at most 1e9"},
+     .doc = "the near clipping distance; far / near at most " TEXT(SCN_MAX_DEPTH_RATIO)},
     {.name = "far", .type = SCN_KEY_NUMBER, DFLT(100),
      .doc = "the far clipping distance, > near"},
 };
-_Static_assert(SCN_MAX_DEPTH_RATIO == 1e9, "the near row says 1e9");
 
 const struct scn_section scn_schema_camera = {
     .name = "camera", .path = "camera",
@@ -120,7 +121,8 @@ static const struct scn_key light_keys[] = {
 
 const struct scn_section scn_schema_light = {
     .name = "lights", .path = "lights[i]",
-    .doc = "An array of at most 8 positional lights.", SECTION_KEYS(light_keys)};
+    .doc = "An array of at most " TEXT(SCN_MAX_LIGHTS) " positional lights.",
+    SECTION_KEYS(light_keys)};
 
 /* -------------------------------------------------------------- textures */
 
@@ -277,14 +279,14 @@ static const struct scn_key water_keys[] = {
     {.name = "scale", .type = SCN_KEY_VEC, .dim = 3, DFLT(1, 1, 1),
      .doc = "scales the [-1, 1] square in x and z and the heights in y; no component "
             "zero"},
-    {.name = "resolution", .type = SCN_KEY_OTHER, .shape = "[nx, nz], integers 1 to 4096",
+    {.name = "resolution", .type = SCN_KEY_OTHER,
+     .shape = "[nx, nz], integers 1 to " TEXT(SCN_MAX_WATER_RESOLUTION),
      .default_text = "[64, 64]",
      .doc = "mesh cells along x and z, used when quality.water_resolution is \"object\""},
-    {.name = "waves", .type = SCN_KEY_OTHER, .shape = "an array of at most 64 waves",
+    {.name = "waves", .type = SCN_KEY_OTHER,
+     .shape = "an array of at most " TEXT(SCN_MAX_WAVES) " waves",
      .default_text = "none (flat)", .doc = "circular waves summed into the height (section waves[i])"},
 };
-_Static_assert(SCN_MAX_WAVES == 64 && SCN_MAX_WATER_RESOLUTION == 4096,
-               "the water rows say 64 and 4096");
 
 const struct scn_section scn_schema_object_types[] = {
     {.name = "sphere", .path = "objects[i] (type sphere)", .common = &scn_schema_object_common,
