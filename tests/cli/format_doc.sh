@@ -3,20 +3,16 @@
 # prints (the reference written from the tables the parser reads), and the
 # reference names every object type and key the parser takes. Run from the
 # repository root (tests/run-all.sh sets SCENE_BIN).
-set -u
-bin=${SCENE_BIN:-build/bin/scene}
+. "$(dirname "$0")/prelude.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT INT TERM
-failures=0
-ok() { echo "ok: $*"; }
-bad() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
 if ! "$bin" format >"$tmp/format.md"; then
     bad "scene format failed"
 elif cmp -s docs/scene-format.md "$tmp/format.md"; then
     ok "docs/scene-format.md is scene format's output"
 else
-    bad "docs/scene-format.md is out of date (regenerate it: $bin format > docs/scene-format.md):"
+    bad "docs/scene-format.md is out of date (regenerate it: build/bin/scene format > docs/scene-format.md):"
     diff docs/scene-format.md "$tmp/format.md"
 fi
 
