@@ -57,5 +57,19 @@ else
     bad "a quad: the reference lists '$want', the parser says: $(cat "$tmp/err")"
 fi
 
+# Usage: --help on stdout, an extra argument refused with exit status 2.
+if "$bin" format --help | grep -q '^usage: scene format'; then
+    ok "scene format --help"
+else
+    bad "scene format --help printed no usage"
+fi
+"$bin" format extra >/dev/null 2>"$tmp/err"
+rc=$?
+if [ "$rc" -eq 2 ] && [ "$(cat "$tmp/err")" = "scene format: unexpected argument 'extra'" ]; then
+    ok "scene format extra: exit 2, one line"
+else
+    bad "scene format extra: exit $rc, '$(cat "$tmp/err")'"
+fi
+
 [ "$failures" -eq 0 ] && echo "format_doc: all passed"
 [ "$failures" -eq 0 ]
