@@ -23,8 +23,10 @@ fi
 cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 -Wall -Wextra
         -Wno-unused-parameter -Icore $(pkg-config --cflags libfyaml)"
 libs="$(pkg-config --libs libfyaml) -ldl -lm"
+# scene_schema.c's tables name texgen's generators (texgen.c, with image.c and file_write.c).
 scene_src="core/scene.c core/scene_check.c core/scene_doc.c core/scene_materials.c
-           core/scene_objects.c core/quality.c core/error.c core/envmap.c core/optics.c core/file_read.c"
+           core/scene_objects.c core/quality.c core/error.c core/envmap.c core/optics.c core/file_read.c
+           core/scene_schema.c core/suggest.c core/texgen.c core/image.c core/file_write.c"
 
 fail=0
 total=0
