@@ -456,8 +456,10 @@ int scn_chk_key(const struct scn_check *c, const struct scn_doc_node *map, const
                             "table of %s", key, section->name);
     const struct scn_doc_node *v = scn_doc_get(map, key);
     if (!v) {
-        if (k->required)
-            return scn_chk_required(c, map, path, key) ? 0 : -1;
+        if (k->required) {
+            scn_chk_required(c, map, path, key); /* the "missing required key" message */
+            return -1;
+        }
         write_default(k, out);
         return 0;
     }

@@ -8,7 +8,9 @@
  * An object type is one entry of scn_schema_object_types: a section whose
  * keys follow the common ones (type, name, material) of
  * scn_schema_object_common. Adding a type is a row there with its key
- * table, and its check function in scene_objects.c's handler table.
+ * table, and its check function in scene_objects.c's handler table (and
+ * one example object in tests/unit/test_scene_schema.c, which fails for a
+ * type without one).
  *
  *     const struct scn_key *k = scn_schema_key(&scn_schema_camera, "fov");
  *     // k->range == SCN_RANGE_HALF_OPEN, k->min == SCN_MIN_FOV_DEGREES, ...
