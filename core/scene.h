@@ -21,6 +21,8 @@
 #define SCN_MAX_OBJECTS 100000
 #define SCN_MAX_SPHERE_SLICES 4096
 #define SCN_MAX_WATER_RESOLUTION 4096
+/* A water object's cells along x and z when it gives no "resolution". */
+#define SCN_DEFAULT_WATER_RESOLUTION 64
 #define SCN_MAX_WAVES 64
 #define SCN_MAX_LIGHTS 8
 /* Every number in a scene must be finite and at most this in magnitude

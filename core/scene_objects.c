@@ -216,7 +216,7 @@ static int check_water(const struct scn_check *c, const struct scn_doc_node *n,
 {
     char sub[SCN_CHECK_PATH_SIZE];
     const struct scn_doc_node *v;
-    o->resolution[0] = o->resolution[1] = 64;
+    o->resolution[0] = o->resolution[1] = SCN_DEFAULT_WATER_RESOLUTION;
     scn_chk_path_key(sub, path, "scale");
     if (scn_chk_key(c, n, path, S, "position", o->position) < 0 ||
         scn_chk_key(c, n, path, S, "scale", o->scale) < 0 ||

@@ -281,7 +281,8 @@ static const struct scn_key water_keys[] = {
             "zero"},
     {.name = "resolution", .type = SCN_KEY_OTHER,
      .shape = "[nx, nz], integers 1 to " TEXT(SCN_MAX_WATER_RESOLUTION),
-     .default_text = "[64, 64]",
+     .default_text = "[" TEXT(SCN_DEFAULT_WATER_RESOLUTION) ", " TEXT(
+                         SCN_DEFAULT_WATER_RESOLUTION) "]",
      .doc = "mesh cells along x and z, used when quality.water_resolution is \"object\""},
     {.name = "waves", .type = SCN_KEY_OTHER,
      .shape = "an array of at most " TEXT(SCN_MAX_WAVES) " waves",
