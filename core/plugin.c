@@ -537,9 +537,12 @@ int scn_plugin_bind_params(const struct scn_plugin *plugin, const struct scn_eff
             for (uint32_t j = 0; j < fx->param_count && used < sizeof names; j++)
                 used += (size_t)snprintf(names + used, sizeof names - used, "%s%s",
                                          j ? ", " : "", fx->params[j].name);
+            /* An effect may declare no parameters (and no table). */
             char hint[SCN_SUGGEST_MAX_LEN + 32];
-            scn_suggest_text(scn_suggest_in(v->key, &fx->params[0].name, sizeof fx->params[0],
-                                            (int)fx->param_count),
+            scn_suggest_text(fx->param_count ? scn_suggest_in(v->key, &fx->params[0].name,
+                                                              sizeof fx->params[0],
+                                                              (int)fx->param_count)
+                                             : NULL,
                              hint, sizeof hint);
             return param_fail(scene, v, context, plugin, err,
                               "unknown parameter (%sexpected one of: %s)", hint,
