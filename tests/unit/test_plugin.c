@@ -237,8 +237,11 @@ static void expect_bind_error(const char *params_json, const char *expected)
 
 static void test_bind_errors(void **state)
 {
-    expect_bind_error("\"gian\": 1", "unknown parameter (expected one of: gain, steps, flip, "
-                                     "tint, map, sky)");
+    expect_bind_error("\"gian\": 1", "unknown parameter (did you mean 'gain'? expected one of: "
+                                     "gain, steps, flip, tint, map, sky)");
+    /* nothing close: the list alone */
+    expect_bind_error("\"volume\": 1", "unknown parameter (expected one of: gain, steps, flip, "
+                                       "tint, map, sky)");
     expect_bind_error("\"gain\": 2", "2 is outside [0, 1]");
     expect_bind_error("\"gain\": \"loud\"", "expected a number");
     expect_bind_error("\"steps\": 2.5", "expected an integer, got 2.5");
