@@ -27,11 +27,9 @@ mkdir -p "$B"
 cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 -fno-omit-frame-pointer
         -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
         -Wall -Wextra -Wno-unused-parameter -Icore $(pkg-config --cflags libfyaml)"
-libs="$(pkg-config --libs libfyaml) -ldl -lm"
-# scene_schema.c's tables name texgen's generators (texgen.c, with image.c and file_write.c).
-scene_src="core/scene.c core/scene_check.c core/scene_doc.c core/scene_materials.c
-           core/scene_objects.c core/quality.c core/error.c core/envmap.c core/optics.c core/file_read.c
-           core/scene_schema.c core/suggest.c core/texgen.c core/image.c core/file_write.c"
+. tests/fuzz/sources.sh
+libs=$fuzz_libs
+scene_src=$fuzz_scene_src
 # fuzz_image reads through the image module, dlopen()ed as in `scene`:
 # one built here with the same sanitizers, found through SCENE_MODULE_DIR.
 # UBSan's C++ checks in the module need its C++ runtime, so fuzz_image is
@@ -47,7 +45,7 @@ $cxx -std=c++17 -g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address
 for t in $targets; do
     case $t in
     fuzz_descriptor) src="$scene_src core/plugin.c" ;;
-    fuzz_image) src="core/image.c core/error.c core/file_read.c core/file_write.c" ;;
+    fuzz_image) src=$fuzz_image_src ;;
     *) src=$scene_src ;;
     esac
     echo "  CC      $B/$t"

@@ -22,11 +22,9 @@ if ! $cc $san -o "$T/probe" "$T/probe.c" 2>/dev/null || ! "$T/probe"; then
 fi
 cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 -Wall -Wextra
         -Wno-unused-parameter -Icore $(pkg-config --cflags libfyaml)"
-libs="$(pkg-config --libs libfyaml) -ldl -lm"
-# scene_schema.c's tables name texgen's generators (texgen.c, with image.c and file_write.c).
-scene_src="core/scene.c core/scene_check.c core/scene_doc.c core/scene_materials.c
-           core/scene_objects.c core/quality.c core/error.c core/envmap.c core/optics.c core/file_read.c
-           core/scene_schema.c core/suggest.c core/texgen.c core/image.c core/file_write.c"
+. tests/fuzz/sources.sh
+libs=$fuzz_libs
+scene_src=$fuzz_scene_src
 
 fail=0
 total=0
@@ -37,7 +35,7 @@ for dir in tests/fuzz/regressions/*/; do
     [ -e "$1" ] || continue
     case $target in
     fuzz_descriptor) src="$scene_src core/plugin.c" ;;
-    fuzz_image) src="core/image.c core/error.c" ;; # the module: SCENE_MODULE_DIR
+    fuzz_image) src=$fuzz_image_src ;; # the module: SCENE_MODULE_DIR
     *) src=$scene_src ;;
     esac
     # shellcheck disable=SC2086 # word lists on purpose

@@ -1,0 +1,11 @@
+# sources.sh -- the core files and libraries the fuzz targets link, sourced
+# by tools/fuzz.sh (the fuzzing build) and tests/cli/fuzz_regressions.sh
+# (the replay build), so that a new dependency of a core file is added once
+# and both builds see it.
+# scene_schema.c's tables name texgen's generators (texgen.c, with image.c,
+# which writes PNG through png_encode.c, and file_write.c).
+fuzz_scene_src="core/scene.c core/scene_check.c core/scene_doc.c core/scene_materials.c
+           core/scene_objects.c core/quality.c core/error.c core/envmap.c core/optics.c core/file_read.c
+           core/scene_schema.c core/suggest.c core/texgen.c core/image.c core/png_encode.c core/file_write.c"
+fuzz_image_src="core/image.c core/png_encode.c core/error.c core/file_read.c core/file_write.c"
+fuzz_libs="$(pkg-config --libs libfyaml libpng) -lz -ldl -lm"
