@@ -9,81 +9,96 @@
 #include "commands.h"
 #include "libscene.h"
 
-static const char bench_help[] =
-    "usage: scene bench SCENE [options]\n"
-    "\n"
+/* What the command line asked for, beyond the scene options. */
+struct bench_args {
+    struct scn_session_options o;
+    int frames, warmup;
+    double time_step;
+    bool csv;
+    const char *sweep;
+};
+
+enum { OPT_FRAMES = SCN_OPT_OWN, OPT_WARMUP, OPT_CSV, OPT_ANIMATE, OPT_SWEEP };
+
+static const struct scn_option bench_options[] = {
+    {OPT_FRAMES, "frames", "N", "timed frames (default 60)", 0},
+    {OPT_WARMUP, "warmup", "W", "untimed frames first (default 5)", 0},
+    {OPT_CSV, "csv", NULL, "one CSV line instead of the report", 0},
+    {OPT_ANIMATE, "animate", NULL,
+     "advance scene time 1/60 s per frame (the water is rebuilt\non the CPU each frame, as in a "
+     "sequence); default: one time", 0},
+    {OPT_SWEEP, "sweep", "DIR",
+     "run the speed/accuracy sweep (see docs/tradeoffs.md) and\nwrite its tables and plot into "
+     "DIR: every quality knob on\nscenes/earth.json and scenes/pool.json (or on SCENE when\n"
+     "given), scored against the reference; --size and --set\napply to every row, --quality is "
+     "ignored", 0},
+    {0, NULL, NULL, NULL, 0},
+};
+
+static const struct scn_command_spec bench_spec = {
+    "bench", "SCENE [options]",
     "Time SCENE's frames: W warm-up frames, then N frames each timed by a GL\n"
     "timer query and by the wall clock (draw + glFinish), then N frames with\n"
     "read-back (8-bit glReadPixels, pipelined through two pixel-buffer objects).\n"
     "Prints medians, the 10th-90th percentile spread, set-up costs (parse,\n"
     "effects, textures, context, compile) and peak memory, with the machine,\n"
-    "backend and GL renderer.\n"
-    "\n"
-    "  --frames N       timed frames (default 60)\n"
-    "  --warmup W       untimed frames first (default 5)\n"
-    "  --csv            one CSV line instead of the report\n"
-    "  --animate        advance scene time 1/60 s per frame (the water is rebuilt\n"
-    "                   on the CPU each frame, as in a sequence); default: one time\n"
-    "  --sweep DIR      run the speed/accuracy sweep (see docs/tradeoffs.md) and\n"
-    "                   write its tables and plot into DIR: every quality knob on\n"
-    "                   scenes/earth.json and scenes/pool.json (or on SCENE when\n"
-    "                   given), scored against the reference; --size and --set\n"
-    "                   apply to every row, --quality is ignored\n" SCN_COMMON_OPTIONS_HELP;
+    "backend and GL renderer.\n",
+    bench_options, SCN_COMMON_ALL, NULL,
+};
+
+/* A frame count in min..100000. */
+static int parse_count(const char *option, const char *text, int min, int *out)
+{
+    char *end;
+    long n = strtol(text, &end, 10);
+    /* Out-of-range text saturates at LONG_MAX, above the bound. */
+    if (end == text || *end || n < min || n > 100000) {
+        scn_app_message("--%s %s: expected a count", option, text);
+        return -1;
+    }
+    *out = (int)n;
+    return 0;
+}
+
+static int bench_option(void *ctx, int id, const char *value)
+{
+    struct bench_args *b = ctx;
+    switch (id) {
+    case OPT_FRAMES: return parse_count("frames", value, 1, &b->frames);
+    case OPT_WARMUP: return parse_count("warmup", value, 0, &b->warmup);
+    case OPT_CSV: b->csv = true; return 0;
+    case OPT_ANIMATE: b->time_step = 1.0 / 60.0; return 0;
+    case OPT_SWEEP: b->sweep = value; return 0;
+    }
+    return scn_scene_operand(&b->o, id, value);
+}
 
 /* The measurement's reporter on a terminal: progress as it happens on
  * stderr, the closing summary on stdout. */
 static void report_to_terminal(void *ctx, enum scn_report_kind kind, const char *text)
 {
-    fputs(text, kind == SCN_REPORT_SUMMARY ? stdout : stderr);
+    /* Progress through the prefixing log stream: "scene bench: " per line. */
+    FILE *progress = ctx;
+    fputs(text, kind == SCN_REPORT_SUMMARY ? stdout : progress);
+    if (kind != SCN_REPORT_SUMMARY)
+        fflush(progress);
 }
 
 int scn_cmd_bench(int argc, char **argv)
 {
-    struct scn_session_options o;
-    memset(&o, 0, sizeof o);
-    o.log = stderr; /* the library's notes and -v lines */
-    int frames = 60, warmup = 5;
-    double time_step = 0;
-    bool csv = false;
-    const char *sweep = NULL;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        int c = scn_parse_common(argc, argv, &i, &o, "bench");
-        if (c < 0)
-            return SCN_EXIT_USAGE;
-        if (c > 0)
-            continue;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            fputs(bench_help, stdout);
-            return 0;
-        } else if ((strcmp(a, "--frames") == 0 || strcmp(a, "--warmup") == 0) && i + 1 < argc) {
-            char *end;
-            const char *text = argv[++i];
-            long n = strtol(text, &end, 10);
-            /* Out-of-range text saturates at LONG_MAX, above the bound. */
-            if (end == text || *end || n < (a[2] == 'f' ? 1 : 0) || n > 100000) {
-                fprintf(stderr, "scene bench: %s %s: expected a count\n", a, argv[i]);
-                return SCN_EXIT_USAGE;
-            }
-            if (a[2] == 'f')
-                frames = (int)n;
-            else
-                warmup = (int)n;
-        } else if (strcmp(a, "--animate") == 0) {
-            time_step = 1.0 / 60.0;
-        } else if (strcmp(a, "--csv") == 0) {
-            csv = true;
-        } else if (strcmp(a, "--sweep") == 0 && i + 1 < argc) {
-            sweep = argv[++i];
-        } else if (a[0] == '-' || o.scene_path) {
-            fprintf(stderr, "scene bench: unexpected argument '%s'\n", a);
-            return SCN_EXIT_USAGE;
-        } else {
-            o.scene_path = a;
-        }
-    }
+    struct bench_args args = {.frames = 60, .warmup = 5};
+    scn_session_options_init(&args.o);
+    enum scn_parse_result parsed =
+        scn_options_parse(&bench_spec, argc, argv, &args.o, bench_option, &args);
+    if (parsed != SCN_PARSE_GO_ON)
+        return scn_parse_exit_status(parsed);
+    struct scn_session_options o = args.o;
+    int frames = args.frames, warmup = args.warmup;
+    double time_step = args.time_step;
+    bool csv = args.csv;
+    const char *sweep = args.sweep;
     if (sweep) {
-        const struct scn_bench_reporter terminal = {report_to_terminal, NULL};
+        const struct scn_bench_reporter terminal = {report_to_terminal, o.log};
         switch (scn_bench_sweep(&o, sweep, frames, warmup, &terminal)) {
         case SCN_SWEEP_OK: return SCN_EXIT_OK;
         case SCN_SWEEP_BAD_REQUEST: return SCN_EXIT_USAGE;
@@ -91,18 +106,18 @@ int scn_cmd_bench(int argc, char **argv)
         }
     }
     if (!o.scene_path) {
-        fputs("scene bench: needs SCENE (see scene bench --help)\n", stderr);
+        scn_app_message("needs SCENE (see scene bench --help)");
         return SCN_EXIT_USAGE;
     }
     struct scn_session s;
     struct scn_error err;
     if (scn_session_open(&s, &o, &err) < 0) {
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
         return SCN_EXIT_FAILURE;
     }
     struct scn_bench_result r;
     if (scn_bench_frames(&s, warmup, frames, time_step, &r, &err) < 0) {
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
         scn_session_close(&s);
         return SCN_EXIT_FAILURE;
     }

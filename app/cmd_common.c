@@ -1,10 +1,42 @@
-/* cmd_common.c -- option parsing shared by the scene-taking commands. */
+/* cmd_common.c -- the scene options shared by the scene-taking commands:
+ * their table (for getopt_long and --help) and their values. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "commands.h"
 #include "libscene.h"
+
+const struct scn_option scn_common_options[] = {
+    {SCN_OPT_SET, "set", "KEY=VALUE",
+     "override any scene value (e.g. camera.fov=45,\nquality.sphere_slices=128); repeatable",
+     SCN_COMMON_SET},
+    {SCN_OPT_QUALITY, "quality", "PRESET", "draft | default | high | reference", SCN_COMMON_QUALITY},
+    {SCN_OPT_SIZE, "size", "WxH", "image size (default: the scene's \"image\")", SCN_COMMON_SIZE},
+    {SCN_OPT_TIME, "time", "T", "scene time in seconds (animates the water)", SCN_COMMON_TIME},
+    {SCN_OPT_BACKEND, "backend", "NAME", "osmesa (default) | egl", SCN_COMMON_BACKEND},
+    {SCN_OPT_EFFECTS, "effects", "DIR", "look for effects in DIR first", SCN_COMMON_EFFECTS},
+    {SCN_OPT_EFFECTS_FROM_SCENE, "effects-from-scene", NULL,
+     "also load effects from the scene file's folder (runs\ntheir code: only for scenes you "
+     "trust)", SCN_COMMON_EFFECTS_FROM_SCENE},
+    {SCN_OPT_MEMORY_LIMIT, "memory-limit", "SIZE",
+     "refuse a scene estimated to need more (512M, 8G;\ndefault: 3/4 of physical memory)",
+     SCN_COMMON_MEMORY_LIMIT},
+    {SCN_OPT_VERBOSE, "verbose", NULL, "list what was loaded and why", SCN_COMMON_VERBOSE},
+    {0, NULL, NULL, NULL, 0},
+};
+
+void scn_session_options_init(struct scn_session_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->log = scn_app_log(); /* the library's notes and -v lines, prefixed */
+}
+
+void scn_app_error(const struct scn_error *err)
+{
+    scn_app_message("%s", err->message);
+}
 
 int scn_parse_size(const char *text, int *w, int *h)
 {
@@ -22,71 +54,92 @@ int scn_parse_size(const char *text, int *w, int *h)
     return 0;
 }
 
-static int add_override(struct scn_session_options *o, const char *key, const char *value,
-                        const char *cmd)
+static int add_override(struct scn_session_options *o, const char *key, const char *value)
 {
     if (o->override_count >= SCN_MAX_OVERRIDES) {
-        fprintf(stderr, "scene %s: more than %d --set options\n", cmd, SCN_MAX_OVERRIDES);
+        scn_app_message("more than %d --set options", SCN_MAX_OVERRIDES);
         return -1;
     }
     o->overrides[o->override_count].key_path = key;
     o->overrides[o->override_count].value = value;
     o->override_count++;
-    return 1;
+    return 0;
 }
 
-int scn_parse_common(int argc, char **argv, int *i, struct scn_session_options *o,
-                     const char *cmd)
+static bool is_preset(const char *name)
 {
-    const char *arg = argv[*i];
-    const char *value = *i + 1 < argc ? argv[*i + 1] : NULL;
-    bool takes_value = strcmp(arg, "--set") == 0 || strcmp(arg, "--quality") == 0 ||
-                       strcmp(arg, "--size") == 0 || strcmp(arg, "--time") == 0 ||
-                       strcmp(arg, "--backend") == 0 || strcmp(arg, "--effects") == 0 ||
-                       strcmp(arg, "--memory-limit") == 0;
-    if (strcmp(arg, "-v") == 0 || strcmp(arg, "--verbose") == 0) {
-        o->verbose = true;
-        return 1;
-    }
-    if (strcmp(arg, "--effects-from-scene") == 0) {
-        o->effects_from_scene = true;
-        return 1;
-    }
-    if (!takes_value)
-        return 0;
-    if (!value) {
-        fprintf(stderr, "scene %s: %s needs a value\n", cmd, arg);
-        return -1;
-    }
-    (*i)++;
-    if (strcmp(arg, "--set") == 0) {
+    for (int p = 0; p < SCN_PRESET_COUNT; p++)
+        if (strcmp(name, scn_preset_names[p]) == 0)
+            return true;
+    return false;
+}
+
+int scn_common_option(struct scn_session_options *o, int id, const char *value)
+{
+    switch (id) {
+    case SCN_OPT_VERBOSE: o->verbose = true; return 0;
+    case SCN_OPT_EFFECTS_FROM_SCENE: o->effects_from_scene = true; return 0;
+    case SCN_OPT_EFFECTS: o->effects_dir = value; return 0;
+    case SCN_OPT_SET: {
         /* KEY=VALUE; the key and value stay in argv, which outlives the run. */
-        char *eq = strchr(argv[*i], '=');
-        if (!eq || eq == argv[*i]) {
-            fprintf(stderr, "scene %s: --set %s: expected KEY=VALUE\n", cmd, argv[*i]);
+        char *eq = strchr(value, '=');
+        if (!eq || eq == value) {
+            scn_app_message("--set %s: expected KEY=VALUE", value);
             return -1;
         }
         *eq = '\0';
-        return add_override(o, argv[*i], eq + 1, cmd);
+        return add_override(o, value, eq + 1);
     }
-    if (strcmp(arg, "--time") == 0)
-        return add_override(o, "time", value, cmd);
-    if (strcmp(arg, "--quality") == 0)
+    case SCN_OPT_TIME: {
+        char *end;
+        double t = strtod(value, &end);
+        if (end == value || *end || !isfinite(t)) {
+            scn_app_message("--time %s: expected a number of seconds", value);
+            return -1;
+        }
+        return add_override(o, "time", value);
+    }
+    case SCN_OPT_QUALITY:
+        if (!is_preset(value)) {
+            scn_app_message("--quality %s: unknown preset (expected draft, default, high or "
+                            "reference)", value);
+            return -1;
+        }
         o->quality = value;
-    else if (strcmp(arg, "--backend") == 0)
+        return 0;
+    case SCN_OPT_BACKEND:
+        if (strcmp(value, "osmesa") != 0 && strcmp(value, "egl") != 0) {
+            scn_app_message("--backend %s: unknown backend (expected osmesa or egl)", value);
+            return -1;
+        }
         o->backend = value;
-    else if (strcmp(arg, "--effects") == 0)
-        o->effects_dir = value;
-    else if (strcmp(arg, "--memory-limit") == 0 &&
-             scn_parse_memory_size(value, &o->memory_limit) < 0) {
-        fprintf(stderr, "scene %s: --memory-limit %s: expected a size such as 512M or 8G\n",
-                cmd, value);
+        return 0;
+    case SCN_OPT_MEMORY_LIMIT:
+        if (scn_parse_memory_size(value, &o->memory_limit) < 0) {
+            scn_app_message("--memory-limit %s: expected a size such as 512M or 8G", value);
+            return -1;
+        }
+        return 0;
+    case SCN_OPT_SIZE:
+        if (scn_parse_size(value, &o->width, &o->height) < 0) {
+            scn_app_message("--size %s: expected WxH, each 1..%d", value, SCN_MAX_IMAGE_SIDE);
+            return -1;
+        }
+        return 0;
+    default:
+        scn_app_message("option %d has no handler (cmd_common.c)", id);
         return -1;
     }
-    else if (strcmp(arg, "--size") == 0 && scn_parse_size(value, &o->width, &o->height) < 0) {
-        fprintf(stderr, "scene %s: --size %s: expected WxH, each 1..%d\n", cmd, value,
-                SCN_MAX_IMAGE_SIDE);
+}
+
+/* The operand of a command whose only one is SCENE. */
+int scn_scene_operand(void *ctx, int id, const char *value)
+{
+    struct scn_session_options *o = ctx;
+    if (id != SCN_OPT_ARGUMENT || o->scene_path) {
+        scn_app_message("unexpected argument '%s'", value);
         return -1;
     }
-    return 1;
+    o->scene_path = value;
+    return 0;
 }

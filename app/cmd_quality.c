@@ -7,28 +7,31 @@
 #include "commands.h"
 #include "libscene.h"
 
-static const char quality_help[] =
-    "usage: scene quality\n"
-    "\n"
+static const struct scn_command_spec quality_spec = {
+    "quality", "",
     "Print every quality knob (the keys under \"quality\", and `--set\n"
     "quality.KEY=VALUE`) as a Markdown table: its type, its values, its\n"
     "default, the draft, high and reference presets' values (empty: the\n"
-    "preset keeps the scene's), and what it does.\n";
+    "preset keeps the scene's), and what it does.\n",
+    NULL, 0, NULL,
+};
+
+static int no_operands(void *ctx, int id, const char *value)
+{
+    scn_app_message("unexpected argument '%s'", value);
+    return -1;
+}
 
 int scn_cmd_quality(int argc, char **argv)
 {
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-            fputs(quality_help, stdout);
-            return SCN_EXIT_OK;
-        }
-        fprintf(stderr, "scene quality: unexpected argument '%s'\n", argv[i]);
-        return SCN_EXIT_USAGE;
-    }
+    enum scn_parse_result parsed = scn_options_parse(&quality_spec, argc, argv, NULL, no_operands,
+                                                     NULL);
+    if (parsed != SCN_PARSE_GO_ON)
+        return scn_parse_exit_status(parsed);
     scn_quality_write_doc(stdout);
     /* A table cut short (a full disk, a closed pipe) is a failure. */
     if (fflush(stdout) != 0 || ferror(stdout)) {
-        fprintf(stderr, "scene quality: cannot write the table\n");
+        scn_app_message("cannot write the table");
         return SCN_EXIT_FAILURE;
     }
     return SCN_EXIT_OK;

@@ -8,69 +8,72 @@
 #include "libscene.h"
 #include "reference.h"
 
-static const char reference_help[] =
-    "usage: scene reference SCENE -o FILE [options]\n"
-    "\n"
+/* What the command line asked for, beyond the scene options. */
+struct reference_args {
+    struct scn_session_options o;
+    const char *output;
+    int samples;
+};
+
+enum { OPT_SAMPLES = SCN_OPT_OWN };
+
+static const struct scn_option reference_options[] = {
+    {'o', "output", "FILE", "the image (written atomically)", 0},
+    {OPT_SAMPLES, "samples", "N", "N x N samples per pixel, 1..64 (default 4: 16 per pixel)", 0},
+    {0, NULL, NULL, NULL, 0},
+};
+
+/* No --backend: nothing here uses GL. */
+static const struct scn_command_spec reference_spec = {
+    "reference", "SCENE -o FILE [options]",
     "Render SCENE on the CPU in double precision -- exact spheres and triangles,\n"
     "per-sample shading, the analytic sky for generated environments, the same\n"
     "texture pixels as the GL path, N x N stratified samples per pixel -- into\n"
     "FILE: .png (8-bit) or .exr (float). This is the picture the GL path\n"
     "converges to, the one `scene bench --sweep` scores against. Each effect\n"
     "shades with its own CPU twin; water, and effects without a twin, are\n"
-    "skipped with a warning that names them. Needs no GL.\n"
-    "\n"
-    "  -o, --output FILE    the image (written atomically)\n"
-    "  --samples N          N x N samples per pixel, 1..64 (default 4: 16 per pixel)\n"
-    SCN_COMMON_OPTIONS_HELP
-    "  (--backend is accepted and ignored: nothing here uses GL)\n";
+    "skipped with a warning that names them. Needs no GL.\n",
+    reference_options, SCN_COMMON_ALL & ~SCN_COMMON_BACKEND, NULL,
+};
+
+static int reference_option(void *ctx, int id, const char *value)
+{
+    struct reference_args *r = ctx;
+    switch (id) {
+    case 'o': r->output = value; return 0;
+    case OPT_SAMPLES: {
+        char *end;
+        long n = strtol(value, &end, 10);
+        if (end == value || *end || n < 1 || n > SCN_REFERENCE_MAX_SAMPLES) {
+            scn_app_message("--samples %s: expected an integer in 1..%d (samples per axis)", value,
+                            SCN_REFERENCE_MAX_SAMPLES);
+            return -1;
+        }
+        r->samples = (int)n;
+        return 0;
+    }
+    }
+    return scn_scene_operand(&r->o, id, value);
+}
 
 int scn_cmd_reference(int argc, char **argv)
 {
-    struct scn_session_options o;
-    memset(&o, 0, sizeof o);
-    o.log = stderr; /* the library's notes and -v lines */
-    const char *output = NULL;
-    int samples = 4;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        int c = scn_parse_common(argc, argv, &i, &o, "reference");
-        if (c < 0)
-            return SCN_EXIT_USAGE;
-        if (c > 0)
-            continue;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            fputs(reference_help, stdout);
-            return 0;
-        } else if ((strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) && i + 1 < argc) {
-            output = argv[++i];
-        } else if (strcmp(a, "--samples") == 0 && i + 1 < argc) {
-            char *end;
-            long n = strtol(argv[++i], &end, 10);
-            if (end == argv[i] || *end || n < 1 || n > SCN_REFERENCE_MAX_SAMPLES) {
-                fprintf(stderr, "scene reference: --samples %s: expected an integer in "
-                        "1..%d (samples per axis)\n", argv[i], SCN_REFERENCE_MAX_SAMPLES);
-                return SCN_EXIT_USAGE;
-            }
-            samples = (int)n;
-        } else if (a[0] == '-') {
-            fprintf(stderr, "scene reference: unknown option '%s' (see scene reference "
-                    "--help)\n", a);
-            return SCN_EXIT_USAGE;
-        } else if (!o.scene_path) {
-            o.scene_path = a;
-        } else {
-            fprintf(stderr, "scene reference: unexpected argument '%s'\n", a);
-            return SCN_EXIT_USAGE;
-        }
-    }
+    struct reference_args args = {.samples = 4};
+    scn_session_options_init(&args.o);
+    enum scn_parse_result parsed =
+        scn_options_parse(&reference_spec, argc, argv, &args.o, reference_option, &args);
+    if (parsed != SCN_PARSE_GO_ON)
+        return scn_parse_exit_status(parsed);
+    struct scn_session_options o = args.o;
+    const char *output = args.output;
+    int samples = args.samples;
     if (!o.scene_path || !output) {
-        fputs("scene reference: needs SCENE and -o FILE (see scene reference --help)\n",
-              stderr);
+        scn_app_message("needs SCENE and -o FILE (see scene reference --help)");
         return SCN_EXIT_USAGE;
     }
     const char *ext = strrchr(output, '.');
     if (!ext || (strcmp(ext, ".png") != 0 && strcmp(ext, ".exr") != 0)) {
-        fprintf(stderr, "scene reference: %s: the output must end in .png or .exr\n", output);
+        scn_app_message("%s: the output must end in .png or .exr", output);
         return SCN_EXIT_USAGE;
     }
 
@@ -80,11 +83,11 @@ int scn_cmd_reference(int argc, char **argv)
     /* The output may not replace an input: the scene file is checked before
      * it is read, the files it names before any of them is. */
     if (scn_output_not(output, o.scene_path, "the scene file", &err) < 0) {
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
         return SCN_EXIT_FAILURE;
     }
     if (scn_session_prepare(&s, &o, &err) < 0) {
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
         return SCN_EXIT_FAILURE;
     }
     int rc = scn_output_not_scene_input(output, s.scene, &err);
@@ -97,19 +100,19 @@ int scn_cmd_reference(int argc, char **argv)
                                   &img, &info, &err);
     if (rc == 0) {
         if (info.unsupported_objects)
-            fprintf(stderr, "scene reference: warning: %s: skipped %d object%s the reference "
-                    "cannot render: %s\n", s.scene->path, info.unsupported_objects,
+            scn_app_message("warning: %s: skipped %d object%s the reference "
+                    "cannot render: %s", s.scene->path, info.unsupported_objects,
                     info.unsupported_objects == 1 ? "" : "s", info.unsupported);
         if (o.verbose)
-            fprintf(stderr, "reference: %dx%d, %d samples per pixel, %.3f s\n", s.width,
+            scn_app_message("reference: %dx%d, %d samples per pixel, %.3f s", s.width,
                     s.height, samples * samples, info.seconds);
         rc = scn_image_write(output, &img, &err);
         scn_image_free(&img);
         if (rc == 0 && o.verbose)
-            fprintf(stderr, "wrote %s\n", output);
+            scn_app_message("wrote %s", output);
     }
     if (rc < 0)
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
     scn_session_close(&s);
     return rc < 0 ? SCN_EXIT_FAILURE : SCN_EXIT_OK;
 }

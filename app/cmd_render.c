@@ -11,22 +11,36 @@
 #include "commands.h"
 #include "libscene.h"
 
-static const char render_help[] =
-    "usage: scene render SCENE -o FILE [options]\n"
-    "\n"
+/* What the command line asked for, beyond the scene options. */
+struct render_args {
+    struct scn_session_options o;
+    const char *output, *frames;
+    double fps;
+    bool check_finite, print_renderer;
+};
+
+enum { OPT_FRAMES = SCN_OPT_OWN, OPT_FPS, OPT_FLOAT, OPT_CHECK_FINITE, OPT_PRINT_RENDERER };
+
+static const struct scn_option render_options[] = {
+    {'o', "output", "FILE", "the image; with --frames a pattern such as out_%04d.png", 0},
+    {OPT_FRAMES, "frames", "A:B",
+     "render frames A..B (inclusive), frame N at time\nT0 + N/fps (T0: the scene's \"time\" or "
+     "--time); any\nchunk renders the same frames the same way", 0},
+    {OPT_FPS, "fps", "N", "frames per second for --frames (default 30)", 0},
+    {OPT_FLOAT, "float", NULL, "render into a float target (implied by .exr)", 0},
+    {OPT_CHECK_FINITE, "check-finite", NULL,
+     "render into a float target and report NaN/Inf pixels;\nexits 1 if any", 0},
+    {OPT_PRINT_RENDERER, "print-renderer", NULL, "print the backend's GL renderer string and exit",
+     0},
+    {0, NULL, NULL, NULL, 0},
+};
+
+static const struct scn_command_spec render_spec = {
+    "render", "SCENE -o FILE [options]",
     "Render SCENE headless into FILE: .png (8-bit) or .exr (float). The file is\n"
-    "written atomically: it appears complete or not at all.\n"
-    "\n"
-    "  -o, --output FILE    the image; with --frames a pattern such as out_%04d.png\n"
-    "  --frames A:B         render frames A..B (inclusive), frame N at time\n"
-    "                       T0 + N/fps (T0: the scene's \"time\" or --time); any\n"
-    "                       chunk renders the same frames the same way\n"
-    "  --fps N              frames per second for --frames (default 30)\n"
-    "  --float              render into a float target (implied by .exr)\n"
-    "  --check-finite       render into a float target and report NaN/Inf pixels;\n"
-    "                       exits 1 if any\n"
-    "  --print-renderer     print the backend's GL renderer string and exit\n"
-    SCN_COMMON_OPTIONS_HELP;
+    "written atomically: it appears complete or not at all.\n",
+    render_options, SCN_COMMON_ALL, NULL,
+};
 
 /* Frame numbers stay within int (the %d of a pattern) and a sequence
  * within a million frames. */
@@ -161,72 +175,69 @@ static int render_one(struct scn_session *s, double t, const char *path, bool ch
     return rc;
 }
 
+/* Frames per second: from below too, a frame's time N / fps must stay
+ * finite and within the range of a scene's own numbers. */
+static int parse_fps(const char *text, double *fps)
+{
+    char *end;
+    *fps = strtod(text, &end);
+    if (end == text || *end || !(*fps >= MIN_FPS && *fps <= MAX_FPS)) {
+        scn_app_message("--fps %s: expected a number in [%g, %g]", text, MIN_FPS, MAX_FPS);
+        return -1;
+    }
+    return 0;
+}
+
+static int render_option(void *ctx, int id, const char *value)
+{
+    struct render_args *r = ctx;
+    switch (id) {
+    case 'o': r->output = value; return 0;
+    case OPT_FRAMES: r->frames = value; return 0;
+    case OPT_FPS: return parse_fps(value, &r->fps);
+    case OPT_FLOAT: r->o.float_target = true; return 0;
+    case OPT_CHECK_FINITE: r->check_finite = r->o.float_target = true; return 0;
+    case OPT_PRINT_RENDERER: r->print_renderer = true; return 0;
+    case SCN_OPT_ARGUMENT:
+        if (r->o.scene_path) {
+            scn_app_message("unexpected argument '%s'", value);
+            return -1;
+        }
+        r->o.scene_path = value;
+        return 0;
+    }
+    return -1;
+}
+
 int scn_cmd_render(int argc, char **argv)
 {
-    struct scn_session_options o;
-    memset(&o, 0, sizeof o);
-    o.log = stderr; /* the library's notes and -v lines */
-    const char *output = NULL, *frames = NULL;
-    double fps = 30;
-    bool check_finite = false, print_renderer = false;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        int c = scn_parse_common(argc, argv, &i, &o, "render");
-        if (c < 0)
-            return SCN_EXIT_USAGE;
-        if (c > 0)
-            continue;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            fputs(render_help, stdout);
-            return 0;
-        } else if ((strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0) && i + 1 < argc) {
-            output = argv[++i];
-        } else if (strcmp(a, "--frames") == 0 && i + 1 < argc) {
-            frames = argv[++i];
-        } else if (strcmp(a, "--fps") == 0 && i + 1 < argc) {
-            char *end;
-            fps = strtod(argv[++i], &end);
-            /* From below too: a frame's time N / fps must stay finite and
-             * within the range of a scene's own numbers. */
-            if (*end || !(fps >= MIN_FPS && fps <= MAX_FPS)) {
-                fprintf(stderr, "scene render: --fps %s: expected a number in [%g, %g]\n",
-                        argv[i], MIN_FPS, MAX_FPS);
-                return SCN_EXIT_USAGE;
-            }
-        } else if (strcmp(a, "--print-renderer") == 0) {
-            print_renderer = true;
-        } else if (strcmp(a, "--float") == 0) {
-            o.float_target = true;
-        } else if (strcmp(a, "--check-finite") == 0) {
-            check_finite = true;
-            o.float_target = true;
-        } else if (a[0] == '-') {
-            fprintf(stderr, "scene render: unknown option '%s' (see scene render --help)\n", a);
-            return SCN_EXIT_USAGE;
-        } else if (!o.scene_path) {
-            o.scene_path = a;
-        } else {
-            fprintf(stderr, "scene render: unexpected argument '%s'\n", a);
-            return SCN_EXIT_USAGE;
-        }
-    }
+    struct render_args r = {.fps = 30};
+    scn_session_options_init(&r.o);
+    enum scn_parse_result parsed =
+        scn_options_parse(&render_spec, argc, argv, &r.o, render_option, &r);
+    if (parsed != SCN_PARSE_GO_ON)
+        return scn_parse_exit_status(parsed);
+    struct scn_session_options o = r.o;
+    const char *output = r.output, *frames = r.frames;
+    double fps = r.fps;
+    bool check_finite = r.check_finite, print_renderer = r.print_renderer;
     if (print_renderer) {
         struct scn_error perr;
         char text[512];
         if (scn_backend_renderer(o.backend ? o.backend : "osmesa", text, sizeof text, &perr) < 0) {
-            fprintf(stderr, "%s\n", perr.message);
+            scn_app_error(&perr);
             return SCN_EXIT_FAILURE;
         }
         printf("%s\n", text);
         return SCN_EXIT_OK;
     }
     if (!o.scene_path || !output) {
-        fputs("scene render: needs SCENE and -o FILE (see scene render --help)\n", stderr);
+        scn_app_message("needs SCENE and -o FILE (see scene render --help)");
         return SCN_EXIT_USAGE;
     }
     const char *ext = strrchr(output, '.');
     if (!ext || (strcmp(ext, ".png") != 0 && strcmp(ext, ".exr") != 0)) {
-        fprintf(stderr, "scene render: %s: the output must end in .png or .exr\n", output);
+        scn_app_message("%s: the output must end in .png or .exr", output);
         return SCN_EXIT_USAGE;
     }
     if (strcmp(ext, ".exr") == 0)
@@ -234,13 +245,13 @@ int scn_cmd_render(int argc, char **argv)
     long first = 0, last = -1;
     if (frames) {
         if (parse_frames(frames, &first, &last) < 0) {
-            fprintf(stderr, "scene render: --frames %s: expected A:B with 0 <= A <= B <= %d "
-                    "and at most %ld frames\n", frames, INT_MAX, MAX_FRAME_SPAN);
+            scn_app_message("--frames %s: expected A:B with 0 <= A <= B <= %d "
+                    "and at most %ld frames", frames, INT_MAX, MAX_FRAME_SPAN);
             return SCN_EXIT_USAGE;
         }
         if (check_pattern(output) < 0) {
-            fprintf(stderr, "scene render: -o %s: with --frames the output needs one %%d "
-                    "of width at most %d (e.g. out_%%04d.png)\n", output, MAX_PATTERN_WIDTH);
+            scn_app_message("-o %s: with --frames the output needs one %%d "
+                    "of width at most %d (e.g. out_%%04d.png)", output, MAX_PATTERN_WIDTH);
             return SCN_EXIT_USAGE;
         }
     }
@@ -250,27 +261,27 @@ int scn_cmd_render(int argc, char **argv)
     /* No output may replace an input: the scene file is checked before it
      * is read, the files it names before any of them is. */
     if (check_outputs(output, frames, first, last, o.scene_path, NULL, &err) < 0) {
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
         return SCN_EXIT_FAILURE;
     }
     if (scn_session_prepare(&s, &o, &err) < 0) {
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
         return SCN_EXIT_FAILURE;
     }
     if (check_outputs(output, frames, first, last, o.scene_path, s.scene, &err) < 0) {
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
         scn_session_close(&s);
         return SCN_EXIT_FAILURE;
     }
     if (scn_session_start(&s, &o, &err) < 0) {
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
         return SCN_EXIT_FAILURE;
     }
     int rc = 0;
     if (!frames) {
         rc = render_one(&s, s.scene->time, output, check_finite, &err);
         if (rc == 0 && o.verbose)
-            fprintf(stderr, "wrote %s\n", output);
+            scn_app_message("wrote %s", output);
     } else {
         bool bar = isatty(STDERR_FILENO);
         int total = (int)(last - first + 1);
@@ -287,53 +298,40 @@ int scn_cmd_render(int argc, char **argv)
         }
     }
     if (rc < 0)
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
     scn_session_close(&s);
     return rc < 0 ? SCN_EXIT_FAILURE : SCN_EXIT_OK;
 }
 
-static const char check_help[] =
-    "usage: scene check SCENE [options]\n"
-    "\n"
+static const struct scn_command_spec check_spec = {
+    "check", "SCENE [options]",
     "Parse and validate SCENE, load the effects it names and validate their\n"
     "parameters, read every image file it uses as render would; render nothing.\n"
-    "Exits 0 when valid, 1 with one message naming file:line:col otherwise.\n"
-    "\n" SCN_COMMON_OPTIONS_HELP;
+    "Exits 0 when valid, 1 with one message naming file:line:col otherwise.\n",
+    NULL, SCN_COMMON_ALL, NULL,
+};
 
 int scn_cmd_check(int argc, char **argv)
 {
     struct scn_session_options o;
-    memset(&o, 0, sizeof o);
-    o.log = stderr; /* the library's notes and -v lines */
-    for (int i = 1; i < argc; i++) {
-        int c = scn_parse_common(argc, argv, &i, &o, "check");
-        if (c < 0)
-            return SCN_EXIT_USAGE;
-        if (c > 0)
-            continue;
-        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-            fputs(check_help, stdout);
-            return 0;
-        }
-        if (argv[i][0] == '-' || o.scene_path) {
-            fprintf(stderr, "scene check: unexpected argument '%s'\n", argv[i]);
-            return SCN_EXIT_USAGE;
-        }
-        o.scene_path = argv[i];
-    }
+    scn_session_options_init(&o);
+    enum scn_parse_result parsed =
+        scn_options_parse(&check_spec, argc, argv, &o, scn_scene_operand, &o);
+    if (parsed != SCN_PARSE_GO_ON)
+        return scn_parse_exit_status(parsed);
     if (!o.scene_path) {
-        fputs("scene check: needs SCENE (see scene check --help)\n", stderr);
+        scn_app_message("needs SCENE (see scene check --help)");
         return SCN_EXIT_USAGE;
     }
     struct scn_session s;
     struct scn_error err;
     if (scn_session_prepare(&s, &o, &err) < 0) {
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
         return SCN_EXIT_FAILURE;
     }
     int rc = scn_assets_check_files(s.scene, &s.plan, &err);
     if (rc < 0)
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
     if (rc == 0)
         printf("%s: ok (%d objects, %d effects)\n", s.scene->path, s.scene->object_count,
                s.plan.effect_count);

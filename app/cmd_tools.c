@@ -8,15 +8,47 @@
 #include "commands.h"
 #include "libscene.h"
 
-static const char effects_help[] =
-    "usage: scene effects [--effects DIR] [--effects-from-scene SCENE]\n"
-    "\n"
+/* effects takes --effects and --effects-from-scene, but not as the scene
+ * options: here the flag names the SCENE operand's folder. */
+enum { OPT_EFFECTS_DIR = SCN_OPT_OWN, OPT_FROM_SCENE };
+
+static const struct scn_option effects_options[] = {
+    {OPT_EFFECTS_DIR, "effects", "DIR", "look for effects in DIR first", 0},
+    {OPT_FROM_SCENE, "effects-from-scene", NULL,
+     "also search the folder of the SCENE operand (runs the\ncode of the effects found there)", 0},
+    {0, NULL, NULL, NULL, 0},
+};
+
+static const struct scn_command_spec effects_spec = {
+    "effects", "[--effects DIR] [--effects-from-scene SCENE]",
     "List every effect found along the search path (--effects DIR,\n"
     "SCENE_EFFECT_PATH, the built-in effects), with its parameters, defaults,\n"
     "ranges and docs, read from the descriptors: each effect's shared object is\n"
     "loaded to read them, which runs its code. The folder of SCENE is searched\n"
     "too (after SCENE_EFFECT_PATH) only with --effects-from-scene. Effects that\n"
-    "fail to load are listed with the reason.\n";
+    "fail to load are listed with the reason.\n",
+    effects_options, 0, NULL,
+};
+
+struct effects_args {
+    const char *dir, *scene_path;
+    bool from_scene;
+};
+
+static int effects_option(void *ctx, int id, const char *value)
+{
+    struct effects_args *e = ctx;
+    switch (id) {
+    case OPT_EFFECTS_DIR: e->dir = value; return 0;
+    case OPT_FROM_SCENE: e->from_scene = true; return 0;
+    }
+    if (e->scene_path) {
+        scn_app_message("unexpected argument '%s'", value);
+        return -1;
+    }
+    e->scene_path = value;
+    return 0;
+}
 
 static void print_default(const struct fx_param *p)
 {
@@ -69,25 +101,15 @@ static void print_effect(const struct scn_plugin *plugin, const char *name,
 
 int scn_cmd_effects(int argc, char **argv)
 {
-    const char *dir = NULL, *scene_path = NULL;
-    bool from_scene = false;
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-            fputs(effects_help, stdout);
-            return 0;
-        } else if (strcmp(argv[i], "--effects") == 0 && i + 1 < argc) {
-            dir = argv[++i];
-        } else if (strcmp(argv[i], "--effects-from-scene") == 0) {
-            from_scene = true;
-        } else if (argv[i][0] != '-' && !scene_path) {
-            scene_path = argv[i];
-        } else {
-            fprintf(stderr, "scene effects: unexpected argument '%s'\n", argv[i]);
-            return SCN_EXIT_USAGE;
-        }
-    }
+    struct effects_args args = {NULL, NULL, false};
+    enum scn_parse_result parsed =
+        scn_options_parse(&effects_spec, argc, argv, NULL, effects_option, &args);
+    if (parsed != SCN_PARSE_GO_ON)
+        return scn_parse_exit_status(parsed);
+    const char *dir = args.dir, *scene_path = args.scene_path;
+    bool from_scene = args.from_scene;
     if (from_scene != (scene_path != NULL)) {
-        fprintf(stderr, "scene effects: %s\n",
+        scn_app_message("%s",
                 from_scene ? "--effects-from-scene needs the SCENE whose folder to search"
                            : "SCENE is searched only with --effects-from-scene (its effects' "
                              "code would run)");
@@ -104,35 +126,40 @@ int scn_cmd_effects(int argc, char **argv)
     struct scn_effect_path path;
     struct scn_error err;
     if (scn_effect_path_init(&path, dir, scene_path ? scene_dir : NULL, builtin, &err) < 0) {
-        fprintf(stderr, "scene effects: %s\n", err.message);
+        scn_app_message("%s", err.message);
         return SCN_EXIT_USAGE;
     }
     int count = 0;
     scn_plugin_foreach(&path, print_effect, &count);
     scn_effect_path_free(&path);
     if (count == 0) {
-        fprintf(stderr, "scene effects: no effects found (built-in folder: %s)\n", builtin);
+        scn_app_message("no effects found (built-in folder: %s)", builtin);
         return SCN_EXIT_FAILURE;
     }
     return SCN_EXIT_OK;
 }
 
-static const char compare_help[] =
-    "usage: scene compare EXPECTED ACTUAL [options]\n"
-    "\n"
+enum { OPT_WARN = SCN_OPT_OWN, OPT_FAIL, OPT_FRACTION, OPT_DIFF, OPT_SHEET };
+
+static const struct scn_option compare_options[] = {
+    {OPT_WARN, "warn", "T", "per-channel tolerance (default 3/255)", 0},
+    {OPT_FAIL, "fail", "T", "no pixel may exceed this (default 32/255)", 0},
+    {OPT_FRACTION, "fraction", "F", "share of pixels allowed above --warn (default 0.001)", 0},
+    {OPT_DIFF, "diff", "FILE", "write an amplified difference image (x8)", 0},
+    {OPT_SHEET, "sheet", "FILE", "write expected | actual | difference side by side", 0},
+    {0, NULL, NULL, NULL, 0},
+};
+
+static const struct scn_command_spec compare_spec = {
+    "compare", "EXPECTED ACTUAL [options]",
     "Compare two images through OpenImageIO with the snapshot policy: pass when\n"
     "identical; else pass when at most FRACTION of the pixels have a channel\n"
     "differing by more than WARN, and no channel anywhere differs by more than\n"
-    "FAIL. Thresholds are in [0,1] or written as N/255.\n"
-    "\n"
-    "  --warn T        per-channel tolerance (default 3/255)\n"
-    "  --fail T        no pixel may exceed this (default 32/255)\n"
-    "  --fraction F    share of pixels allowed above --warn (default 0.001)\n"
-    "  --diff FILE     write an amplified difference image (x8)\n"
-    "  --sheet FILE    write expected | actual | difference side by side\n"
-    "\n"
+    "FAIL. Thresholds are in [0,1] or written as N/255.\n",
+    compare_options, 0,
     "Exit status: 0 pass, 1 fail, 2 usage, unreadable images or an output that\n"
-    "cannot be written (nothing is left half-written).\n";
+    "cannot be written (nothing is left half-written), as diff(1)'s 2 for trouble.\n",
+};
 
 static int parse_threshold(const char *text, double *out)
 {
@@ -153,40 +180,53 @@ static int parse_threshold(const char *text, double *out)
     return 0;
 }
 
+struct compare_args {
+    struct scn_compare_policy *policy;
+    const char *files[2];
+    int nfiles;
+    const char *diff, *sheet;
+};
+
+static int compare_option(void *ctx, int id, const char *value)
+{
+    struct compare_args *c = ctx;
+    double *threshold = id == OPT_WARN       ? &c->policy->warn_threshold
+                        : id == OPT_FAIL     ? &c->policy->fail_threshold
+                        : id == OPT_FRACTION ? &c->policy->fail_fraction
+                                             : NULL;
+    if (threshold) {
+        if (parse_threshold(value, threshold) < 0) {
+            scn_app_message("--%s %s: expected a value in [0,1] or N/255",
+                            id == OPT_WARN ? "warn" : id == OPT_FAIL ? "fail" : "fraction", value);
+            return -1;
+        }
+        return 0;
+    }
+    switch (id) {
+    case OPT_DIFF: c->diff = value; return 0;
+    case OPT_SHEET: c->sheet = value; return 0;
+    }
+    if (c->nfiles == 2) {
+        scn_app_message("unexpected argument '%s'", value);
+        return -1;
+    }
+    c->files[c->nfiles++] = value;
+    return 0;
+}
+
 int scn_cmd_compare(int argc, char **argv)
 {
     struct scn_compare_policy policy;
     scn_compare_policy_default(&policy);
-    const char *files[2] = {NULL, NULL}, *diff = NULL, *sheet = NULL;
-    int nfiles = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        double *target = strcmp(a, "--warn") == 0       ? &policy.warn_threshold
-                         : strcmp(a, "--fail") == 0     ? &policy.fail_threshold
-                         : strcmp(a, "--fraction") == 0 ? &policy.fail_fraction
-                                                        : NULL;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            fputs(compare_help, stdout);
-            return 0;
-        } else if (target) {
-            if (i + 1 >= argc || parse_threshold(argv[i + 1], target) < 0) {
-                fprintf(stderr, "scene compare: %s needs a value in [0,1] or N/255\n", a);
-                return SCN_EXIT_USAGE;
-            }
-            i++;
-        } else if (strcmp(a, "--diff") == 0 && i + 1 < argc) {
-            diff = argv[++i];
-        } else if (strcmp(a, "--sheet") == 0 && i + 1 < argc) {
-            sheet = argv[++i];
-        } else if (a[0] != '-' && nfiles < 2) {
-            files[nfiles++] = a;
-        } else {
-            fprintf(stderr, "scene compare: unexpected argument '%s'\n", a);
-            return SCN_EXIT_USAGE;
-        }
-    }
+    struct compare_args args = {&policy, {NULL, NULL}, 0, NULL, NULL};
+    enum scn_parse_result parsed =
+        scn_options_parse(&compare_spec, argc, argv, NULL, compare_option, &args);
+    if (parsed != SCN_PARSE_GO_ON)
+        return scn_parse_exit_status(parsed);
+    const char **files = args.files, *diff = args.diff, *sheet = args.sheet;
+    int nfiles = args.nfiles;
     if (nfiles != 2) {
-        fputs("scene compare: needs EXPECTED and ACTUAL (see scene compare --help)\n", stderr);
+        scn_app_message("needs EXPECTED and ACTUAL (see scene compare --help)");
         return SCN_EXIT_USAGE;
     }
     struct scn_error err;
@@ -198,12 +238,12 @@ int scn_cmd_compare(int argc, char **argv)
             continue;
         if (scn_output_not(outputs[k], files[0], "the expected image", &err) < 0 ||
             scn_output_not(outputs[k], files[1], "the actual image", &err) < 0) {
-            fprintf(stderr, "%s\n", err.message);
+            scn_app_error(&err);
             return SCN_EXIT_USAGE;
         }
     }
     if (diff && sheet && (strcmp(diff, sheet) == 0 || scn_same_file(diff, sheet))) {
-        fprintf(stderr, "scene compare: --diff and --sheet name the same file %s\n", diff);
+        scn_app_message("--diff and --sheet name the same file %s", diff);
         return SCN_EXIT_USAGE;
     }
     char mod[4200];
@@ -211,11 +251,11 @@ int scn_cmd_compare(int argc, char **argv)
     scn_image_set_module_dir(mod);
     struct scn_image a, b;
     if (scn_image_read(files[0], true, SCN_MAX_IMAGE_SIDE, &a, &err) < 0) {
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
         return SCN_EXIT_USAGE;
     }
     if (scn_image_read(files[1], true, SCN_MAX_IMAGE_SIDE, &b, &err) < 0) {
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
         scn_image_free(&a);
         return SCN_EXIT_USAGE;
     }
@@ -242,7 +282,7 @@ int scn_cmd_compare(int argc, char **argv)
     scn_image_free(&a);
     scn_image_free(&b);
     if (rc < 0) {
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
         return SCN_EXIT_USAGE;
     }
     printf("%s: max error %.1f/255 at (%d, %d), mean %.4f/255, RMSE %.4f/255, PSNR %s%.2f dB, "

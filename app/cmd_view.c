@@ -10,22 +10,35 @@
 #include "libscene.h"
 #include "commands.h"
 
-static const char view_help[] =
-    "usage: scene view SCENE [options]\n"
-    "\n"
+enum { OPT_SCREENSHOT = SCN_OPT_OWN, OPT_AFTER, OPT_MAX_FRAMES };
+
+static const struct scn_option view_options[] = {
+    {OPT_SCREENSHOT, "screenshot", "FILE", "where S (and --after) write (default screenshot.png)", 0},
+    {OPT_AFTER, "after", "N",
+     "take the screenshot after N frames and exit (tests);\nthe animation is paused at the "
+     "scene's time", 0},
+    {OPT_MAX_FRAMES, "max-frames", "N", "exit after N frames", 0},
+    {0, NULL, NULL, NULL, 0},
+};
+
+/* The window always uses the glfw backend: --backend is not among the
+ * scene options it takes. */
+static const struct scn_command_spec view_spec = {
+    "view", "SCENE [options]",
     "Open SCENE in a window. Drag with the left button to orbit, scroll to zoom.\n"
     "Keys: Q cycle quality presets (draft, default, high, reference); E cycle the\n"
     "environment kind (as the effect asks, sphere map, cube map, analytic);\n"
     "S screenshot; R reset the camera; Space pause the animation; Esc quit.\n"
-    "An effect's GLSL is rebuilt when its file changes on disk; a compile error\n"
-    "is printed with file:line and the previous program keeps drawing.\n"
-    "\n"
-    "  --screenshot FILE    where S (and --after) write (default screenshot.png)\n"
-    "  --after N            take the screenshot after N frames and exit (tests);\n"
-    "                       the animation is paused at the scene's time\n"
-    "  --max-frames N       exit after N frames\n"
-    "Signal SIGUSR1 takes a screenshot too (FILE, then FILE-2.png, ...).\n"
-    SCN_COMMON_OPTIONS_HELP;
+    "The title shows the frame time (ms, smoothed).\n"
+    "The scene file is reloaded when it changes on disk: a valid new scene replaces\n"
+    "the old one (its camera too, when that changed), an invalid one is reported\n"
+    "(stderr and the title) and the old scene keeps drawing. An effect's GLSL is\n"
+    "rebuilt when its file changes; a compile error is printed with file:line and\n"
+    "the previous program keeps drawing. Needs a display (under X without one:\n"
+    "xvfb-run scene view ...).\n",
+    view_options, SCN_COMMON_ALL & ~SCN_COMMON_BACKEND,
+    "Signal SIGUSR1 takes a screenshot too (FILE, then FILE-2.png, ...).\n",
+};
 
 /* Read the window's own framebuffer (what is on screen), rows top first. */
 static int screenshot(int w, int h, const char *path, struct scn_error *err)
@@ -77,56 +90,45 @@ struct view_args {
     long after, max_frames; /* -1: not given */
 };
 
-/* Returns 0 to go on, 1 when --help was printed, -1 for a usage error
- * (printed). */
-static int parse_view_args(int argc, char **argv, struct view_args *v)
+static int parse_count(const char *option, const char *text, long *out)
 {
-    memset(&v->o, 0, sizeof v->o);
-    v->o.log = stderr; /* the library's notes and -v lines */
+    char *end;
+    errno = 0;
+    long n = strtol(text, &end, 10);
+    if (end == text || *end || errno == ERANGE || n < 1 || n > INT_MAX) {
+        scn_app_message("--%s %s: expected a count in 1..%d", option, text, INT_MAX);
+        return -1;
+    }
+    *out = n;
+    return 0;
+}
+
+static int view_option(void *ctx, int id, const char *value)
+{
+    struct view_args *v = ctx;
+    switch (id) {
+    case OPT_SCREENSHOT: v->shot_path = value; return 0;
+    case OPT_AFTER: return parse_count("after", value, &v->after);
+    case OPT_MAX_FRAMES: return parse_count("max-frames", value, &v->max_frames);
+    }
+    return scn_scene_operand(&v->o, id, value);
+}
+
+/* Returns SCN_PARSE_GO_ON with *v filled in, or what stopped the parse
+ * (printed). */
+static enum scn_parse_result parse_view_args(int argc, char **argv, struct view_args *v)
+{
+    scn_session_options_init(&v->o);
     v->shot_path = "screenshot.png";
     v->after = v->max_frames = -1;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        int c = scn_parse_common(argc, argv, &i, &v->o, "view");
-        if (c < 0)
-            return -1;
-        if (c > 0)
-            continue;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            fputs(view_help, stdout);
-            return 1;
-        } else if (strcmp(a, "--screenshot") == 0 && i + 1 < argc) {
-            v->shot_path = argv[++i];
-        } else if ((strcmp(a, "--after") == 0 || strcmp(a, "--max-frames") == 0) &&
-                   i + 1 < argc) {
-            char *end;
-            const char *text = argv[++i];
-            errno = 0;
-            long n = strtol(text, &end, 10);
-            if (end == text || *end || errno == ERANGE || n < 1 || n > INT_MAX) {
-                fprintf(stderr, "scene view: %s needs a count in 1..%d\n", a, INT_MAX);
-                return -1;
-            }
-            if (strcmp(a, "--after") == 0)
-                v->after = n;
-            else
-                v->max_frames = n;
-        } else if (a[0] == '-' || v->o.scene_path) {
-            fprintf(stderr, "scene view: unexpected argument '%s'\n", a);
-            return -1;
-        } else {
-            v->o.scene_path = a;
-        }
-    }
+    enum scn_parse_result parsed = scn_options_parse(&view_spec, argc, argv, &v->o, view_option, v);
+    if (parsed != SCN_PARSE_GO_ON)
+        return parsed;
     if (!v->o.scene_path) {
-        fputs("scene view: needs SCENE (see scene view --help)\n", stderr);
-        return -1;
+        scn_app_message("needs SCENE (see scene view --help)");
+        return SCN_PARSE_USAGE;
     }
-    if (v->o.backend && strcmp(v->o.backend, "glfw") != 0) {
-        fputs("scene view: the window needs the glfw backend\n", stderr);
-        return -1;
-    }
-    return 0;
+    return SCN_PARSE_GO_ON;
 }
 
 /* Prepare and start the session, refusing a screenshot path that is one of
@@ -137,20 +139,20 @@ static int open_view_session(struct scn_session *s, struct scn_session_options *
 {
     struct scn_error err;
     if (scn_output_not(shot_path, o->scene_path, "the scene file", &err) < 0) {
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
         return -1;
     }
     if (scn_session_prepare(s, o, &err) < 0) {
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
         return -1;
     }
     if (scn_output_not_scene_input(shot_path, s->scene, &err) < 0) {
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
         scn_session_close(s);
         return -1;
     }
     if (scn_session_start(s, o, &err) < 0) {
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
         return -1;
     }
     return 0;
@@ -181,13 +183,13 @@ static struct view_keys apply_keys(struct scn_session *s, struct view_state *v,
             v->preset = (v->preset + 1) % 4;
             s->scene->quality = s->base_quality;
             scn_quality_preset(presets[v->preset], &s->scene->quality);
-            fprintf(stderr, "quality: %s\n", presets[v->preset]);
+            scn_app_message("quality: %s", presets[v->preset]);
             k.rebuild = true;
         } else if (key == 'E') {
             v->env = (v->env + 1) % 4;
             s->base_quality.environment = (enum scn_env_choice)v->env;
             s->scene->quality.environment = (enum scn_env_choice)v->env;
-            fprintf(stderr, "environment: %s\n", env_names[v->env]);
+            scn_app_message("environment: %s", env_names[v->env]);
             k.rebuild = true;
         } else if (key == 'R') {
             v->camera = s->scene->camera;
@@ -209,11 +211,11 @@ static int rebuild_or_restore(struct scn_session *s, const struct scn_quality *q
     struct scn_error err;
     if (scn_session_rebuild(s, &err) == 0)
         return 0;
-    fprintf(stderr, "%s\n", err.message);
+    scn_app_error(&err);
     s->scene->quality = *quality_before;
     s->base_quality = *base_before;
     if (scn_session_rebuild(s, &err) < 0) {
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
         return -1;
     }
     return 0;
@@ -229,10 +231,10 @@ static void reload_changed_programs(struct scn_session *s, struct view_state *v,
     struct scn_error err;
     int n = scn_renderer_reload_changed(s->renderer, &err);
     if (n < 0) {
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
         s->backend->set_title(s->ctx, err.message);
     } else if (n > 0) {
-        fprintf(stderr, "reloaded %d program%s\n", n, n == 1 ? "" : "s");
+        scn_app_message("reloaded %d program%s", n, n == 1 ? "" : "s");
         s->backend->set_title(s->ctx, s->scene->path);
     }
 }
@@ -265,9 +267,9 @@ static void take_numbered_screenshot(const struct scn_session *s, struct view_st
     /* Numbered names are new each time: they too must not be inputs. */
     if (scn_output_not_scene_input(path, s->scene, &err) < 0 ||
         screenshot(in->width, in->height, path, &err) < 0)
-        fprintf(stderr, "%s\n", err.message);
+        scn_app_error(&err);
     else
-        fprintf(stderr, "screenshot: %s\n", path);
+        scn_app_message("screenshot: %s", path);
 }
 
 /* The frame loop until the window closes, Esc, --after or --max-frames.
@@ -312,7 +314,7 @@ static int run_view_loop(struct scn_session *s, const struct view_args *args)
          * stalls on a whole bake; the frames in between stay right. */
         if (scn_renderer_follow_camera(s->renderer, &v.camera, VIEW_REBAKE_BUDGET_S, &err) < 0 ||
             scn_renderer_draw(s->renderer, v.t_scene, &v.camera, &err) < 0) {
-            fprintf(stderr, "%s\n", err.message);
+            scn_app_error(&err);
             return -1;
         }
         blit_to_window(s, &in);
@@ -321,7 +323,7 @@ static int run_view_loop(struct scn_session *s, const struct view_args *args)
             take_numbered_screenshot(s, &v, args->shot_path, &in);
         if (args->after > 0 && frame >= args->after) {
             if (screenshot(in.width, in.height, args->shot_path, &err) < 0) {
-                fprintf(stderr, "%s\n", err.message);
+                scn_app_error(&err);
                 return -1;
             }
             break;
@@ -336,9 +338,9 @@ static int run_view_loop(struct scn_session *s, const struct view_args *args)
 int scn_cmd_view(int argc, char **argv)
 {
     struct view_args args;
-    int parsed = parse_view_args(argc, argv, &args);
-    if (parsed != 0)
-        return parsed > 0 ? 0 : SCN_EXIT_USAGE;
+    enum scn_parse_result parsed = parse_view_args(argc, argv, &args);
+    if (parsed != SCN_PARSE_GO_ON)
+        return scn_parse_exit_status(parsed);
     /* Before anything slow: a screenshot request must never kill us. */
     signal(SIGUSR1, on_sigusr1);
     args.o.backend = "glfw";
@@ -348,7 +350,7 @@ int scn_cmd_view(int argc, char **argv)
     struct scn_session s;
     if (open_view_session(&s, &args.o, args.shot_path) < 0)
         return SCN_EXIT_FAILURE;
-    fprintf(stderr, "scene view: %s (drag to orbit, scroll to zoom, Esc to quit)\n",
+    scn_app_message("%s (drag to orbit, scroll to zoom, Esc to quit)",
             s.scene->path);
     int rc = run_view_loop(&s, &args);
     scn_session_close(&s);

@@ -7,7 +7,7 @@
 #include "commands.h"
 #include "libscene.h"
 
-static void usage(FILE *out)
+static void usage(void)
 {
     fputs("usage: scene COMMAND [options]\n"
           "\n"
@@ -21,14 +21,16 @@ static void usage(FILE *out)
           "  reference SCENE -o F   the CPU reference image (double precision, no GL)\n"
           "  quality                the quality knobs, their presets and docs (Markdown)\n"
           "\n"
-          "`scene COMMAND --help` describes each command's options.\n",
-          out);
+          "`scene COMMAND --help` describes each command's options; `scene --version`\n"
+          "(or `scene COMMAND --version`) prints the version and the ABI numbers.\n"
+          "Exit status: 0 success, 1 failure, 2 a usage error.\n",
+          stdout);
 }
 
 int main(int argc, char **argv)
 {
     if (argc < 2) {
-        usage(stderr);
+        scn_app_message("no command given (see scene --help)");
         return SCN_EXIT_USAGE;
     }
     /* Before any command writes: an interrupted write removes its
@@ -36,8 +38,12 @@ int main(int argc, char **argv)
     scn_file_install_signal_cleanup();
     const char *cmd = argv[1];
     if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0 || strcmp(cmd, "help") == 0) {
-        usage(stdout);
-        return 0;
+        usage();
+        return SCN_EXIT_OK;
+    }
+    if (strcmp(cmd, "--version") == 0) {
+        scn_print_version(stdout);
+        return SCN_EXIT_OK;
     }
     static const struct {
         const char *name;
@@ -48,9 +54,10 @@ int main(int argc, char **argv)
         {"reference", scn_cmd_reference}, {"quality", scn_cmd_quality},
     };
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        if (strcmp(cmd, commands[i].name) == 0)
+        if (strcmp(cmd, commands[i].name) == 0) {
+            scn_app_set_command(commands[i].name);
             return commands[i].run(argc - 1, argv + 1);
-    fprintf(stderr, "scene: unknown command '%s'\n", cmd);
-    usage(stderr);
+        }
+    scn_app_message("unknown command '%s' (see scene --help)", cmd);
     return SCN_EXIT_USAGE;
 }

@@ -20,8 +20,9 @@
 #ifndef SCN_LIBSCENE_H
 #define SCN_LIBSCENE_H
 
-/* Errors as values. */
+/* Errors as values; the version and ABI numbers. */
 #include "error.h"
+#include "version.h"
 
 /* A scene: parse and validate (no GL), its quality knobs, what it needs. */
 #include "budget.h"
