@@ -9,6 +9,7 @@
 
 #include "libscene.h"
 #include "commands.h"
+#include "view_live.h"
 
 enum { OPT_SCREENSHOT = SCN_OPT_OWN, OPT_AFTER, OPT_MAX_FRAMES };
 
@@ -160,9 +161,10 @@ static int open_view_session(struct scn_session *s, struct scn_session_options *
 
 /* The window's state between frames. */
 struct view_state {
-    struct scn_camera camera;
+    struct scn_camera camera, file_camera; /* the orbit; the scene file's */
+    struct scn_view_live live;
     bool paused;
-    double t_scene, t_last, last_reload_check;
+    double t_scene, t_last;
     int preset, env, shots;
 };
 
@@ -221,22 +223,15 @@ static int rebuild_or_restore(struct scn_session *s, const struct scn_quality *q
     return 0;
 }
 
-/* Hot reload: at most four times a second, rebuild the programs whose GLSL
- * changed on disk; a compile error goes to stderr and the title. */
-static void reload_changed_programs(struct scn_session *s, struct view_state *v, double now)
+/* A new scene from the file: the keys' choices start again from its
+ * quality; the orbit is kept unless the file's camera changed. */
+static void adopt_new_scene(const struct scn_session *s, struct view_state *v)
 {
-    if (now - v->last_reload_check <= 0.25)
-        return;
-    v->last_reload_check = now;
-    struct scn_error err;
-    int n = scn_renderer_reload_changed(s->renderer, &err);
-    if (n < 0) {
-        scn_app_error(&err);
-        s->backend->set_title(s->ctx, err.message);
-    } else if (n > 0) {
-        scn_app_message("reloaded %d program%s", n, n == 1 ? "" : "s");
-        s->backend->set_title(s->ctx, s->scene->path);
-    }
+    if (memcmp(&s->scene->camera, &v->file_camera, sizeof v->file_camera) != 0)
+        v->camera = s->scene->camera;
+    v->file_camera = s->scene->camera;
+    v->preset = 1;
+    v->env = (int)s->scene->quality.environment;
 }
 
 /* Show the offscreen frame: the same pixels `scene render` writes. */
@@ -279,11 +274,12 @@ static int run_view_loop(struct scn_session *s, const struct view_args *args)
     struct scn_error err;
     struct view_state v;
     memset(&v, 0, sizeof v);
-    v.camera = s->scene->camera;
+    v.camera = v.file_camera = s->scene->camera;
     v.paused = args->after > 0;
     v.t_scene = s->scene->time;
     v.t_last = s->backend->time(s->ctx);
     v.preset = 1;
+    scn_view_live_init(&v.live, args->o.scene_path, v.t_last);
     for (long frame = 1;; frame++) {
         struct scn_input in;
         memset(&in, 0, sizeof in);
@@ -308,7 +304,11 @@ static int run_view_loop(struct scn_session *s, const struct view_args *args)
         if (!v.paused)
             v.t_scene += now - v.t_last;
         v.t_last = now;
-        reload_changed_programs(s, &v, now);
+        enum scn_view_reload reload = scn_view_live_reload(&v.live, s, &args->o, now);
+        if (reload == SCN_VIEW_BROKEN)
+            return -1;
+        if (reload == SCN_VIEW_NEW_SCENE)
+            adopt_new_scene(s, &v);
         /* A generated sphere map follows the orbit: re-baked in slices of
          * at most VIEW_REBAKE_BUDGET_S a frame (render.h), so dragging never
          * stalls on a whole bake; the frames in between stay right. */
@@ -329,10 +329,17 @@ static int run_view_loop(struct scn_session *s, const struct view_args *args)
             break;
         }
         s->backend->present(s->ctx);
+        scn_view_live_frame(&v.live, s, s->backend->time(s->ctx));
         if (args->max_frames > 0 && frame >= args->max_frames)
             break;
     }
     return 0;
+}
+
+static bool has_display(void)
+{
+    const char *x = getenv("DISPLAY"), *wayland = getenv("WAYLAND_DISPLAY");
+    return (x && *x) || (wayland && *wayland);
 }
 
 int scn_cmd_view(int argc, char **argv)
@@ -341,6 +348,12 @@ int scn_cmd_view(int argc, char **argv)
     enum scn_parse_result parsed = parse_view_args(argc, argv, &args);
     if (parsed != SCN_PARSE_GO_ON)
         return scn_parse_exit_status(parsed);
+    /* GLFW's own words for this are "cannot initialise": say what to do. */
+    if (!has_display()) {
+        scn_app_message("no display (DISPLAY/WAYLAND_DISPLAY unset): run under xvfb-run, or "
+                        "use `scene render`");
+        return SCN_EXIT_FAILURE;
+    }
     /* Before anything slow: a screenshot request must never kill us. */
     signal(SIGUSR1, on_sigusr1);
     args.o.backend = "glfw";
@@ -350,8 +363,7 @@ int scn_cmd_view(int argc, char **argv)
     struct scn_session s;
     if (open_view_session(&s, &args.o, args.shot_path) < 0)
         return SCN_EXIT_FAILURE;
-    scn_app_message("%s (drag to orbit, scroll to zoom, Esc to quit)",
-            s.scene->path);
+    scn_app_message("%s (drag to orbit, scroll to zoom, Esc to quit)", s.scene->path);
     int rc = run_view_loop(&s, &args);
     scn_session_close(&s);
     return rc < 0 ? SCN_EXIT_FAILURE : SCN_EXIT_OK;

@@ -86,6 +86,27 @@ int scn_backend_load(const char *name, const struct scn_backend_api **api, void 
     return 0;
 }
 
+int scn_session_load_scene(const struct scn_session_options *o, struct scene **out,
+                           struct scn_error *err)
+{
+    struct scene *scene;
+    if (scn_scene_load(o->scene_path, o->overrides, o->override_count, &scene, err) < 0)
+        return -1;
+    int rc = 0;
+    if (o->quality && scn_quality_preset(o->quality, &scene->quality) < 0)
+        rc = scn_fail(err, "--quality %s: unknown preset (expected draft, default, high or "
+                      "reference)", o->quality);
+    /* --set quality.* wins over --quality: applied again after the preset. */
+    else if (o->quality)
+        rc = scn_scene_apply_quality_overrides(scene, o->overrides, o->override_count, err);
+    if (rc < 0) {
+        scn_scene_free(scene);
+        return -1;
+    }
+    *out = scene;
+    return 0;
+}
+
 int scn_session_prepare(struct scn_session *s, const struct scn_session_options *o,
                         struct scn_error *err)
 {
@@ -97,19 +118,8 @@ int scn_session_prepare(struct scn_session *s, const struct scn_session_options 
         snprintf(mod, sizeof mod, "%s/modules", scn_libdir());
         scn_image_set_module_dir(mod);
     }
-    if (scn_scene_load(o->scene_path, o->overrides, o->override_count, &s->scene, err) < 0)
+    if (scn_session_load_scene(o, &s->scene, err) < 0)
         return -1;
-    if (o->quality && scn_quality_preset(o->quality, &s->scene->quality) < 0) {
-        scn_fail(err, "--quality %s: unknown preset (expected draft, default, high or "
-                 "reference)", o->quality);
-        scn_session_close(s);
-        return -1;
-    }
-    if (o->quality &&
-        scn_scene_apply_quality_overrides(s->scene, o->overrides, o->override_count, err) < 0) {
-        scn_session_close(s);
-        return -1;
-    }
     s->base_quality = s->scene->quality;
     s->keep_assets = o->keep_assets;
     s->log = o->log;
@@ -251,6 +261,78 @@ int scn_session_rebuild(struct scn_session *s, struct scn_error *err)
     s->assets = assets;
     s->estimate = estimate;
     return scn_renderer_create(s->scene, &s->plan, &s->assets, &ro, &s->renderer, err);
+}
+
+/* The renderer of s's scene, plan and assets at width x height on s's
+ * context. The renderer keeps &s->plan: it must be built from the plan in
+ * its place in the session. */
+static int create_renderer(struct scn_session *s, int width, int height, struct scn_error *err)
+{
+    char snippets[PATH_MAX + 128];
+    snprintf(snippets, sizeof snippets, "%s/glsl", scn_libdir());
+    struct scn_render_options ro = {width, height, s->float_target, snippets,
+                                    get_proc_trampoline, s->ctx, false, s->log};
+    return scn_renderer_create(s->scene, &s->plan, &s->assets, &ro, &s->renderer, err);
+}
+
+int scn_session_reload_scene(struct scn_session *s, const struct scn_session_options *o,
+                             struct scn_error *err)
+{
+    /* Everything that reads files first: a syntax error, a missing texture
+     * or a scene too big is refused with the old renderer untouched. */
+    struct scene *scene;
+    if (scn_session_load_scene(o, &scene, err) < 0)
+        return -1;
+    struct scn_plan plan;
+    if (scn_plan_build(scene, &s->path, &plan, err) < 0) {
+        scn_scene_free(scene);
+        return -1;
+    }
+    int width = o->width ? o->width : scene->width;
+    int height = o->height ? o->height : scene->height;
+    struct scn_estimate estimate;
+    struct scn_assets assets;
+    if (scn_estimate_scene(scene, &plan, width, height, s->float_target, SCN_ESTIMATE_GL,
+                           &estimate, err) < 0 ||
+        scn_budget_check(&estimate, s->memory_budget, scene->path, err) < 0 ||
+        scn_assets_load(scene, &plan, &assets, err) < 0) {
+        scn_plan_free(&plan);
+        scn_scene_free(scene);
+        return -1;
+    }
+    /* Then the GL side. The old renderer goes first (it points into the
+     * session's plan); should the new one fail, the old scene, plan and
+     * assets, kept until then, build it again. */
+    struct scene *old_scene = s->scene;
+    struct scn_plan old_plan = s->plan;
+    struct scn_assets old_assets = s->assets;
+    scn_renderer_destroy(s->renderer);
+    s->renderer = NULL;
+    s->scene = scene;
+    s->plan = plan;
+    s->assets = assets;
+    if (create_renderer(s, width, height, err) < 0) {
+        scn_assets_free(&s->assets, s->scene);
+        scn_plan_free(&s->plan);
+        scn_scene_free(s->scene);
+        s->scene = old_scene;
+        s->plan = old_plan;
+        s->assets = old_assets;
+        struct scn_error restore_err;
+        if (create_renderer(s, s->width, s->height, &restore_err) < 0)
+            s->renderer = NULL; /* nothing draws: the caller stops */
+        return -1;
+    }
+    scn_assets_free(&old_assets, old_scene);
+    scn_plan_free(&old_plan);
+    scn_scene_free(old_scene);
+    s->estimate = estimate;
+    s->base_quality = scene->quality;
+    s->width = width;
+    s->height = height;
+    if (!s->keep_assets)
+        scn_assets_free(&s->assets, s->scene);
+    return 0;
 }
 
 int scn_backend_renderer(const char *name, char *text, size_t size, struct scn_error *err)

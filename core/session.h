@@ -58,6 +58,11 @@ struct scn_session {
 /* Where the executable's lib/scene folder is ("<exe>/../lib/scene"). */
 const char *scn_libdir(void);
 
+/* Parse o->scene_path with o's overrides and --quality preset: the scene
+ * a session (or a reload) starts from. */
+int scn_session_load_scene(const struct scn_session_options *o, struct scene **out,
+                           struct scn_error *err);
+
 /* Parse and plan only (scene check, and the first half of open). */
 int scn_session_prepare(struct scn_session *s, const struct scn_session_options *o,
                         struct scn_error *err);
@@ -73,6 +78,12 @@ int scn_session_open(struct scn_session *s, const struct scn_session_options *o,
 /* Re-plan, reload assets and rebuild the renderer after a change to
  * scene->quality (the window's quality and environment keys). */
 int scn_session_rebuild(struct scn_session *s, struct scn_error *err);
+/* Replace a started session's scene with o->scene_path read again (the
+ * window's reload on save). Whatever reads files is done before the old
+ * scene is touched; on failure (-1) the session draws the old scene again,
+ * unless even that could not be rebuilt: then s->renderer is NULL. */
+int scn_session_reload_scene(struct scn_session *s, const struct scn_session_options *o,
+                             struct scn_error *err);
 void scn_session_close(struct scn_session *s);
 
 /* Load a backend module by name (also used by tests). */

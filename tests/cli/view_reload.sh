@@ -1,0 +1,111 @@
+#!/bin/sh
+# view_reload.sh -- `scene view` under Xvfb reloads its scene file on save:
+# a valid edit replaces the scene (the picture changes, "reloaded scene" is
+# printed), an invalid one is printed once with file:line:col and the old
+# scene keeps drawing, a save of the same bytes is no change, and the title
+# shows the frame time and the error.
+set -eu
+. "$(dirname "$0")/prelude.sh"
+tmp=$(mktemp -d)
+pid=""
+xpid=""
+trap 'kill $pid $xpid 2>/dev/null || true; rm -rf "$tmp"' EXIT
+
+pin="" # as in window.sh: keep Mesa's DRI driver loaded under ASan
+if ldd "$bin" | grep -q libasan; then
+    pin="$(gcc -print-file-name=libasan.so) /usr/lib/x86_64-linux-gnu/dri/swrast_dri.so"
+fi
+scene_with() { # scene_with R G B: the test scene with a sphere of that colour
+    cat > "$tmp/scene.json.new" <<JSON
+{ "camera": { "position": [0, 0, 10], "look_at": [0, 0, 0] },
+  "image": { "width": 160, "height": 120 },
+  "lights": [ { "position": [40, 70, 80] } ],
+  "materials": { "m": { "diffuse": [$1, $2, $3] } },
+  "objects": [ { "type": "sphere", "radius": 3, "material": "m" } ] }
+JSON
+    mv "$tmp/scene.json.new" "$tmp/scene.json" # as editors save: whole at once
+}
+scene_with 0.8 0.8 0.8
+
+# Our own X server, so the signals below reach scene itself, not a wrapper.
+display=""
+for n in $(seq 141 190); do
+    [ -e "/tmp/.X$n-lock" ] && continue
+    Xvfb ":$n" -screen 0 640x480x24 -nolisten tcp >"$tmp/xvfb.log" 2>&1 &
+    xpid=$!
+    sleep 0.5
+    if kill -0 "$xpid" 2>/dev/null; then display=":$n"; break; fi
+done
+[ -n "$display" ] || { echo "view_reload: could not start Xvfb"; exit 1; }
+DISPLAY=$display SCENE_NO_VSYNC=1 LD_PRELOAD="$pin" "$bin" view "$tmp/scene.json" \
+    --screenshot "$tmp/shot.png" 2>"$tmp/view.log" &
+pid=$!
+for _ in $(seq 1 100); do grep -q "scene view:" "$tmp/view.log" && break; sleep 0.1; done
+fail() { echo "view_reload: $*; log:"; cat "$tmp/view.log"; exit 1; }
+shot() { # shot FILE: ask the window for one screenshot and wait for FILE
+    kill -USR1 "$pid"
+    for _ in $(seq 1 100); do
+        sleep 0.1
+        [ -f "$1" ] && sleep 0.1 && return 0
+    done
+    fail "no screenshot $1"
+}
+wait_for() { # wait_for COUNT PATTERN: until the log has COUNT lines matching
+    for _ in $(seq 1 50); do
+        [ "$(grep -c -- "$2" "$tmp/view.log")" -ge "$1" ] && return 0
+        sleep 0.2
+    done
+    fail "no '$2' in the log"
+}
+shot "$tmp/shot.png"
+
+# A valid edit: the sphere turns red.
+scene_with 0.9 0.1 0.1
+wait_for 1 "^scene view: reloaded scene $tmp/scene.json\$"
+sleep 0.3
+shot "$tmp/shot-2.png"
+if "$bin" compare "$tmp/shot.png" "$tmp/shot-2.png" >/dev/null; then
+    fail "the picture did not change after the scene edit"
+fi
+ok "a valid edit of the scene file is reloaded and changes the picture"
+
+# An invalid edit: one message with file:line:col; the red scene keeps drawing.
+sed 's/"radius": 3/"radius": "big"/' "$tmp/scene.json" > "$tmp/bad.json"
+mv "$tmp/bad.json" "$tmp/scene.json"
+wait_for 1 "^scene view: $tmp/scene.json:[0-9]*:[0-9]*: objects\[0\]\.radius: expected a number"
+kill -0 "$pid" || fail "the window exited on an invalid scene"
+shot "$tmp/shot-3.png"
+"$bin" compare "$tmp/shot-2.png" "$tmp/shot-3.png" >/dev/null ||
+    fail "the picture changed after an invalid edit"
+ok "an invalid edit is reported as file:line:col and the old scene keeps drawing"
+
+# The title: the scene, the frame time, the error.
+wid=$(DISPLAY=$display xdotool search --name "scene.json" | head -n 1)
+[ -n "$wid" ] || fail "xdotool found no window"
+title=$(DISPLAY=$display xdotool getwindowname "$wid")
+case $title in
+*"scene.json - "*" ms - error: "*"expected a number"*) ok "title: $title" ;;
+*) fail "the title '$title' lacks the frame time or the error" ;;
+esac
+
+# Saving the same bytes again (a new mtime) is no change: no second message.
+touch "$tmp/scene.json"
+sleep 1.5
+[ "$(grep -c "radius: expected a number" "$tmp/view.log")" -eq 1 ] ||
+    fail "the error was printed more than once for one change"
+ok "an unchanged save prints nothing again"
+
+# A valid edit after the invalid one: reloaded, the error leaves the title.
+scene_with 0.1 0.1 0.9
+wait_for 2 "^scene view: reloaded scene "
+sleep 0.8
+title=$(DISPLAY=$display xdotool getwindowname "$wid")
+case $title in
+*error*) fail "the title still shows an error: $title" ;;
+*" ms") ok "fixed: the title is '$title' again" ;;
+*) fail "unexpected title '$title'" ;;
+esac
+kill "$pid"
+wait "$pid" 2>/dev/null || true
+pid=""
+[ "$failures" -eq 0 ]
