@@ -81,7 +81,9 @@ int scn_session_rebuild(struct scn_session *s, struct scn_error *err);
 /* Replace a started session's scene with o->scene_path read again (the
  * window's reload on save). Whatever reads files is done before the old
  * scene is touched; on failure (-1) the session draws the old scene again,
- * unless even that could not be rebuilt: then s->renderer is NULL. */
+ * unless even that could not be rebuilt: then s->renderer is NULL. The
+ * session must keep its assets (keep_assets, as the window's does): the
+ * old scene's renderer is rebuilt from them. */
 int scn_session_reload_scene(struct scn_session *s, const struct scn_session_options *o,
                              struct scn_error *err);
 void scn_session_close(struct scn_session *s);
