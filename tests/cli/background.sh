@@ -119,7 +119,7 @@ fi
 # point), and every pixel is finite.
 scene "$tmp/eye.json" "$sky" "[0.2, 1.35, 1]" "[0, 1, 0]" 20 ""
 if "$bin" render "$tmp/eye.json" -v -o "$tmp/eye_default.png" >"$tmp/eye.log" 2>&1 &&
-   grep -qx "  environment sky: cubemap" "$tmp/eye.log"; then
+   grep -qx "scene render:   environment sky: cubemap" "$tmp/eye.log"; then
     ok "a generated sky behind the scene: the background samples its cube map"
 else
     bad "the background of a generated sky: $(cat "$tmp/eye.log")"
@@ -146,9 +146,9 @@ done
 # --- the pool with a sky behind it loads the background effect -----------
 if [ -f scenes/pool_sky.json ]; then
     if "$bin" render scenes/pool_sky.json -v --size 80x60 -o "$tmp/pool_sky.png" >"$tmp/pool_sky.log" 2>&1 &&
-       grep -q "^  effect background (.*) from .*/background\.so \[.*\], first used by background$" \
+       grep -q "^scene render:   effect background (.*) from .*/background\.so \[.*\], first used by background$" \
            "$tmp/pool_sky.log" &&
-       grep -qx "  environment sky: spheremap" "$tmp/pool_sky.log"; then
+       grep -qx "scene render:   environment sky: spheremap" "$tmp/pool_sky.log"; then
         ok "pool_sky: the background effect is loaded, the sky once, as the water's sphere map"
     else
         bad "pool_sky: $(cat "$tmp/pool_sky.log")"

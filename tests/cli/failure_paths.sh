@@ -67,7 +67,7 @@ expect_write_failure() {
     fi
     msg=$(cat "$T/err")
     case $msg in
-    "$out: "*"$reason"*) ;;
+    "scene "[a-z]*": $out: "*"$reason"*) ;; # "scene CMD: " first, as on every line
     *) bad "$name: the message does not name $out and '$reason': $msg"; return ;;
     esac
     if [ "$(cat "$out")" != "$old_bytes" ]; then

@@ -102,7 +102,7 @@ void main()
     vec3 c = scn_safe_normalize(v_position_eye, vec3(1.0));
     frag_color = vec4(c, 1.0) +;
 }'
-expect fragerr "^effect 'fragerr': $fx/fragerr/fragerr\.frag:8:[0-9]+: error: " \
+expect fragerr "^scene render: effect 'fragerr': $fx/fragerr/fragerr\.frag:8:[0-9]+: error: " \
     "fragment shader error on line 8 (after an #include)"
 
 # An undeclared name on line 9 of the vertex shader.
@@ -117,7 +117,7 @@ void main()
     v_position_eye = p.xyz * no_such_variable;
     gl_Position = u_projection * p;
 }' "$GOOD_FRAG"
-expect verterr "^effect 'verterr': $fx/verterr/verterr\.vert:9:[0-9]+: error: .*no_such_variable" \
+expect verterr "^scene render: effect 'verterr': $fx/verterr/verterr\.vert:9:[0-9]+: error: .*no_such_variable" \
     "vertex shader error on line 9"
 
 # The error is in a snippet the fragment shader includes (from the
@@ -136,7 +136,7 @@ vec3 helper(vec3 v)
 {
     return v * 2.0 +* v;
 }' > "$fx/snipperr/helpers.glsl"
-expect snipperr "^effect 'snipperr': $fx/snipperr/helpers\.glsl:4:[0-9]+: error: " \
+expect snipperr "^scene render: effect 'snipperr': $fx/snipperr/helpers\.glsl:4:[0-9]+: error: " \
     "error in an included snippet, line 4 of the snippet"
 
 # An #include that names no file anywhere on the include path.
@@ -145,7 +145,7 @@ make_effect noinc "$GOOD_VERT" '// line 1
 #include "no_such_snippet.glsl"
 layout(location = 0) out vec4 frag_color;
 void main() { frag_color = vec4(1.0); }'
-expect noinc "^effect 'noinc': $fx/noinc/noinc\.frag:3:1: error: #include \"no_such_snippet\.glsl\": not found in $fx/noinc or .*/glsl" \
+expect noinc "^scene render: effect 'noinc': $fx/noinc/noinc\.frag:3:1: error: #include \"no_such_snippet\.glsl\": not found in $fx/noinc or .*/glsl" \
     "a missing #include file"
 
 # Includes are plain file names: no paths out of the effect's folder.
@@ -153,7 +153,7 @@ make_effect pathinc "$GOOD_VERT" '// line 1
 #include "../fine/fine.frag"
 layout(location = 0) out vec4 frag_color;
 void main() { frag_color = vec4(1.0); }'
-expect pathinc "^effect 'pathinc': $fx/pathinc/pathinc\.frag:2:1: error: malformed #include" \
+expect pathinc "^scene render: effect 'pathinc': $fx/pathinc/pathinc\.frag:2:1: error: malformed #include" \
     "an #include with a path in it"
 
 # Both stages compile, the link fails: the fragment shader takes the
@@ -162,7 +162,7 @@ make_effect linkerr "$GOOD_VERT" '// line 1
 in vec4 v_position_eye;
 layout(location = 0) out vec4 frag_color;
 void main() { frag_color = v_position_eye; }'
-expect linkerr "^effect 'linkerr': $fx/linkerr/linkerr\.vert \+ linkerr\.frag: link error: " \
+expect linkerr "^scene render: effect 'linkerr': $fx/linkerr/linkerr\.vert \+ linkerr\.frag: link error: " \
     "a link error names both files"
 
 if [ $failures -ne 0 ]; then

@@ -24,13 +24,14 @@ plan() {
     return 1
 }
 # has NAME LINE: the listing has exactly this line.
-has() { grep -qxF -- "$2" "$tmp/$1.log"; }
+# Every line of the listing begins with the command's prefix.
+has() { grep -qxF -- "scene render: $2" "$tmp/$1.log"; }
 count() { grep -c -- "$2" "$tmp/$1.log"; }
 
 # --- the earth: one effect, one texture, no tangents --------------------
 if plan earth scenes/earth.json; then
-    if has earth "effects loaded: 1" && [ "$(count earth '^  effect ')" -eq 1 ] &&
-       grep -q "^  effect phong (" "$tmp/earth.log" &&
+    if has earth "effects loaded: 1" && [ "$(count earth '^scene render:   effect ')" -eq 1 ] &&
+       grep -q "^scene render:   effect phong (" "$tmp/earth.log" &&
        has earth "textures loaded: 1 of 1 declared" &&
        has earth "environments loaded: 0 of 0 declared" &&
        has earth "objects with tangents: 0 of 1" &&
@@ -45,11 +46,11 @@ fi
 
 # --- the pool: tangents on exactly the bump (pool material) objects -----
 if [ -f scenes/pool.json ] && plan pool scenes/pool.json; then
-    objects=$(count pool '^  object [0-9]* ([a-z]*, material ')
-    pool_objects=$(count pool '^  object [0-9]* ([a-z]*, material pool): ')
+    objects=$(count pool '^scene render:   object [0-9]* ([a-z]*, material ')
+    pool_objects=$(count pool '^scene render:   object [0-9]* ([a-z]*, material pool): ')
     with_tangents=$(count pool ' tangent$')
-    pool_with=$(grep '^  object [0-9]* ([a-z]*, material pool): ' "$tmp/pool.log" | grep -c ' tangent$')
-    if grep -q "^  effect bump (" "$tmp/pool.log" && [ "$pool_objects" -gt 0 ] &&
+    pool_with=$(grep '^scene render:   object [0-9]* ([a-z]*, material pool): ' "$tmp/pool.log" | grep -c ' tangent$')
+    if grep -q "^scene render:   effect bump (" "$tmp/pool.log" && [ "$pool_objects" -gt 0 ] &&
        [ "$pool_with" -eq "$pool_objects" ] && [ "$with_tangents" -eq "$pool_objects" ] &&
        has pool "objects with tangents: $pool_objects of $objects"; then
         ok "pool: tangents on the $pool_objects bump-mapped pool objects only, of $objects"
@@ -58,9 +59,9 @@ if [ -f scenes/pool.json ] && plan pool scenes/pool.json; then
         cat "$tmp/pool.log"
     fi
     # Each environment the pool uses is loaded as one kind only.
-    if grep "^  environment " "$tmp/pool.log" | grep -v ": not used, not loaded$" |
+    if grep "^scene render:   environment " "$tmp/pool.log" | grep -v ": not used, not loaded$" |
        grep -Eq ": [a-z]+ [a-z]+"; then
-        bad "pool: an environment loaded as more than one kind: $(grep '^  environment ' "$tmp/pool.log")"
+        bad "pool: an environment loaded as more than one kind: $(grep '^scene render:   environment ' "$tmp/pool.log")"
     fi
 fi
 
@@ -89,14 +90,14 @@ cat > "$tmp/unused.json" <<'EOF'
 EOF
 if plan unused "$tmp/unused.json"; then
     ok "unused: renders although an unused texture file, environment file and effect do not exist"
-    if has unused "effects loaded: 2" && grep -q "^  effect bump (" "$tmp/unused.log" &&
-       grep -q "^  effect phong (" "$tmp/unused.log" && ! grep -q "no_such_effect" "$tmp/unused.log"; then
+    if has unused "effects loaded: 2" && grep -q "^scene render:   effect bump (" "$tmp/unused.log" &&
+       grep -q "^scene render:   effect phong (" "$tmp/unused.log" && ! grep -q "no_such_effect" "$tmp/unused.log"; then
         ok "unused: only bump and phong loaded, not the unused material's effect"
     else
         bad "unused effects:"; cat "$tmp/unused.log"
     fi
     if has unused "textures loaded: 2 of 3 declared" &&
-       grep -qx "  texture missing: .*this_file_does_not_exist.png (not used, not loaded)" "$tmp/unused.log" &&
+       grep -qx "scene render:   texture missing: .*this_file_does_not_exist.png (not used, not loaded)" "$tmp/unused.log" &&
        has unused "environments loaded: 0 of 1 declared" &&
        has unused "  environment unused_sky: not used, not loaded"; then
         ok "unused: the unused texture and environment are not loaded"
@@ -112,10 +113,10 @@ if plan unused "$tmp/unused.json"; then
     fi
     # Generated textures only and PNG output: OpenImageIO is needed for the
     # output alone, not for any input.
-    if grep -q "^assets: .* (image module not loaded)" "$tmp/unused.log"; then
+    if grep -q "^scene render: assets: .* (image module not loaded)" "$tmp/unused.log"; then
         ok "unused: no image file read, so the image module was not loaded for assets"
     else
-        bad "unused: $(grep '^assets' "$tmp/unused.log")"
+        bad "unused: $(grep '^scene render: assets' "$tmp/unused.log")"
     fi
 fi
 

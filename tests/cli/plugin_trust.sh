@@ -113,7 +113,7 @@ else
 fi
 run 1 "--effects missing" "$bin" render "$tmp/scene/scene.json" --effects "$tmp/no_such" \
     -o "$tmp/out/c.png" && one_line "--effects missing" && [ ! -e "$tmp/out/c.png" ] &&
-    grep -qx -- "--effects $tmp/no_such: no such folder" "$tmp/err" &&
+    grep -qx -- "scene render: --effects $tmp/no_such: no such folder" "$tmp/err" &&
     ok "render --effects naming no folder: exit 1, one line, no output"
 run 2 "effects --effects missing" "$bin" effects --effects "$tmp/no_such" &&
     one_line "effects --effects missing" && grep -q "no such folder" "$tmp/err" &&

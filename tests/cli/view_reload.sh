@@ -11,10 +11,7 @@ pid=""
 xpid=""
 trap 'kill $pid $xpid 2>/dev/null || true; rm -rf "$tmp"' EXIT
 
-pin="" # as in window.sh: keep Mesa's DRI driver loaded under ASan
-if ldd "$bin" | grep -q libasan; then
-    pin="$(gcc -print-file-name=libasan.so) /usr/lib/x86_64-linux-gnu/dri/swrast_dri.so"
-fi
+. "$(dirname "$0")/support/window.sh"
 scene_with() { # scene_with R G B: the test scene with a sphere of that colour
     cat > "$tmp/scene.json.new" <<JSON
 { "camera": { "position": [0, 0, 10], "look_at": [0, 0, 0] },
@@ -27,29 +24,9 @@ JSON
 }
 scene_with 0.8 0.8 0.8
 
-# Our own X server, so the signals below reach scene itself, not a wrapper.
-display=""
-for n in $(seq 141 190); do
-    [ -e "/tmp/.X$n-lock" ] && continue
-    Xvfb ":$n" -screen 0 640x480x24 -nolisten tcp >"$tmp/xvfb.log" 2>&1 &
-    xpid=$!
-    sleep 0.5
-    if kill -0 "$xpid" 2>/dev/null; then display=":$n"; break; fi
-done
-[ -n "$display" ] || { echo "view_reload: could not start Xvfb"; exit 1; }
-DISPLAY=$display SCENE_NO_VSYNC=1 LD_PRELOAD="$pin" "$bin" view "$tmp/scene.json" \
-    --screenshot "$tmp/shot.png" 2>"$tmp/view.log" &
-pid=$!
-for _ in $(seq 1 100); do grep -q "scene view:" "$tmp/view.log" && break; sleep 0.1; done
+start_xvfb 141 190
+start_view "$tmp/scene.json" --screenshot "$tmp/shot.png"
 fail() { echo "view_reload: $*; log:"; cat "$tmp/view.log"; exit 1; }
-shot() { # shot FILE: ask the window for one screenshot and wait for FILE
-    kill -USR1 "$pid"
-    for _ in $(seq 1 100); do
-        sleep 0.1
-        [ -f "$1" ] && sleep 0.1 && return 0
-    done
-    fail "no screenshot $1"
-}
 wait_for() { # wait_for COUNT PATTERN: until the log has COUNT lines matching
     for _ in $(seq 1 50); do
         [ "$(grep -c -- "$2" "$tmp/view.log")" -ge "$1" ] && return 0

@@ -12,12 +12,7 @@ pid=""
 xpid=""
 trap 'kill $pid $xpid 2>/dev/null || true; rm -rf "$tmp"' EXIT
 
-# Under AddressSanitizer, Mesa unloads its DRI driver before the leak check
-# and its leaks become unmatchable "<unknown module>" frames: keep it loaded.
-pin=""
-if ldd "$bin" | grep -q libasan; then
-    pin="$(gcc -print-file-name=libasan.so) /usr/lib/x86_64-linux-gnu/dri/swrast_dri.so"
-fi
+. "$(dirname "$0")/support/window.sh"
 
 # (1) window == headless
 xvfb-run -a -s "-screen 0 1280x1024x24" env LD_PRELOAD="$pin" "$bin" view scenes/earth.json --after 3 \
@@ -36,28 +31,8 @@ cat > "$tmp/scene.json" <<JSON
   "materials": { "m": { "diffuse": [0.8, 0.8, 0.8] } },
   "objects": [ { "type": "sphere", "radius": 3, "material": "m" } ] }
 JSON
-# Our own X server, so the signals below reach scene itself, not a wrapper.
-display=""
-for n in $(seq 90 140); do
-    [ -e "/tmp/.X$n-lock" ] && continue
-    Xvfb ":$n" -screen 0 1280x1024x24 -nolisten tcp >"$tmp/xvfb.log" 2>&1 &
-    xpid=$!
-    sleep 0.5
-    if kill -0 "$xpid" 2>/dev/null; then display=":$n"; break; fi
-done
-[ -n "$display" ] || { echo "window: could not start Xvfb"; exit 1; }
-DISPLAY=$display SCENE_NO_VSYNC=1 LD_PRELOAD="$pin" "$bin" view "$tmp/scene.json" \
-    --effects "$tmp/fx" --screenshot "$tmp/shot.png" 2>"$tmp/view.log" &
-pid=$!
-for _ in $(seq 1 100); do grep -q "scene view:" "$tmp/view.log" && break; sleep 0.1; done
-shot() { # shot FILE: ask the window for one screenshot and wait for FILE
-    kill -USR1 "$pid"
-    for _ in $(seq 1 100); do
-        sleep 0.1
-        [ -f "$1" ] && sleep 0.1 && return 0
-    done
-    echo "window: no screenshot $1; log:"; cat "$tmp/view.log"; return 1
-}
+start_xvfb 90 140
+start_view "$tmp/scene.json" --effects "$tmp/fx" --screenshot "$tmp/shot.png"
 shot "$tmp/shot.png"
 # Edit the fragment shader: everything lit turns red.
 sed -i 's/frag_color = vec4(color \* attenuation, 1.0);/frag_color = vec4(color.r, 0.0, 0.0, 1.0);/' \
