@@ -47,7 +47,8 @@ void scn_options_print_help(const struct scn_command_spec *spec, FILE *out)
 {
     const struct scn_option *all[MAX_OPTIONS];
     int n = collect(spec, all);
-    fprintf(out, "usage: scene %s %s\n\n%s\n", spec->name, spec->synopsis, spec->description);
+    fprintf(out, "usage: scene %s%s%s\n\n%s\n", spec->name, spec->synopsis[0] ? " " : "",
+            spec->synopsis, spec->description);
     for (int i = 0; i < n; i++) {
         const struct scn_option *o = all[i];
         char left[128];
