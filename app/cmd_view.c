@@ -132,6 +132,12 @@ static enum scn_parse_result parse_view_args(int argc, char **argv, struct view_
     return SCN_PARSE_GO_ON;
 }
 
+static bool has_display(void)
+{
+    const char *x = getenv("DISPLAY"), *wayland = getenv("WAYLAND_DISPLAY");
+    return (x && *x) || (wayland && *wayland);
+}
+
 /* Prepare and start the session, refusing a screenshot path that is one of
  * the scene's inputs before that input is read (the scene file first, then
  * what it names). Prints the reason and returns -1 on failure. */
@@ -149,6 +155,14 @@ static int open_view_session(struct scn_session *s, struct scn_session_options *
     }
     if (scn_output_not_scene_input(shot_path, s->scene, &err) < 0) {
         scn_app_error(&err);
+        scn_session_close(s);
+        return -1;
+    }
+    /* After the scene is validated, before the window: GLFW's own words
+     * for this are "cannot initialise"; say what to do. */
+    if (!has_display()) {
+        scn_app_message("no display (DISPLAY/WAYLAND_DISPLAY unset): run under xvfb-run, or "
+                        "use `scene render`");
         scn_session_close(s);
         return -1;
     }
@@ -336,24 +350,12 @@ static int run_view_loop(struct scn_session *s, const struct view_args *args)
     return 0;
 }
 
-static bool has_display(void)
-{
-    const char *x = getenv("DISPLAY"), *wayland = getenv("WAYLAND_DISPLAY");
-    return (x && *x) || (wayland && *wayland);
-}
-
 int scn_cmd_view(int argc, char **argv)
 {
     struct view_args args;
     enum scn_parse_result parsed = parse_view_args(argc, argv, &args);
     if (parsed != SCN_PARSE_GO_ON)
         return scn_parse_exit_status(parsed);
-    /* GLFW's own words for this are "cannot initialise": say what to do. */
-    if (!has_display()) {
-        scn_app_message("no display (DISPLAY/WAYLAND_DISPLAY unset): run under xvfb-run, or "
-                        "use `scene render`");
-        return SCN_EXIT_FAILURE;
-    }
     /* Before anything slow: a screenshot request must never kill us. */
     signal(SIGUSR1, on_sigusr1);
     args.o.backend = "glfw";

@@ -122,6 +122,13 @@ run --version
 grep -q -- "--backend\|osmesa" "$tmp/help.view" && bad "view --help offers --backend"
 grep -q -- "--backend" "$tmp/help.view" || ok "view --help offers no --backend"
 
+# No display: a hint (after the scene is validated), exit 1.
+env -u DISPLAY -u WAYLAND_DISPLAY "$bin" view scenes/earth.json >"$tmp/out" 2>"$tmp/err"
+rc=$?
+hint="scene view: no display (DISPLAY/WAYLAND_DISPLAY unset): run under xvfb-run, or use \`scene render\`"
+[ "$rc" -eq 1 ] && [ "$(cat "$tmp/err")" = "$hint" ] && ok "view without a display: exit 1, '$hint'" ||
+    bad "view without a display: exit $rc, '$(cat "$tmp/err")'"
+
 # Values: usage errors, exit 2, with the prefix.
 expect_usage render "--quality hihg" "scene render: --quality hihg: unknown preset (expected draft, default, high or reference)" render scenes/earth.json -o "$tmp/x.png" --quality hihg
 expect_usage render "--size 800" "scene render: --size 800: expected WxH, each 1..16384" render scenes/earth.json -o "$tmp/x.png" --size 800
