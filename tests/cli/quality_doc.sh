@@ -24,7 +24,7 @@ else
 fi
 
 # quality_line LOG: the -v line of a render's log.
-quality_line() { grep '^quality: ' "$1"; }
+quality_line() { grep '^scene render: quality: ' "$1"; }
 if ! "$bin" render scenes/pool.json -v --quality high --size 32x24 -o "$tmp/a.png" \
         >"$tmp/a.log" 2>&1; then
     bad "render -v failed"; cat "$tmp/a.log"
@@ -36,7 +36,7 @@ else
     esac
     # The line as overrides, on the default preset: the same knobs.
     set --
-    for kv in ${line#quality: }; do set -- "$@" --set "quality.$kv"; done
+    for kv in ${line#scene render: quality: }; do set -- "$@" --set "quality.$kv"; done
     if "$bin" render scenes/pool.json -v --size 32x24 -o "$tmp/b.png" "$@" \
             >"$tmp/b.log" 2>&1 && [ "$(quality_line "$tmp/b.log")" = "$line" ]; then
         ok "-v's line given back as --set resolves to the same knobs"
