@@ -318,10 +318,7 @@ static int run_view_loop(struct scn_session *s, const struct view_args *args)
         if (!v.paused)
             v.t_scene += now - v.t_last;
         v.t_last = now;
-        enum scn_view_reload reload = scn_view_live_reload(&v.live, s, &args->o, now);
-        if (reload == SCN_VIEW_BROKEN)
-            return -1;
-        if (reload == SCN_VIEW_NEW_SCENE)
+        if (scn_view_live_reload(&v.live, s, &args->o, now))
             adopt_new_scene(s, &v);
         /* A generated sphere map follows the orbit: re-baked in slices of
          * at most VIEW_REBAKE_BUDGET_S a frame (render.h), so dragging never

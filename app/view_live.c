@@ -40,26 +40,22 @@ static void keep_error(struct scn_view_live *l, const struct scn_session *s,
     show_title(l, s);
 }
 
-enum scn_view_reload scn_view_live_reload(struct scn_view_live *l, struct scn_session *s,
-                                          const struct scn_session_options *o, double now)
+bool scn_view_live_reload(struct scn_view_live *l, struct scn_session *s,
+                          const struct scn_session_options *o, double now)
 {
     if (now - l->last_check < RELOAD_PERIOD_S)
-        return SCN_VIEW_UNCHANGED;
+        return false;
     l->last_check = now;
     struct scn_error err;
     if (scn_file_watch_poll(&l->scene_file)) {
         if (scn_session_reload_scene(s, o, &err) < 0) {
-            if (!s->renderer) {
-                scn_app_message("%s (and the previous scene could not be rebuilt)", err.message);
-                return SCN_VIEW_BROKEN;
-            }
             keep_error(l, s, &err);
-            return SCN_VIEW_UNCHANGED;
+            return false;
         }
         scn_app_message("reloaded scene %s", s->scene->path);
         l->error[0] = '\0';
         show_title(l, s);
-        return SCN_VIEW_NEW_SCENE;
+        return true;
     }
     int n = scn_renderer_reload_changed(s->renderer, &err);
     if (n < 0) {
@@ -69,7 +65,7 @@ enum scn_view_reload scn_view_live_reload(struct scn_view_live *l, struct scn_se
         l->error[0] = '\0';
         show_title(l, s);
     }
-    return SCN_VIEW_UNCHANGED;
+    return false;
 }
 
 void scn_view_live_frame(struct scn_view_live *l, const struct scn_session *s, double now)

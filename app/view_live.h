@@ -20,17 +20,12 @@ struct scn_view_live {
  * reload (the scene's own copy does not). */
 void scn_view_live_init(struct scn_view_live *l, const char *scene_path, double now);
 
-enum scn_view_reload {
-    SCN_VIEW_UNCHANGED,   /* nothing new, or a new file refused (printed, in the title) */
-    SCN_VIEW_NEW_SCENE,   /* s holds the scene read again */
-    SCN_VIEW_BROKEN,      /* neither the new scene nor the old one can draw (printed) */
-};
-
 /* At most four times a second: read the scene file again when its content
  * changed (o: the options it was opened with), and rebuild the programs
- * whose GLSL changed. */
-enum scn_view_reload scn_view_live_reload(struct scn_view_live *l, struct scn_session *s,
-                                          const struct scn_session_options *o, double now);
+ * whose GLSL changed. True when s now holds a new scene; a refused one is
+ * printed once, kept in the title, and the old scene draws on. */
+bool scn_view_live_reload(struct scn_view_live *l, struct scn_session *s,
+                          const struct scn_session_options *o, double now);
 
 /* Once a frame: the frame time, and the title twice a second. */
 void scn_view_live_frame(struct scn_view_live *l, const struct scn_session *s, double now);

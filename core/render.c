@@ -193,6 +193,14 @@ int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
     return 0;
 }
 
+void scn_renderer_move_plan(struct scn_renderer *r, const struct scn_plan *plan)
+{
+    /* The only pointer the renderer keeps to the plan itself: what it
+     * points into (the plugins' descriptors, the plan's arrays) moves with
+     * the copy or stays where it was. */
+    r->plan = plan;
+}
+
 void scn_renderer_destroy(struct scn_renderer *r)
 {
     if (!r)

@@ -38,6 +38,11 @@ struct scn_render_options {
 int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
                         const struct scn_assets *assets, const struct scn_render_options *options,
                         struct scn_renderer **out, struct scn_error *err);
+/* The plan r was created with has moved (copied whole to a new place, the
+ * old place to be reused): read it there from now on. A session building a
+ * new renderer beside the one still drawing moves the plan in once the new
+ * renderer is ready. */
+void scn_renderer_move_plan(struct scn_renderer *r, const struct scn_plan *plan);
 void scn_renderer_destroy(struct scn_renderer *r);
 
 /* Draw one frame at scene time t with this camera (NULL: the scene's). */

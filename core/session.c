@@ -263,23 +263,9 @@ int scn_session_rebuild(struct scn_session *s, struct scn_error *err)
     return scn_renderer_create(s->scene, &s->plan, &s->assets, &ro, &s->renderer, err);
 }
 
-/* The renderer of s's scene, plan and assets at width x height on s's
- * context. The renderer keeps &s->plan: it must be built from the plan in
- * its place in the session. */
-static int create_renderer(struct scn_session *s, int width, int height, struct scn_error *err)
-{
-    char snippets[PATH_MAX + 128];
-    snprintf(snippets, sizeof snippets, "%s/glsl", scn_libdir());
-    struct scn_render_options ro = {width, height, s->float_target, snippets,
-                                    get_proc_trampoline, s->ctx, false, s->log};
-    return scn_renderer_create(s->scene, &s->plan, &s->assets, &ro, &s->renderer, err);
-}
-
 int scn_session_reload_scene(struct scn_session *s, const struct scn_session_options *o,
                              struct scn_error *err)
 {
-    /* Everything that reads files first: a syntax error, a missing texture
-     * or a scene too big is refused with the old renderer untouched. */
     struct scene *scene;
     if (scn_session_load_scene(o, &scene, err) < 0)
         return -1;
@@ -292,6 +278,13 @@ int scn_session_reload_scene(struct scn_session *s, const struct scn_session_opt
     int height = o->height ? o->height : scene->height;
     struct scn_estimate estimate;
     struct scn_assets assets;
+    struct scn_renderer *renderer = NULL;
+    char snippets[PATH_MAX + 128];
+    snprintf(snippets, sizeof snippets, "%s/glsl", scn_libdir());
+    struct scn_render_options ro = {width, height, s->float_target, snippets,
+                                    get_proc_trampoline, s->ctx, false, s->log};
+    /* The new renderer is built beside the old one, which draws on should
+     * anything here fail (a GLSL error too: the old programs are kept). */
     if (scn_estimate_scene(scene, &plan, width, height, s->float_target, SCN_ESTIMATE_GL,
                            &estimate, err) < 0 ||
         scn_budget_check(&estimate, s->memory_budget, scene->path, err) < 0 ||
@@ -300,32 +293,21 @@ int scn_session_reload_scene(struct scn_session *s, const struct scn_session_opt
         scn_scene_free(scene);
         return -1;
     }
-    /* Then the GL side. The old renderer goes first (it points into the
-     * session's plan); should the new one fail, the old scene, plan and
-     * assets, kept until then, build it again. */
-    struct scene *old_scene = s->scene;
-    struct scn_plan old_plan = s->plan;
-    struct scn_assets old_assets = s->assets;
-    scn_renderer_destroy(s->renderer);
-    s->renderer = NULL;
-    s->scene = scene;
-    s->plan = plan;
-    s->assets = assets;
-    if (create_renderer(s, width, height, err) < 0) {
-        scn_assets_free(&s->assets, s->scene);
-        scn_plan_free(&s->plan);
-        scn_scene_free(s->scene);
-        s->scene = old_scene;
-        s->plan = old_plan;
-        s->assets = old_assets;
-        struct scn_error restore_err;
-        if (create_renderer(s, s->width, s->height, &restore_err) < 0)
-            s->renderer = NULL; /* nothing draws: the caller stops */
+    if (scn_renderer_create(scene, &plan, &assets, &ro, &renderer, err) < 0) {
+        scn_assets_free(&assets, scene);
+        scn_plan_free(&plan);
+        scn_scene_free(scene);
         return -1;
     }
-    scn_assets_free(&old_assets, old_scene);
-    scn_plan_free(&old_plan);
-    scn_scene_free(old_scene);
+    scn_renderer_destroy(s->renderer);
+    scn_assets_free(&s->assets, s->scene);
+    scn_plan_free(&s->plan);
+    scn_scene_free(s->scene);
+    s->scene = scene;
+    s->plan = plan;
+    scn_renderer_move_plan(renderer, &s->plan);
+    s->renderer = renderer;
+    s->assets = assets;
     s->estimate = estimate;
     s->base_quality = scene->quality;
     s->width = width;

@@ -79,11 +79,9 @@ int scn_session_open(struct scn_session *s, const struct scn_session_options *o,
  * scene->quality (the window's quality and environment keys). */
 int scn_session_rebuild(struct scn_session *s, struct scn_error *err);
 /* Replace a started session's scene with o->scene_path read again (the
- * window's reload on save). Whatever reads files is done before the old
- * scene is touched; on failure (-1) the session draws the old scene again,
- * unless even that could not be rebuilt: then s->renderer is NULL. The
- * session must keep its assets (keep_assets, as the window's does): the
- * old scene's renderer is rebuilt from them. */
+ * window's reload on save): parsed, planned, its assets read and a new
+ * renderer built on the same context while the old one still stands, so
+ * that on failure (-1, err set) the session is unchanged and draws on. */
 int scn_session_reload_scene(struct scn_session *s, const struct scn_session_options *o,
                              struct scn_error *err);
 void scn_session_close(struct scn_session *s);

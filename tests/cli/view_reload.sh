@@ -3,7 +3,8 @@
 # a valid edit replaces the scene (the picture changes, "reloaded scene" is
 # printed), an invalid one is printed once with file:line:col and the old
 # scene keeps drawing, a save of the same bytes is no change, and the title
-# shows the frame time and the error.
+# shows the frame time and the error. A new scene whose programs do not
+# compile is refused the same way, the old scene drawing on.
 set -eu
 . "$(dirname "$0")/prelude.sh"
 tmp=$(mktemp -d)
@@ -25,7 +26,10 @@ JSON
 scene_with 0.8 0.8 0.8
 
 start_xvfb 141 190
-start_view "$tmp/scene.json" --screenshot "$tmp/shot.png"
+# A private copy of phong, so that its GLSL can be broken below.
+mkdir -p "$tmp/fx"
+cp -rL "$(dirname "$bin")/../lib/scene/effects/phong" "$tmp/fx/phong"
+start_view "$tmp/scene.json" --effects "$tmp/fx" --screenshot "$tmp/shot.png"
 fail() { echo "view_reload: $*; log:"; cat "$tmp/view.log"; exit 1; }
 wait_for() { # wait_for COUNT PATTERN: until the log has COUNT lines matching
     for _ in $(seq 1 50); do
@@ -82,6 +86,22 @@ case $title in
 *" ms") ok "fixed: the title is '$title' again" ;;
 *) fail "unexpected title '$title'" ;;
 esac
+shot "$tmp/shot-4.png"
+
+# A valid scene whose GLSL does not compile: the new renderer is refused,
+# the blue scene (its programs built before the break) draws on.
+printf 'this is not glsl;\n' >> "$tmp/fx/phong/phong.frag"
+wait_for 1 "phong.frag:[0-9]*:[0-9]*: error"
+scene_with 0.1 0.9 0.1
+wait_for 2 "phong.frag:[0-9]*:[0-9]*: error"
+sleep 0.5
+kill -0 "$pid" || fail "the window exited on a scene whose GLSL does not compile"
+[ "$(grep -c "^scene view: reloaded scene " "$tmp/view.log")" -eq 2 ] ||
+    fail "a scene whose GLSL does not compile was reported as reloaded"
+shot "$tmp/shot-5.png"
+"$bin" compare "$tmp/shot-4.png" "$tmp/shot-5.png" >/dev/null ||
+    fail "the picture changed though the new scene's programs did not compile"
+ok "a new scene whose GLSL does not compile is refused, the old one draws on"
 kill "$pid"
 wait "$pid" 2>/dev/null || true
 pid=""
