@@ -10,8 +10,7 @@
 #include "commands.h"
 
 /* Room for the largest table: a command's own options, the scene options,
- * --help and --version. A table that outgrows it is refused (a usage error
- * in every run, which its test catches at once). */
+ * --help and --version. */
 #define MAX_OPTIONS 64
 
 static const struct scn_option builtin_options[] = {
@@ -20,8 +19,18 @@ static const struct scn_option builtin_options[] = {
     {0, NULL, NULL, NULL, 0},
 };
 
+static bool clashes(const struct scn_option *const *all, int n, const struct scn_option *o)
+{
+    for (int i = 0; i < n; i++)
+        if (all[i]->id == o->id || strcmp(all[i]->name, o->name) == 0)
+            return true;
+    return false;
+}
+
 /* Every option the command takes, in --help's order: its own, the scene
- * options it takes, then --help and --version. */
+ * options it takes, then --help and --version. -1 when they do not fit or
+ * two share an id or a name (a table to fix: every run refuses it, so the
+ * first test of the command shows it). */
 static int collect(const struct scn_command_spec *spec, const struct scn_option **all)
 {
     int n = 0;
@@ -30,7 +39,7 @@ static int collect(const struct scn_command_spec *spec, const struct scn_option 
         for (const struct scn_option *o = groups[g]; o && o->id; o++) {
             if (groups[g] == scn_common_options && !(spec->common & o->common_bit))
                 continue;
-            if (n == MAX_OPTIONS)
+            if (n == MAX_OPTIONS || clashes(all, n, o))
                 return -1;
             all[n++] = o;
         }
@@ -128,7 +137,8 @@ enum scn_parse_result scn_options_parse(const struct scn_command_spec *spec, int
     const struct scn_option *all[MAX_OPTIONS];
     int n = collect(spec, all);
     if (n < 0) {
-        scn_app_message("more than %d options in the table (cli_options.c)", MAX_OPTIONS);
+        scn_app_message("the option table of '%s' is broken: more than %d options, or two "
+                        "with one id or name", spec->name, MAX_OPTIONS);
         return SCN_PARSE_USAGE;
     }
     struct option longs[MAX_OPTIONS + 1];
