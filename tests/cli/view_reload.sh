@@ -7,11 +7,6 @@
 # compile is refused the same way, the old scene drawing on.
 set -eu
 . "$(dirname "$0")/prelude.sh"
-tmp=$(mktemp -d)
-pid=""
-xpid=""
-trap 'kill $pid $xpid 2>/dev/null || true; rm -rf "$tmp"' EXIT
-
 . "$(dirname "$0")/support/window.sh"
 scene_with() { # scene_with R G B: the test scene with a sphere of that colour
     cat > "$tmp/scene.json.new" <<JSON

@@ -7,11 +7,6 @@
 # drawing.
 set -eu
 . "$(dirname "$0")/prelude.sh"
-tmp=$(mktemp -d)
-pid=""
-xpid=""
-trap 'kill $pid $xpid 2>/dev/null || true; rm -rf "$tmp"' EXIT
-
 . "$(dirname "$0")/support/window.sh"
 
 # (1) window == headless

@@ -1,6 +1,8 @@
-# support/window.sh -- what the tests of `scene view` share, sourced after
-# prelude.sh by a script that has set $tmp (its scratch folder). Not a test
-# itself (tests/run-all.sh runs tests/cli/*.sh only). Provides:
+# support/window.sh -- what the tests of `scene view` share, sourced right
+# after prelude.sh. Not a test itself (tests/run-all.sh runs tests/cli/*.sh
+# only). Provides:
+#   tmp                  a scratch folder, removed at exit with the window
+#                        and the X server (pid, xpid) killed
 #   pin                  LD_PRELOAD for the sanitizer build (else empty)
 #   start_xvfb FIRST LAST  our own X server on the first free display of
 #                        FIRST..LAST: sets display and xpid (signals then
@@ -8,6 +10,11 @@
 #   start_view ARGS...   `scene view ARGS...` on it in the background, stderr
 #                        into $tmp/view.log: sets pid, waits for its banner
 #   shot FILE            ask the window (SIGUSR1) for a screenshot, wait for FILE
+
+tmp=$(mktemp -d)
+pid=""
+xpid=""
+trap 'kill $pid $xpid 2>/dev/null || true; rm -rf "$tmp"' EXIT
 
 # Under AddressSanitizer, Mesa unloads its DRI driver before the leak check
 # and its leaks become unmatchable "<unknown module>" frames: keep it loaded.
