@@ -87,6 +87,27 @@ int scn_backend_load(const char *name, const struct scn_backend_api **api, void 
     return 0;
 }
 
+int scn_session_load_scene(const struct scn_session_options *o, struct scene **out,
+                           struct scn_error *err)
+{
+    struct scene *scene;
+    if (scn_scene_load(o->scene_path, o->overrides, o->override_count, &scene, err) < 0)
+        return -1;
+    int rc = 0;
+    if (o->quality && scn_quality_preset(o->quality, &scene->quality) < 0)
+        rc = scn_fail(err, "--quality %s: unknown preset (expected draft, default, high or "
+                      "reference)", o->quality);
+    /* --set quality.* wins over --quality: applied again after the preset. */
+    else if (o->quality)
+        rc = scn_scene_apply_quality_overrides(scene, o->overrides, o->override_count, err);
+    if (rc < 0) {
+        scn_scene_free(scene);
+        return -1;
+    }
+    *out = scene;
+    return 0;
+}
+
 int scn_session_prepare(struct scn_session *s, const struct scn_session_options *o,
                         struct scn_error *err)
 {
@@ -98,19 +119,8 @@ int scn_session_prepare(struct scn_session *s, const struct scn_session_options 
         snprintf(mod, sizeof mod, "%s/modules", scn_libdir());
         scn_image_set_module_dir(mod);
     }
-    if (scn_scene_load(o->scene_path, o->overrides, o->override_count, &s->scene, err) < 0)
+    if (scn_session_load_scene(o, &s->scene, err) < 0)
         return -1;
-    if (o->quality && scn_quality_preset(o->quality, &s->scene->quality) < 0) {
-        scn_fail(err, "--quality %s: unknown preset (expected draft, default, high or "
-                 "reference)", o->quality);
-        scn_session_close(s);
-        return -1;
-    }
-    if (o->quality &&
-        scn_scene_apply_quality_overrides(s->scene, o->overrides, o->override_count, err) < 0) {
-        scn_session_close(s);
-        return -1;
-    }
     s->base_quality = s->scene->quality;
     s->keep_assets = o->keep_assets;
     s->log = o->log;
@@ -279,6 +289,60 @@ int scn_session_rebuild(struct scn_session *s, struct scn_error *err)
     s->assets = assets;
     s->estimate = estimate;
     return scn_renderer_create(s->scene, &s->plan, &s->assets, &ro, &s->renderer, err);
+}
+
+int scn_session_reload_scene(struct scn_session *s, const struct scn_session_options *o,
+                             struct scn_error *err)
+{
+    struct scene *scene;
+    if (scn_session_load_scene(o, &scene, err) < 0)
+        return -1;
+    struct scn_plan plan;
+    if (scn_plan_build(scene, &s->path, &plan, err) < 0) {
+        scn_scene_free(scene);
+        return -1;
+    }
+    int width = o->width ? o->width : scene->width;
+    int height = o->height ? o->height : scene->height;
+    struct scn_estimate estimate;
+    struct scn_assets assets;
+    struct scn_renderer *renderer = NULL;
+    char snippets[PATH_MAX + 128];
+    snprintf(snippets, sizeof snippets, "%s/glsl", scn_libdir());
+    struct scn_render_options ro = {width, height, s->float_target, snippets,
+                                    get_proc_trampoline, s->ctx, false, s->log};
+    /* The new renderer is built beside the old one, which draws on should
+     * anything here fail (a GLSL error too: the old programs are kept). */
+    if (scn_estimate_scene(scene, &plan, width, height, s->float_target, SCN_ESTIMATE_GL,
+                           &estimate, err) < 0 ||
+        scn_budget_check(&estimate, s->memory_budget, scene->path, err) < 0 ||
+        scn_assets_load(scene, &plan, &assets, err) < 0) {
+        scn_plan_free(&plan);
+        scn_scene_free(scene);
+        return -1;
+    }
+    if (scn_renderer_create(scene, &plan, &assets, &ro, &renderer, err) < 0) {
+        scn_assets_free(&assets, scene);
+        scn_plan_free(&plan);
+        scn_scene_free(scene);
+        return -1;
+    }
+    scn_renderer_destroy(s->renderer);
+    scn_assets_free(&s->assets, s->scene);
+    scn_plan_free(&s->plan);
+    scn_scene_free(s->scene);
+    s->scene = scene;
+    s->plan = plan;
+    scn_renderer_move_plan(renderer, &s->plan);
+    s->renderer = renderer;
+    s->assets = assets;
+    s->estimate = estimate;
+    s->base_quality = scene->quality;
+    s->width = width;
+    s->height = height;
+    if (!s->keep_assets)
+        scn_assets_free(&s->assets, s->scene);
+    return 0;
 }
 
 int scn_backend_renderer(const char *name, char *text, size_t size, struct scn_error *err)
