@@ -61,19 +61,18 @@ scene() {
 EOF
 }
 
-# The message without the "scene CMD: " prefix a command may put first.
-strip() { sed -e 's/^scene [a-z]*: //' "$1"; }
-
 # refused NAME LINE WHAT: render and check of NAME's scene both exit 1 with
-# exactly the one line LINE, and render writes no image.
+# exactly the one line "scene render: LINE" / "scene check: LINE", and
+# render writes no image.
 refused() {
     "$bin" render "$tmp/$1.json" --effects "$fx" -o "$tmp/$1.png" >"$tmp/r.log" 2>&1
     rrc=$?
     "$bin" check "$tmp/$1.json" --effects "$fx" >"$tmp/c.log" 2>&1
     crc=$?
-    r=$(strip "$tmp/r.log")
-    c=$(strip "$tmp/c.log")
-    if [ $rrc -eq 1 ] && [ $crc -eq 1 ] && [ "$r" = "$2" ] && [ "$c" = "$2" ] &&
+    r=$(cat "$tmp/r.log")
+    c=$(cat "$tmp/c.log")
+    if [ $rrc -eq 1 ] && [ $crc -eq 1 ] && [ "$r" = "scene render: $2" ] &&
+       [ "$c" = "scene check: $2" ] &&
        [ ! -e "$tmp/$1.png" ]; then
         ok "$3: render and check exit 1 with: $2"
     else
@@ -109,7 +108,7 @@ void main() { frag_color = vec4(vec3(float(bandz) / 16.0), 1.0); }' '.bind = bin
 scene bindmisspelt
 NOTE="effect 'bindmisspelt': note: parameter 'bands' has no uniform in the GLSL; only the effect's bind callback can use it"
 if "$bin" check "$tmp/bindmisspelt.json" --effects "$fx" >"$tmp/c.log" 2>"$tmp/c.err" &&
-   [ "$(cat "$tmp/c.err")" = "$NOTE" ] &&
+   [ "$(cat "$tmp/c.err")" = "scene check: $NOTE" ] &&
    "$bin" render "$tmp/bindmisspelt.json" --effects "$fx" -o "$tmp/b.png" 2>"$tmp/r.log" &&
    [ ! -s "$tmp/r.log" ]; then
     ok "a misspelt uniform in an effect with bind: check notes it, render draws silently"
@@ -170,7 +169,7 @@ layout(location = 0) out vec4 frag_color;
 void main() { frag_color = vec4(gain) +; }'
 scene syntax
 "$bin" render "$tmp/syntax.json" --effects "$fx" -o "$tmp/syntax.png" >"$tmp/r.log" 2>&1
-line=$(strip "$tmp/r.log")
+line=$(sed -e 's/^scene render: //' "$tmp/r.log")
 case $line in
 "effect 'syntax': $fx/syntax/syntax.frag:3:"*": error: "*)
     refused syntax "$line" "a GLSL syntax error" ;;
@@ -191,13 +190,13 @@ else
     bad "unused uniform: render without -v: $(cat "$tmp/r.log")"
 fi
 if "$bin" render "$tmp/unused.json" --effects "$fx" -o "$tmp/unused.png" -v >"$tmp/r.log" 2>&1 &&
-   grep -qxF "$NOTE" "$tmp/r.log"; then
+   grep -qxF "scene render: $NOTE" "$tmp/r.log"; then
     ok "unused uniform: render -v notes it"
 else
     bad "unused uniform: render -v: $(cat "$tmp/r.log") (expected: $NOTE)"
 fi
 if "$bin" check "$tmp/unused.json" --effects "$fx" >"$tmp/c.log" 2>"$tmp/c.err" &&
-   [ "$(cat "$tmp/c.err")" = "$NOTE" ] && grep -q ': ok (' "$tmp/c.log"; then
+   [ "$(cat "$tmp/c.err")" = "scene check: $NOTE" ] && grep -q ': ok (' "$tmp/c.log"; then
     ok "unused uniform: check passes with the note"
 else
     bad "unused uniform: check: $(cat "$tmp/c.log" "$tmp/c.err") (expected: $NOTE)"
@@ -260,7 +259,7 @@ done
 # fresnel effect's own `exact` switch is then dead, and check says so.
 NOTE="effect 'fresnel': note: parameter 'exact' is unused: its uniform is declared but the GLSL compiler removed it, so its value has no effect in this program"
 if "$bin" check scenes/pool_sky.json --quality reference >"$tmp/c.log" 2>"$tmp/c.err" &&
-   [ "$(cat "$tmp/c.err")" = "$NOTE" ]; then
+   [ "$(cat "$tmp/c.err")" = "scene check: $NOTE" ]; then
     ok "pool_sky with --quality reference: passes, noting that fresnel's 'exact' is dead"
 else
     bad "pool_sky with --quality reference: $(cat "$tmp/c.log" "$tmp/c.err") (expected: $NOTE)"
