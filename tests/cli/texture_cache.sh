@@ -17,12 +17,12 @@ for s in earth pool; do
         2>"$tmp/$s-cold.log" || bad "$s: cold render failed: $(tail -3 "$tmp/$s-cold.log")"
     SCENE_TEXTURE_CACHE=$cache "$bin" render -v scenes/$s.json -o "$tmp/$s-warm.png" \
         2>"$tmp/$s-warm.log" || bad "$s: warm render failed: $(tail -3 "$tmp/$s-warm.log")"
-    if grep -q "^texture cache: 0 of [1-9][0-9]* image files from $cache$" "$tmp/$s-cold.log" &&
-       grep -q "^texture cache: \([1-9][0-9]*\) of \1 image files from $cache$" "$tmp/$s-warm.log" &&
-       grep -q "^assets: .* (image module not loaded)" "$tmp/$s-warm.log"; then
+    if grep -q "^scene render: texture cache: 0 of [1-9][0-9]* image files from $cache$" "$tmp/$s-cold.log" &&
+       grep -q "^scene render: texture cache: \([1-9][0-9]*\) of \1 image files from $cache$" "$tmp/$s-warm.log" &&
+       grep -q "^scene render: assets: .* (image module not loaded)" "$tmp/$s-warm.log"; then
         ok "$s: the second render takes every image file from the cache, OpenImageIO unloaded"
     else
-        bad "$s: cache lines: $(grep '^texture cache\|^assets' "$tmp/$s-cold.log" "$tmp/$s-warm.log")"
+        bad "$s: cache lines: $(grep 'texture cache\|assets' "$tmp/$s-cold.log" "$tmp/$s-warm.log")"
     fi
     if identical "$tmp/$s-off.png" "$tmp/$s-cold.png" && identical "$tmp/$s-off.png" "$tmp/$s-warm.png"; then
         ok "$s: cold and warm renders identical to the cache-off render"
@@ -36,23 +36,23 @@ for e in "$cache"/*.tex; do
 done
 SCENE_TEXTURE_CACHE=$cache "$bin" render -v scenes/earth.json -o "$tmp/earth-damaged.png" \
     2>"$tmp/damaged.log" || bad "render over a damaged cache failed"
-if grep -q "^texture cache: 0 of 1 image files" "$tmp/damaged.log" &&
+if grep -q "^scene render: texture cache: 0 of 1 image files" "$tmp/damaged.log" &&
    identical "$tmp/earth-off.png" "$tmp/earth-damaged.png"; then
     ok "a damaged entry is not trusted: decoded again, same image"
 else
-    bad "damaged entry: $(grep '^texture cache' "$tmp/damaged.log")"
+    bad "damaged entry: $(grep 'texture cache' "$tmp/damaged.log")"
 fi
 SCENE_TEXTURE_CACHE=$cache "$bin" render -v scenes/earth.json -o "$tmp/earth-again.png" \
     2>"$tmp/again.log"
-grep -q "^texture cache: 1 of 1 image files" "$tmp/again.log" &&
-    ok "the damaged entry was rewritten" || bad "not rewritten: $(grep '^texture cache' "$tmp/again.log")"
+grep -q "^scene render: texture cache: 1 of 1 image files" "$tmp/again.log" &&
+    ok "the damaged entry was rewritten" || bad "not rewritten: $(grep 'texture cache' "$tmp/again.log")"
 # Off: nothing written anywhere, a line says so.
 HOME="$tmp/home" XDG_CACHE_HOME= SCENE_TEXTURE_CACHE=off "$bin" render -v scenes/earth.json \
     -o "$tmp/earth-off2.png" 2>"$tmp/off.log"
-if [ ! -e "$tmp/home" ] && grep -q "^texture cache: off" "$tmp/off.log"; then
+if [ ! -e "$tmp/home" ] && grep -q "^scene render: texture cache: off" "$tmp/off.log"; then
     ok "SCENE_TEXTURE_CACHE=off writes no cache"
 else
-    bad "off: $(grep '^texture cache' "$tmp/off.log"); $(ls -R "$tmp/home" 2>&1 | head -3)"
+    bad "off: $(grep 'texture cache' "$tmp/off.log"); $(ls -R "$tmp/home" 2>&1 | head -3)"
 fi
 # Unset: the default folder under XDG_CACHE_HOME.
 mkdir "$tmp/xdg"
