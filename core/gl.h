@@ -28,6 +28,7 @@
     X(void, Clear, (GLbitfield mask))                                                \
     X(void, ClearColor, (GLfloat r, GLfloat g, GLfloat b, GLfloat a))                \
     X(void, ClearDepth, (GLdouble d))                                                \
+    X(void, ClearStencil, (GLint s))                                                 \
     X(void, DepthFunc, (GLenum func))                                                \
     X(void, DepthMask, (GLboolean flag))                                             \
     X(void, DepthRange, (GLdouble n, GLdouble f))                                    \
@@ -169,6 +170,7 @@ int scn_gl_check(const char *what, struct scn_error *err);
 #define glClear scn_gl.Clear
 #define glClearColor scn_gl.ClearColor
 #define glClearDepth scn_gl.ClearDepth
+#define glClearStencil scn_gl.ClearStencil
 #define glDepthFunc scn_gl.DepthFunc
 #define glDepthMask scn_gl.DepthMask
 #define glDepthRange scn_gl.DepthRange

@@ -27,6 +27,7 @@ static const char *const environment_names[] = {"effect", "spheremap", "cubemap"
 static const char *const fresnel_names[] = {"schlick", "exact", NULL};
 static const char *const tangents_names[] = {"per_vertex", "per_face", NULL};
 static const char *const lighting_names[] = {"per_pixel", "per_vertex", NULL};
+static const char *const depth_format_names[] = {"depth24", "depth24_stencil8", "depth32f", NULL};
 
 static int anisotropy_default(const struct scn_quality *q)
 {
@@ -123,6 +124,15 @@ const struct scn_quality_knob scn_quality_knobs[] = {
      .enum_base = SCN_LIGHTING_PER_PIXEL, PRESETS(KEEP, KEEP, KEEP),
      .sweep = {"per_pixel", "per_vertex"}, .affects = SCN_KNOB_AFFECTS_LIGHTING,
      .doc = "Phong lighting per pixel, or GL 2.1's per-vertex terms interpolated"},
+    /* Speed only (no image changes but depth precision), so not swept:
+     * docs/tradeoffs.md times them on the GPU against the card's floor. */
+    {.name = "depth_format", .type = SCN_KNOB_ENUM, FIELD(depth_format),
+     .names = depth_format_names, .enum_base = SCN_DEPTH_24, PRESETS(KEEP, KEEP, KEEP),
+     .doc = "the depth buffer: depth24, depth24_stencil8 or depth32f"},
+    {.name = "early_depth", .type = SCN_KNOB_BOOL, FIELD(early_depth),
+     PRESETS(KEEP, KEEP, KEEP),
+     .doc = "draw the objects nearest the camera first, so that what they hide fails the "
+            "depth test before it is shaded"},
 };
 const int scn_quality_knob_count = (int)(sizeof scn_quality_knobs / sizeof scn_quality_knobs[0]);
 /* One bit of scn_quality.given per knob. */

@@ -20,10 +20,32 @@ static double now_seconds(void)
 
 /* --- framebuffers -------------------------------------------------------- */
 
+/* quality.depth_format's GL format. The attachment point follows it: a
+ * packed depth-stencil format must be attached as both, or the stencil
+ * half is left out of the clear and the framebuffer is not what was asked. */
+static GLenum depth_format(const struct scn_renderer *r, GLenum *attachment)
+{
+    switch (r->scene->quality.depth_format) {
+    case SCN_DEPTH_24_STENCIL_8:
+        *attachment = GL_DEPTH_STENCIL_ATTACHMENT;
+        return GL_DEPTH24_STENCIL8;
+    case SCN_DEPTH_32F:
+        *attachment = GL_DEPTH_ATTACHMENT;
+        return GL_DEPTH_COMPONENT32F;
+    case SCN_DEPTH_24:
+        break;
+    }
+    *attachment = GL_DEPTH_ATTACHMENT;
+    return GL_DEPTH_COMPONENT24;
+}
+
 static int create_targets(struct scn_renderer *r, struct scn_error *err)
 {
     int w = r->options.width, h = r->options.height;
     GLenum color_format = r->options.float_target ? GL_RGBA32F : GL_RGBA8;
+    GLenum depth_attachment;
+    GLenum depth = depth_format(r, &depth_attachment);
+    r->stencil = depth_attachment == GL_DEPTH_STENCIL_ATTACHMENT;
     glGenFramebuffers(1, &r->fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, r->fbo);
     glGenRenderbuffers(1, &r->color);
@@ -32,8 +54,8 @@ static int create_targets(struct scn_renderer *r, struct scn_error *err)
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->color);
     glGenRenderbuffers(1, &r->depth);
     glBindRenderbuffer(GL_RENDERBUFFER, r->depth);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, r->depth);
+    glRenderbufferStorage(GL_RENDERBUFFER, depth, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, depth_attachment, GL_RENDERBUFFER, r->depth);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         return scn_fail(err, "the %dx%d framebuffer is incomplete", w, h);
 
@@ -55,8 +77,8 @@ static int create_targets(struct scn_renderer *r, struct scn_error *err)
                                   r->msaa_color);
         glGenRenderbuffers(1, &r->msaa_depth);
         glBindRenderbuffer(GL_RENDERBUFFER, r->msaa_depth);
-        glRenderbufferStorageMultisample(GL_RENDERBUFFER, r->samples, GL_DEPTH_COMPONENT24, w, h);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, r->samples, depth, w, h);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, depth_attachment, GL_RENDERBUFFER,
                                   r->msaa_depth);
         if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
             return scn_fail(err, "the %dx%d %d-sample framebuffer is incomplete", w, h,
@@ -111,8 +133,9 @@ int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
     r->env_cube = calloc((size_t)scene->environment_count + 1, sizeof *r->env_cube);
     r->env_maps = calloc((size_t)scene->environment_count + 1, sizeof *r->env_maps);
     r->meshes = calloc((size_t)scene->object_count + 1, sizeof *r->meshes);
+    r->draw_order = calloc((size_t)scene->object_count + 1, sizeof *r->draw_order);
     if (!r->textures || !r->latlong || !r->latlong_gradients || !r->env_sphere || !r->env_cube ||
-        !r->env_maps || !r->meshes) {
+        !r->env_maps || !r->meshes || !r->draw_order) {
         scn_renderer_destroy(r);
         return scn_fail(err, "out of memory");
     }
@@ -160,6 +183,8 @@ int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
             rc = scn_texture_upload_cubemap(assets->environments[e].faces, &r->filter,
                                             &r->env_cube[e], err);
     }
+    for (int o = 0; o < scene->object_count; o++)
+        r->draw_order[o] = o; /* scene order until early_depth sorts it */
     for (int o = 0; o < scene->object_count && rc == 0; o++) {
         rc = scn_render_build_mesh(r, o, err);
         int e = plan->materials[scene->objects[o].material].effect;
@@ -241,6 +266,7 @@ void scn_renderer_destroy(struct scn_renderer *r)
     scn_render_free_env_bakes(r);
     free(r->env_maps);
     free(r->meshes);
+    free(r->draw_order);
     free(r);
 }
 

@@ -338,9 +338,11 @@ static void unbind_samplers(int top)
         glBindSampler((GLuint)unit, 0);
 }
 
-/* One effect's objects: the meshes with its normal program, or (impostor)
- * the impostor spheres with its SCN_SPHERE_IMPOSTOR program. */
-static void draw_objects(struct scn_renderer *r, int e, bool impostor, double t)
+/* One effect's objects among order[0..count) (object indices, drawn in
+ * that order): the meshes with its normal program, or (impostor) the
+ * impostor spheres with its SCN_SPHERE_IMPOSTOR program. */
+static void draw_objects(struct scn_renderer *r, int e, bool impostor, double t,
+                         const int *order, int count)
 {
     const struct scene *s = r->scene;
     const struct gpu_program *gp = impostor ? r->impostors[e] : r->programs[e];
@@ -353,7 +355,8 @@ static void draw_objects(struct scn_renderer *r, int e, bool impostor, double t)
         impostor_state(r, true);
     int bound_material = -1;
     int sampler_top = 0; /* the highest texture unit given a sampler */
-    for (int o = 0; o < s->object_count; o++) {
+    for (int i = 0; i < count; i++) {
+        int o = order[i];
         const struct scn_object *obj = &s->objects[o];
         int m = obj->material;
         if (r->plan->materials[m].effect != e)
@@ -429,6 +432,43 @@ static void draw_objects(struct scn_renderer *r, int e, bool impostor, double t)
         impostor_state(r, false);
 }
 
+/* The distance from the eye to the nearest point of object o's box. */
+static double box_distance(const struct scn_renderer *r, int o)
+{
+    const struct gpu_mesh *gm = &r->meshes[o];
+    const double *eye = &r->view.view_inverse[12];
+    double d2 = 0;
+    for (int c = 0; c < 3; c++) {
+        double out = eye[c] < gm->bounds_min[c]   ? gm->bounds_min[c] - eye[c]
+                     : eye[c] > gm->bounds_max[c] ? eye[c] - gm->bounds_max[c]
+                                                  : 0;
+        d2 += out * out;
+    }
+    return d2;
+}
+
+/* r->draw_order sorted by box_distance, ties in scene order (an insertion
+ * sort: stable, and the scenes hold tens of objects). The order changes
+ * only which hidden fragments get shaded; where two surfaces meet at the
+ * same depth, GL_LESS keeps the first drawn, so an image can differ from
+ * the default order at such pixels (tests/cli/early_depth.sh compares). */
+static void sort_near_first(struct scn_renderer *r)
+{
+    int n = r->scene->object_count;
+    for (int i = 0; i < n; i++)
+        r->draw_order[i] = i;
+    for (int i = 1; i < n; i++) {
+        int o = r->draw_order[i];
+        double d = box_distance(r, o);
+        int j = i;
+        while (j > 0 && box_distance(r, r->draw_order[j - 1]) > d) {
+            r->draw_order[j] = r->draw_order[j - 1];
+            j--;
+        }
+        r->draw_order[j] = o;
+    }
+}
+
 int scn_renderer_draw(struct scn_renderer *r, double t, const struct scn_camera *camera,
                       struct scn_error *err)
 {
@@ -441,7 +481,10 @@ int scn_renderer_draw(struct scn_renderer *r, double t, const struct scn_camera 
     const double *bg = s->background.color;
     glClearColor((float)bg[0], (float)bg[1], (float)bg[2], 1.0f);
     glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    /* A packed depth-stencil buffer is cleared whole: clearing only its
+     * depth would ask the driver to keep the stencil bits. */
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | (r->stencil ? GL_STENCIL_BUFFER_BIT : 0));
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     /* No culling: the staff scenes' triangles (docs/spec.md §1) do not agree on a winding, and a
@@ -449,12 +492,33 @@ int scn_renderer_draw(struct scn_renderer *r, double t, const struct scn_camera 
     glDisable(GL_CULL_FACE);
     if (r->samples)
         glEnable(GL_MULTISAMPLE);
-    for (int e = 0; e < r->plan->effect_count; e++)
-        if (e != r->plan->background_effect) {
-            draw_objects(r, e, false, t);
-            if (r->effect_impostor[e])
-                draw_objects(r, e, true, t);
+    if (s->quality.early_depth) {
+        /* Nearest first, each run of objects of one effect with its
+         * program: the bricks under the water and behind the spheres then
+         * fail the depth test instead of being shaded and painted over. */
+        sort_near_first(r);
+        int n = s->object_count;
+        for (int i = 0; i < n;) {
+            int e = r->plan->materials[s->objects[r->draw_order[i]].material].effect;
+            int j = i + 1;
+            while (j < n && r->plan->materials[s->objects[r->draw_order[j]].material].effect == e)
+                j++;
+            if (e != r->plan->background_effect) {
+                draw_objects(r, e, false, t, r->draw_order + i, j - i);
+                if (r->effect_impostor[e])
+                    draw_objects(r, e, true, t, r->draw_order + i, j - i);
+            }
+            i = j;
         }
+    } else {
+        /* Effect by effect, in the order their objects first appear. */
+        for (int e = 0; e < r->plan->effect_count; e++)
+            if (e != r->plan->background_effect) {
+                draw_objects(r, e, false, t, r->draw_order, s->object_count);
+                if (r->effect_impostor[e])
+                    draw_objects(r, e, true, t, r->draw_order, s->object_count);
+            }
+    }
     if (r->plan->background_effect >= 0)
         draw_background(r, t);
     glUseProgram(0);

@@ -57,6 +57,9 @@ struct gpu_mesh {
     double last_time;
     bool impostor;       /* a sphere drawn as its ray-cast bounding cube */
     double radius;       /* the sphere's, for u_sphere_radius */
+    /* World-space bounding box of the mesh as built (the water's heights
+     * at the scene's time): quality.early_depth's sort key, nothing else. */
+    double bounds_min[3], bounds_max[3];
 };
 
 /* The frame of one environment's sphere map (envframe.h) and, for a
@@ -106,9 +109,11 @@ struct scn_renderer {
     struct env_spheremap *env_maps; /* per environment */
     GLuint white;        /* bound for materials without a texture */
     struct gpu_mesh *meshes; /* per object */
+    int *draw_order;         /* object indices: scene order, or nearest first (early_depth) */
     GLuint fbo, color, depth;           /* resolved target */
     GLuint msaa_fbo, msaa_color, msaa_depth;
     int samples;
+    bool stencil;        /* the depth buffer has stencil bits, cleared with it */
     GLuint empty_vao;    /* for the background's full-screen triangle */
     double compile_seconds, upload_seconds;
     struct scn_view_matrices view;

@@ -105,6 +105,26 @@ static bool object_is_impostor(const struct scn_renderer *r, int index)
     return e >= 0 && (scn_render_effect_flags(&r->plan->effects[e]) & FX_FLAG_SPHERE_IMPOSTOR);
 }
 
+/* The world-space box around the mesh's vertices under its model matrix. */
+static void world_bounds(struct gpu_mesh *gm)
+{
+    for (int c = 0; c < 3; c++) {
+        gm->bounds_min[c] = 1e300;
+        gm->bounds_max[c] = -1e300;
+    }
+    const double *m = gm->model; /* column-major */
+    for (uint32_t v = 0; v < gm->cpu.vertex_count; v++) {
+        const float *p = &gm->cpu.positions[3 * v];
+        for (int c = 0; c < 3; c++) {
+            double w = m[c] * p[0] + m[4 + c] * p[1] + m[8 + c] * p[2] + m[12 + c];
+            if (w < gm->bounds_min[c])
+                gm->bounds_min[c] = w;
+            if (w > gm->bounds_max[c])
+                gm->bounds_max[c] = w;
+        }
+    }
+}
+
 int scn_render_build_mesh(struct scn_renderer *r, int index, struct scn_error *err)
 {
     char where[4200]; /* for scn_scene_where */
@@ -163,6 +183,7 @@ int scn_render_build_mesh(struct scn_renderer *r, int index, struct scn_error *e
     if (rc < 0)
         return scn_fail_prefix(err, "%s: objects[%d]",
                                scn_scene_where(s, o->pos, where, sizeof where), index);
+    world_bounds(gm);
     upload_mesh(gm, o->type == SCN_OBJECT_WATER);
     return 0;
 }

@@ -187,6 +187,10 @@ enum scn_tangents { SCN_TANGENTS_PER_VERTEX = 0, SCN_TANGENTS_PER_FACE };
 enum scn_lighting { SCN_LIGHTING_PER_PIXEL = 0, SCN_LIGHTING_PER_VERTEX };
 enum scn_fresnel { SCN_FRESNEL_SCHLICK = 0, SCN_FRESNEL_EXACT };
 enum scn_env_choice { SCN_ENV_AS_EFFECT = 0, SCN_ENV_SPHEREMAP, SCN_ENV_CUBEMAP, SCN_ENV_ANALYTIC };
+/* The depth buffer's format: GL_DEPTH_COMPONENT24 (the default),
+ * GL_DEPTH24_STENCIL8 or GL_DEPTH_COMPONENT32F. Drivers store and clear
+ * them differently (docs/tradeoffs.md measures them on a GPU). */
+enum scn_depth_format { SCN_DEPTH_24 = 0, SCN_DEPTH_24_STENCIL_8, SCN_DEPTH_32F };
 
 /* Speed against accuracy; every field a key under "quality". Zero-valued
  * fields mean "default", resolved by scn_quality_defaults(). */
@@ -208,6 +212,8 @@ struct scn_quality {
     enum scn_tangents tangents;
     int msaa;                          /* 0/1 off, or 2, 4, 8 samples */
     enum scn_lighting lighting;
+    enum scn_depth_format depth_format;
+    bool early_depth;                  /* draw objects nearest first (render_draw.c) */
     unsigned given;                    /* bit i: quality.h's knob i is set (for the
                                           knobs whose 0 is a value, not "unset") */
 };
