@@ -93,7 +93,7 @@ ORACLE_BIN := $(B)/tests/ffp_oracle $(B)/tests/png_psnr
 ORACLE_PKGS := libfyaml osmesa libpng
 
 .PHONY: all deps run test unit snapshots goldens bench install clean help fuzz valgrind textures \
-        check-deps prune-links oracle
+        check-deps prune-links oracle farm-test
 # The ./scene convenience link points at the normal build only.
 ifeq ($(SANITIZE),1)
 SCENE_LINK :=
@@ -111,6 +111,7 @@ help:
 	@echo "make bench      the speed/accuracy sweep into docs/"
 	@echo "make fuzz       fuzz the scene parser, --set, descriptors, image decoders (FUZZ_SECONDS=60)"
 	@echo "make valgrind   the unit tests under valgrind (suppressions: tests/valgrind.supp)"
+	@echo "make farm-test  a job array on a single-node Slurm started here (root; tools/farm/)"
 	@echo "make install    PREFIX=$(PREFIX) DESTDIR=..."
 	@echo "make deps       install the Debian packages this needs (apt-get)"
 
@@ -260,6 +261,11 @@ fuzz: all
 
 valgrind: all $(TEST_BIN)
 	$(Q)tools/valgrind-unit.sh $(B)
+
+# A single-node Slurm on this machine runs tools/farm/slurm-array.sh
+# (needs root, munge and slurm-wlm; .ci/run runs it after make test).
+farm-test: all
+	$(Q)tests/farm/slurm.sh $(B)
 
 clean:
 	rm -rf build build-sanitize scene scenes/textures

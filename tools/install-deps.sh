@@ -5,7 +5,7 @@ set -eu
 packages="build-essential pkg-config libosmesa6-dev libegl-dev libegl1 libegl-mesa0
 libgl1-mesa-dri libglfw3-dev libopenimageio-dev libcmocka-dev libfyaml-dev
 libpng-dev mesa-common-dev xvfb xauth xdotool gnuplot-nox parallel valgrind clang
-libclang-rt-14-dev"
+libclang-rt-14-dev slurm-wlm munge"
 missing=""
 for p in $packages; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
