@@ -26,8 +26,12 @@ done
 
 T=$(mktemp -d "${TMPDIR:-/tmp}/slurm-test.XXXXXX") || exit 1
 chmod 755 "$T"
-# Stop what was started, in reverse order, by pid file; then the folder.
+# Stop what was started: the job (its tasks with it) while the controller
+# still answers, then the daemons in reverse order by pid file (slurmctld
+# takes a few seconds to save its state), then the folder.
+job=""
 stop() {
+    [ -n "$job" ] && scancel "$job" 2>/dev/null
     for d in slurmd slurmctld munged; do
         if [ -f "$T/$d.pid" ]; then
             pid=$(cat "$T/$d.pid")
