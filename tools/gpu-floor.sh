@@ -21,7 +21,8 @@
 # libfyaml: a GPU machine with the NVIDIA driver may lack them).
 # Writes OUTDIR/floor.csv (one bench CSV line per row, labelled),
 # OUTDIR/clocks.csv, OUTDIR/rows.log (each row's start and end),
-# OUTDIR/row-clocks.txt (the clocks each row ran at), OUTDIR/stderr.log
+# OUTDIR/row-clocks.txt (the clocks each row ran at), OUTDIR/summary.txt
+# (GL times and the pool's ratios to the floor), OUTDIR/stderr.log
 # and OUTDIR/gpu.txt (the card, its driver and clocks before the run).
 # WARMUP (environment, default 300): untimed frames before each row.
 # Usage: tools/gpu-floor.sh PREFIX OUTDIR [FRAMES [DEBS]]
@@ -126,5 +127,18 @@ awk -F'[ ,]+' 'NR == FNR { t[NR] = $1; sm[NR] = $2; mem[NR] = $3; n = NR; next }
           }
       if (k) printf "%s %s %s: SM %d-%d MHz (mean %.0f, %d readings), memory %s MHz\n", $1, $2, $3, lo, hi, sum / k, k, m
       else printf "%s %s %s: no clock reading\n", $1, $2, $3 }' "$out/clocks.csv" "$out/rows.log" > "$out/row-clocks.txt" || true
+# The summary: each row's GL time (the timer query's median) and, for the
+# pool, its ratio to the full-screen floor of the same size and variant
+# (the rows' renderer and machine fields hold commas, so the numbers are
+# counted from the end of the line).
+awk -F, 'NR > 1 && $5 != "FAILED" { gl[$1 " " $2 " " $4] = $(NF - 5); order[++n] = $1 " " $2 " " $4 }
+    END { for (i = 1; i <= n; i++) {
+              split(order[i], k, " ")
+              line = sprintf("%-10s %-22s %-9s GL %.4f ms", k[1], k[2], k[3], gl[order[i]])
+              f = gl["fullscreen " k[2] " " k[3]]
+              if (f == "") f = gl["fullscreen default " k[3]]
+              if (k[1] == "pool" && f > 0) line = line sprintf("  %.2fx the full-screen floor", gl[order[i]] / f)
+              print line } }' "$csv" > "$out/summary.txt" || true
 cat "$out/row-clocks.txt"
+cat "$out/summary.txt"
 cat "$csv"
