@@ -106,8 +106,10 @@ all: check-deps prune-links $(BIN) $(SCENE_LINK) $(MODULES) $(EFFECT_SOS) $(EFFE
 help:
 	@echo "make            build the scene binary, modules, effects and textures"
 	@echo "make run        install missing packages, build, render the default scenes"
-	@echo "make test       all tests (unit, snapshots, window, bad input, the GL oracle)"
+	@echo "make test       all tests (unit, snapshots, window, bad input, the GL oracle), in parallel"
+	@echo "                T=NAME one test or a glob of them (T=snapshots, T=bad_input); JOBS=N"
 	@echo "make goldens    re-render the snapshot goldens (the only way they change)"
+	@echo "                SCENE=NAME one scene's golden (SCENE=earth, SCENE=tests/scenes/x.json)"
 	@echo "make bench      the speed/accuracy sweep into docs/"
 	@echo "make fuzz       fuzz the scene parser, --set, descriptors, image decoders (FUZZ_SECONDS=60)"
 	@echo "make valgrind   the unit tests under valgrind (suppressions: tests/valgrind.supp)"
@@ -231,11 +233,19 @@ unit: $(TEST_BIN) all
 
 oracle: $(ORACLE_BIN)
 
+# make test T=PATTERN runs the tests it names (a glob or prefix of a name
+# or kind/name: T=snapshots, T=bad_input, T='unit/test_s*'); JOBS=N tests at
+# once (default: the machine's cores).
+T ?=
+JOBS ?=
+SCENE ?=
 test: all $(TEST_BIN) $(ORACLE_BIN)
-	$(Q)tests/run-all.sh $(B)
+	$(Q)T='$(T)' JOBS='$(JOBS)' tests/run-all.sh $(B)
 
+# make goldens SCENE=NAME refreshes one golden (a scene's path or its name:
+# SCENE=earth, SCENE=tests/scenes/extreme_grazing.json; a glob is allowed).
 goldens: all
-	$(Q)tests/make-goldens.sh $(B)
+	$(Q)tests/make-goldens.sh $(B) $(SCENE)
 
 run: deps
 	$(Q)$(MAKE) --no-print-directory all

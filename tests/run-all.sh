@@ -1,10 +1,42 @@
 #!/bin/sh
 # run-all.sh -- `make test`: every cmocka runner, the snapshot checks of
-# every scene, and the command-line tests in tests/cli/. Prints each
-# runner's own summary and, last, one line "N passed, N failed".
-# Usage: tests/run-all.sh BUILD_DIR
+# every scene and the command-line tests in tests/cli/, run in parallel.
+# Each test's output is captured and printed whole when it finishes (never
+# interleaved with another's); the end is a summary: passed, failed,
+# expected failures (negative controls that were caught, the "xfail:" lines
+# of prelude.sh), the wall time and the slowest tests. The last line reads
+# "N passed, N failed, ...".
+#
+# Usage: tests/run-all.sh BUILD_DIR [-j JOBS] [PATTERN...]
+#   PATTERN   run only the tests it names: a test's name (test_scene,
+#             snapshots, bad_input) or kind/name (unit/test_scene,
+#             cli/bad_input), as a shell glob, a prefix being enough
+#             (`T=cli/` is every command-line test). No match is an error.
+#   -j JOBS   tests at once (default: $JOBS, else the machine's cores).
+# Environment: JOBS, T (patterns, as from `make test T=...`), LP_NUM_THREADS
+# (llvmpipe's rasterizer threads per process, passed on).
+# Logs stay in BUILD_DIR/test-logs/; each test's time is kept in
+# BUILD_DIR/test-logs/times so the next run starts the slowest first.
 set -u
 B=${1:-build}
+[ $# -gt 0 ] && shift
+jobs=${JOBS:-}
+patterns=${T:-}
+while [ $# -gt 0 ]; do
+    case $1 in
+    -j) [ $# -ge 2 ] || { echo "run-all.sh: -j needs a number" >&2; exit 2; }
+        jobs=$2; shift 2 ;;
+    -j*) jobs=${1#-j}; shift ;;
+    *) patterns="$patterns $1"; shift ;;
+    esac
+done
+if [ -z "$jobs" ]; then
+    jobs=$(nproc 2>/dev/null || getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
+fi
+case $jobs in '' | *[!0-9]* | 0)
+    echo "run-all.sh: the job count must be a positive number, not '$jobs'" >&2; exit 2 ;;
+esac
+
 export SCENE_BIN="$B/bin/scene"
 export SCENE_BUILD="$B"
 export SCENE_MODULE_DIR="$B/lib/scene/modules"
@@ -14,33 +46,161 @@ export SCENE_MODULE_DIR="$B/lib/scene/modules"
 # interceptor with llvmpipe's threads.
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0:intercept_tls_get_addr=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-pass=0
-fail=0
-failed=""
-run() {
-    name=$1
-    shift
-    echo "=== $name"
-    if "$@"; then
-        pass=$((pass + 1))
-    else
-        fail=$((fail + 1))
-        failed="$failed $name"
-        echo "--- FAILED: $name"
-    fi
+# llvmpipe's rasterizer threads are left at Mesa's default (one per core):
+# one thread per process measured the same CPU time as two with 2 jobs on 2
+# cores, and the default lets the last long test use both cores once the
+# others are done (docs/tradeoffs.md, "The test suite"). LP_NUM_THREADS
+# set by the caller is passed on.
+
+logs="$B/test-logs"
+mkdir -p "$logs" || exit 1
+times="$logs/times"
+state=$(mktemp -d "${TMPDIR:-/tmp}/run-all.XXXXXX") || exit 1
+trap 'rm -rf "$state"' EXIT
+# The workers run in the background, where a shell without job control
+# ignores SIGINT, so an interrupt would leave them and their tests running:
+# end the whole process group instead (the tests, the workers, this shell).
+trap 'trap - INT TERM; kill -TERM 0; exit 130' INT TERM
+
+# Milliseconds since the epoch (GNU date's %N; whole seconds elsewhere).
+now_ms() {
+    t=$(date +%s%N)
+    case $t in *N) echo $(($(date +%s) * 1000)) ;; *) echo $((t / 1000000)) ;; esac
 }
-for t in "$B"/tests/test_*; do
-    [ -x "$t" ] || continue
-    run "unit $(basename "$t")" "$t"
+start_ms=$(now_ms)
+# CPU milliseconds (user + system) of this shell's finished children, from
+# the `times` builtin (its second line); run in this shell, not a command
+# substitution, whose fork would start from zero. On a shared machine a
+# test's CPU time says more about its cost than its wall time does.
+children_cpu_ms() { # FILE
+    times >"$1"
+    awk 'NR == 2 {
+        ms = 0
+        for (i = 1; i <= 2; i++) { split($i, p, "m"); sub("s", "", p[2]); ms += (p[1] * 60 + p[2]) * 1000 }
+        printf "%d\n", ms }' "$1"
+}
+
+# --- the tests: "kind name path" lines -----------------------------------
+{
+    for t in "$B"/tests/test_*; do
+        [ -x "$t" ] && [ -f "$t" ] || continue
+        echo "unit $(basename "$t") $t"
+    done
+    echo "snapshots snapshots tests/snapshots.sh"
+    for t in tests/cli/*.sh; do
+        [ -f "$t" ] || continue
+        # The shared opening each test sources, no test of its own.
+        [ "$t" = tests/cli/prelude.sh ] && continue
+        echo "cli $(basename "$t" .sh) $t"
+    done
+} >"$state/all"
+
+# Keep the tests some pattern names (a glob, or a prefix of the name or of
+# kind/name).
+if [ -n "$(echo $patterns)" ]; then
+    : >"$state/chosen"
+    for p in $patterns; do
+        found=0
+        while read -r kind name path; do
+            case $name in $p | $p*) ;; *)
+                case $kind/$name in $p | $p*) ;; *) continue ;; esac ;;
+            esac
+            found=1
+            grep -qxF "$kind $name $path" "$state/chosen" || echo "$kind $name $path" >>"$state/chosen"
+        done <"$state/all"
+        if [ "$found" -eq 0 ]; then
+            echo "run-all.sh: no test matches '$p'; the tests are:" >&2
+            awk '{ printf "  %s/%s\n", $1, $2 }' "$state/all" >&2
+            exit 2
+        fi
+    done
+    mv "$state/chosen" "$state/all"
+fi
+
+# Slowest first (by the last run's times; a test not timed yet counts as
+# slow), so a long test does not start last and hold the end of the run.
+awk -v times="$times" '
+    BEGIN { while ((getline line < times) > 0) { split(line, f, " "); t[f[2]] = f[1] } }
+    { print ($2 in t ? t[$2] : 999999), $0 }' "$state/all" |
+    sort -k1,1nr | cut -d' ' -f2- >"$state/queue"
+total=$(wc -l <"$state/queue")
+[ "$jobs" -gt "$total" ] && jobs=$total
+
+# --- the workers ----------------------------------------------------------
+# Each worker walks the whole queue and takes a test by creating its claim
+# folder (mkdir is atomic), so the workers share the queue without a
+# coordinator. A finished test's log is printed under a lock folder.
+print_locked() { # FILE
+    until mkdir "$state/print.lock" 2>/dev/null; do sleep 0.05; done
+    cat "$1"
+    rmdir "$state/print.lock"
+}
+worker() { # ID
+    cpu_file="$state/cpu.$1"
+    n=0
+    while read -r kind name path; do
+        n=$((n + 1))
+        mkdir "$state/claim.$n" 2>/dev/null || continue
+        # Its own scratch folder: mktemp -d and ${TMPDIR:-/tmp} in a test
+        # land there, so tests running side by side never share a path.
+        scratch="$state/tmp.$name"
+        mkdir -p "$scratch"
+        log="$logs/$name.log"
+        t0=$(now_ms)
+        children_cpu_ms "$cpu_file" >"$cpu_file.before"
+        case $kind in
+        unit) TMPDIR=$scratch "$path" ;;
+        snapshots) TMPDIR=$scratch sh "$path" "$B" ;;
+        cli) TMPDIR=$scratch sh "$path" ;;
+        esac >"$log" 2>&1 </dev/null
+        rc=$?
+        ms=$(($(now_ms) - t0))
+        children_cpu_ms "$cpu_file" >"$cpu_file.after"
+        cpu=$(($(cat "$cpu_file.after") - $(cat "$cpu_file.before")))
+        rm -rf "$scratch"
+        xfails=$(grep -c '^xfail: ' "$log")
+        secs=$(awk -v ms="$ms" 'BEGIN { printf "%.1f", ms / 1000 }')
+        if [ "$rc" -eq 0 ]; then verdict=passed; else verdict=FAILED; fi
+        echo "$verdict $ms $xfails $kind $name $cpu" >"$state/result.$n"
+        {
+            echo "=== $kind $name"
+            cat "$log"
+            if [ "$rc" -eq 0 ]; then
+                echo "--- passed: $kind $name (${secs} s)"
+            else
+                echo "--- FAILED: $kind $name (exit $rc, ${secs} s; log: $log)"
+            fi
+        } >"$state/out.$n"
+        print_locked "$state/out.$n"
+    done <"$state/queue"
+}
+w=0
+while [ "$w" -lt "$jobs" ]; do
+    worker "$w" &
+    w=$((w + 1))
 done
-run "snapshots" tests/snapshots.sh "$B"
-for t in tests/cli/*.sh; do
-    [ -f "$t" ] || continue
-    # The shared opening each test sources, no test of its own.
-    [ "$t" = tests/cli/prelude.sh ] && continue
-    run "cli $(basename "$t" .sh)" sh "$t"
-done
+wait
+
+# --- the summary ----------------------------------------------------------
+wall_ms=$(($(now_ms) - start_ms))
+cat "$state"/result.* 2>/dev/null >"$state/results"
+# Times for the next run's order; tests not run this time keep theirs.
+{
+    awk '{ print $2 / 1000, $5 }' "$state/results"
+    [ -f "$times" ] && awk 'NR == FNR { seen[$5] = 1; next } !($2 in seen)' "$state/results" "$times"
+} >"$state/times" && mv "$state/times" "$times"
+pass=$(grep -c '^passed ' "$state/results")
+fail=$(grep -c '^FAILED ' "$state/results")
+missing=$((total - pass - fail))
+xfail=$(awk '{ s += $3 } END { print s + 0 }' "$state/results")
 echo
+echo "slowest (wall, and CPU time: user + system of the test's processes):"
+sort -k2,2nr "$state/results" | head -n 10 |
+    awk '{ printf "  %6.1f s  %6.1f s CPU  %s %s\n", $2 / 1000, $6 / 1000, $4, $5 }'
+failed=$(awk '$1 == "FAILED" { printf " %s", $5 }' "$state/results")
 [ -n "$failed" ] && echo "failed:$failed"
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+[ "$missing" -gt 0 ] && echo "not run: $missing (interrupted)"
+cpu_total=$(awk '{ s += $6 } END { printf "%.1f", s / 1000 }' "$state/results")
+echo "$pass passed, $fail failed, $xfail expected failures (negative controls caught);" \
+    "$(awk -v ms="$wall_ms" 'BEGIN { printf "%.1f", ms / 1000 }') s wall, $cpu_total s CPU, $jobs jobs"
+[ "$fail" -eq 0 ] && [ "$missing" -eq 0 ]

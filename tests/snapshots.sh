@@ -5,7 +5,8 @@
 # channel differs by more than 3/255 except at most 0.1% of pixels, none by
 # more than 32/255. A failure leaves expected, actual, an amplified
 # difference and a side-by-side sheet in BUILD/snapshots/ and prints their
-# paths. Goldens change only through `make goldens` (tests/make-goldens.sh).
+# paths. Goldens change only through `make goldens` (tests/make-goldens.sh);
+# a scene without a golden fails, naming the command that makes its own.
 # Usage: tests/snapshots.sh BUILD_DIR
 set -u
 B=${1:-build}
@@ -16,12 +17,13 @@ pass=0
 fail=0
 missing=0
 golden_renderer=$(cat tests/goldens/RENDERER 2>/dev/null || echo unknown)
-for scene in scenes/*.json tests/scenes/*.json; do
+for scene in scenes/*.json scenes/*.yaml scenes/*.yml tests/scenes/*.json tests/scenes/*.yaml tests/scenes/*.yml; do
     [ -f "$scene" ] || continue
-    name=$(echo "$scene" | sed 's|/|_|g; s|\.json$||')
+    name=$(echo "$scene" | sed 's|/|_|g; s|\.json$||; s|\.ya*ml$||')
     golden="tests/goldens/$name.png"
     if [ ! -f "$golden" ]; then
-        echo "snapshot $scene: no golden $golden (run make goldens)"
+        echo "snapshot $scene: FAIL: no golden $golden; make it with: make goldens SCENE=$scene" \
+             "(then look at the image before committing it)"
         missing=$((missing + 1))
         continue
     fi

@@ -108,7 +108,7 @@ if render "$tmp/mirror_cubemap.png" "$tmp/mirror.json" --set quality.environment
     if below "$e" 2; then
         bad "a mirrored view passes the measure (mean error $e/255): it cannot tell"
     else
-        ok "control: the mirrored sun view differs (mean error $e/255)"
+        xfail "control: the mirrored sun view differs (mean error $e/255)"
     fi
 fi
 

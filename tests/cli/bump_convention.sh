@@ -73,7 +73,11 @@ expect() {
     got=pass
     [ "$rc" -eq 1 ] && got=fail
     if [ "$got" = "$want" ]; then
-        echo "ok   $what: expected $want: $result"
+        if [ "$want" = fail ]; then
+            xfail "$what: the comparison fails, as it must: $result"
+        else
+            echo "ok   $what: expected $want: $result"
+        fi
     else
         echo "FAIL $what: expected $want, got $got: $result"
         failures=$((failures + 1))

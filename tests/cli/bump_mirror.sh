@@ -71,7 +71,11 @@ check() {
     got=pass
     [ "$rc" -eq 1 ] && got=fail
     if [ "$got" = "$1" ]; then
-        echo "ok   $2: expected $1: $result"
+        if [ "$1" = fail ]; then
+            xfail "$2: the comparison fails, as it must: $result"
+        else
+            echo "ok   $2: expected $1: $result"
+        fi
     else
         echo "FAIL $2: expected $1, got $got: $result"
         failures=$((failures + 1))

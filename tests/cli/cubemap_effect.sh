@@ -57,7 +57,7 @@ EOF
 "$bin" render "$tmp/r0.json" -o "$tmp/r0.png" --set materials.m.effect.r0_override=0 >/dev/null 2>&1
 "$bin" compare "$tmp/mirror.png" "$tmp/r0.png" --diff "$tmp/diff.png" >"$tmp/r0.log" 2>&1
 if grep -q "^FAIL" "$tmp/r0.log"; then
-    ok "r0_override 0 darkens the mirror ($(cat "$tmp/r0.log"))"
+    ok "r0_override 0 darkens the mirror ($(sed 's/^FAIL: //' "$tmp/r0.log"))"
 else
     bad "r0_override 0 vs 1: $(cat "$tmp/r0.log")"
 fi

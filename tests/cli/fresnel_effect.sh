@@ -74,7 +74,7 @@ else
     bad "exact by quality vs by parameter: $(cat "$tmp/c1.log")"
 fi
 if ! "$bin" compare "$tmp/schlick.png" "$tmp/exact_q.png" --warn 2/255 --fraction 0.001 >"$tmp/c2.log" 2>&1; then
-    ok "exact Fresnel differs from Schlick's on the water ($(cat "$tmp/c2.log"))"
+    ok "exact Fresnel differs from Schlick's on the water ($(sed 's/^FAIL: //' "$tmp/c2.log"))"
 else
     bad "exact and Schlick render alike: $(cat "$tmp/c2.log")"
 fi

@@ -214,7 +214,7 @@ fi
 if cmp "$o/white_phong.png" "$o/red_tint.png"; then
     bad "the red tint made no difference: $(cat "$tmp/cmp.txt")"
 else
-    ok "tint [1,0,0] differs from untinted phong: $(cat "$tmp/cmp.txt")"
+    ok "tint [1,0,0] differs from untinted phong: $(sed 's/^FAIL: //' "$tmp/cmp.txt")"
 fi
 for f in env_path beside; do
     if cmp "$o/red_tint.png" "$o/$f.png"; then

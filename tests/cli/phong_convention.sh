@@ -59,7 +59,7 @@ done
 
 "$bin" compare "$T/gl_false.png" "$T/gl_true.png" --fail 150/255 >"$T/cmp" 2>&1
 if [ $? -eq 1 ]; then
-    ok "the highlight is textured by default, white with separate_specular ($(head -c 40 "$T/cmp"))"
+    ok "the highlight is textured by default, white with separate_specular ($(sed 's/^FAIL: //' "$T/cmp" | head -c 40))"
 else
     bad "the two conventions do not differ by 150/255: $(cat "$T/cmp")"
 fi

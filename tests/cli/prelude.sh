@@ -5,7 +5,8 @@
 #   bin       the scene binary, made absolute so a script may cd
 #   build     the build tree
 #   root      the repository root (the folder the script was started in)
-#   failures  a count that bad() raises; ok() and bad() print one line each
+#   failures  a count that bad() raises; ok(), bad() and xfail() print one
+#             line each
 set -u
 bin=${SCENE_BIN:-build/bin/scene}
 case $bin in /*) ;; *) bin=$(pwd)/$bin ;; esac
@@ -14,3 +15,10 @@ root=$(pwd)
 failures=0
 ok() { echo "ok: $*"; }
 bad() { echo "FAIL: $*"; failures=$((failures + 1)); }
+# xfail: a negative control came out as it must -- a check run on something
+# broken or changed on purpose (a coarse mesh, a faulty shader copy, a turned
+# light) failed, which shows the check can see the fault. Printed as
+# "xfail: ..." (tests/run-all.sh counts these apart from the passes), with
+# the "FAIL: " of the verdict it quotes dropped, so that a caught fault does
+# not read as a failing test. A control whose fault is NOT caught is a bad().
+xfail() { echo "xfail: $*" | sed 's/FAIL: //g'; }

@@ -47,7 +47,7 @@ differs() {
     if r=$("$bin" compare "$tmp/$1.png" "$tmp/$2.png" 2>&1); then
         bad "$3: $r"
     else
-        ok "$3: $r"
+        xfail "$3: $r"
     fi
 }
 

@@ -89,7 +89,7 @@ broken() {
         --set quality.water_normals=per_pixel --set quality.water_refine=4 || return
     p=$(psnr vertex960 "broken_$name")
     if awk "BEGIN { exit !($p < 40) }"; then
-        ok "broken $name is caught: $p dB < 40 dB"
+        xfail "broken $name is caught: $p dB < 40 dB"
     else
         bad "broken $name is not caught: $p dB"
     fi
