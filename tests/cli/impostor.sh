@@ -71,7 +71,7 @@ differ() {
     if "$bin" compare "$T/$a.png" "$T/$b.png" $@ >"$T/cmp.txt" 2>&1; then
         bad "$what was not caught: $(cat "$T/cmp.txt")"
     else
-        ok "$what is caught: $(cat "$T/cmp.txt")"
+        xfail "$what is caught: $(cat "$T/cmp.txt")"
     fi
 }
 
@@ -131,7 +131,9 @@ same "depth: sphere/plane and sphere/sphere intersections against the mesh" dept
 render seam_imp tests/scenes/impostor_seam.json
 render seam_fine tests/scenes/impostor_seam.json $MESH $FINE
 same "seam: impostor against the mesh (1% over 3/255 allowed)" seam_fine seam_imp --fraction 0.01
-"$bin" compare "$T/seam_fine.png" "$T/seam_imp.png" >"$T/cmp.txt" 2>&1
+# The PSNR from that same comparison's report ($T/cmp.txt): it is computed
+# over the two pictures whatever the thresholds, so a second compare of the
+# pair without --fraction would print the same figure.
 p=$(psnr_of "$T/cmp.txt")
 if [ -n "$p" ] && at_least "$p" 55; then ok "seam: PSNR $p dB >= 55 dB"; else bad "seam: PSNR '$p' dB < 55 dB"; fi
 

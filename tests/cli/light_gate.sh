@@ -49,13 +49,31 @@ scene() {
 EOF
 }
 
+# render_dark SCENE [render options]: SCENE (the unlit one) into
+# $T/dark.png. Several checks share one unlit picture (the three lights of
+# each plane below, with the same camera and options), so each distinct
+# scene and option list is rendered once and copied after: a render is
+# deterministic (the snapshot goldens rest on it), so the copy is the
+# picture a second render would give, and every check still compares its
+# own lit render against it.
+render_dark() {
+    dark_scene=$1
+    shift
+    key=$({ cat "$dark_scene"; echo "$*"; } | cksum | cut -d' ' -f1)
+    if [ ! -f "$T/dark.$key.png" ]; then
+        "$bin" render "$dark_scene" -o "$T/dark.$key.tmp.png" "$@" &&
+            mv "$T/dark.$key.tmp.png" "$T/dark.$key.png" || return 1
+    fi
+    cp "$T/dark.$key.png" "$T/dark.png"
+}
+
 # ambient_only WHAT SCENE_WITH_LIGHT SCENE_WITHOUT [render options]
 ambient_only() {
     what=$1 lit=$2 dark=$3
     shift 3
     # shellcheck disable=SC2068 # options are split on purpose
     if ! "$bin" render "$lit" -o "$T/lit.png" $@ 2>"$T/log" ||
-        ! "$bin" render "$dark" -o "$T/dark.png" $@ 2>>"$T/log"; then
+        ! render_dark "$dark" $@ 2>>"$T/log"; then
         bad "$what: render failed: $(cat "$T/log")"
         return
     fi
@@ -119,7 +137,7 @@ for mode in "" "--set quality.sphere_impostor=true" "--set quality.lighting=per_
     "$bin" compare "$T/dark.png" "$T/lit.png" --fail 150/255 >"$T/cmp" 2>&1
     rc=$?
     if [ "$rc" -eq 1 ]; then
-        ok "sphere lit from the side ${mode:-(mesh)}: the highlight is there ($(head -c 60 "$T/cmp"))"
+        ok "sphere lit from the side ${mode:-(mesh)}: the highlight is there ($(sed 's/^FAIL: //' "$T/cmp" | head -c 60))"
     else
         bad "sphere lit from the side ${mode:-(mesh)}: no highlight of 150/255: $(cat "$T/cmp" "$T/log")"
     fi

@@ -63,6 +63,10 @@ for case in "earth scenes/earth.json 400x300" "normal_map $T/normal_map.json 400
         bad "$what: reference: $(cat "$T/log")"
         continue
     fi
+    # Kept for the impostor check below, which scores against the same
+    # reference (same scene, size and samples; the CPU reference is
+    # deterministic), so it is ray cast once.
+    cp "$T/ref.png" "$T/ref_$what.png"
     d=$(score default "$scene")
     for preset in high reference; do
         p=$(score "$preset" "$scene" --quality "$preset")
@@ -75,7 +79,7 @@ for case in "earth scenes/earth.json 400x300" "normal_map $T/normal_map.json 400
 done
 
 size=400x300
-"$bin" reference scenes/earth.json -o "$T/ref.png" --size "$size" --samples 4 2>/dev/null
+cp "$T/ref_earth.png" "$T/ref.png" || bad "no earth reference from the first check"
 tri=$(score impostor_trilinear scenes/earth.json --set quality.sphere_impostor=true)
 aniso=$(score impostor_anisotropic scenes/earth.json --set quality.sphere_impostor=true \
         --set quality.filter=anisotropic --set quality.anisotropy=16)
