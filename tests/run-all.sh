@@ -56,11 +56,14 @@ logs="$B/test-logs"
 mkdir -p "$logs" || exit 1
 times="$logs/times"
 state=$(mktemp -d "${TMPDIR:-/tmp}/run-all.XXXXXX") || exit 1
-trap 'rm -rf "$state"' EXIT
+# After an interrupt a test still ending (its own trap cleaning up) may write
+# in its scratch folder while it is removed: try again a moment later.
+trap 'rm -rf "$state" 2>/dev/null || { sleep 1; rm -rf "$state"; }' EXIT
 # The workers run in the background, where a shell without job control
 # ignores SIGINT, so an interrupt would leave them and their tests running:
-# end the whole process group instead (the tests, the workers, this shell).
-trap 'trap - INT TERM; kill -TERM 0; exit 130' INT TERM
+# end the whole process group instead (the tests and the workers; this
+# shell ignores the signal it sends, so that it still removes its scratch).
+trap 'trap "" INT TERM; kill -TERM 0; wait; exit 130' INT TERM
 
 # Milliseconds since the epoch (GNU date's %N; whole seconds elsewhere).
 now_ms() {
