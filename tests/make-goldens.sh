@@ -20,6 +20,7 @@ wanted() {
     for n in $names; do
         # shellcheck disable=SC2254 # the name is a glob on purpose
         case $1 in $n) return 0 ;; esac
+        # shellcheck disable=SC2254 # the same glob, on the file name
         case $base in $n) return 0 ;; esac
     done
     return 1

@@ -86,6 +86,7 @@ children_cpu_ms() { # FILE
 # --- the tests: "kind name path" lines -----------------------------------
 {
     for t in "$B"/tests/test_*; do
+        # shellcheck disable=SC2015 # skip unless both hold (a runner, not a .d file)
         [ -x "$t" ] && [ -f "$t" ] || continue
         echo "unit $(basename "$t") $t"
     done
@@ -100,12 +101,15 @@ children_cpu_ms() { # FILE
 
 # Keep the tests some pattern names (a glob, or a prefix of the name or of
 # kind/name).
+# shellcheck disable=SC2086,SC2116 # unquoted on purpose: blank patterns are none
 if [ -n "$(echo $patterns)" ]; then
     : >"$state/chosen"
     for p in $patterns; do
         found=0
         while read -r kind name path; do
+            # shellcheck disable=SC2254 # a pattern is a glob on purpose
             case $name in $p | $p*) ;; *)
+                # shellcheck disable=SC2254 # the same glob, on kind/name
                 case $kind/$name in $p | $p*) ;; *) continue ;; esac ;;
             esac
             found=1
