@@ -32,6 +32,18 @@ static int read_file(const char *path, struct scn_image *img, struct scn_mips *m
         a->cache_hits++;
     else
         a->cache_misses++;
+    /* Only -v reads the list, so a failed allocation just leaves the file
+     * out of it rather than failing the render. */
+    struct scn_asset_source *grown =
+        realloc(a->sources, (size_t)(a->source_count + 1) * sizeof *grown);
+    if (grown) {
+        a->sources = grown;
+        a->sources[a->source_count++] = (struct scn_asset_source){
+            .path = path,
+            .decoder = outcome == SCN_TEXCACHE_HIT ? "texture cache"
+                                                   : scn_image_decoder_name(path),
+        };
+    }
     return 0;
 }
 
@@ -190,6 +202,9 @@ int scn_assets_check_files(const struct scene *scene, const struct scn_plan *pla
 
 void scn_assets_free(struct scn_assets *assets, const struct scene *scene)
 {
+    free(assets->sources);
+    assets->sources = NULL;
+    assets->source_count = 0;
     if (assets->textures)
         for (int t = 0; t < scene->texture_count; t++)
             scn_image_free(&assets->textures[t]);

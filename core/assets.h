@@ -17,12 +17,21 @@ struct scn_env_assets {
     struct scn_mips spheremap_mips, face_mips[6];
 };
 
+/* Which decoder gave an image file its pixels (for -v): "libpng",
+ * "OpenImageIO" or "texture cache". path is the scene's own string. */
+struct scn_asset_source {
+    const char *path;
+    const char *decoder;
+};
+
 struct scn_assets {
     struct scn_image *textures;     /* per scene texture; width 0 when unused */
     struct scn_mips *texture_mips;  /* per scene texture, as the environments' */
     struct scn_env_assets *environments; /* per scene environment */
     double load_seconds;            /* wall time spent reading/generating */
     int cache_hits, cache_misses;   /* image files from / not from texcache.h */
+    struct scn_asset_source *sources; /* every image file read, in order */
+    int source_count;
 };
 
 int scn_assets_load(const struct scene *scene, const struct scn_plan *plan,

@@ -1,8 +1,9 @@
 /* image.c -- images in memory, and the lazy door to image_oiio.so.
  *
- * Allocation is plain C. Everything that touches a file or compares goes
- * through the OpenImageIO module (image_module.h), loaded the first time
- * it is needed; this file validates the arguments first, owns all
+ * Allocation is plain C. PNG files are read (png_decode.h) and written
+ * (png_encode.h) through libpng; everything else that touches a file, and
+ * every comparison, goes through the OpenImageIO module (image_module.h),
+ * loaded the first time it is needed; this file validates the arguments first, owns all
  * file-system work (the temporary file and rename of an atomic write), and
  * turns OpenImageIO's comparison numbers into the snapshot policy.
  */
@@ -11,6 +12,7 @@
 #include "file_read.h"
 #include "file_write.h"
 #include "image_module.h"
+#include "png_decode.h"
 #include "png_encode.h"
 
 #include <dlfcn.h>
@@ -200,18 +202,22 @@ static uint32_t be32(const unsigned char *p)
  * up to IEND. Checked before OpenImageIO sees the file because libpng
  * prints "libpng error: ..." on stderr for a truncated or damaged file
  * (OpenImageIO's error handler returns, so libpng's default one runs too),
- * a second line beside the message. Files that are no PNG are left to
+ * a second line beside the message. Kept for png_decode.c, whose libpng
+ * says nothing on stderr, for the same messages and because libpng stops
+ * at the first bad CRC of a critical chunk only. *is_png tells whether the
+ * file starts with the signature; files that do not are left to
  * OpenImageIO. */
-static int check_png(const char *path, struct scn_error *err)
+static int check_png(const char *path, bool *is_png, struct scn_error *err)
 {
-    static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    *is_png = false;
     FILE *f = scn_file_open_regular(path, err);
     if (!f)
         return -1;
     unsigned char head[8], buf[1 << 16];
     int rc = 0;
-    if (fread(head, 1, 8, f) != 8 || memcmp(head, signature, 8) != 0)
+    if (fread(head, 1, 8, f) != 8 || !scn_png_has_signature(head, 8))
         goto done; /* not a PNG: OpenImageIO says what it is not */
+    *is_png = true;
     for (long chunk = 0;; chunk++) {
         if (fread(head, 1, 8, f) != 8) {
             rc = scn_fail(err, "%s: truncated PNG (the file ends before its IEND chunk)",
@@ -337,6 +343,31 @@ static void capture_stderr_end(struct stderr_capture *c, char *text, size_t size
             *p = ' ';
 }
 
+/* A PNG through libpng (png_decode.h): loading OpenImageIO would cost more
+ * than the render. */
+static int read_png(const char *path, bool as_float, int max_side, struct scn_image *img,
+                    struct scn_error *err)
+{
+    FILE *f = scn_file_open_regular(path, err);
+    if (!f)
+        return -1;
+    int rc = scn_png_decode(f, path, as_float, max_side, img, err);
+    fclose(f);
+    return rc;
+}
+
+const char *scn_image_decoder_name(const char *path)
+{
+    unsigned char head[8];
+    struct scn_error ignored;
+    FILE *f = path ? scn_file_open_regular(path, &ignored) : NULL;
+    bool png = f && fread(head, 1, sizeof head, f) == sizeof head &&
+               scn_png_has_signature(head, sizeof head);
+    if (f)
+        fclose(f);
+    return png ? "libpng" : "OpenImageIO";
+}
+
 int scn_image_read(const char *path, bool as_float, int max_side, struct scn_image *img,
                    struct scn_error *err)
 {
@@ -363,8 +394,11 @@ int scn_image_read(const char *path, bool as_float, int max_side, struct scn_ima
     }
     if (st.st_size == 0)
         return scn_fail(err, "%s: empty file", path);
-    if (check_png(path, err) != 0)
+    bool is_png;
+    if (check_png(path, &is_png, err) != 0)
         return -1;
+    if (is_png)
+        return read_png(path, as_float, max_side, img, err);
 
     const struct scn_image_module *m = load_module(err);
     if (!m)
@@ -390,26 +424,27 @@ int scn_image_read(const char *path, bool as_float, int max_side, struct scn_ima
     return 0;
 }
 
-/* The width and height in a PNG's IHDR, the chunk the format puts first;
- * false for anything else (OpenImageIO then reads the header). */
-static bool png_header_size(const char *path, int *width, int *height)
+/* The width and height in a PNG's IHDR, the chunk the format puts first.
+ * 1: not a PNG (OpenImageIO then reads the header); 0: the size; -1: a
+ * PNG without a valid IHDR, refused here, since png_decode.c and not
+ * OpenImageIO reads it. */
+static int png_header_size(const char *path, int *width, int *height, struct scn_error *err)
 {
-    static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    struct scn_error ignored;
-    FILE *f = scn_file_open_regular(path, &ignored);
+    FILE *f = scn_file_open_regular(path, err);
     if (!f)
-        return false;
+        return -1;
     unsigned char head[24];
-    bool ok = fread(head, 1, sizeof head, f) == sizeof head &&
-              memcmp(head, signature, 8) == 0 && be32(head + 8) == 13 &&
-              memcmp(head + 12, "IHDR", 4) == 0;
+    size_t n = fread(head, 1, sizeof head, f);
     fclose(f);
+    if (!scn_png_has_signature(head, n))
+        return 1;
+    bool ok = n == sizeof head && be32(head + 8) == 13 && memcmp(head + 12, "IHDR", 4) == 0;
     uint32_t w = ok ? be32(head + 16) : 0, h = ok ? be32(head + 20) : 0;
-    if (w < 1 || w > 0x7fffffffu || h < 1 || h > 0x7fffffffu)
-        return false;
+    if (!ok || w < 1 || w > 0x7fffffffu || h < 1 || h > 0x7fffffffu)
+        return scn_fail(err, "%s: corrupt PNG (no valid IHDR chunk)", path);
     *width = (int)w;
     *height = (int)h;
-    return true;
+    return 0;
 }
 
 int scn_image_probe(const char *path, int *width, int *height, struct scn_error *err)
@@ -427,7 +462,10 @@ int scn_image_probe(const char *path, int *width, int *height, struct scn_error 
     /* A PNG's size without OpenImageIO: the memory estimate probes every
      * texture before anything is read, and loading the module for that
      * would cost more than the render (png_encode.h). */
-    if (png_header_size(path, &w, &h)) {
+    int png = png_header_size(path, &w, &h, err);
+    if (png <= 0) {
+        if (png < 0)
+            return -1;
         *width = w;
         *height = h;
         return 0;

@@ -1,10 +1,13 @@
-/* image.h -- pixels in memory, and image files through OpenImageIO.
+/* image.h -- pixels in memory, and image files through libpng or
+ * OpenImageIO.
  *
- * Files are read and written by a separate module (image_oiio.so, the only
- * C++ in the project) that the core dlopen()s the first time a file is
- * touched: a scene whose textures are all generated never loads OpenImageIO
- * and its ~350 MB of libraries (that is what lets `scene bench` run on a GPU
- * machine that has only the driver).
+ * PNG files are read and written through libpng in the core (png_decode.h,
+ * png_encode.h); every other format by a separate module (image_oiio.so,
+ * the only C++ in the project) that the core dlopen()s the first time such
+ * a file is touched: a scene whose textures are all PNG or generated never
+ * loads OpenImageIO and its ~260 libraries (docs/tradeoffs.md, "Start-up";
+ * it is also what lets `scene bench` run on a GPU machine that has only
+ * the driver).
  *
  * Memory layout: rows top first (as in files), RGBA, either 8-bit or 32-bit
  * float, linear values. Texture coordinate v = 0 is the bottom row, so the
@@ -40,6 +43,11 @@ void scn_image_free(struct scn_image *img);
  * (max_side <= 0 or above SCN_IMAGE_MAX_SIDE means SCN_IMAGE_MAX_SIDE). */
 int scn_image_read(const char *path, bool as_float, int max_side, struct scn_image *img,
                    struct scn_error *err);
+
+/* The decoder scn_image_read uses for `path`, for -v: "libpng" for a file
+ * that starts with PNG's signature (whatever its name), else
+ * "OpenImageIO". */
+const char *scn_image_decoder_name(const char *path);
 
 /* The width and height of the image in `path`, from its header (the pixels
  * are not decoded; a damaged file may still fail scn_image_read). */

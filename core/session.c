@@ -219,6 +219,10 @@ int scn_session_start(struct scn_session *s, const struct scn_session_options *o
     if (o->verbose && o->log)
         fprintf(o->log, "assets: %.1f ms (image module %s)\n", s->assets.load_seconds * 1e3,
                 scn_image_module_loaded() ? "loaded" : "not loaded");
+    if (o->verbose && o->log)
+        for (int i = 0; i < s->assets.source_count; i++)
+            fprintf(o->log, "image file %s: read by %s\n", s->assets.sources[i].path,
+                    s->assets.sources[i].decoder);
     if (o->verbose && o->log && s->assets.cache_hits + s->assets.cache_misses > 0) {
         char dir[PATH_MAX];
         if (scn_texcache_dir(dir, sizeof dir))
