@@ -212,7 +212,9 @@ $(B)/tests/%: tests/unit/%.c $(TEST_SUPPORT_OBJ) $(BENCH_LIB) $(CORE_LIB)
 	@mkdir -p $(dir $@) $(B)/obj
 	@echo "  CC      $<"
 	$(Q)$(CC) $(CFLAGS_ALL) $(CORE_CFLAGS) $(call pc_cflags,cmocka) -Ibench -Icore -o $@ $< $(TEST_SUPPORT_OBJ) $(BENCH_LIB) $(CORE_LIB) \
-	    $(LDFLAGS_ALL) $(call pc_libs,cmocka) $(CORE_LIBS)
+	    $(LDFLAGS_ALL) $(call pc_libs,cmocka) $(CORE_LIBS) $(TEST_EXTRA_LIBS)
+# test_png_decode writes its damaged PNGs' chunks with zlib's crc32 and compress.
+$(B)/tests/test_png_decode: TEST_EXTRA_LIBS := $(call pc_libs,zlib)
 
 $(B)/obj/oracle/%.o: tests/oracle/%.c
 	@mkdir -p $(dir $@)
