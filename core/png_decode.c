@@ -30,6 +30,7 @@ struct png_read {
     struct scn_image img;       /* the result while it is being filled */
     char message[SCN_ERROR_SIZE / 2]; /* libpng's error, when it gave one */
     bool size_refused;          /* our own refusal, already in *err */
+    bool header_read;           /* past png_read_info: errors are the pixels' */
 };
 
 /* libpng's text never goes to stderr: the error becomes part of our one
@@ -125,6 +126,7 @@ static int read_png(struct png_read *r, FILE *f, const char *name, bool as_float
     png_set_keep_unknown_chunks(r->png, PNG_HANDLE_CHUNK_NEVER, ignored_chunks,
                                 IGNORED_CHUNK_COUNT);
     png_read_info(r->png, r->info);
+    r->header_read = true;
 
     png_uint_32 width = png_get_image_width(r->png, r->info);
     png_uint_32 height = png_get_image_height(r->png, r->info);
@@ -205,7 +207,8 @@ int scn_png_decode(FILE *f, const char *name, bool as_float, int max_side,
     if (rc != 0) {
         scn_image_free(&r.img);
         if (!r.size_refused)
-            scn_fail(err, "%s: cannot read the pixels: %s", name,
+            scn_fail(err, "%s: cannot read the %s: %s", name,
+                     r.header_read ? "pixels" : "PNG header",
                      r.message[0] ? r.message : "corrupt PNG");
         return -1;
     }

@@ -15,8 +15,8 @@ case $seconds in '' | *[!0-9]*) echo "usage: tools/fuzz.sh [SECONDS]" >&2; exit 
 cc=${FUZZ_CC:-clang}
 jobs=${FUZZ_JOBS:-1}
 B=build/fuzz
-targets="fuzz_scene fuzz_set fuzz_descriptor fuzz_image"
-share=$((seconds / 4))
+targets="fuzz_scene fuzz_set fuzz_descriptor fuzz_image fuzz_png"
+share=$((seconds / 5))
 [ "$share" -ge 1 ] || share=1
 
 if ! command -v "$cc" >/dev/null 2>&1; then
@@ -26,8 +26,11 @@ fi
 mkdir -p "$B"
 cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 -fno-omit-frame-pointer
         -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-        -Wall -Wextra -Wno-unused-parameter -Icore $(pkg-config --cflags libfyaml)"
-libs="$(pkg-config --libs libfyaml) -ldl -lm"
+        -Wall -Wextra -Wno-unused-parameter -Icore $(pkg-config --cflags libfyaml libpng)"
+libs="$(pkg-config --libs libfyaml libpng) -ldl -lm"
+# image.c reads and writes PNG through libpng itself (png_decode.c,
+# png_encode.c); fuzz_png fuzzes that decoder alone, with no module.
+image_src="core/image.c core/png_decode.c core/png_encode.c core/error.c core/file_read.c core/file_write.c"
 scene_src="core/scene.c core/scene_check.c core/scene_doc.c core/scene_materials.c
            core/scene_objects.c core/quality.c core/error.c core/envmap.c core/optics.c core/file_read.c"
 # fuzz_image reads through the image module, dlopen()ed as in `scene`:
@@ -45,7 +48,7 @@ $cxx -std=c++17 -g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address
 for t in $targets; do
     case $t in
     fuzz_descriptor) src="$scene_src core/plugin.c" ;;
-    fuzz_image) src="core/image.c core/error.c core/file_read.c core/file_write.c" ;;
+    fuzz_image | fuzz_png) src=$image_src ;;
     *) src=$scene_src ;;
     esac
     echo "  CC      $B/$t"
@@ -107,6 +110,11 @@ if [ -x "$bin" ]; then
                 # shellcheck disable=SC2059 # the octal escape is the point
                 { printf "\\$(printf '%03o' $((i * 2 + f)))"; cat "$B/seed_image.$ext"; } > "$B/seed.tmp"
                 seed fuzz_image "$B/seed.tmp"
+                # fuzz_png's first byte: bit 0, float or 8-bit.
+                if [ "$ext" = png ]; then
+                    { printf "\\$(printf '%03o' "$f")"; cat "$B/seed_image.$ext"; } > "$B/seed.tmp"
+                    seed fuzz_png "$B/seed.tmp"
+                fi
             done
         fi
         rm -f "$B/seed_image.$ext"
@@ -116,6 +124,11 @@ if [ -x "$bin" ]; then
 else
     echo "fuzz: $bin not built; fuzz_image starts from an empty corpus" >&2
 fi
+# fuzz_png also starts from its saved regressions: damaged and hostile
+# PNGs of every kind tests/cli/fuzz_regressions.sh replays.
+for f in tests/fuzz/regressions/fuzz_png/*; do
+    [ -f "$f" ] && seed fuzz_png "$f"
+done
 rm -f "$B/seed.tmp"
 
 status=0

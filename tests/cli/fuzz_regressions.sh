@@ -21,8 +21,8 @@ if ! $cc $san -o "$T/probe" "$T/probe.c" 2>/dev/null || ! "$T/probe"; then
     san=""
 fi
 cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 -Wall -Wextra
-        -Wno-unused-parameter -Icore $(pkg-config --cflags libfyaml)"
-libs="$(pkg-config --libs libfyaml) -ldl -lm"
+        -Wno-unused-parameter -Icore $(pkg-config --cflags libfyaml libpng)"
+libs="$(pkg-config --libs libfyaml libpng) -ldl -lm"
 scene_src="core/scene.c core/scene_check.c core/scene_doc.c core/scene_materials.c
            core/scene_objects.c core/quality.c core/error.c core/envmap.c core/optics.c core/file_read.c"
 
@@ -36,6 +36,8 @@ for dir in tests/fuzz/regressions/*/; do
     case $target in
     fuzz_descriptor) src="$scene_src core/plugin.c" ;;
     fuzz_image) src="core/image.c core/error.c" ;; # the module: SCENE_MODULE_DIR
+    fuzz_png) src="core/png_decode.c core/image.c core/png_encode.c core/error.c core/file_read.c
+                   core/file_write.c" ;;
     *) src=$scene_src ;;
     esac
     # shellcheck disable=SC2086 # word lists on purpose

@@ -261,9 +261,10 @@ static void test_png_roundtrip_8bit(void **state)
     assert_int_equal(read_bytes(p, head, 8), 8);
     assert_memory_equal(head, "\x89PNG\r\n\x1a\n", 8);
 
-    /* Written by libpng, read back by OpenImageIO: the same bytes. */
+    /* Written and read back by libpng (png_encode.h, png_decode.h), with
+     * no OpenImageIO loaded: the same bytes. */
     assert_int_equal(scn_image_read(p, false, 0, &back, &err), 0);
-    assert_true(scn_image_module_loaded());
+    assert_false(scn_image_module_loaded());
     assert_int_equal(back.width, 37);
     assert_int_equal(back.height, 23);
     assert_false(back.is_float);

@@ -472,7 +472,7 @@ static void test_hostile_pngs(void **state)
     put_be32(bad + 16, 0);
     fix_ihdr_crc(bad);
     write_all(p, bad, n);
-    assert_refused(p, "cannot read the pixels");
+    assert_refused(p, "cannot read the PNG header: Invalid IHDR data");
     assert_int_equal(scn_image_probe(p, &w, &h, &err), -1);
     assert_non_null(strstr(err.message, "zero.png: corrupt PNG"));
 
