@@ -30,8 +30,42 @@ struct png_read {
     struct scn_image img;       /* the result while it is being filled */
     char message[SCN_ERROR_SIZE / 2]; /* libpng's error, when it gave one */
     bool size_refused;          /* our own refusal, already in *err */
-    bool header_read;           /* past png_read_info: errors are the pixels' */
+    /* Where libpng stopped, for the message. */
+    enum { READING_HEADER, READING_PIXELS, READING_END } stage;
+    FILE *file;
+    png_uint_32 height;
+    bool interlaced;
+    size_t after_last_row;      /* bytes libpng read once the rows were done */
 };
+
+/* libpng finishes the zlib stream inside the call that returns the last
+ * row, inflating all the compressed data that is left before it merely
+ * warns "Too much image data": a 1 MB file of surplus data made it inflate
+ * 1 GB (2.7 s of CPU, measured, as it did for OpenImageIO). A real file
+ * needs a few bytes there (the stream's end and checksum), so more than
+ * this is refused as the decompression bomb it is, after about 64 MB of
+ * inflating at most (deflate expands at most ~1032:1). */
+#define MAX_BYTES_AFTER_LAST_ROW (64u << 10)
+
+static bool rows_done(png_structp png, const struct png_read *r)
+{
+    return r->interlaced ? png_get_current_pass_number(png) >= 7
+                         : png_get_current_row_number(png) >= r->height;
+}
+
+/* libpng's own reader (png_init_io's) with the count above. */
+static void read_bytes(png_structp png, png_bytep data, size_t length)
+{
+    struct png_read *r = png_get_io_ptr(png);
+    if (fread(data, 1, length, r->file) != length)
+        png_error(png, "Read Error");
+    if (r->stage == READING_PIXELS && rows_done(png, r)) {
+        r->after_last_row += length;
+        if (r->after_last_row > MAX_BYTES_AFTER_LAST_ROW)
+            png_error(png, "more than 64 KiB of compressed data after the last row "
+                           "(a decompression bomb)");
+    }
+}
 
 /* libpng's text never goes to stderr: the error becomes part of our one
  * line, and warnings are dropped, as image.c drops those of any decoder
@@ -114,7 +148,8 @@ static int read_png(struct png_read *r, FILE *f, const char *name, bool as_float
 {
     if (setjmp(png_jmpbuf(r->png)))
         return -1;
-    png_init_io(r->png, f);
+    r->file = f;
+    png_set_read_fn(r->png, r, read_bytes);
     /* Our own size check below gives the message every reader gives, so
      * libpng's (1,000,000 by default) is only PNG's 2^31 - 1. */
     png_set_user_limits(r->png, PNG_UINT_31_MAX, PNG_UINT_31_MAX);
@@ -126,7 +161,7 @@ static int read_png(struct png_read *r, FILE *f, const char *name, bool as_float
     png_set_keep_unknown_chunks(r->png, PNG_HANDLE_CHUNK_NEVER, ignored_chunks,
                                 IGNORED_CHUNK_COUNT);
     png_read_info(r->png, r->info);
-    r->header_read = true;
+    r->stage = READING_PIXELS;
 
     png_uint_32 width = png_get_image_width(r->png, r->info);
     png_uint_32 height = png_get_image_height(r->png, r->info);
@@ -139,7 +174,8 @@ static int read_png(struct png_read *r, FILE *f, const char *name, bool as_float
     /* Palette to RGB, tRNS to alpha, gray below 8 bits to 8: OpenImageIO's
      * one transform. 16-bit samples stay 16-bit (converted in widen_row). */
     png_set_expand(r->png);
-    bool interlaced = png_get_interlace_type(r->png, r->info) != PNG_INTERLACE_NONE;
+    r->height = height;
+    r->interlaced = png_get_interlace_type(r->png, r->info) != PNG_INTERLACE_NONE;
     png_read_update_info(r->png, r->info);
     int channels = png_get_channels(r->png, r->info);
     bool sixteen = png_get_bit_depth(r->png, r->info) == 16;
@@ -156,7 +192,7 @@ static int read_png(struct png_read *r, FILE *f, const char *name, bool as_float
     if (!r->row)
         png_error(r->png, "out of memory for a row");
 
-    if (!interlaced) {
+    if (!r->interlaced) {
         for (png_uint_32 y = 0; y < height; y++) {
             png_read_row(r->png, r->row, NULL);
             widen_row(r->row, channels, sixteen, (int)width, &r->img, (int)y, 0, 1);
@@ -177,8 +213,10 @@ static int read_png(struct png_read *r, FILE *f, const char *name, bool as_float
             }
         }
     }
-    /* The chunks after the pixels, to IEND, as OpenImageIO read them:
-     * what follows IEND is never looked at. */
+    /* The chunks after the pixels, to IEND, as OpenImageIO read them (a
+     * chunk out of place is refused); what follows IEND is never looked
+     * at. */
+    r->stage = READING_END;
     png_read_end(r->png, NULL);
     return 0;
 }
@@ -207,8 +245,10 @@ int scn_png_decode(FILE *f, const char *name, bool as_float, int max_side,
     if (rc != 0) {
         scn_image_free(&r.img);
         if (!r.size_refused)
-            scn_fail(err, "%s: cannot read the %s: %s", name,
-                     r.header_read ? "pixels" : "PNG header",
+            scn_fail(err, "%s: %s: %s", name,
+                     r.stage == READING_HEADER   ? "cannot read the PNG header"
+                     : r.stage == READING_PIXELS ? "cannot read the pixels"
+                                                 : "corrupt PNG after the pixels",
                      r.message[0] ? r.message : "corrupt PNG");
         return -1;
     }

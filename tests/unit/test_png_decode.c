@@ -435,7 +435,7 @@ static void assert_refused(const char *path, const char *why)
 
 static void test_hostile_pngs(void **state)
 {
-    static unsigned char good[1 << 16], bad[1 << 17];
+    static unsigned char good[1 << 16], bad[1 << 19];
     const struct png_kind k = {"hostile_base", RGB, 8, false, false, 0, 40, 30};
     char base[512], p[512];
     kind_path(base, sizeof base, &k);
@@ -544,6 +544,26 @@ static void test_hostile_pngs(void **state)
     assert_int_equal(img.pixels8[0], 0);
     assert_int_equal(img.pixels8[3], 255);
     scn_image_free(&img);
+    /* 256 MiB of surplus zeros (about 256 KiB compressed): a bomb,
+     * refused once 64 KiB of it were read, not inflated whole. */
+    snprintf(p, sizeof p, "%s/idat_bomb_big.png", tmpdir);
+    zero_n = 256u << 20;
+    zeros = calloc(zero_n, 1);
+    assert_non_null(zeros);
+    packed_n = compressBound(zero_n);
+    packed = malloc(packed_n);
+    assert_non_null(packed);
+    assert_int_equal(compress2(packed, &packed_n, zeros, zero_n, 9), Z_OK);
+    free(zeros);
+    assert_true(packed_n > (64u << 10) && packed_n + 57 < sizeof bad);
+    put_be32(bad + 33, (uint32_t)packed_n);
+    memcpy(bad + 41, packed, packed_n);
+    put_be32(bad + 41 + packed_n, (uint32_t)crc32(0, bad + 37, (uInt)(packed_n + 4)));
+    memcpy(bad + 45 + packed_n, iend, 12);
+    write_all(p, bad, 57 + packed_n);
+    free(packed);
+    assert_refused(p, "cannot read the pixels: more than 64 KiB of compressed data after the "
+                      "last row (a decompression bomb)");
 
     /* IDAT cut short under right CRCs: libpng's words, in one line. */
     snprintf(p, sizeof p, "%s/short_idat.png", tmpdir);

@@ -1,0 +1,110 @@
+#!/bin/sh
+# png_textures.sh -- PNG textures through the core's libpng decoder
+# (core/png_decode.c): a PNG-only scene renders with -v naming libpng for
+# its texture and OpenImageIO never loaded; hostile PNGs made here are each
+# refused in one line naming the file, exit 1, no output, no libpng text;
+# bytes after IEND, a zTXt bomb and an IDAT holding 16 KiB of surplus data
+# are read as the image they hold, while 256 KiB of surplus (256 MiB to
+# inflate) is refused as a bomb; and a PNG claiming 16384x16384 in a few hundred bytes is
+# refused by the memory budget, counted from its header, before any pixel
+# is allocated. Needs python3 (the files are written byte by byte). Run
+# from the repository root (tests/run-all.sh sets SCENE_BIN).
+. "$(dirname "$0")/prelude.sh"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT INT TERM
+if ! command -v python3 >/dev/null 2>&1; then
+    echo "png_textures: skipped (no python3 to write the files)"
+    exit 0
+fi
+mkdir -p "$tmp/img" "$tmp/out"
+python3 - "$tmp/img" <<'EOF'
+import struct, sys, zlib
+out = sys.argv[1]
+def chunk(kind, data):
+    crc = zlib.crc32(kind + data) & 0xffffffff
+    return struct.pack('>I', len(data)) + kind + data + struct.pack('>I', crc)
+def png(w, h, idat, extra=b'', depth=8):
+    ihdr = struct.pack('>IIBBBBB', w, h, depth, 2, 0, 0, 0)
+    return (b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', ihdr) + extra + chunk(b'IDAT', idat)
+            + chunk(b'IEND', b''))
+w = h = 16
+rows = b''.join(b'\x00' + bytes((x * 5 + y * 11) & 255 for x in range(w * 3)) for y in range(h))
+good = png(w, h, zlib.compress(rows))
+def put(name, data):
+    open(out + '/' + name, 'wb').write(data)
+put('good.png', good)
+broken = bytearray(zlib.compress(rows))
+broken[2:10] = b'\xff' * 8
+put('badzlib.png', png(w, h, bytes(broken)))
+put('shortidat.png', png(w, h, zlib.compress(rows[:len(rows) // 2])))
+put('truncated.png', good[:len(good) // 2])
+crc = bytearray(good)
+crc[60] ^= 0x40
+put('badcrc.png', bytes(crc))
+put('zerowidth.png', png(0, h, zlib.compress(rows)))
+put('depth3.png', png(w, h, zlib.compress(rows), depth=3))
+put('wrongsig.png', b'\x89PNH' + good[4:])
+put('trailing.png', good + b'garbage' * 1000)
+put('ztxtbomb.png', png(w, h, zlib.compress(rows),
+                        extra=chunk(b'zTXt', b'bomb\x00\x00' + zlib.compress(bytes(64 << 20), 9))))
+put('idatbomb.png', png(1, 1, zlib.compress(bytes(16 << 20), 9)))
+put('idatbomb_big.png', png(1, 1, zlib.compress(bytes(256 << 20), 9)))
+put('big.png', png(16384, 16384, zlib.compress(rows)))
+EOF
+[ -s "$tmp/img/big.png" ] || { echo "png_textures: python3 wrote nothing"; exit 1; }
+
+scene_with() { # image -> a scene whose sphere is textured with it
+    sed "s|\"diffuse\": \[1, 0, 0\]|\"diffuse\": [1, 0, 0], \"texture\": \"t\"|;
+         s|\"materials\"|\"textures\": { \"t\": \"img/$1\" },\n  \"materials\"|" \
+        tests/bad_input/base.json > "$tmp/scene_$1.json"
+}
+lines() { wc -l < "$tmp/err" | tr -d ' '; }
+
+for good in good.png trailing.png ztxtbomb.png idatbomb.png; do
+    scene_with "$good"
+    # -v writes its lines to stderr: none of them may be libpng's.
+    if "$bin" render -v "$tmp/scene_$good.json" -o "$tmp/out/$good.png" >/dev/null 2>"$tmp/err" &&
+       [ -s "$tmp/out/$good.png" ] && ! grep -qi "^libpng\|warning" "$tmp/err" &&
+       grep -q "image file .*img/$good: read by libpng" "$tmp/err" &&
+       grep -q "image module not loaded" "$tmp/err"; then
+        ok "$good is a texture, read by libpng, OpenImageIO not loaded"
+    else
+        bad "$good: $(cat "$tmp/err")"
+    fi
+done
+
+for damaged in badzlib.png shortidat.png truncated.png badcrc.png zerowidth.png depth3.png \
+               wrongsig.png idatbomb_big.png; do
+    scene_with "$damaged"
+    out=$tmp/out/$damaged.png
+    "$bin" render "$tmp/scene_$damaged.json" -o "$out" >/dev/null 2>"$tmp/err"
+    rc=$?
+    if [ $rc -eq 1 ] && [ "$(lines)" -eq 1 ] && [ ! -e "$out" ] &&
+       grep -q "img/$damaged: " "$tmp/err" && ! grep -qi "libpng" "$tmp/err"; then
+        ok "$damaged: exit 1, one line: $(sed 's|.*textures.t: ||' "$tmp/err")"
+    else
+        bad "$damaged: exit $rc, $(lines) line(s), output $( [ -e "$out" ] && echo written || echo none): $(cat "$tmp/err")"
+    fi
+done
+
+# 16384 x 16384 RGBA: 1 GiB decoded, 2.67 GiB as budget.c counts a texture
+# file (the image, its CPU levels, the GL copy with its chain), from the
+# IHDR alone; under 1G it is refused before the decode starts. Under
+# `ulimit -v` of 2 GiB an allocation of the image would fail instead, with
+# another message.
+scene_with big.png
+(ulimit -v 2097152 2>/dev/null
+ "$bin" render "$tmp/scene_big.png.json" --memory-limit 1G -o "$tmp/out/big.png") >/dev/null 2>"$tmp/err"
+rc=$?
+if [ $rc -ne 0 ] && [ "$(lines)" -eq 1 ] && grep -q "textures 2.67 GiB" "$tmp/err" &&
+   grep -q "over the budget of 1.00 GiB" "$tmp/err" && [ ! -e "$tmp/out/big.png" ]; then
+    ok "16384x16384 PNG refused by the budget from its header: $(cut -c 1-150 "$tmp/err")"
+else
+    bad "16384x16384 PNG under --memory-limit 1G: exit $rc: $(cat "$tmp/err")"
+fi
+
+if [ "$failures" -ne 0 ]; then
+    echo "png_textures: $failures check(s) failed"
+    exit 1
+fi
+echo "png_textures: all checks passed"
