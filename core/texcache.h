@@ -1,10 +1,11 @@
 /* texcache.h -- decoded texture files and their mip levels, kept on disk.
  *
- * Decoding a PNG needs OpenImageIO, whose ~260 libraries take a process
- * about 0.3 s to load, and the levels below it took llvmpipe's
- * glGenerateMipmap most of an upload. A texture file read once is kept
- * decoded, with its levels (mipmap.h), in one file of the cache; later
- * reads of the same bytes take that file and load nothing.
+ * Decoding a file takes time (a 2048x1024 PNG: about 100 ms through
+ * libpng, png_decode.h; other formats also need OpenImageIO, whose ~260
+ * libraries take a process about 0.3 s to load), and the levels below it
+ * took llvmpipe's glGenerateMipmap most of an upload. A texture file read
+ * once is kept decoded, with its levels (mipmap.h), in one file of the
+ * cache; later reads of the same bytes take that file and load nothing.
  *
  * The rule:
  * - Where: $SCENE_TEXTURE_CACHE when set to a folder; "off" (or "0")
