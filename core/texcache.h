@@ -1,6 +1,6 @@
 /* texcache.h -- decoded texture files and their mip levels, kept on disk.
  *
- * Decoding a file takes time (a 2048x1024 PNG: about 100 ms through
+ * Decoding a file takes time (a 2048x1024 PNG: about 60 ms through
  * libpng, png_decode.h; other formats also need OpenImageIO, whose ~260
  * libraries take a process about 0.3 s to load), and the levels below it
  * took llvmpipe's glGenerateMipmap most of an upload. A texture file read
