@@ -418,6 +418,40 @@ static void fix_ihdr_crc(unsigned char *file)
     put_be32(file + 29, (uint32_t)crc32(0, file + 12, 17));
 }
 
+/* A PNG of w x h (bit depth, colour type) whose one IDAT holds `raw`
+ * (n bytes; NULL: n zeros) compressed at level 9, then IEND. */
+static void write_single_idat(const char *path, uint32_t w, uint32_t h, int depth,
+                              int color_type, const unsigned char *raw, size_t n)
+{
+    unsigned char *zeros = NULL;
+    if (!raw) {
+        zeros = calloc(n, 1);
+        assert_non_null(zeros);
+        raw = zeros;
+    }
+    uLongf packed_n = compressBound(n);
+    unsigned char *file = malloc(packed_n + 57);
+    assert_non_null(file);
+    assert_int_equal(compress2(file + 41, &packed_n, raw, n, 9), Z_OK);
+    free(zeros);
+    static const unsigned char head[16] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n',
+                                           0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+    memcpy(file, head, sizeof head);
+    put_be32(file + 16, w);
+    put_be32(file + 20, h);
+    file[24] = (unsigned char)depth;
+    file[25] = (unsigned char)color_type;
+    file[26] = file[27] = file[28] = 0;
+    fix_ihdr_crc(file);
+    put_be32(file + 33, (uint32_t)packed_n);
+    memcpy(file + 37, "IDAT", 4);
+    put_be32(file + 41 + packed_n, (uint32_t)crc32(0, file + 37, (uInt)(packed_n + 4)));
+    static const unsigned char iend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+    memcpy(file + 45 + packed_n, iend, sizeof iend);
+    write_all(path, file, 57 + packed_n);
+    free(file);
+}
+
 /* Refused: -1, one line naming the file and containing `why`. */
 static void assert_refused(const char *path, const char *why)
 {
@@ -435,7 +469,7 @@ static void assert_refused(const char *path, const char *why)
 
 static void test_hostile_pngs(void **state)
 {
-    static unsigned char good[1 << 16], bad[1 << 19];
+    static unsigned char good[1 << 16], bad[1 << 17];
     const struct png_kind k = {"hostile_base", RGB, 8, false, false, 0, 40, 30};
     char base[512], p[512];
     kind_path(base, sizeof base, &k);
@@ -515,80 +549,35 @@ static void test_hostile_pngs(void **state)
     assert_same_both_ways(p);
 
     /* IDAT that inflates to far more than the image (1x1, 16 MiB of
-     * zeros): the image is taken from the start of it, the rest is not
-     * inflated. */
+     * zeros, 16 KiB compressed): the image is taken from the start of it,
+     * and the surplus, under the 64 KiB png_decode.c allows, is inflated
+     * as libpng does. */
     snprintf(p, sizeof p, "%s/idat_bomb.png", tmpdir);
-    zero_n = 16u << 20;
-    zeros = calloc(zero_n, 1);
-    assert_non_null(zeros);
-    packed_n = compressBound(zero_n);
-    packed = malloc(packed_n);
-    assert_non_null(packed);
-    assert_int_equal(compress2(packed, &packed_n, zeros, zero_n, 9), Z_OK);
-    free(zeros);
-    memcpy(bad, good, 33);
-    put_be32(bad + 16, 1);
-    put_be32(bad + 20, 1);
-    fix_ihdr_crc(bad);
-    put_be32(bad + 33, (uint32_t)packed_n);
-    memcpy(bad + 37, "IDAT", 4);
-    memcpy(bad + 41, packed, packed_n);
-    put_be32(bad + 41 + packed_n, (uint32_t)crc32(0, bad + 37, (uInt)(packed_n + 4)));
-    static const unsigned char iend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
-    memcpy(bad + 45 + packed_n, iend, 12);
-    write_all(p, bad, 57 + packed_n);
-    free(packed);
+    write_single_idat(p, 1, 1, 8, PNG_COLOR_TYPE_RGB, NULL, 16u << 20);
     struct scn_image img = {0};
     assert_int_equal(scn_image_read(p, false, 0, &img, &err), 0);
     assert_int_equal(img.width, 1);
     assert_int_equal(img.pixels8[0], 0);
     assert_int_equal(img.pixels8[3], 255);
     scn_image_free(&img);
+
     /* 256 MiB of surplus zeros (about 256 KiB compressed): a bomb,
      * refused once 64 KiB of it were read, not inflated whole. */
     snprintf(p, sizeof p, "%s/idat_bomb_big.png", tmpdir);
-    zero_n = 256u << 20;
-    zeros = calloc(zero_n, 1);
-    assert_non_null(zeros);
-    packed_n = compressBound(zero_n);
-    packed = malloc(packed_n);
-    assert_non_null(packed);
-    assert_int_equal(compress2(packed, &packed_n, zeros, zero_n, 9), Z_OK);
-    free(zeros);
-    assert_true(packed_n > (64u << 10) && packed_n + 57 < sizeof bad);
-    put_be32(bad + 33, (uint32_t)packed_n);
-    memcpy(bad + 41, packed, packed_n);
-    put_be32(bad + 41 + packed_n, (uint32_t)crc32(0, bad + 37, (uInt)(packed_n + 4)));
-    memcpy(bad + 45 + packed_n, iend, 12);
-    write_all(p, bad, 57 + packed_n);
-    free(packed);
+    write_single_idat(p, 1, 1, 8, PNG_COLOR_TYPE_RGB, NULL, 256u << 20);
     assert_refused(p, "cannot read the pixels: more than 64 KiB of compressed data after the "
                       "last row (a decompression bomb)");
 
-    /* IDAT cut short under right CRCs: libpng's words, in one line. */
+    /* IDAT holding half the rows under right CRCs: libpng's words, in one
+     * line. */
     snprintf(p, sizeof p, "%s/short_idat.png", tmpdir);
-    const struct png_kind small = {"short_src", GRAY, 8, false, false, 0, 64, 64};
-    unsigned char raw[65 * 64];
+    static unsigned char raw[65 * 64];
     for (int y = 0; y < 64; y++) {
         raw[y * 65] = 0;
         for (int x = 0; x < 64; x++)
             raw[y * 65 + 1 + x] = (unsigned char)next_random();
     }
-    packed_n = compressBound(sizeof raw / 2);
-    packed = malloc(packed_n);
-    assert_non_null(packed);
-    assert_int_equal(compress(packed, &packed_n, raw, sizeof raw / 2), Z_OK);
-    kind_path(base, sizeof base, &small);
-    write_kind(&small, base, NULL);
-    read_all(base, good, sizeof good);
-    memcpy(bad, good, 33);
-    put_be32(bad + 33, (uint32_t)packed_n);
-    memcpy(bad + 37, "IDAT", 4);
-    memcpy(bad + 41, packed, packed_n);
-    put_be32(bad + 41 + packed_n, (uint32_t)crc32(0, bad + 37, (uInt)(packed_n + 4)));
-    memcpy(bad + 45 + packed_n, iend, 12);
-    write_all(p, bad, 57 + packed_n);
-    free(packed);
+    write_single_idat(p, 64, 64, 8, PNG_COLOR_TYPE_GRAY, raw, sizeof raw / 2);
     assert_refused(p, "cannot read the pixels: Not enough image data");
 }
 
