@@ -21,7 +21,7 @@ if ! $cc $san -o "$T/probe" "$T/probe.c" 2>/dev/null || ! "$T/probe"; then
     san=""
 fi
 cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 -Wall -Wextra
-        -Wno-unused-parameter -Icore $(pkg-config --cflags libfyaml)"
+        -Wno-unused-parameter -Icore $(pkg-config --cflags libfyaml libpng)"
 . tests/fuzz/sources.sh
 libs=$fuzz_libs
 scene_src=$fuzz_scene_src
@@ -36,6 +36,7 @@ for dir in tests/fuzz/regressions/*/; do
     case $target in
     fuzz_descriptor) src="$scene_src core/plugin.c" ;;
     fuzz_image) src=$fuzz_image_src ;; # the module: SCENE_MODULE_DIR
+    fuzz_png) src=$fuzz_image_src ;;
     *) src=$scene_src ;;
     esac
     # shellcheck disable=SC2086 # word lists on purpose
