@@ -17,7 +17,7 @@ B ?= build
 SANITIZE ?= 0
 Q := $(if $(V),,@)
 
-DEPS := osmesa egl glfw3 OpenImageIO cmocka libfyaml libpng
+DEPS := osmesa egl glfw3 OpenImageIO cmocka libfyaml libpng assimp
 
 WARN := -Wall -Wextra -Wshadow -Wpointer-arith -Wcast-qual -Wstrict-prototypes \
         -Wmissing-prototypes -Wno-unused-parameter -Werror=implicit-function-declaration
@@ -43,7 +43,7 @@ CORE_LIBS := $(call pc_libs,libfyaml) -ldl -lm
 # see only their own headers and those of the layers below (LAYER_INC), so an
 # include that points upwards does not compile.
 # The core library: everything in core/ but the backend modules.
-CORE_SRC := $(filter-out core/backend_%.c,$(wildcard core/*.c))
+CORE_SRC := $(filter-out core/backend_%.c core/model_assimp.c,$(wildcard core/*.c))
 CORE_OBJ := $(CORE_SRC:%.c=$(B)/obj/%.o)
 CORE_LIB := $(B)/obj/libscene_core.a
 # The measurement: frame timing, the sweep and its scores and reports, the
@@ -63,7 +63,8 @@ BACKEND_PKG_osmesa := osmesa
 BACKEND_PKG_egl := egl
 BACKEND_PKG_glfw := glfw3
 BACKENDS := osmesa egl glfw
-MODULES := $(LIBDIR)/modules/image_oiio.so $(BACKENDS:%=$(LIBDIR)/modules/backend_%.so)
+MODULES := $(LIBDIR)/modules/image_oiio.so $(LIBDIR)/modules/model_assimp.so \
+           $(BACKENDS:%=$(LIBDIR)/modules/backend_%.so)
 
 # --- effects: every effects/<name>/<name>.c is a plugin
 EFFECT_NAMES := $(notdir $(patsubst %/,%,$(dir $(wildcard effects/*/*.c))))
@@ -92,7 +93,7 @@ TEST_BIN := $(TEST_SRC:tests/unit/%.c=$(B)/tests/%)
 ORACLE_BIN := $(B)/tests/ffp_oracle $(B)/tests/png_psnr
 ORACLE_PKGS := libfyaml osmesa libpng
 
-.PHONY: all deps run test unit snapshots goldens bench install clean help fuzz valgrind textures \
+.PHONY: all deps run test unit snapshots goldens bench install clean help fuzz valgrind textures models \
         check-deps prune-links oracle
 # The ./scene convenience link points at the normal build only.
 ifeq ($(SANITIZE),1)
@@ -101,7 +102,7 @@ else
 SCENE_LINK := scene
 endif
 all: check-deps prune-links $(BIN) $(SCENE_LINK) $(MODULES) $(EFFECT_SOS) $(EFFECT_FILES) $(GLSL_SNIPPETS) \
-     $(INCLUDE_FILES) textures
+     $(INCLUDE_FILES) textures models $(MODELGEN)
 
 help:
 	@echo "make            build the scene binary, modules, effects and textures"
@@ -151,6 +152,11 @@ $(LIBDIR)/modules/image_oiio.so: core/image_oiio.cc core/image.h core/image_modu
 	@echo "  CXX     $<"
 	$(Q)$(CXX) $(CXXFLAGS_ALL) -MF $(B)/obj/dep-$(notdir $@).d $(call pc_cflags,OpenImageIO) -Icore -shared -o $@ $< \
 	    $(LDFLAGS_ALL) $(call pc_libs,OpenImageIO) -Wl,-z,defs
+$(LIBDIR)/modules/model_assimp.so: core/model_assimp.c core/model_module.h
+	@mkdir -p $(dir $@) $(B)/obj
+	@echo "  CC      $<"
+	$(Q)$(CC) $(CFLAGS_ALL) -MF $(B)/obj/dep-$(notdir $@).d $(call pc_cflags,assimp) -fvisibility=hidden -Icore -shared -o $@ $< \
+	    $(LDFLAGS_ALL) $(call pc_libs,assimp) -Wl,-z,defs
 $(LIBDIR)/modules/backend_%.so: core/backend_%.c core/backend.h
 	@mkdir -p $(dir $@) $(B)/obj
 	@echo "  CC      $<"
@@ -185,6 +191,23 @@ $(B)/obj/tools/%.o: tools/%.c
 	@mkdir -p $(dir $@) $(B)/obj
 	@echo "  CC      $<"
 	$(Q)$(CC) $(CFLAGS_ALL) $(CORE_CFLAGS) -Icore -c $< -o $@
+
+# --- the model generator and the models it makes (tools/modelgen.c)
+MODELGEN := $(B)/bin/modelgen
+MODELS := scenes/models/knot.gltf
+$(MODELGEN): $(B)/obj/tools/modelgen.o $(CORE_LIB) $(LIBDIR)/modules/image_oiio.so
+	@mkdir -p $(dir $@) $(B)/obj
+	@echo "  LINK    $@"
+	$(Q)$(CC) $(LDFLAGS_ALL) -o $@ $(B)/obj/tools/modelgen.o $(CORE_LIB) $(CORE_LIBS)
+models: $(MODELS)
+ifeq ($(SANITIZE),1)
+scenes/models/%.gltf: | $(MODELGEN)
+else
+scenes/models/%.gltf: $(MODELGEN)
+endif
+	@mkdir -p $(dir $@)
+	@echo "  MODELGEN $@"
+	$(Q)$(MODELGEN) $*-gltf $@
 
 textures: $(TEXTURES)
 # The sanitizer build reuses the normal build's textures (same bytes) rather
@@ -262,6 +285,6 @@ valgrind: all $(TEST_BIN)
 	$(Q)tools/valgrind-unit.sh $(B)
 
 clean:
-	rm -rf build build-sanitize scene scenes/textures
+	rm -rf build build-sanitize scene scenes/textures scenes/models
 
 -include $(shell find $(B)/obj -name '*.d' 2>/dev/null)

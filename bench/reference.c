@@ -389,6 +389,9 @@ static int context_setup(struct ref_context *c, const struct scene *scene,
         if (obj->type == SCN_OBJECT_WATER) {
             c->skip[o] = 1;
             note_unsupported(info, "water (height field)");
+        } else if (obj->type == SCN_OBJECT_MESH) {
+            c->skip[o] = 1;
+            note_unsupported(info, "mesh (model file)");
         } else if (!rm->reference) {
             char what[128];
             int e = plan->materials[obj->material].effect;

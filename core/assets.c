@@ -35,6 +35,27 @@ static int load_texture(const struct scene *scene, const struct scn_texture *tex
     return 0;
 }
 
+/* The FX_ATTR_* bits of the plan as mesh.h's SCN_MESH_* bits. */
+static uint32_t mesh_attributes(uint32_t fx)
+{
+    return (fx & FX_ATTR_NORMAL ? SCN_MESH_NORMALS : 0) | (fx & FX_ATTR_UV ? SCN_MESH_UVS : 0) |
+           (fx & FX_ATTR_TANGENT ? SCN_MESH_TANGENTS : 0);
+}
+
+static int load_model(const struct scene *scene, const struct scn_plan *plan, int index,
+                      struct scn_mesh *mesh, struct scn_model_report *report,
+                      struct scn_error *err)
+{
+    char where[4200]; /* for scn_scene_where */
+    const struct scn_object *o = &scene->objects[index];
+    if (scn_model_load(o->model_path, o->model_select,
+                       mesh_attributes(plan->object_attributes[index]), scene->quality.tangents,
+                       mesh, report, err) < 0)
+        return scn_fail_prefix(err, "%s: objects[%d].file",
+                               scn_scene_where(scene, o->pos, where, sizeof where), index);
+    return 0;
+}
+
 static const char *const cube_generators[6] = {"sky_px", "sky_nx", "sky_py",
                                                "sky_ny", "sky_pz", "sky_nz"};
 
@@ -115,12 +136,16 @@ int scn_assets_load(const struct scene *scene, const struct scn_plan *plan,
     memset(&a, 0, sizeof a);
     a.textures = calloc((size_t)scene->texture_count + 1, sizeof *a.textures);
     a.environments = calloc((size_t)scene->environment_count + 1, sizeof *a.environments);
-    if (!a.textures || !a.environments) {
-        free(a.textures);
-        free(a.environments);
+    a.models = calloc((size_t)scene->object_count + 1, sizeof *a.models);
+    a.model_reports = calloc((size_t)scene->object_count + 1, sizeof *a.model_reports);
+    if (!a.textures || !a.environments || !a.models || !a.model_reports) {
+        scn_assets_free(&a, scene);
         return scn_fail(err, "out of memory");
     }
     int rc = 0;
+    for (int o = 0; o < scene->object_count && rc == 0; o++)
+        if (scene->objects[o].type == SCN_OBJECT_MESH)
+            rc = load_model(scene, plan, o, &a.models[o], &a.model_reports[o], err);
     for (int t = 0; t < scene->texture_count && rc == 0; t++)
         if (plan->texture_used[t])
             rc = load_texture(scene, &scene->textures[t], &a.textures[t], err);
@@ -140,7 +165,18 @@ int scn_assets_load(const struct scene *scene, const struct scn_plan *plan,
 int scn_assets_check_files(const struct scene *scene, const struct scn_plan *plan,
                            struct scn_error *err)
 {
-    /* One image at a time: each is decoded, checked and dropped. */
+    /* One model, then one image at a time: each is read, checked and
+     * dropped. */
+    for (int o = 0; o < scene->object_count; o++) {
+        if (scene->objects[o].type != SCN_OBJECT_MESH)
+            continue;
+        struct scn_mesh mesh = { 0 };
+        struct scn_model_report report;
+        int rc = load_model(scene, plan, o, &mesh, &report, err);
+        scn_mesh_free(&mesh);
+        if (rc < 0)
+            return -1;
+    }
     for (int t = 0; t < scene->texture_count; t++) {
         if (!plan->texture_used[t] || !scene->textures[t].path)
             continue;
@@ -177,7 +213,30 @@ void scn_assets_free(struct scn_assets *assets, const struct scene *scene)
             for (int f = 0; f < 6; f++)
                 scn_image_free(&assets->environments[e].faces[f]);
         }
+    if (assets->models)
+        for (int o = 0; o < scene->object_count; o++)
+            scn_mesh_free(&assets->models[o]);
+    free(assets->models);
+    free(assets->model_reports);
     free(assets->textures);
     free(assets->environments);
     memset(assets, 0, sizeof *assets);
+}
+
+void scn_assets_describe_models(const struct scn_assets *assets, const struct scene *scene,
+                                FILE *out)
+{
+    if (!assets->model_reports)
+        return;
+    for (int o = 0; o < scene->object_count; o++) {
+        const struct scn_object *obj = &scene->objects[o];
+        if (obj->type != SCN_OBJECT_MESH)
+            continue;
+        const struct scn_model_report *r = &assets->model_reports[o];
+        fprintf(out, "  object %d mesh %s%s%s: %d mesh%s, %u vertices, %u triangles; normals %s, "
+                "uvs %s, tangents %s\n", o, obj->model_path, obj->model_select ? " node " : "",
+                obj->model_select ? obj->model_select : "", r->parts, r->parts == 1 ? "" : "es",
+                r->vertices, r->triangles, scn_model_source_name(r->normals),
+                scn_model_source_name(r->uvs), scn_model_source_name(r->tangents));
+    }
 }

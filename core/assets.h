@@ -4,7 +4,11 @@
 #ifndef SCN_ASSETS_H
 #define SCN_ASSETS_H
 
+#include <stdio.h>
+
 #include "image.h"
+#include "mesh.h"
+#include "model.h"
 #include "plan.h"
 #include "scene.h"
 
@@ -15,6 +19,11 @@ struct scn_env_assets {
 
 struct scn_assets {
     struct scn_image *textures;     /* per scene texture; width 0 when unused */
+    /* per object: a mesh object's model read from its file with the
+     * attributes its effect needs (model.h), and what was supplied or
+     * computed; vertex_count 0 for the other objects */
+    struct scn_mesh *models;
+    struct scn_model_report *model_reports;
     struct scn_env_assets *environments; /* per scene environment */
     double load_seconds;            /* wall time spent reading/generating */
 };
@@ -27,6 +36,9 @@ int scn_assets_load(const struct scene *scene, const struct scn_plan *plan,
  * names and sizes were checked with the scene). */
 int scn_assets_check_files(const struct scene *scene, const struct scn_plan *plan,
                            struct scn_error *err);
+/* -v's lines on each model: what the file gave and what was computed. */
+void scn_assets_describe_models(const struct scn_assets *assets, const struct scene *scene,
+                                FILE *out);
 void scn_assets_free(struct scn_assets *assets, const struct scene *scene);
 
 #endif /* SCN_ASSETS_H */

@@ -11,6 +11,7 @@
 #include <string.h>
 #include <strings.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "image.h"
@@ -73,6 +74,16 @@ static void object_mesh(const struct scene *scene, const struct scn_plan *plan, 
     case SCN_OBJECT_TRIANGLES:
         vc = ic = mul(3, (uint64_t)o->triangle_count);
         break;
+    case SCN_OBJECT_MESH: {
+        /* A file that cannot be read counts as nothing: loading it fails
+         * next with its own message. */
+        struct stat st;
+        uint64_t size = stat(o->model_path, &st) == 0 && S_ISREG(st.st_mode)
+                            ? (uint64_t)st.st_size : 0;
+        *bytes = mul(size, SCN_MODEL_BYTES_PER_FILE_BYTE);
+        *scratch = 0;
+        return;
+    }
     case SCN_OBJECT_WATER: {
         int rx, rz;
         scn_water_cells(q, o, &rx, &rz);
@@ -158,6 +169,10 @@ int scn_estimate_scene(const struct scene *scene, const struct scn_plan *plan, i
             uint64_t bytes, scratch;
             object_mesh(scene, plan, i, &bytes, &scratch);
             e.meshes = add(e.meshes, bytes);
+            if (scene->objects[i].type == SCN_OBJECT_MESH && bytes > e.largest_model_bytes) {
+                e.largest_model = scene->objects[i].model_path;
+                e.largest_model_bytes = bytes;
+            }
             if (scratch > largest_scratch)
                 largest_scratch = scratch;
         }
@@ -270,7 +285,14 @@ int scn_budget_check(const struct scn_estimate *e, uint64_t budget, const char *
     scn_format_bytes(e->textures, textures, sizeof textures);
     scn_format_bytes(e->environments, envs, sizeof envs);
     scn_format_bytes(e->targets, targets, sizeof targets);
+    char model[4200] = "";
+    if (e->largest_model) {
+        char bytes[32];
+        scn_format_bytes(e->largest_model_bytes, bytes, sizeof bytes);
+        snprintf(model, sizeof model, "; the largest model, %s, about %s", e->largest_model,
+                 bytes);
+    }
     return scn_fail(err, "%s: needs about %s of memory (meshes %s, textures %s, environments %s, "
-                    "render targets %s), over the budget of %s (--memory-limit SIZE to change it)",
-                    scene_path, total, meshes, textures, envs, targets, limit);
+                    "render targets %s), over the budget of %s (--memory-limit SIZE to change "
+                    "it)%s", scene_path, total, meshes, textures, envs, targets, limit, model);
 }

@@ -25,6 +25,10 @@ struct scn_estimate {
     /* Texels the generated environments bake (each the analytic sky at
      * 2x2 samples): the CPU time a scene asks for before its first frame. */
     uint64_t bake_texels;
+    /* The mesh object whose model file counts most (NULL: none), for the
+     * message: its path is the scene's. */
+    const char *largest_model;
+    uint64_t largest_model_bytes;
 };
 
 enum scn_estimate_mode {
@@ -32,6 +36,11 @@ enum scn_estimate_mode {
     SCN_ESTIMATE_REFERENCE /* the CPU ray-cast reference: no meshes, a float image */
 };
 
+/* A mesh object counts SCN_MODEL_BYTES_PER_FILE_BYTE times its model file's
+ * size: its vertex count is unknown before Assimp has read it. Measured
+ * peaks (Assimp's import, its post-processing and our copies) are 3-6 times
+ * the file for OBJ and glTF; 8 keeps the estimate above them. */
+#define SCN_MODEL_BYTES_PER_FILE_BYTE 8
 /* Texture files are asked for their size (headers only, scn_image_probe);
  * one whose header cannot be read counts as nothing (loading it fails next,
  * with its own message). Returns -1 only when err is filled. */

@@ -34,6 +34,29 @@ void scn_mat4_translate_scale(const double t[3], const double s[3], double out[1
     out[14] = t[2];
 }
 
+void scn_mat4_translate_rotate_scale(const double t[3], const double degrees[3],
+                                     const double s[3], double out[16])
+{
+    const double origin[3] = {0, 0, 0}, unit[3] = {1, 1, 1};
+    double m[16];
+    scn_mat4_translate_scale(origin, s, m);
+    /* Each axis in turn, x first: the rotation about axis a mixes the two
+     * other axes (b, c) = ((a + 1) % 3, (a + 2) % 3) by the angle. */
+    for (int a = 0; a < 3; a++) {
+        double r[16], th = degrees[a] * (M_PI / 180.0);
+        int b = (a + 1) % 3, c = (a + 2) % 3;
+        scn_mat4_identity(r);
+        r[b * 4 + b] = cos(th);
+        r[b * 4 + c] = sin(th);
+        r[c * 4 + b] = -sin(th);
+        r[c * 4 + c] = cos(th);
+        scn_mat4_multiply(r, m, m);
+    }
+    double tr[16];
+    scn_mat4_translate_scale(t, unit, tr);
+    scn_mat4_multiply(tr, m, out);
+}
+
 void scn_mat4_apply(const double m[16], const double v[3], double w, double out[3])
 {
     double r[3];

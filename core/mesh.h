@@ -87,6 +87,14 @@ void scn_mesh_water_update(struct scn_mesh *mesh, int res_x, int res_z,
                            const struct scn_wave *waves, int wave_count, double t,
                            enum scn_water_normals normals);
 
+/* Unit vertex normals from the triangles (mesh_normals.c): each adds its
+ * face normal (counter-clockwise front) weighted by its angle at the
+ * vertex. A vertex of no triangle with area gets (0, 0, 1). Indices must be
+ * < vertex_count. normals: 3 * vertex_count floats, overwritten. */
+void scn_mesh_angle_weighted_normals(const float *positions, uint32_t vertex_count,
+                                     const uint32_t *indices, uint32_t index_count,
+                                     float *normals);
+
 void scn_mesh_free(struct scn_mesh *mesh);
 
 #endif /* SCN_MESH_H */

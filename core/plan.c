@@ -151,7 +151,10 @@ void scn_plan_free(struct scn_plan *plan)
 
 static const char *object_type_name(enum scn_object_type t)
 {
-    return t == SCN_OBJECT_SPHERE ? "sphere" : t == SCN_OBJECT_WATER ? "water" : "triangles";
+    return t == SCN_OBJECT_SPHERE  ? "sphere"
+           : t == SCN_OBJECT_WATER ? "water"
+           : t == SCN_OBJECT_MESH  ? "mesh"
+                                   : "triangles";
 }
 
 /* Does the object's effect ray-cast spheres (effect.h ABI 1.1's

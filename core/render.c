@@ -98,6 +98,7 @@ int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
         return scn_fail(err, "out of memory");
     r->scene = scene;
     r->plan = plan;
+    r->assets = assets;
     r->options = *options;
     snprintf(r->snippet_dir, sizeof r->snippet_dir, "%s",
              options->snippet_dir ? options->snippet_dir : "");
@@ -173,6 +174,7 @@ int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
     if (rc == 0)
         glGenVertexArrays(1, &r->empty_vao);
     r->upload_seconds = now_seconds() - t0;
+    r->assets = NULL; /* the caller may free them once the GPU has them */
     double t1 = now_seconds();
     for (int e = 0; e < plan->effect_count && rc == 0; e++) {
         struct scn_program_key key = scn_render_program_key(r, e, false);

@@ -73,6 +73,7 @@ struct env_spheremap {
 struct scn_renderer {
     const struct scene *scene;
     const struct scn_plan *plan;
+    const struct scn_assets *assets; /* during scn_renderer_create only (the models) */
     struct scn_render_options options;
     char snippet_dir[4096]; /* a copy: options.snippet_dir may not outlive create */
     /* The defines of the plain variant (no SCN_ENV_KINDS), which

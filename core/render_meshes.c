@@ -1,7 +1,8 @@
 /* render_meshes.c -- each object's mesh on the GPU (see
  * render_internal.h): spheres (tessellated, or the bounding cube of a
- * ray-cast impostor), triangles and water grids, with only the vertex
- * attributes their effect asked for; the water's rebuild at each new time. */
+ * ray-cast impostor), triangles, water grids and models read by assets.c,
+ * with only the vertex attributes their effect asked for; the water's
+ * rebuild at each new time. */
 #include "render_internal.h"
 
 #include <stdlib.h>
@@ -15,6 +16,40 @@ static void upload_attribute(GLuint buffer, GLuint location, int components,
                  data, dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
     glEnableVertexAttribArray(location);
     glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, 0, NULL);
+}
+
+/* A copy of n floats (NULL stays NULL); false when out of memory. */
+static bool copy_floats(float **dst, const float *src, size_t n)
+{
+    *dst = NULL;
+    if (!src)
+        return true;
+    if (!(*dst = malloc(n * sizeof **dst)))
+        return false;
+    memcpy(*dst, src, n * sizeof **dst);
+    return true;
+}
+
+/* The model assets.c read, copied: the assets may be freed once the GPU
+ * has everything, while gm->cpu lives as long as the renderer. Its
+ * attributes and tangents are final (model.c computed what was missing). */
+static int copy_model(const struct scn_mesh *src, struct scn_mesh *m, struct scn_error *err)
+{
+    size_t n = src->vertex_count;
+    memset(m, 0, sizeof *m);
+    m->vertex_count = src->vertex_count;
+    m->index_count = src->index_count;
+    bool ok = copy_floats(&m->positions, src->positions, 3 * n) &&
+              copy_floats(&m->normals, src->normals, 3 * n) &&
+              copy_floats(&m->uvs, src->uvs, 2 * n) &&
+              copy_floats(&m->tangents, src->tangents, 4 * n);
+    if (ok && (m->indices = malloc((size_t)src->index_count * sizeof *m->indices)))
+        memcpy(m->indices, src->indices, (size_t)src->index_count * sizeof *m->indices);
+    if (!ok || !m->indices) {
+        scn_mesh_free(m);
+        return scn_fail(err, "out of memory copying a model of %u vertices", src->vertex_count);
+    }
+    return 0;
 }
 
 static void upload_mesh(struct gpu_mesh *gm, bool dynamic)
@@ -152,6 +187,11 @@ int scn_render_build_mesh(struct scn_renderer *r, int index, struct scn_error *e
         gm->last_time = s->time;
         break;
     }
+    case SCN_OBJECT_MESH:
+        rc = copy_model(&r->assets->models[index], &gm->cpu, err);
+        attrs &= ~SCN_MESH_TANGENTS; /* supplied or computed by model.c already */
+        scn_mat4_translate_rotate_scale(o->position, o->rotation, o->scale, gm->model);
+        break;
     }
     /* The water's update already wrote exact per-vertex frames from the
      * height field's gradient (and rewrites them every frame); averaging

@@ -67,6 +67,8 @@ void scn_scene_free(struct scene *s)
         free(s->objects[i].normals);
         free(s->objects[i].uvs);
         free(s->objects[i].waves);
+        free(s->objects[i].model_path);
+        free(s->objects[i].model_select);
     }
     free(s->objects);
     free(s);

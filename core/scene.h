@@ -143,6 +143,7 @@ enum scn_object_type {
     SCN_OBJECT_SPHERE = 0,
     SCN_OBJECT_TRIANGLES, /* "triangle" (one) or "quad" (two) */
     SCN_OBJECT_WATER,
+    SCN_OBJECT_MESH,      /* "mesh": triangles from a model file */
 };
 
 struct scn_object {
@@ -166,6 +167,13 @@ struct scn_object {
     int resolution[2]; /* cells along x and z */
     struct scn_wave *waves;
     int wave_count;
+
+    /* mesh (also position and scale): model space -> world is
+     * translate(position) * rotate(rotation) * scale(scale), the rotation
+     * about x, then y, then z, in degrees (R = Rz Ry Rx). */
+    char *model_path;   /* joined to the scene's folder */
+    char *model_select; /* "node": a node or mesh name in the file, or NULL */
+    double rotation[3];
 };
 
 /* How the water's normals are found. analytic and finite_difference: per

@@ -1,5 +1,6 @@
 /* scene_objects.c -- the "objects" section of a scene: spheres, triangles,
- * quads (expanded to two triangles) and water height fields. */
+ * quads (expanded to two triangles), water height fields and meshes from
+ * model files (only named and placed here: model.c reads them). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -305,20 +306,55 @@ static int check_water(const struct scn_check *c, const struct scn_doc_node *n,
     return 0;
 }
 
-enum { SPHERE = 0, TRIANGLE, QUAD, WATER };
+/* A mesh: "file" (required), "node", "position", "rotation", "scale". The
+ * file is not opened here (assets.c reads it, `check` included). */
+static int check_mesh(const struct scn_check *c, const struct scn_doc_node *n,
+                      const char *path, struct scn_object *o)
+{
+    char sub[SCN_CHECK_PATH_SIZE];
+    const struct scn_doc_node *v = scn_chk_required(c, n, path, "file");
+    const char *s;
+    scn_chk_path_key(sub, path, "file");
+    if (!v || scn_chk_string(c, v, sub, SCN_CHECK_MAX_PATH, &s) != 0)
+        return -1;
+    if (!*s)
+        return scn_chk_fail(c, v, false, sub, "must not be empty");
+    if (!(o->model_path = scn_chk_join_path(c, v, sub, s)))
+        return -1;
+    scn_chk_path_key(sub, path, "node");
+    if ((v = scn_doc_get(n, "node"))) {
+        if (scn_chk_string(c, v, sub, SCN_CHECK_MAX_NAME, &s) != 0)
+            return -1;
+        if (!*s)
+            return scn_chk_fail(c, v, false, sub, "must not be empty");
+        if (!(o->model_select = scn_chk_keep(c, v, sub, s)))
+            return -1;
+    }
+    if (optional_vec(c, n, path, "position", 3, o->position) != 0 ||
+        optional_vec(c, n, path, "rotation", 3, o->rotation) != 0)
+        return -1;
+    scn_chk_path_key(sub, path, "scale");
+    if ((v = scn_doc_get(n, "scale")) && check_scale(c, v, sub, o->scale) != 0)
+        return -1;
+    return 0;
+}
+
+enum { SPHERE = 0, TRIANGLE, QUAD, WATER, MESH };
 
 static int check_object(const struct scn_check *c, const struct scn_doc_node *n,
                         const char *path, const struct scn_chk_names *materials,
                         struct scn_object *o)
 {
-    static const char *const types[] = {"sphere", "triangle", "quad", "water", NULL};
-    static const char *const keys[4][10] = {
+    static const char *const types[] = {"sphere", "triangle", "quad", "water", "mesh", NULL};
+    static const char *const keys[5][10] = {
         [SPHERE] = {"type", "name", "material", "center", "radius", "scale", NULL},
         [TRIANGLE] = {"type", "name", "material", "vertices", "normals", "uvs", NULL},
         [QUAD] = {"type", "name", "material", "corner", "edge_u", "edge_v", "uv_scale",
                   "normal", NULL},
         [WATER] = {"type", "name", "material", "position", "scale", "resolution", "waves",
                    NULL},
+        [MESH] = {"type", "name", "material", "file", "node", "position", "rotation", "scale",
+                  NULL},
     };
     char sub[SCN_CHECK_PATH_SIZE];
     o->pos = scn_chk_pos(n);
@@ -356,9 +392,12 @@ static int check_object(const struct scn_check *c, const struct scn_doc_node *n,
     case QUAD:
         o->type = SCN_OBJECT_TRIANGLES;
         return check_quad(c, n, path, o);
-    default:
+    case WATER:
         o->type = SCN_OBJECT_WATER;
         return check_water(c, n, path, o);
+    default:
+        o->type = SCN_OBJECT_MESH;
+        return check_mesh(c, n, path, o);
     }
 }
 

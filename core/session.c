@@ -96,6 +96,7 @@ int scn_session_prepare(struct scn_session *s, const struct scn_session_options 
         char mod[PATH_MAX + 128];
         snprintf(mod, sizeof mod, "%s/modules", scn_libdir());
         scn_image_set_module_dir(mod);
+        scn_model_set_module_dir(mod);
     }
     if (scn_scene_load(o->scene_path, o->overrides, o->override_count, &s->scene, err) < 0)
         return -1;
@@ -186,8 +187,12 @@ int scn_session_start(struct scn_session *s, const struct scn_session_options *o
         goto fail;
     s->assets_seconds = s->assets.load_seconds;
     if (o->verbose && o->log)
-        fprintf(o->log, "assets: %.1f ms (image module %s)\n", s->assets.load_seconds * 1e3,
-                scn_image_module_loaded() ? "loaded" : "not loaded");
+    {
+        fprintf(o->log, "assets: %.1f ms (image module %s, model module %s)\n",
+                s->assets.load_seconds * 1e3, scn_image_module_loaded() ? "loaded" : "not loaded",
+                scn_model_module_loaded() ? "loaded" : "not loaded");
+        scn_assets_describe_models(&s->assets, s->scene, o->log);
+    }
     double t1 = now_seconds();
     const char *backend = o->backend ? o->backend : "osmesa";
     if (scn_backend_load(backend, &s->backend, &s->backend_handle, err) < 0)

@@ -1,0 +1,372 @@
+/* model.c -- model files into meshes (model.h): the lazy door to
+ * model_assimp.so, the checks of everything it returns, the node
+ * transforms, and the attributes the file lacks. */
+#include "model.h"
+
+#include <dlfcn.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "file_read.h"
+#include "model_module.h"
+#include "module_open.h"
+
+const char *const scn_model_roles[] = {"base_color", "normal", "emissive", "occlusion", NULL};
+
+/* --- the module --------------------------------------------------------- */
+
+/* Loaded once and kept: Assimp's logger is process-wide state. */
+static void *module_handle;
+static const struct scn_model_module *module;
+static char module_dir[PATH_MAX];
+
+void scn_model_set_module_dir(const char *dir)
+{
+    snprintf(module_dir, sizeof module_dir, "%s", dir ? dir : "");
+}
+
+bool scn_model_module_loaded(void)
+{
+    return module != NULL;
+}
+
+static const struct scn_model_module *load_module(struct scn_error *err)
+{
+    if (module)
+        return module;
+    void *handle;
+    void (*entry)(void);
+    if (scn_module_open(module_dir, SCN_MODEL_MODULE_FILE, SCN_MODEL_MODULE_SYMBOL,
+                        "model module", &handle, &entry, err) < 0)
+        return NULL;
+    const struct scn_model_module *table = ((scn_model_module_entry)entry)();
+    if (!table || table->abi != SCN_MODEL_MODULE_ABI || !table->load || !table->release ||
+        !table->texture) {
+        scn_fail(err, "model module " SCN_MODEL_MODULE_FILE ": ABI %d, expected %d, or an "
+                 "incomplete table", table ? table->abi : -1, SCN_MODEL_MODULE_ABI);
+        dlclose(handle);
+        return NULL;
+    }
+    module_handle = handle;
+    module = table;
+    return module;
+}
+
+/* --- the file ----------------------------------------------------------- */
+
+static bool has_extension(const char *path, const char *ext)
+{
+    size_t n = strlen(path), e = strlen(ext);
+    return n > e && strcasecmp(path + n - e, ext) == 0;
+}
+
+/* Before Assimp sees it: a regular file (Assimp would block on a FIFO) of
+ * one of the four formats (Assimp reads dozens more, untested here). */
+static int check_file(const char *path, struct scn_error *err)
+{
+    if (scn_file_check_regular(path, err) < 0)
+        return -1;
+    static const char *const exts[] = {".obj", ".ply", ".gltf", ".glb"};
+    for (size_t i = 0; i < sizeof exts / sizeof exts[0]; i++)
+        if (has_extension(path, exts[i]))
+            return 0;
+    return scn_fail(err, "%s: unsupported model format (expected .obj, .ply, .gltf or .glb)",
+                    path);
+}
+
+/* --- checks of what the module returned ---------------------------------- */
+
+static bool finite_all(const float *v, size_t n, double bound)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!(fabs((double)v[i]) <= bound))
+            return false;
+    return true;
+}
+
+static int check_parts(const char *path, const struct scn_model_data *d, uint32_t *vertices,
+                       uint32_t *indices, struct scn_error *err)
+{
+    uint64_t vc = 0, ic = 0;
+    for (int i = 0; i < d->part_count; i++) {
+        const struct scn_model_part *p = &d->parts[i];
+        vc += p->vertex_count;
+        ic += p->index_count;
+        if (vc > SCN_MODEL_MAX_VERTICES || ic > SCN_MODEL_MAX_INDICES)
+            return scn_fail(err, "%s: more than %u vertices or %u indices", path,
+                            SCN_MODEL_MAX_VERTICES, SCN_MODEL_MAX_INDICES);
+        for (uint32_t k = 0; k < p->index_count; k++)
+            if (p->indices[k] >= p->vertex_count)
+                return scn_fail(err, "%s: mesh %d: index %u out of range (%u vertices)", path, i,
+                                p->indices[k], p->vertex_count);
+        if (!finite_all(p->positions, 3 * (size_t)p->vertex_count, SCN_MAX_ABS_VALUE))
+            return scn_fail(err, "%s: mesh %d: a position is not finite (or beyond %g)", path, i,
+                            SCN_MAX_ABS_VALUE);
+        if ((p->normals && !finite_all(p->normals, 3 * (size_t)p->vertex_count, HUGE_VAL)) ||
+            (p->uvs && !finite_all(p->uvs, 2 * (size_t)p->vertex_count, SCN_MAX_ABS_VALUE)) ||
+            (p->tangents && !finite_all(p->tangents, 4 * (size_t)p->vertex_count, HUGE_VAL)))
+            return scn_fail(err, "%s: mesh %d: a normal, uv or tangent is not finite", path, i);
+    }
+    if (ic == 0)
+        return scn_fail(err, "%s: no triangles in the file", path);
+    *vertices = (uint32_t)vc;
+    *indices = (uint32_t)ic;
+    return 0;
+}
+
+/* --- placing the parts -------------------------------------------------- */
+
+/* The upper 3x3 of column-major m, row r column c at [r][c]. */
+static void upper3(const double m[16], double a[3][3])
+{
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            a[r][c] = m[c * 4 + r];
+}
+
+static double det3(const double a[3][3])
+{
+    return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+           a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+           a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+}
+
+/* The cofactor matrix cof(A) = det(A) A^-T: normals transform by A^-T, and
+ * they are normalised afterwards, so cof(A) times the sign of det(A) does
+ * without a division (and works for a singular A as far as it can). */
+static void cofactor3(const double a[3][3], double out[3][3])
+{
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++) {
+            int r1 = (r + 1) % 3, r2 = (r + 2) % 3, c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+            out[r][c] = a[r1][c1] * a[r2][c2] - a[r1][c2] * a[r2][c1];
+        }
+}
+
+static void apply3(const double a[3][3], const float *v, double out[3])
+{
+    for (int r = 0; r < 3; r++)
+        out[r] = a[r][0] * v[0] + a[r][1] * v[1] + a[r][2] * v[2];
+}
+
+static void store_unit(const double v[3], float *out)
+{
+    double len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    for (int c = 0; c < 3; c++)
+        out[c] = len > 0 && isfinite(len) ? (float)(v[c] / len) : (c == 2 ? 1.0f : 0.0f);
+}
+
+/* Part p into the mesh at vertex `base`, index `at`: positions by M,
+ * normals by M^-T, tangents by M (w flipped with a mirroring M, whose
+ * cross(N, T) turns round), triangles re-wound when M mirrors so they stay
+ * counter-clockwise from the front. */
+static int place_part(const char *path, int index, const struct scn_model_part *p,
+                      struct scn_mesh *m, uint32_t base, uint32_t at, bool keep_normals,
+                      bool keep_uvs, bool keep_tangents, struct scn_error *err)
+{
+    const double *t = p->transform;
+    double a[3][3], cof[3][3];
+    upper3(t, a);
+    double det = det3(a), sign = det < 0 ? -1 : 1;
+    cofactor3(a, cof);
+    for (uint32_t v = 0; v < p->vertex_count; v++) {
+        double q[3];
+        apply3(a, &p->positions[3 * v], q);
+        for (int c = 0; c < 3; c++) {
+            double x = q[c] + t[12 + c];
+            if (!(fabs(x) <= SCN_MAX_ABS_VALUE))
+                return scn_fail(err, "%s: mesh %d: a position placed by its node is not finite "
+                                "(or beyond %g)", path, index, SCN_MAX_ABS_VALUE);
+            m->positions[3 * (base + v) + c] = (float)x;
+        }
+        if (keep_normals && p->normals) {
+            apply3(cof, &p->normals[3 * v], q);
+            for (int c = 0; c < 3; c++)
+                q[c] *= sign;
+            store_unit(q, &m->normals[3 * (base + v)]);
+        }
+        if (keep_uvs && p->uvs) {
+            m->uvs[2 * (base + v)] = p->uvs[2 * v];
+            m->uvs[2 * (base + v) + 1] = p->uvs[2 * v + 1];
+        }
+        if (keep_tangents && p->tangents) {
+            apply3(a, &p->tangents[4 * v], q);
+            store_unit(q, &m->tangents[4 * (base + v)]);
+            m->tangents[4 * (base + v) + 3] = (float)(p->tangents[4 * v + 3] < 0 ? -sign : sign);
+        }
+    }
+    for (uint32_t k = 0; k < p->index_count; k += 3) {
+        m->indices[at + k] = base + p->indices[k];
+        m->indices[at + k + 1] = base + p->indices[k + (det < 0 ? 2 : 1)];
+        m->indices[at + k + 2] = base + p->indices[k + (det < 0 ? 1 : 2)];
+    }
+    if (keep_normals && !p->normals)
+        scn_mesh_angle_weighted_normals(m->positions + 3 * (size_t)base, p->vertex_count,
+                                        p->indices, p->index_count,
+                                        m->normals + 3 * (size_t)base);
+    return 0;
+}
+
+static enum scn_model_source source(bool wanted, int given, int parts)
+{
+    if (!wanted)
+        return SCN_MODEL_NOT_NEEDED;
+    return given == parts ? SCN_MODEL_SUPPLIED : given == 0 ? SCN_MODEL_COMPUTED : SCN_MODEL_MIXED;
+}
+
+const char *scn_model_source_name(enum scn_model_source s)
+{
+    static const char *const names[] = {"not needed", "supplied", "computed",
+                                        "supplied by some meshes, computed for the rest"};
+    return names[s];
+}
+
+/* Tangents for the parts that gave none, by docs/spec.md §3 over the whole
+ * mesh, then the supplied ones put back. */
+static int fill_tangents(const struct scn_model_data *d, enum scn_tangents mode,
+                         struct scn_mesh *m, struct scn_error *err)
+{
+    size_t n = 4 * (size_t)m->vertex_count;
+    float *supplied = malloc(n * sizeof *supplied + 1);
+    if (!supplied)
+        return scn_fail(err, "out of memory");
+    memcpy(supplied, m->tangents, n * sizeof *supplied);
+    /* compute_tangents allocates its own array. */
+    free(m->tangents);
+    m->tangents = NULL;
+    if (scn_mesh_compute_tangents(m, mode, err) < 0) {
+        free(supplied);
+        return -1;
+    }
+    uint32_t base = 0;
+    for (int i = 0; i < d->part_count; i++) {
+        if (d->parts[i].tangents)
+            memcpy(m->tangents + 4 * (size_t)base, supplied + 4 * (size_t)base,
+                   4 * (size_t)d->parts[i].vertex_count * sizeof *supplied);
+        base += d->parts[i].vertex_count;
+    }
+    free(supplied);
+    return 0;
+}
+
+static int build(const char *path, const struct scn_model_data *d, uint32_t attributes,
+                 enum scn_tangents mode, struct scn_mesh *m, struct scn_model_report *report,
+                 struct scn_error *err)
+{
+    uint32_t vc = 0, ic = 0;
+    memset(m, 0, sizeof *m);
+    if (check_parts(path, d, &vc, &ic, err) < 0)
+        return -1;
+    bool want_tangents = attributes & SCN_MESH_TANGENTS;
+    bool want_normals = want_tangents || (attributes & SCN_MESH_NORMALS);
+    bool want_uvs = want_tangents || (attributes & SCN_MESH_UVS);
+    int normals = 0, uvs = 0, tangents = 0;
+    for (int i = 0; i < d->part_count; i++) {
+        normals += d->parts[i].normals != NULL;
+        uvs += d->parts[i].uvs != NULL;
+        tangents += d->parts[i].tangents != NULL;
+    }
+    if (want_uvs && uvs < d->part_count)
+        return scn_fail(err, "%s: %s texture coordinates, which the material's effect needs",
+                        path, uvs == 0 ? "the model has no" : "some of the model's meshes have no");
+    m->vertex_count = vc;
+    m->index_count = ic;
+    m->positions = malloc((size_t)vc * 3 * sizeof(float));
+    m->indices = malloc((size_t)ic * sizeof(uint32_t));
+    if (want_normals)
+        m->normals = malloc((size_t)vc * 3 * sizeof(float));
+    if (want_uvs)
+        m->uvs = malloc((size_t)vc * 2 * sizeof(float));
+    if (want_tangents)
+        m->tangents = calloc((size_t)vc * 4, sizeof(float));
+    if (!m->positions || !m->indices || (want_normals && !m->normals) ||
+        (want_uvs && !m->uvs) || (want_tangents && !m->tangents))
+        return scn_fail(err, "%s: out of memory for %u vertices", path, vc);
+    uint32_t base = 0, at = 0;
+    for (int i = 0; i < d->part_count; i++) {
+        if (place_part(path, i, &d->parts[i], m, base, at, want_normals, want_uvs,
+                       want_tangents, err) < 0)
+            return -1;
+        base += d->parts[i].vertex_count;
+        at += d->parts[i].index_count;
+    }
+    if (want_tangents && tangents < d->part_count && fill_tangents(d, mode, m, err) < 0)
+        return -1;
+    *report = (struct scn_model_report){
+        .parts = d->part_count,
+        .vertices = vc,
+        .triangles = ic / 3,
+        .normals = source(want_normals, normals, d->part_count),
+        .uvs = want_uvs ? SCN_MODEL_SUPPLIED : SCN_MODEL_NOT_NEEDED,
+        .tangents = source(want_tangents, tangents, d->part_count),
+    };
+    return 0;
+}
+
+int scn_model_load(const char *path, const char *select, uint32_t attributes,
+                   enum scn_tangents mode, struct scn_mesh *out, struct scn_model_report *report,
+                   struct scn_error *err)
+{
+    if (check_file(path, err) < 0)
+        return -1;
+    const struct scn_model_module *mod = load_module(err);
+    if (!mod)
+        return -1;
+    struct scn_model_data d = {0};
+    char message[600];
+    message[0] = '\0';
+    if (mod->load(path, select, &d, message, sizeof message) != 0)
+        return scn_fail(err, "%s: cannot read the model: %s", path, message);
+    struct scn_mesh m;
+    struct scn_model_report r;
+    int rc = build(path, &d, attributes, mode, &m, &r, err);
+    mod->release(&d);
+    if (rc < 0) {
+        scn_mesh_free(&m);
+        return -1;
+    }
+    *out = m;
+    if (report)
+        *report = r;
+    return 0;
+}
+
+int scn_model_texture(const char *path, const char *select, const char *role, char **out,
+                      struct scn_error *err)
+{
+    int r = 0;
+    while (scn_model_roles[r] && strcmp(scn_model_roles[r], role) != 0)
+        r++;
+    if (!scn_model_roles[r])
+        return scn_fail(err, "%s: unknown texture role '%s'", path, role);
+    if (check_file(path, err) < 0)
+        return -1;
+    const struct scn_model_module *mod = load_module(err);
+    if (!mod)
+        return -1;
+    char name[PATH_MAX], message[600];
+    message[0] = '\0';
+    int rc = mod->texture(path, select, (enum scn_model_role)r, name, sizeof name, message,
+                          sizeof message);
+    if (rc < 0)
+        return scn_fail(err, "%s: cannot read the model: %s", path, message);
+    if (rc > 0)
+        return scn_fail(err, "%s: the model's material has no %s texture", path, role);
+    /* Relative to the model's folder, as the file means it. */
+    const char *slash = strrchr(path, '/');
+    int dir_len = slash ? (int)(slash - path) : 0;
+    size_t size = (size_t)dir_len + strlen(name) + 2;
+    char *full = malloc(size);
+    if (!full)
+        return scn_fail(err, "out of memory");
+    if (name[0] == '/' || !slash)
+        snprintf(full, size, "%s", name);
+    else
+        snprintf(full, size, "%.*s/%s", dir_len, path, name);
+    *out = full;
+    return 0;
+}

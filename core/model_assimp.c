@@ -1,0 +1,387 @@
+/* model_assimp.c -- the model module (model_module.h): Assimp's C API, and
+ * nothing else, built as model_assimp.so and loaded by model.c only when a
+ * scene has a mesh object.
+ *
+ * Post-processing asked of Assimp: Triangulate (polygons into triangles),
+ * SortByPType with AI_CONFIG_PP_SBP_REMOVE (point and line primitives
+ * dropped: we draw triangles), JoinIdenticalVertices (OBJ gives one vertex
+ * per face corner; seams, where one position has two uvs, stay split) and
+ * ValidateDataStructure (Assimp's own check of what its importer built).
+ * Deliberately NOT GenNormals / GenSmoothNormals / CalcTangentSpace: the
+ * attributes the file lacks are computed by model.c, and only when an
+ * effect needs them, by the same methods as the built-in meshes.
+ *
+ * Assimp's log is process-wide: one stream is attached on first use whose
+ * callback keeps the last error or warning line, so nothing reaches stderr
+ * and a failure can say what Assimp said.
+ */
+#include "model_module.h"
+
+#include <assimp/cimport.h>
+#include <assimp/config.h>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <stdarg.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Deeper node trees are refused rather than walked (a crafted file could
+ * nest thousands of nodes; our walk is recursive). */
+#define MAX_NODE_DEPTH 256
+
+static char last_log[512];
+
+/* Assimp's lines look like "Error, T0: message\n". Keep the last error (or,
+ * lacking one, warning) with its newline removed. */
+static void log_line(const char *message, char *user)
+{
+    (void)user;
+    bool is_error = strncmp(message, "Error", 5) == 0;
+    bool is_warning = strncmp(message, "Warn", 4) == 0;
+    if (!is_error && !(is_warning && strncmp(last_log, "Error", 5) != 0))
+        return;
+    snprintf(last_log, sizeof last_log, "%s", message);
+    for (char *p = last_log; *p; p++)
+        if (*p == '\n' || *p == '\r')
+            *p = ' ';
+    size_t n = strlen(last_log);
+    while (n > 0 && last_log[n - 1] == ' ')
+        last_log[--n] = '\0';
+}
+
+static void route_log(void)
+{
+    static bool attached;
+    if (attached)
+        return;
+    struct aiLogStream stream = {log_line, NULL};
+    aiAttachLogStream(&stream);
+    attached = true;
+}
+
+static int failf(char *message, size_t size, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(message, size, fmt, ap);
+    va_end(ap);
+    for (char *p = message; *p; p++)
+        if (*p == '\n' || *p == '\r')
+            *p = ' ';
+    return -1;
+}
+
+static const struct aiScene *import(const char *path, char *message, size_t size)
+{
+    route_log();
+    last_log[0] = '\0';
+    struct aiPropertyStore *props = aiCreatePropertyStore();
+    if (!props) {
+        failf(message, size, "out of memory");
+        return NULL;
+    }
+    aiSetImportPropertyInteger(props, AI_CONFIG_PP_SBP_REMOVE,
+                               aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType |
+                     aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure;
+    const struct aiScene *scene = aiImportFileExWithProperties(path, flags, NULL, props);
+    aiReleasePropertyStore(props);
+    if (!scene) {
+        const char *why = aiGetErrorString();
+        failf(message, size, "%s", why && *why ? why : last_log[0] ? last_log : "unknown error");
+        return NULL;
+    }
+    if (!scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
+        aiReleaseImport(scene);
+        failf(message, size, "no triangles in the file%s%s", last_log[0] ? " (" : "",
+              last_log[0] ? last_log : "");
+        if (last_log[0])
+            strncat(message, ")", size - strlen(message) - 1);
+        return NULL;
+    }
+    return scene;
+}
+
+/* --- the node walk ------------------------------------------------------ */
+
+struct walk {
+    const struct aiScene *scene;
+    const char *mesh_name; /* only meshes of this name, or NULL */
+    struct scn_model_part *parts;
+    int count, capacity;
+    bool out_of_memory, too_deep;
+};
+
+/* a * b of Assimp's row-major matrices. */
+static struct aiMatrix4x4 mat_mul(const struct aiMatrix4x4 *a, const struct aiMatrix4x4 *b)
+{
+    struct aiMatrix4x4 r = *a;
+    aiMultiplyMatrix4(&r, b); /* r = r * b */
+    return r;
+}
+
+static void to_column_major(const struct aiMatrix4x4 *m, double out[16])
+{
+    const ai_real rows[4][4] = {{m->a1, m->a2, m->a3, m->a4},
+                                {m->b1, m->b2, m->b3, m->b4},
+                                {m->c1, m->c2, m->c3, m->c4},
+                                {m->d1, m->d2, m->d3, m->d4}};
+    for (int r = 0; r < 4; r++)
+        for (int c = 0; c < 4; c++)
+            out[c * 4 + r] = rows[r][c];
+}
+
+static float *copy_vec3(const struct aiVector3D *v, uint32_t n)
+{
+    float *out = malloc((size_t)n * 3 * sizeof *out + 1);
+    if (!out)
+        return NULL;
+    for (uint32_t i = 0; i < n; i++) {
+        out[3 * i] = (float)v[i].x;
+        out[3 * i + 1] = (float)v[i].y;
+        out[3 * i + 2] = (float)v[i].z;
+    }
+    return out;
+}
+
+static void free_part(struct scn_model_part *p)
+{
+    free(p->positions);
+    free(p->normals);
+    free(p->uvs);
+    free(p->tangents);
+    free(p->indices);
+    memset(p, 0, sizeof *p);
+}
+
+/* One aiMesh's triangles (SortByPType left only those; a stray face of
+ * another size is skipped) and attributes, copied. */
+static int copy_mesh(const struct aiMesh *m, struct scn_model_part *p)
+{
+    uint32_t triangles = 0;
+    for (unsigned f = 0; f < m->mNumFaces; f++)
+        if (m->mFaces[f].mNumIndices == 3)
+            triangles++;
+    p->vertex_count = m->mNumVertices;
+    p->index_count = 3 * triangles;
+    p->material = m->mMaterialIndex;
+    p->positions = copy_vec3(m->mVertices, m->mNumVertices);
+    p->indices = malloc((size_t)p->index_count * sizeof *p->indices + 1);
+    if (!p->positions || !p->indices)
+        return -1;
+    uint32_t k = 0;
+    for (unsigned f = 0; f < m->mNumFaces; f++)
+        if (m->mFaces[f].mNumIndices == 3)
+            for (int c = 0; c < 3; c++)
+                p->indices[k++] = m->mFaces[f].mIndices[c];
+    if (m->mNormals && !(p->normals = copy_vec3(m->mNormals, m->mNumVertices)))
+        return -1;
+    if (m->mTextureCoords[0]) {
+        if (!(p->uvs = malloc((size_t)m->mNumVertices * 2 * sizeof *p->uvs + 1)))
+            return -1;
+        for (unsigned i = 0; i < m->mNumVertices; i++) {
+            p->uvs[2 * i] = (float)m->mTextureCoords[0][i].x;
+            p->uvs[2 * i + 1] = (float)m->mTextureCoords[0][i].y;
+        }
+    }
+    /* Tangents only with the normals and bitangents that give their
+     * handedness: Assimp's glTF importer stores TANGENT.xyz and
+     * B = cross(N, T) * TANGENT.w, so w = sign(dot(cross(N, T), B)). */
+    if (m->mTangents && m->mBitangents && m->mNormals) {
+        if (!(p->tangents = malloc((size_t)m->mNumVertices * 4 * sizeof *p->tangents + 1)))
+            return -1;
+        for (unsigned i = 0; i < m->mNumVertices; i++) {
+            const struct aiVector3D n = m->mNormals[i], t = m->mTangents[i],
+                                    b = m->mBitangents[i];
+            double cx = n.y * t.z - n.z * t.y, cy = n.z * t.x - n.x * t.z,
+                   cz = n.x * t.y - n.y * t.x;
+            double d = cx * b.x + cy * b.y + cz * b.z;
+            p->tangents[4 * i] = (float)t.x;
+            p->tangents[4 * i + 1] = (float)t.y;
+            p->tangents[4 * i + 2] = (float)t.z;
+            p->tangents[4 * i + 3] = d < 0 ? -1.0f : 1.0f;
+        }
+    }
+    return 0;
+}
+
+static void add_part(struct walk *w, const struct aiMesh *m, const struct aiMatrix4x4 *to_model)
+{
+    if (w->count == w->capacity) {
+        int cap = w->capacity ? 2 * w->capacity : 8;
+        struct scn_model_part *grown = realloc(w->parts, (size_t)cap * sizeof *grown);
+        if (!grown) {
+            w->out_of_memory = true;
+            return;
+        }
+        w->parts = grown;
+        w->capacity = cap;
+    }
+    struct scn_model_part *p = &w->parts[w->count];
+    memset(p, 0, sizeof *p);
+    w->count++;
+    to_column_major(to_model, p->transform);
+    if (copy_mesh(m, p) != 0)
+        w->out_of_memory = true;
+}
+
+/* Every mesh under node (of the name asked for, if any), placed by the
+ * product of the transforms from the root. */
+static void walk_node(struct walk *w, const struct aiNode *node, const struct aiMatrix4x4 *parent,
+                      int depth)
+{
+    if (depth > MAX_NODE_DEPTH) {
+        w->too_deep = true;
+        return;
+    }
+    struct aiMatrix4x4 to_model = mat_mul(parent, &node->mTransformation);
+    for (unsigned i = 0; i < node->mNumMeshes && !w->out_of_memory; i++) {
+        if (node->mMeshes[i] >= w->scene->mNumMeshes)
+            continue; /* ValidateDataStructure refuses this; kept safe anyway */
+        const struct aiMesh *m = w->scene->mMeshes[node->mMeshes[i]];
+        if (w->mesh_name && strcmp(m->mName.data, w->mesh_name) != 0)
+            continue;
+        add_part(w, m, &to_model);
+    }
+    for (unsigned c = 0; c < node->mNumChildren && !w->out_of_memory && !w->too_deep; c++)
+        walk_node(w, node->mChildren[c], &to_model, depth + 1);
+}
+
+/* The node named `name` and the transform from the root to its parent. */
+static const struct aiNode *find_node(const struct aiNode *node, const char *name,
+                                      const struct aiMatrix4x4 *parent,
+                                      struct aiMatrix4x4 *to_parent, int depth)
+{
+    if (depth > MAX_NODE_DEPTH)
+        return NULL;
+    if (strcmp(node->mName.data, name) == 0) {
+        *to_parent = *parent;
+        return node;
+    }
+    struct aiMatrix4x4 here = mat_mul(parent, &node->mTransformation);
+    for (unsigned c = 0; c < node->mNumChildren; c++) {
+        const struct aiNode *found = find_node(node->mChildren[c], name, &here, to_parent,
+                                               depth + 1);
+        if (found)
+            return found;
+    }
+    return NULL;
+}
+
+static void release(struct scn_model_data *data)
+{
+    for (int i = 0; i < data->part_count; i++)
+        free_part(&data->parts[i]);
+    free(data->parts);
+    memset(data, 0, sizeof *data);
+}
+
+/* The selected parts of an imported scene (see load()). */
+static int select_parts(const struct aiScene *scene, const char *select, struct walk *w,
+                        char *message, size_t size)
+{
+    struct aiMatrix4x4 identity, to_parent;
+    aiIdentityMatrix4(&identity);
+    memset(w, 0, sizeof *w);
+    w->scene = scene;
+    const struct aiNode *start = scene->mRootNode;
+    if (select) {
+        start = find_node(scene->mRootNode, select, &identity, &to_parent, 0);
+        if (!start) {
+            start = scene->mRootNode;
+            to_parent = identity;
+            w->mesh_name = select;
+        }
+    } else {
+        to_parent = identity;
+    }
+    walk_node(w, start, &to_parent, 0);
+    struct scn_model_data d = {w->parts, w->count};
+    if (w->out_of_memory || w->too_deep) {
+        release(&d);
+        return failf(message, size, w->too_deep ? "nodes nested deeper than %d levels"
+                                                : "out of memory", MAX_NODE_DEPTH);
+    }
+    if (w->count == 0) {
+        release(&d);
+        if (select)
+            return failf(message, size, "no node or mesh named '%s'", select);
+        return failf(message, size, "no triangles in the file");
+    }
+    return 0;
+}
+
+static int load(const char *path, const char *select, struct scn_model_data *out, char *message,
+                size_t size)
+{
+    const struct aiScene *scene = import(path, message, size);
+    if (!scene)
+        return -1;
+    struct walk w;
+    int rc = select_parts(scene, select, &w, message, size);
+    aiReleaseImport(scene);
+    if (rc != 0)
+        return -1;
+    out->parts = w.parts;
+    out->part_count = w.count;
+    return 0;
+}
+
+static int texture(const char *path, const char *select, enum scn_model_role role, char *out,
+                   size_t out_size, char *message, size_t size)
+{
+    /* Where Assimp 5.2 files each glTF 2.0 role (and the classic types
+     * OBJ's .mtl and others use), in the order tried. */
+    static const enum aiTextureType types[SCN_MODEL_ROLE_COUNT][2] = {
+        [SCN_MODEL_ROLE_BASE_COLOR] = {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE},
+        [SCN_MODEL_ROLE_NORMAL] = {aiTextureType_NORMALS, aiTextureType_NORMAL_CAMERA},
+        [SCN_MODEL_ROLE_EMISSIVE] = {aiTextureType_EMISSIVE, aiTextureType_EMISSION_COLOR},
+        [SCN_MODEL_ROLE_OCCLUSION] = {aiTextureType_LIGHTMAP, aiTextureType_AMBIENT_OCCLUSION},
+    };
+    if ((int)role < 0 || role >= SCN_MODEL_ROLE_COUNT)
+        return failf(message, size, "unknown texture role");
+    const struct aiScene *scene = import(path, message, size);
+    if (!scene)
+        return -1;
+    struct walk w;
+    if (select_parts(scene, select, &w, message, size) != 0) {
+        aiReleaseImport(scene);
+        return -1;
+    }
+    unsigned material = w.parts[0].material;
+    struct scn_model_data d = {w.parts, w.count};
+    release(&d);
+    int rc = 1;
+    if (material < scene->mNumMaterials) {
+        for (int k = 0; k < 2 && rc == 1; k++) {
+            struct aiString name;
+            if (aiGetMaterialTexture(scene->mMaterials[material], types[role][k], 0, &name, NULL,
+                                     NULL, NULL, NULL, NULL, NULL) == aiReturn_SUCCESS) {
+                if (name.data[0] == '*')
+                    rc = failf(message, size, "the texture is embedded in the file (%s); "
+                               "only textures in files of their own can be named", name.data);
+                else if ((size_t)snprintf(out, out_size, "%s", name.data) >= out_size)
+                    rc = failf(message, size, "the texture's file name is too long");
+                else
+                    rc = 0;
+            }
+        }
+    }
+    aiReleaseImport(scene);
+    return rc;
+}
+
+static const struct scn_model_module table = {
+    .abi = SCN_MODEL_MODULE_ABI,
+    .load = load,
+    .release = release,
+    .texture = texture,
+};
+
+__attribute__((visibility("default"))) const struct scn_model_module *scn_model_module_v1(void)
+{
+    return &table;
+}

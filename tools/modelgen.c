@@ -1,0 +1,416 @@
+/* modelgen.c -- writes the model files the scenes and tests use, from
+ * formulas (no downloads): `modelgen NAME OUT [ARGS]`, `modelgen --list`.
+ *
+ *   sphere-obj SLICES STACKS   the lat/long sphere of docs/spec.md §2, vertex
+ *                              for vertex as mesh.c builds it, with its uvs
+ *                              and normals, as OBJ ("-flat": no normals)
+ *   knot-gltf                  a (2,3) torus knot tube with normals and uvs,
+ *                              no tangents, as glTF 2.0 (one .gltf, buffer
+ *                              embedded as a data: URI)
+ *   tangent-gltf               the quad [-1,1]^2 at z = 0 facing +z, u along
+ *                              +x, v along +y, with TANGENT (0,1,0,+1): not
+ *                              the tangent its uvs give (+x)
+ *   mirror-gltf [notangents|badw]
+ *                              two quads side by side ([-2,0] and [0,2] in x),
+ *                              the right one's u running backwards (the
+ *                              layout of glTF's NormalTangentMirrorTest),
+ *                              with correct tangents (w = -1 on the mirrored
+ *                              half), none, or w = +1 everywhere (wrong)
+ *   nan-gltf                   a triangle with a NaN position
+ *   index-gltf                 a triangle with an index past the vertices
+ *   tilt-png NX NY             a 4x4 normal map of the one tangent-space
+ *                              normal (NX, NY, sqrt(1 - NX^2 - NY^2))
+ *
+ * glTF's uv origin is the image's top-left (v down); ours is the bottom-left
+ * (docs/spec.md §2), so v is written as 1 - v. Assimp flips it back.
+ * Exit status: 0 done, 1 failed, 2 usage error. */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+#include "image.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/* A mesh being written: attributes per vertex, triangles counter-clockwise. */
+struct model {
+    int vc, ic;
+    float *p, *n, *uv, *t; /* 3, 3, 2, 4 per vertex; n, uv, t may be NULL */
+    uint32_t *idx;
+};
+
+static void model_alloc(struct model *m, int vc, int ic, bool normals, bool tangents)
+{
+    m->vc = vc;
+    m->ic = ic;
+    m->p = calloc((size_t)vc * 3, sizeof(float));
+    m->n = normals ? calloc((size_t)vc * 3, sizeof(float)) : NULL;
+    m->uv = calloc((size_t)vc * 2, sizeof(float));
+    m->t = tangents ? calloc((size_t)vc * 4, sizeof(float)) : NULL;
+    m->idx = calloc((size_t)ic, sizeof(uint32_t));
+    if (!m->p || (normals && !m->n) || !m->uv || (tangents && !m->t) || !m->idx) {
+        fprintf(stderr, "modelgen: out of memory\n");
+        exit(1);
+    }
+}
+
+static void model_free(struct model *m)
+{
+    free(m->p);
+    free(m->n);
+    free(m->uv);
+    free(m->t);
+    free(m->idx);
+}
+
+/* --- writers ------------------------------------------------------------ */
+
+static int write_obj(const struct model *m, const char *path)
+{
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return -1;
+    fprintf(f, "# written by tools/modelgen.c\n");
+    for (int i = 0; i < m->vc; i++)
+        fprintf(f, "v %.9g %.9g %.9g\n", m->p[3 * i], m->p[3 * i + 1], m->p[3 * i + 2]);
+    for (int i = 0; i < m->vc; i++)
+        fprintf(f, "vt %.9g %.9g\n", m->uv[2 * i], m->uv[2 * i + 1]);
+    if (m->n)
+        for (int i = 0; i < m->vc; i++)
+            fprintf(f, "vn %.9g %.9g %.9g\n", m->n[3 * i], m->n[3 * i + 1], m->n[3 * i + 2]);
+    for (int k = 0; k < m->ic; k += 3) {
+        fprintf(f, "f");
+        for (int c = 0; c < 3; c++) {
+            uint32_t v = m->idx[k + c] + 1; /* OBJ counts from 1 */
+            if (m->n)
+                fprintf(f, " %u/%u/%u", v, v, v);
+            else
+                fprintf(f, " %u/%u", v, v);
+        }
+        fprintf(f, "\n");
+    }
+    return fclose(f) == 0 ? 0 : -1;
+}
+
+static void base64(FILE *f, const unsigned char *b, size_t n)
+{
+    static const char abc[] =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    for (size_t i = 0; i < n; i += 3) {
+        uint32_t w = (uint32_t)b[i] << 16 | (i + 1 < n ? (uint32_t)b[i + 1] << 8 : 0) |
+                     (i + 2 < n ? b[i + 2] : 0);
+        fputc(abc[w >> 18 & 63], f);
+        fputc(abc[w >> 12 & 63], f);
+        fputc(i + 1 < n ? abc[w >> 6 & 63] : '=', f);
+        fputc(i + 2 < n ? abc[w & 63] : '=', f);
+    }
+}
+
+/* One glTF 2.0 file: a mesh of one triangle primitive, one node, the buffer
+ * (positions, normals, uvs, tangents, indices, in that order) embedded. */
+static int write_gltf(const struct model *m, const char *path)
+{
+    size_t sizes[5] = {(size_t)m->vc * 12, m->n ? (size_t)m->vc * 12 : 0, (size_t)m->vc * 8,
+                       m->t ? (size_t)m->vc * 16 : 0, (size_t)m->ic * 4};
+    size_t total = 0;
+    for (int k = 0; k < 5; k++)
+        total += sizes[k];
+    unsigned char *buf = malloc(total + 1);
+    if (!buf)
+        return -1;
+    size_t at = 0;
+    memcpy(buf + at, m->p, sizes[0]);
+    at += sizes[0];
+    if (m->n)
+        memcpy(buf + at, m->n, sizes[1]);
+    at += sizes[1];
+    for (int i = 0; i < m->vc; i++) {
+        float uv[2] = {m->uv[2 * i], 1.0f - m->uv[2 * i + 1]};
+        memcpy(buf + at + (size_t)i * 8, uv, 8);
+    }
+    at += sizes[2];
+    if (m->t)
+        memcpy(buf + at, m->t, sizes[3]);
+    at += sizes[3];
+    memcpy(buf + at, m->idx, sizes[4]);
+    float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (int i = 0; i < m->vc; i++)
+        for (int c = 0; c < 3; c++) {
+            lo[c] = fminf(lo[c], m->p[3 * i + c]);
+            hi[c] = fmaxf(hi[c], m->p[3 * i + c]);
+        }
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        free(buf);
+        return -1;
+    }
+    static const char *const names[4] = {"POSITION", "NORMAL", "TEXCOORD_0", "TANGENT"};
+    static const char *const types[4] = {"VEC3", "VEC3", "VEC2", "VEC4"};
+    fprintf(f, "{\"asset\":{\"version\":\"2.0\",\"generator\":\"tools/modelgen.c\"},\n"
+               "\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\n"
+               "\"nodes\":[{\"name\":\"model\",\"mesh\":0}],\n"
+               "\"meshes\":[{\"name\":\"model\",\"primitives\":[{\"attributes\":{");
+    int view = 0, acc[5];
+    bool first = true;
+    for (int k = 0; k < 4; k++) {
+        acc[k] = -1;
+        if (!sizes[k])
+            continue;
+        acc[k] = view++;
+        fprintf(f, "%s\"%s\":%d", first ? "" : ",", names[k], acc[k]);
+        first = false;
+    }
+    acc[4] = view;
+    fprintf(f, "},\"indices\":%d,\"mode\":4}]}],\n\"accessors\":[", acc[4]);
+    for (int k = 0; k < 4; k++) {
+        if (acc[k] < 0)
+            continue;
+        fprintf(f, "{\"bufferView\":%d,\"componentType\":5126,\"count\":%d,\"type\":\"%s\"",
+                acc[k], m->vc, types[k]);
+        if (k == 0)
+            fprintf(f, ",\"min\":[%.9g,%.9g,%.9g],\"max\":[%.9g,%.9g,%.9g]", lo[0], lo[1], lo[2],
+                    hi[0], hi[1], hi[2]);
+        fprintf(f, "},");
+    }
+    fprintf(f, "{\"bufferView\":%d,\"componentType\":5125,\"count\":%d,\"type\":\"SCALAR\"}],\n"
+               "\"bufferViews\":[", acc[4], m->ic);
+    at = 0;
+    first = true;
+    for (int k = 0; k < 5; k++) {
+        if (!sizes[k])
+            continue;
+        fprintf(f, "%s{\"buffer\":0,\"byteOffset\":%zu,\"byteLength\":%zu%s}", first ? "" : ",",
+                at, sizes[k], k == 4 ? ",\"target\":34963" : ",\"target\":34962");
+        first = false;
+        at += sizes[k];
+    }
+    fprintf(f, "],\n\"buffers\":[{\"byteLength\":%zu,\"uri\":\"data:application/octet-stream;"
+               "base64,", total);
+    base64(f, buf, total);
+    fprintf(f, "\"}]}\n");
+    free(buf);
+    return fclose(f) == 0 ? 0 : -1;
+}
+
+/* --- the models ----------------------------------------------------------- */
+
+/* mesh.c's scn_mesh_sphere, radius 1: vertex (i, j) at j * (slices+1) + i. */
+static void sphere(struct model *m, int slices, int stacks, bool normals)
+{
+    model_alloc(m, (slices + 1) * (stacks + 1), 6 * slices * stacks, normals, false);
+    for (int j = 0; j <= stacks; j++)
+        for (int i = 0; i <= slices; i++) {
+            double u = (double)i / slices, v = (double)j / stacks;
+            double th = 2 * M_PI * u, ph = M_PI * v;
+            double n[3] = {sin(ph) * cos(th), -cos(ph), sin(ph) * sin(th)};
+            int k = j * (slices + 1) + i;
+            for (int c = 0; c < 3; c++) {
+                m->p[3 * k + c] = (float)n[c];
+                if (normals)
+                    m->n[3 * k + c] = (float)n[c];
+            }
+            m->uv[2 * k] = (float)u;
+            m->uv[2 * k + 1] = (float)v;
+        }
+    int at = 0;
+    for (int j = 0; j < stacks; j++)
+        for (int i = 0; i < slices; i++) {
+            uint32_t a = (uint32_t)(j * (slices + 1) + i), b = a + 1,
+                     c = a + (uint32_t)(slices + 1), d = c + 1;
+            /* Counter-clockwise seen from outside: theta runs from +x to
+             * +z, so (a, c, b) and (b, c, d). */
+            uint32_t tri[6] = {a, c, b, b, c, d};
+            memcpy(&m->idx[at], tri, sizeof tri);
+            at += 6;
+        }
+}
+
+/* A (p, q) = (2, 3) torus knot: the curve c(s) = ((2 + cos 3s) cos 2s,
+ * (2 + cos 3s) sin 2s, sin 3s) / 3 for s in [0, 2pi], a tube of radius 0.18
+ * around it in the frame (T, N, B) of rotation-minimising transport (one
+ * parallel-transport step per segment, closed by spreading the twist). u
+ * follows the curve 8 times round, v the tube's circumference. */
+static void knot(struct model *m)
+{
+    enum { SEG = 384, SIDES = 32 };
+    const double tube = 0.18;
+    model_alloc(m, (SEG + 1) * (SIDES + 1), 6 * SEG * SIDES, true, false);
+    double c[SEG + 1][3], t[SEG + 1][3], nrm[SEG + 1][3];
+    for (int i = 0; i <= SEG; i++) {
+        double s = 2 * M_PI * i / SEG, r = 2 + cos(3 * s);
+        c[i][0] = r * cos(2 * s) / 3;
+        c[i][1] = r * sin(2 * s) / 3;
+        c[i][2] = sin(3 * s) / 3;
+        double dr = -3 * sin(3 * s);
+        double d[3] = {dr * cos(2 * s) - 2 * r * sin(2 * s), dr * sin(2 * s) + 2 * r * cos(2 * s),
+                       3 * cos(3 * s)};
+        double len = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        for (int k = 0; k < 3; k++)
+            t[i][k] = d[k] / len;
+    }
+    /* Transport a normal along the curve: remove its tangent part at each
+     * step and renormalise. */
+    double n0[3] = {0, 0, 1};
+    for (int i = 0; i <= SEG; i++) {
+        double dot = n0[0] * t[i][0] + n0[1] * t[i][1] + n0[2] * t[i][2];
+        double len = 0;
+        for (int k = 0; k < 3; k++) {
+            n0[k] -= dot * t[i][k];
+            len += n0[k] * n0[k];
+        }
+        for (int k = 0; k < 3; k++)
+            nrm[i][k] = n0[k] /= sqrt(len);
+    }
+    /* The twist the transport left between the ends, undone evenly. */
+    double b0[3] = {t[0][1] * nrm[0][2] - t[0][2] * nrm[0][1],
+                    t[0][2] * nrm[0][0] - t[0][0] * nrm[0][2],
+                    t[0][0] * nrm[0][1] - t[0][1] * nrm[0][0]};
+    double cx = nrm[SEG][0] * nrm[0][0] + nrm[SEG][1] * nrm[0][1] + nrm[SEG][2] * nrm[0][2];
+    double sx = nrm[SEG][0] * b0[0] + nrm[SEG][1] * b0[1] + nrm[SEG][2] * b0[2];
+    double twist = atan2(sx, cx);
+    for (int i = 0; i <= SEG; i++) {
+        double a = -twist * i / SEG;
+        double b[3] = {t[i][1] * nrm[i][2] - t[i][2] * nrm[i][1],
+                       t[i][2] * nrm[i][0] - t[i][0] * nrm[i][2],
+                       t[i][0] * nrm[i][1] - t[i][1] * nrm[i][0]};
+        for (int j = 0; j <= SIDES; j++) {
+            double phi = 2 * M_PI * j / SIDES + a;
+            int k = i * (SIDES + 1) + j;
+            for (int q = 0; q < 3; q++) {
+                double dir = cos(phi) * nrm[i][q] + sin(phi) * b[q];
+                m->n[3 * k + q] = (float)dir;
+                m->p[3 * k + q] = (float)(c[i][q] + tube * dir);
+            }
+            m->uv[2 * k] = (float)(8.0 * i / SEG);
+            m->uv[2 * k + 1] = (float)((double)j / SIDES);
+        }
+    }
+    int at = 0;
+    for (int i = 0; i < SEG; i++)
+        for (int j = 0; j < SIDES; j++) {
+            uint32_t a = (uint32_t)(i * (SIDES + 1) + j), b = a + 1, cc = a + SIDES + 1,
+                     d = cc + 1;
+            /* Counter-clockwise from outside: along the curve (i) by round
+             * the tube (j) has the outward normal T x dir'. */
+            uint32_t tri[6] = {a, cc, b, b, cc, d};
+            memcpy(&m->idx[at], tri, sizeof tri);
+            at += 6;
+        }
+}
+
+/* One quad [x0, x0 + 2] x [-1, 1] at z = 0 facing +z into vertices 4q..4q+3:
+ * u runs along +x, or backwards when mirrored. */
+static void quad(struct model *m, int q, double x0, bool mirrored)
+{
+    static const double corner[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (int k = 0; k < 4; k++) {
+        int v = 4 * q + k;
+        m->p[3 * v] = (float)(x0 + 2 * corner[k][0]);
+        m->p[3 * v + 1] = (float)(-1 + 2 * corner[k][1]);
+        m->n[3 * v + 2] = 1;
+        m->uv[2 * v] = (float)(mirrored ? 1 - corner[k][0] : corner[k][0]);
+        m->uv[2 * v + 1] = (float)corner[k][1];
+    }
+    uint32_t b = (uint32_t)(4 * q), tri[6] = {b, b + 1, b + 2, b, b + 2, b + 3};
+    memcpy(&m->idx[6 * q], tri, sizeof tri);
+}
+
+static int write_tilt_png(double nx, double ny, const char *path)
+{
+    struct scn_error err;
+    struct scn_image img;
+    double nz = sqrt(fmax(0, 1 - nx * nx - ny * ny));
+    if (scn_image_alloc(&img, 4, 4, false, &err) != 0)
+        return -1;
+    const double n[3] = {nx, ny, nz};
+    for (int i = 0; i < 16; i++) {
+        for (int c = 0; c < 3; c++)
+            img.pixels8[4 * i + c] = (uint8_t)lround(255 * (0.5 + 0.5 * n[c]));
+        img.pixels8[4 * i + 3] = 255;
+    }
+    int rc = scn_image_write(path, &img, &err);
+    if (rc != 0)
+        fprintf(stderr, "modelgen: %s\n", err.message);
+    scn_image_free(&img);
+    return rc;
+}
+
+static int usage(void)
+{
+    fprintf(stderr, "usage: modelgen NAME OUT [ARGS] (see tools/modelgen.c); modelgen --list\n");
+    return 2;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc == 2 && strcmp(argv[1], "--list") == 0) {
+        puts("sphere-obj\nknot-gltf\ntangent-gltf\nmirror-gltf\nnan-gltf\nindex-gltf\ntilt-png");
+        return 0;
+    }
+    if (argc < 3)
+        return usage();
+    const char *name = argv[1], *out = argv[2];
+    struct model m;
+    memset(&m, 0, sizeof m);
+    int rc;
+    if (strcmp(name, "sphere-obj") == 0 && (argc == 5 || argc == 6)) {
+        int slices = atoi(argv[3]), stacks = atoi(argv[4]);
+        if (slices < 3 || stacks < 2 || slices > 4096 || stacks > 4096)
+            return usage();
+        sphere(&m, slices, stacks, !(argc == 6 && strcmp(argv[5], "-flat") == 0));
+        rc = write_obj(&m, out);
+    } else if (strcmp(name, "knot-gltf") == 0 && argc == 3) {
+        knot(&m);
+        rc = write_gltf(&m, out);
+    } else if (strcmp(name, "tangent-gltf") == 0 && argc == 3) {
+        model_alloc(&m, 4, 6, true, true);
+        quad(&m, 0, -1, false);
+        for (int v = 0; v < 4; v++) {
+            m.t[4 * v + 1] = 1; /* T = +y: its uvs would give +x */
+            m.t[4 * v + 3] = 1;
+        }
+        rc = write_gltf(&m, out);
+    } else if (strcmp(name, "mirror-gltf") == 0 && (argc == 3 || argc == 4)) {
+        const char *variant = argc == 4 ? argv[3] : "";
+        bool tangents = strcmp(variant, "notangents") != 0;
+        model_alloc(&m, 8, 12, true, tangents);
+        quad(&m, 0, -2, false);
+        quad(&m, 1, 0, true);
+        for (int v = 0; tangents && v < 8; v++) {
+            bool mirrored = v >= 4;
+            /* Along increasing u: -x on the mirrored half, where keeping
+             * w * cross(N, T) along increasing v (+y) needs w = -1. */
+            m.t[4 * v] = mirrored ? -1.0f : 1.0f;
+            m.t[4 * v + 3] = mirrored && strcmp(variant, "badw") != 0 ? -1.0f : 1.0f;
+        }
+        rc = write_gltf(&m, out);
+    } else if ((strcmp(name, "nan-gltf") == 0 || strcmp(name, "index-gltf") == 0) && argc == 3) {
+        model_alloc(&m, 3, 3, true, false);
+        float p[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+        memcpy(m.p, p, sizeof p);
+        for (int v = 0; v < 3; v++) {
+            m.n[3 * v + 2] = 1;
+            m.idx[v] = (uint32_t)v;
+        }
+        if (name[0] == 'n')
+            m.p[4] = NAN;
+        else
+            m.idx[2] = 7;
+        rc = write_gltf(&m, out);
+    } else if (strcmp(name, "tilt-png") == 0 && argc == 5) {
+        return write_tilt_png(atof(argv[3]), atof(argv[4]), out) == 0 ? 0 : 1;
+    } else {
+        return usage();
+    }
+    model_free(&m);
+    if (rc != 0) {
+        fprintf(stderr, "modelgen: cannot write %s\n", out);
+        return 1;
+    }
+    return 0;
+}
