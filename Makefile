@@ -195,10 +195,10 @@ $(B)/obj/tools/%.o: tools/%.c
 # --- the model generator and the models it makes (tools/modelgen.c)
 MODELGEN := $(B)/bin/modelgen
 MODELS := scenes/models/knot.gltf
-$(MODELGEN): $(B)/obj/tools/modelgen.o $(CORE_LIB) $(LIBDIR)/modules/image_oiio.so
+$(MODELGEN): $(B)/obj/tools/modelgen.o
 	@mkdir -p $(dir $@) $(B)/obj
 	@echo "  LINK    $@"
-	$(Q)$(CC) $(LDFLAGS_ALL) -o $@ $(B)/obj/tools/modelgen.o $(CORE_LIB) $(CORE_LIBS)
+	$(Q)$(CC) $(LDFLAGS_ALL) -o $@ $< -lm
 models: $(MODELS)
 ifeq ($(SANITIZE),1)
 scenes/models/%.gltf: | $(MODELGEN)

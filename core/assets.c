@@ -234,9 +234,12 @@ void scn_assets_describe_models(const struct scn_assets *assets, const struct sc
             continue;
         const struct scn_model_report *r = &assets->model_reports[o];
         fprintf(out, "  object %d mesh %s%s%s: %d mesh%s, %u vertices, %u triangles; normals %s, "
-                "uvs %s, tangents %s\n", o, obj->model_path, obj->model_select ? " node " : "",
+                "uvs %s, tangents %s", o, obj->model_path, obj->model_select ? " node " : "",
                 obj->model_select ? obj->model_select : "", r->parts, r->parts == 1 ? "" : "es",
                 r->vertices, r->triangles, scn_model_source_name(r->normals),
                 scn_model_source_name(r->uvs), scn_model_source_name(r->tangents));
+        if (r->seam_splits)
+            fprintf(out, " (%u vertices split at mirror seams)", r->seam_splits);
+        fputc('\n', out);
     }
 }

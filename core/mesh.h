@@ -95,6 +95,14 @@ void scn_mesh_angle_weighted_normals(const float *positions, uint32_t vertex_cou
                                      const uint32_t *indices, uint32_t index_count,
                                      float *normals);
 
+/* Before scn_mesh_compute_tangents on a model (mesh_seams.c): each vertex
+ * used by triangles of both uv windings (a mirror seam) gets a copy, which
+ * the negative-winding triangles use, so that each side's frame is averaged
+ * apart. Needs uvs and no tangents yet; appends the copies (*split of them)
+ * and refuses to pass max_vertices. */
+int scn_mesh_split_mirror_seams(struct scn_mesh *mesh, uint32_t max_vertices, uint32_t *split,
+                                struct scn_error *err);
+
 void scn_mesh_free(struct scn_mesh *mesh);
 
 #endif /* SCN_MESH_H */

@@ -226,10 +226,20 @@ const char *scn_model_source_name(enum scn_model_source s)
 }
 
 /* Tangents for the parts that gave none, by docs/spec.md §3 over the whole
- * mesh, then the supplied ones put back. */
-static int fill_tangents(const struct scn_model_data *d, enum scn_tangents mode,
-                         struct scn_mesh *m, struct scn_error *err)
+ * mesh, then the supplied ones put back. When no part gave any, mirror
+ * seams are split first (mesh_seams.c); with some supplied they are not
+ * (the supplied ones keep their vertex ranges). */
+static int fill_tangents(const struct scn_model_data *d, enum scn_tangents mode, bool none_given,
+                         struct scn_mesh *m, uint32_t *seam_splits, struct scn_error *err)
 {
+    *seam_splits = 0;
+    if (none_given) {
+        free(m->tangents);
+        m->tangents = NULL;
+        if (scn_mesh_split_mirror_seams(m, SCN_MODEL_MAX_VERTICES, seam_splits, err) < 0)
+            return -1;
+        return scn_mesh_compute_tangents(m, mode, err);
+    }
     size_t n = 4 * (size_t)m->vertex_count;
     float *supplied = malloc(n * sizeof *supplied + 1);
     if (!supplied)
@@ -294,11 +304,14 @@ static int build(const char *path, const struct scn_model_data *d, uint32_t attr
         base += d->parts[i].vertex_count;
         at += d->parts[i].index_count;
     }
-    if (want_tangents && tangents < d->part_count && fill_tangents(d, mode, m, err) < 0)
+    uint32_t splits = 0;
+    if (want_tangents && tangents < d->part_count &&
+        fill_tangents(d, mode, tangents == 0, m, &splits, err) < 0)
         return -1;
     *report = (struct scn_model_report){
         .parts = d->part_count,
-        .vertices = vc,
+        .vertices = m->vertex_count,
+        .seam_splits = splits,
         .triangles = ic / 3,
         .normals = source(want_normals, normals, d->part_count),
         .uvs = want_uvs ? SCN_MODEL_SUPPLIED : SCN_MODEL_NOT_NEEDED,

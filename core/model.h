@@ -39,6 +39,7 @@ enum scn_model_source {
 struct scn_model_report {
     int parts;                 /* meshes placed by the file's nodes */
     uint32_t vertices, triangles;
+    uint32_t seam_splits; /* vertices copied at mirror seams (mesh_seams.c) */
     enum scn_model_source normals, uvs, tangents;
 };
 

@@ -18,20 +18,20 @@
  *                              half), none, or w = +1 everywhere (wrong)
  *   nan-gltf                   a triangle with a NaN position
  *   index-gltf                 a triangle with an index past the vertices
- *   tilt-png NX NY             a 4x4 normal map of the one tangent-space
- *                              normal (NX, NY, sqrt(1 - NX^2 - NY^2))
+ *   tilt-ppm NX NY             a 4x4 normal map of the one tangent-space
+ *                              normal (NX, NY, sqrt(1 - NX^2 - NY^2)), as
+ *                              binary PPM (no image library needed)
  *
  * glTF's uv origin is the image's top-left (v down); ours is the bottom-left
  * (docs/spec.md §2), so v is written as 1 - v. Assimp flips it back.
  * Exit status: 0 done, 1 failed, 2 usage error. */
 #include <math.h>
+#include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "error.h"
-#include "image.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -320,24 +320,18 @@ static void quad(struct model *m, int q, double x0, bool mirrored)
     memcpy(&m->idx[6 * q], tri, sizeof tri);
 }
 
-static int write_tilt_png(double nx, double ny, const char *path)
+/* A normal map stores n as rgb = (n + 1) / 2 (docs/spec.md §3.1). */
+static int write_tilt_ppm(double nx, double ny, const char *path)
 {
-    struct scn_error err;
-    struct scn_image img;
-    double nz = sqrt(fmax(0, 1 - nx * nx - ny * ny));
-    if (scn_image_alloc(&img, 4, 4, false, &err) != 0)
+    double n[3] = {nx, ny, sqrt(fmax(0, 1 - nx * nx - ny * ny))};
+    FILE *f = fopen(path, "wb");
+    if (!f)
         return -1;
-    const double n[3] = {nx, ny, nz};
-    for (int i = 0; i < 16; i++) {
+    fprintf(f, "P6\n4 4\n255\n");
+    for (int i = 0; i < 16; i++)
         for (int c = 0; c < 3; c++)
-            img.pixels8[4 * i + c] = (uint8_t)lround(255 * (0.5 + 0.5 * n[c]));
-        img.pixels8[4 * i + 3] = 255;
-    }
-    int rc = scn_image_write(path, &img, &err);
-    if (rc != 0)
-        fprintf(stderr, "modelgen: %s\n", err.message);
-    scn_image_free(&img);
-    return rc;
+            fputc((int)lround(255 * (0.5 + 0.5 * n[c])), f);
+    return fclose(f) == 0 ? 0 : -1;
 }
 
 static int usage(void)
@@ -349,7 +343,7 @@ static int usage(void)
 int main(int argc, char **argv)
 {
     if (argc == 2 && strcmp(argv[1], "--list") == 0) {
-        puts("sphere-obj\nknot-gltf\ntangent-gltf\nmirror-gltf\nnan-gltf\nindex-gltf\ntilt-png");
+        puts("sphere-obj\nknot-gltf\ntangent-gltf\nmirror-gltf\nnan-gltf\nindex-gltf\ntilt-ppm");
         return 0;
     }
     if (argc < 3)
@@ -402,8 +396,12 @@ int main(int argc, char **argv)
         else
             m.idx[2] = 7;
         rc = write_gltf(&m, out);
-    } else if (strcmp(name, "tilt-png") == 0 && argc == 5) {
-        return write_tilt_png(atof(argv[3]), atof(argv[4]), out) == 0 ? 0 : 1;
+    } else if (strcmp(name, "tilt-ppm") == 0 && argc == 5) {
+        if (write_tilt_ppm(atof(argv[3]), atof(argv[4]), out) != 0) {
+            fprintf(stderr, "modelgen: cannot write %s\n", out);
+            return 1;
+        }
+        return 0;
     } else {
         return usage();
     }

@@ -1,0 +1,152 @@
+#!/bin/sh
+# mesh.sh -- the object type "mesh" (models through model_assimp.so) on
+# models this test writes itself with tools/modelgen.c:
+#
+# (1) sphere.obj, the lat/long sphere of docs/spec.md §2 at 48x24 with the
+#     seed's uvs and normals, renders like the built-in sphere at the same
+#     tessellation. Floor 45 dB. Measured (OSMesa/llvmpipe): 63.5 dB (one
+#     silhouette pixel rasterised from another side). The mistakes it must
+#     catch score far below: v flipped 22.0 dB, u shifted a quarter slice
+#     26.2 dB, the sphere 1% larger 28.7 dB. The same OBJ without normals
+#     (computed, angle-weighted) must pass the same floor: measured 62.2 dB.
+# (2) tangent.gltf, a quad whose TANGENT (+y) is not the one its uvs give
+#     (+x), under a normal map of one normal tilted along T: it must draw as
+#     the built-in quad whose u runs along +y (computed T = +y; measured
+#     identical), and differ from the same glTF without TANGENT (computed
+#     T = +x; measured 9.1 dB): asserted at most 2/255 apart, and below 20 dB.
+# (3) mirror.gltf, two quads whose right one has u running backwards (the
+#     layout of glTF's NormalTangentMirrorTest), under a normal map tilted
+#     up and sideways, lit from straight above: the two halves, each seen by
+#     a camera centred on it, must match (bumps lit from the same side).
+#     Floor 40 dB; measured 52.7 dB with the file's tangents and with
+#     computed ones (the seam vertices split, -v says so); the file with
+#     w = +1 on the mirrored half (the handedness ignored) scores 3.6 dB,
+#     and computed tangents without the seam split 27.8 dB.
+# (4) -v says what was supplied and computed; a scene without a mesh does
+#     not load the model module.
+. "$(dirname "$0")/prelude.sh"
+gen=$build/bin/modelgen
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/mesh.XXXXXX") || exit 1
+trap 'rm -rf "$tmp"' EXIT INT TERM
+[ -x "$gen" ] || { echo "mesh: no $gen (run make)"; exit 1; }
+
+die() { echo "mesh: $*"; exit 1; }
+render() { # scene out [options]
+    s=$1 o=$2
+    shift 2
+    "$bin" render "$tmp/$s" -o "$tmp/$o" "$@" 2>"$tmp/render.log" ||
+        die "render $s failed: $(cat "$tmp/render.log")"
+}
+# psnr A B: the PSNR in dB `scene compare` prints ("inf" for identical).
+psnr() {
+    "$bin" compare "$tmp/$1" "$tmp/$2" 2>&1 | sed -n 's/.*PSNR \([0-9.inf]*\) dB.*/\1/p'
+}
+# above A B FLOOR WHAT / below A B CEILING WHAT
+above() {
+    p=$(psnr "$1" "$2")
+    [ -n "$p" ] || die "cannot compare $1 and $2"
+    if [ "$p" = inf ] || awk -v p="$p" -v f="$3" 'BEGIN { exit !(p >= f) }'; then
+        ok "$4: $p dB >= $3"
+    else
+        bad "$4: $p dB, below the floor of $3 dB"
+    fi
+}
+below() {
+    p=$(psnr "$1" "$2")
+    [ -n "$p" ] || die "cannot compare $1 and $2"
+    if [ "$p" != inf ] && awk -v p="$p" -v f="$3" 'BEGIN { exit !(p < f) }'; then
+        ok "$4: $p dB < $3"
+    else
+        bad "$4: $p dB, expected below $3 dB"
+    fi
+}
+verbose_has() { # scene text
+    "$bin" render "$tmp/$1" -o "$tmp/v.png" -v 2>&1 | grep -qF "$2" &&
+        ok "-v of $1 says: $2" || bad "-v of $1 does not say: $2"
+}
+
+# --- (1) the OBJ sphere against the built-in one
+"$gen" sphere-obj "$tmp/sphere.obj" 48 24 && "$gen" sphere-obj "$tmp/flat.obj" 48 24 -flat ||
+    die "modelgen sphere-obj failed"
+cat >"$tmp/sphere.json" <<'JSON'
+{
+  "camera": { "position": [0, 0.8, 3.2], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 45 },
+  "image": { "width": 256, "height": 256 },
+  "lights": [ { "position": [-4, 5, 6] } ],
+  "textures": { "grid": { "generate": "uvgrid" } },
+  "materials": { "m": { "ambient": [1, 1, 1], "diffuse": [0.8, 0.8, 0.8],
+                        "specular": [0.5, 0.5, 0.5], "shininess": 24, "texture": "grid" } },
+  "quality": { "sphere_slices": 48, "sphere_stacks": 24 },
+  "objects": [ { "type": "sphere", "radius": 1, "material": "m" } ]
+}
+JSON
+model='{ "type": "mesh", "file": "sphere.obj", "material": "m" }'
+sed "s#{ \"type\": \"sphere\", \"radius\": 1, \"material\": \"m\" }#$model#" "$tmp/sphere.json" \
+    >"$tmp/obj.json"
+sed 's#sphere.obj#flat.obj#' "$tmp/obj.json" >"$tmp/flat.json"
+render sphere.json builtin.png
+render obj.json obj.png
+render flat.json flat.png
+above builtin.png obj.png 45 "OBJ sphere vs the built-in sphere"
+above builtin.png flat.png 45 "OBJ sphere without normals (angle-weighted) vs the built-in sphere"
+# The floor's own check: a sphere with v flipped must fall below it.
+awk '$1 == "vt" { printf "vt %s %.9g\n", $2, 1 - $3; next } { print }' "$tmp/sphere.obj" \
+    >"$tmp/vflip.obj"
+sed 's#sphere.obj#vflip.obj#' "$tmp/obj.json" >"$tmp/vflip.json"
+render vflip.json vflip.png
+below builtin.png vflip.png 45 "control: the OBJ sphere with v flipped"
+verbose_has obj.json "1225 vertices, 2304 triangles; normals supplied, uvs supplied, tangents not needed"
+verbose_has flat.json "normals computed, uvs supplied"
+verbose_has sphere.json "model module not loaded"
+
+# --- (2) supplied tangents are drawn, not computed ones
+"$gen" tangent-gltf "$tmp/tangent.gltf" && "$gen" tilt-ppm "$tmp/tilt_t.ppm" 0.6 0 &&
+    "$gen" tilt-ppm "$tmp/tilt_tb.ppm" 0.48 0.6 || die "modelgen failed"
+sed 's/,"TANGENT":3//' "$tmp/tangent.gltf" >"$tmp/computed.gltf"
+cat >"$tmp/tangent.json" <<'JSON'
+{
+  "camera": { "position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 40 },
+  "image": { "width": 64, "height": 64 },
+  "ambient": [0.1, 0.1, 0.1],
+  "lights": [ { "position": [0, 300, 200] } ],
+  "textures": { "tilt": { "file": "tilt_t.ppm", "filter": "nearest" } },
+  "materials": { "m": { "ambient": [1, 1, 1], "diffuse": [0.9, 0.9, 0.9],
+                        "effect": { "name": "bump", "normal_map": "tilt" } } },
+  "objects": [ { "type": "mesh", "file": "tangent.gltf", "material": "m" } ]
+}
+JSON
+sed 's#tangent.gltf#computed.gltf#' "$tmp/tangent.json" >"$tmp/computed.json"
+quad='{ "type": "quad", "corner": [1, -1, 0], "edge_u": [0, 2, 0], "edge_v": [-2, 0, 0], "material": "m" }'
+sed "s#{ \"type\": \"mesh\", \"file\": \"tangent.gltf\", \"material\": \"m\" }#$quad#" \
+    "$tmp/tangent.json" >"$tmp/quad_y.json"
+render tangent.json tangent.png
+render computed.json computed.png
+render quad_y.json quad_y.png
+if "$bin" compare "$tmp/quad_y.png" "$tmp/tangent.png" --warn 2/255 --fraction 0 >/dev/null; then
+    ok "glTF with TANGENT +y = the built-in quad with u along +y"
+else
+    bad "glTF with TANGENT +y differs from the built-in quad with u along +y: $(psnr quad_y.png tangent.png) dB"
+fi
+below tangent.png computed.png 20 "the same glTF without TANGENT (computed +x) differs"
+verbose_has tangent.json "normals supplied, uvs supplied, tangents supplied"
+verbose_has computed.json "tangents computed"
+
+# --- (3) mirrored uv halves
+for v in ok notangents badw; do
+    arg=$v
+    [ "$v" = ok ] && arg=""
+    # shellcheck disable=SC2086 # no argument for the correct file
+    "$gen" mirror-gltf "$tmp/mirror_$v.gltf" $arg || die "modelgen mirror-gltf failed"
+    sed -e "s#tangent.gltf#mirror_$v.gltf#" -e 's#tilt_t.ppm#tilt_tb.ppm#' \
+        -e 's#"position": \[0, 0, 3\], "look_at": \[0, 0, 0\]#"position": [-1, 0, 3], "look_at": [-1, 0, 0]#' \
+        -e 's#"fov": 40#"fov": 30#' "$tmp/tangent.json" >"$tmp/mirror_$v.json"
+    render "mirror_$v.json" "left_$v.png"
+    render "mirror_$v.json" "right_$v.png" --set 'camera.position=[1,0,3]' --set 'camera.look_at=[1,0,0]'
+done
+above left_ok.png right_ok.png 40 "mirrored halves, the file's tangents: lit alike"
+above left_notangents.png right_notangents.png 40 "mirrored halves, computed tangents: lit alike"
+below left_badw.png right_badw.png 40 "control: mirrored half with w = +1 (handedness ignored)"
+verbose_has mirror_notangents.json "tangents computed (2 vertices split at mirror seams)"
+
+[ "$failures" -eq 0 ] || exit 1
+echo "mesh: models are drawn with their own attributes, computed ones where missing"
