@@ -74,6 +74,33 @@ static int failf(char *message, size_t size, const char *fmt, ...)
     return -1;
 }
 
+/* Before post-processing: JoinIdenticalVertices sorts positions, and a NaN
+ * among them merges vertices that are not the same (measured: a triangle
+ * with one NaN corner came out with two vertices), so the check model.c
+ * makes afterwards would see valid-looking data. The raw import is
+ * checked here for that one fault, and for having any polygon at all:
+ * when SortByPType removes every mesh, Assimp 5.2's aiApplyPostProcessing
+ * crashes releasing the scene (measured on an OBJ of lines only). */
+static int check_raw(const struct aiScene *scene, char *message, size_t size)
+{
+    bool polygons = false;
+    for (unsigned m = 0; m < scene->mNumMeshes; m++)
+        polygons = polygons || (scene->mMeshes[m]->mPrimitiveTypes &
+                                (aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON));
+    if (!polygons)
+        return failf(message, size, "no triangles in the file");
+    for (unsigned m = 0; m < scene->mNumMeshes; m++) {
+        const struct aiMesh *mesh = scene->mMeshes[m];
+        for (unsigned v = 0; v < mesh->mNumVertices; v++) {
+            const struct aiVector3D p = mesh->mVertices[v];
+            if (p.x != p.x || p.y != p.y || p.z != p.z || p.x - p.x != 0 || p.y - p.y != 0 ||
+                p.z - p.z != 0)
+                return failf(message, size, "mesh %u: vertex %u's position is not finite", m, v);
+        }
+    }
+    return 0;
+}
+
 static const struct aiScene *import(const char *path, char *message, size_t size)
 {
     route_log();
@@ -85,11 +112,20 @@ static const struct aiScene *import(const char *path, char *message, size_t size
     }
     aiSetImportPropertyInteger(props, AI_CONFIG_PP_SBP_REMOVE,
                                aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-    unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType |
-                     aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure;
-    const struct aiScene *scene = aiImportFileExWithProperties(path, flags, NULL, props);
+    /* Read and validated first, post-processed after check_raw;
+     * the importer keeps the properties for aiApplyPostProcessing. */
+    const struct aiScene *scene =
+        aiImportFileExWithProperties(path, aiProcess_ValidateDataStructure, NULL, props);
     aiReleasePropertyStore(props);
+    if (scene && check_raw(scene, message, size) != 0) {
+        aiReleaseImport(scene);
+        return NULL;
+    }
+    if (scene)
+        scene = aiApplyPostProcessing(scene, aiProcess_Triangulate | aiProcess_SortByPType |
+                                                 aiProcess_JoinIdenticalVertices);
     if (!scene) {
+        /* Assimp's error string, else the last error its log gave. */
         const char *why = aiGetErrorString();
         failf(message, size, "%s", why && *why ? why : last_log[0] ? last_log : "unknown error");
         return NULL;

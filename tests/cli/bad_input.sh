@@ -48,6 +48,14 @@ printf '{\n  "camera":\000 {}\n}\n' > "$W/nul.json"
 tr -d '\r' < "$W/base.json" | sed -e 's/"radius": 1/"radius": "x"/' -e 's/$/\r/' > "$W/crlf.json"
 mkfifo "$W/fifo.json" "$W/fifo.png"
 cp "$W/real.png" "$W/tex_7.png"
+# Models (tools/modelgen.c): the torus knot, cut short; a glTF with a NaN
+# position; a .glb whose header promises more than the file has.
+gen=$build/bin/modelgen
+"$gen" knot-gltf "$W/knot.gltf" && "$gen" nan-gltf "$W/mesh_nan.gltf" ||
+    { echo "bad_input: modelgen failed"; exit 1; }
+head -c 3000 "$W/knot.gltf" > "$W/mesh_truncated.gltf"
+printf 'glTF\002\000\000\000\377\377\377\177JSON' > "$W/mesh_corrupt.glb"
+mkfifo "$W/mesh_fifo.obj"
 cp "$W/base.json" "$W/scene.png"
 mkdir "$W/fifofx"
 cp -R "$build/lib/scene/effects/phong" "$W/fifofx/phong"
