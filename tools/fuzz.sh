@@ -15,8 +15,8 @@ case $seconds in '' | *[!0-9]*) echo "usage: tools/fuzz.sh [SECONDS]" >&2; exit 
 cc=${FUZZ_CC:-clang}
 jobs=${FUZZ_JOBS:-1}
 B=build/fuzz
-targets="fuzz_scene fuzz_set fuzz_descriptor fuzz_image"
-share=$((seconds / 4))
+targets="fuzz_scene fuzz_set fuzz_descriptor fuzz_image fuzz_model"
+share=$((seconds / 5))
 [ "$share" -ge 1 ] || share=1
 
 if ! command -v "$cc" >/dev/null 2>&1; then
@@ -42,14 +42,22 @@ echo "  CXX     $B/modules/image_oiio.so"
 $cxx -std=c++17 -g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined \
     -fPIC -shared -Icore $(pkg-config --cflags OpenImageIO) -o "$B/modules/image_oiio.so" \
     core/image_oiio.cc $(pkg-config --libs OpenImageIO)
+# fuzz_model reads through the model module the same way.
+echo "  CC      $B/modules/model_assimp.so"
+# shellcheck disable=SC2046
+$cc -std=c11 -g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined \
+    -fPIC -shared -Icore $(pkg-config --cflags assimp) -o "$B/modules/model_assimp.so" \
+    core/model_assimp.c $(pkg-config --libs assimp)
 for t in $targets; do
     case $t in
     fuzz_descriptor) src="$scene_src core/plugin.c" ;;
     fuzz_image) src="core/image.c core/error.c core/file_read.c core/file_write.c" ;;
+    fuzz_model) src="core/model.c core/module_open.c core/mesh.c core/mesh_normals.c
+                     core/mesh_seams.c core/error.c core/file_read.c" ;;
     *) src=$scene_src ;;
     esac
     echo "  CC      $B/$t"
-    if [ "$t" = fuzz_image ]; then
+    if [ "$t" = fuzz_image ] || [ "$t" = fuzz_model ]; then
         objs=""
         for f in "tests/fuzz/$t.c" $src; do
             o="$B/obj-$(basename "$f" .c).o"
@@ -115,6 +123,25 @@ if [ -x "$bin" ]; then
     rm -f "$B/seed.png"
 else
     echo "fuzz: $bin not built; fuzz_image starts from an empty corpus" >&2
+fi
+# Models: the tests' own (tools/modelgen.c), small enough for -max_len,
+# the first byte the extension's index with every attribute asked for.
+gen=build/bin/modelgen
+if [ -x "$gen" ]; then
+    seed_model() { # extension-index file
+        { printf "\\$(printf '%03o' $(($1 | 28)))"; cat "$2"; } > "$B/seed.tmp"
+        seed fuzz_model "$B/seed.tmp"
+    }
+    "$gen" sphere-obj "$B/seed_model.obj" 8 4 && seed_model 0 "$B/seed_model.obj"
+    "$gen" sphere-obj "$B/seed_model.obj" 6 3 -flat && seed_model 0 "$B/seed_model.obj"
+    for m in tangent mirror nan index; do
+        "$gen" "$m-gltf" "$B/seed_model.gltf" && seed_model 2 "$B/seed_model.gltf"
+    done
+    for f in tests/bad_input/mesh_*.obj; do seed_model 0 "$f"; done
+    seed_model 1 tests/bad_input/mesh_index.ply
+    rm -f "$B/seed_model.obj" "$B/seed_model.gltf"
+else
+    echo "fuzz: $gen not built; fuzz_model starts from an empty corpus" >&2
 fi
 rm -f "$B/seed.tmp"
 
