@@ -243,3 +243,20 @@ void scn_assets_describe_models(const struct scn_assets *assets, const struct sc
         fputc('\n', out);
     }
 }
+
+int scn_assets_resolve_model_textures(struct scene *scene, const struct scn_plan *plan,
+                                      struct scn_error *err)
+{
+    char where[4200]; /* for scn_scene_where */
+    for (int t = 0; t < scene->texture_count; t++) {
+        struct scn_texture *tex = &scene->textures[t];
+        if (!plan->texture_used[t] || !tex->model_path || tex->path)
+            continue;
+        if (scn_model_texture(tex->model_path, tex->model_node, tex->model_role, &tex->path,
+                              err) < 0)
+            return scn_fail_prefix(err, "%s: textures.%s",
+                                   scn_scene_where(scene, tex->pos, where, sizeof where),
+                                   tex->name);
+    }
+    return 0;
+}

@@ -36,6 +36,12 @@ int scn_assets_load(const struct scene *scene, const struct scn_plan *plan,
  * names and sizes were checked with the scene). */
 int scn_assets_check_files(const struct scene *scene, const struct scn_plan *plan,
                            struct scn_error *err);
+/* The file of each texture the plan uses that names a model's texture by
+ * role, asked of the model (model.h), into its path: before the estimate,
+ * which probes texture files. -1 with "file:line:col: textures.NAME:
+ * MODEL: ..." in err. */
+int scn_assets_resolve_model_textures(struct scene *scene, const struct scn_plan *plan,
+                                      struct scn_error *err);
 /* -v's lines on each model: what the file gave and what was computed. */
 void scn_assets_describe_models(const struct scn_assets *assets, const struct scene *scene,
                                 FILE *out);

@@ -15,8 +15,6 @@
 #include "model_module.h"
 #include "module_open.h"
 
-const char *const scn_model_roles[] = {"base_color", "normal", "emissive", "occlusion", NULL};
-
 /* --- the module --------------------------------------------------------- */
 
 /* Loaded once and kept: Assimp's logger is process-wide state. */

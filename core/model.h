@@ -56,14 +56,11 @@ int scn_model_load(const char *path, const char *select, uint32_t attributes,
                    struct scn_error *err);
 
 /* The file of the texture that the material of the (selected) model gives
- * for role ("base_color", "normal", "emissive", "occlusion"), resolved
+ * for role (one of scene.h's scn_model_roles), resolved
  * against the model's folder, malloc'd into *out. -1 with err set when the
  * role is unknown, the model has no such texture, or cannot be read. */
 int scn_model_texture(const char *path, const char *select, const char *role, char **out,
                       struct scn_error *err);
-
-/* The roles scn_model_texture knows, NULL-terminated (for the scene check). */
-extern const char *const scn_model_roles[];
 
 /* "supplied", "computed", ... for -v. */
 const char *scn_model_source_name(enum scn_model_source s);

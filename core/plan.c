@@ -181,9 +181,13 @@ void scn_plan_describe(const struct scn_plan *plan, const struct scene *scene, F
     fprintf(out, "textures loaded: %d of %d declared\n", textures, scene->texture_count);
     for (int t = 0; t < scene->texture_count; t++) {
         const struct scn_texture *tex = &scene->textures[t];
-        fprintf(out, "  texture %s: %s (%s)\n", tex->name,
-                tex->path ? tex->path : tex->generator,
-                plan->texture_used[t] ? "used" : "not used, not loaded");
+        if (tex->model_path)
+            fprintf(out, "  texture %s: %s of the model %s (%s)\n", tex->name, tex->model_role,
+                    tex->model_path, plan->texture_used[t] ? "used" : "not used, not loaded");
+        else
+            fprintf(out, "  texture %s: %s (%s)\n", tex->name,
+                    tex->path ? tex->path : tex->generator,
+                    plan->texture_used[t] ? "used" : "not used, not loaded");
     }
     int envs = 0;
     for (int e = 0; e < scene->environment_count; e++)

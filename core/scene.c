@@ -46,6 +46,9 @@ void scn_scene_free(struct scene *s)
         free(s->textures[i].name);
         free(s->textures[i].path);
         free(s->textures[i].generator);
+        free(s->textures[i].model_path);
+        free(s->textures[i].model_node);
+        free(s->textures[i].model_role);
     }
     free(s->textures);
     for (int i = 0; i < s->environment_count; i++) {

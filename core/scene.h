@@ -70,16 +70,26 @@ enum scn_filter {
     SCN_FILTER_ANISOTROPIC,   /* trilinear + quality.anisotropy */
 };
 
-/* A texture: an image file (path resolved against the scene's folder) or a
- * texture generated in memory by the core's generator (see texgen.h). */
+/* A texture: an image file (path resolved against the scene's folder), a
+ * texture generated in memory by the core's generator (see texgen.h), or
+ * the texture a model file's material gives for a role (its path found by
+ * scn_assets_resolve_model_textures once the plan uses it). */
 struct scn_texture {
     char *name;
-    char *path;      /* NULL when generated */
+    char *path;      /* NULL when generated, or a model's not yet resolved */
+    char *model_path; /* "model": the model file (joined), or NULL */
+    char *model_node; /* "node": a node or mesh of it, or NULL */
+    char *model_role; /* "role": model.h's scn_model_roles */
     char *generator; /* "bricks", "bricks_normal", ... or NULL */
     int gen_width, gen_height; /* generated size; 0 = the generator's default */
     enum scn_filter filter;
     struct scn_pos pos;
 };
+
+/* The roles of a model's textures a scene may name, in the order of
+ * model_module.h's enum scn_model_role, NULL-terminated: "base_color",
+ * "normal", "emissive", "occlusion". */
+extern const char *const scn_model_roles[];
 
 /* An environment: a sphere map and/or a cube map of the same world. Only the
  * kind an effect samples is loaded. */

@@ -191,18 +191,60 @@ static int index_names(const struct scn_check *c, const struct scn_doc_node *sec
     return 0;
 }
 
+const char *const scn_model_roles[] = {"base_color", "normal", "emissive", "occlusion", NULL};
+
+/* A model's own texture: "model" (the file), "role" (required: which of
+ * its material's textures), "node" (optional: whose material). The file is
+ * read only once the plan uses the texture (assets.c). */
+static int check_model_texture(const struct scn_check *c, const struct scn_doc_node *n,
+                               const struct scn_doc_node *model, const char *path,
+                               struct scn_texture *t)
+{
+    char sub[SCN_CHECK_PATH_SIZE];
+    const char *s;
+    const struct scn_doc_node *v;
+    if ((v = scn_doc_get(n, "width")) || (v = scn_doc_get(n, "height"))) {
+        scn_chk_path_key(sub, path, v->key);
+        return scn_chk_fail(c, v, true, sub, "only used with 'generate'");
+    }
+    scn_chk_path_key(sub, path, "model");
+    if (scn_chk_string(c, model, sub, SCN_CHECK_MAX_PATH, &s) != 0)
+        return -1;
+    if (!*s)
+        return scn_chk_fail(c, model, false, sub, "must not be empty");
+    if (!(t->model_path = scn_chk_join_path(c, model, sub, s)))
+        return -1;
+    int role;
+    scn_chk_path_key(sub, path, "role");
+    if (!(v = scn_chk_required(c, n, path, "role")) ||
+        scn_chk_enum(c, v, sub, scn_model_roles, &role) != 0 ||
+        !(t->model_role = scn_chk_keep(c, v, sub, scn_model_roles[role])))
+        return -1;
+    scn_chk_path_key(sub, path, "node");
+    if ((v = scn_doc_get(n, "node"))) {
+        if (scn_chk_string(c, v, sub, SCN_CHECK_MAX_NAME, &s) != 0)
+            return -1;
+        if (!*s)
+            return scn_chk_fail(c, v, false, sub, "must not be empty");
+        if (!(t->model_node = scn_chk_keep(c, v, sub, s)))
+            return -1;
+    }
+    return 0;
+}
+
 static int check_texture(const struct scn_check *c, const struct scn_doc_node *n,
                          const char *path, struct scn_texture *t)
 {
-    static const char *const keys[] = {"file", "generate", "width", "height", "filter", NULL};
+    static const char *const keys[] = {"file", "generate", "width", "height", "filter",
+                                       "model", "node", "role", NULL};
     char sub[SCN_CHECK_PATH_SIZE];
     const char *s;
     t->pos = scn_chk_pos(n);
     if (n->type != SCN_DOC_MAP) {
         if (scn_doc_kind(n) != SCN_KIND_STRING)
             return scn_chk_fail(c, n, false, path,
-                                "expected a file name or {\"file\": ...} or "
-                                "{\"generate\": ...}, got %s",
+                                "expected a file name or {\"file\": ...}, "
+                                "{\"generate\": ...} or {\"model\": ...}, got %s",
                                 scn_doc_kind_name(scn_doc_kind(n)));
         if (scn_chk_string(c, n, path, SCN_CHECK_MAX_PATH, &s) != 0)
             return -1;
@@ -213,12 +255,22 @@ static int check_texture(const struct scn_check *c, const struct scn_doc_node *n
         return -1;
     const struct scn_doc_node *file = scn_doc_get(n, "file");
     const struct scn_doc_node *gen = scn_doc_get(n, "generate");
+    const struct scn_doc_node *model = scn_doc_get(n, "model");
     const struct scn_doc_node *v;
-    if (file && gen)
-        return scn_chk_fail(c, gen, true, path, "give either 'file' or 'generate', not both");
-    if (!file && !gen)
-        return scn_chk_fail(c, n, false, path, "missing required key 'file' (or 'generate')");
-    if (file) {
+    if ((file != NULL) + (gen != NULL) + (model != NULL) > 1)
+        return scn_chk_fail(c, model && (file || gen) ? model : gen, true, path,
+                            "give one of 'file', 'generate' or 'model'");
+    if (!file && !gen && !model)
+        return scn_chk_fail(c, n, false, path,
+                            "missing required key 'file' (or 'generate', or 'model')");
+    if (!model && ((v = scn_doc_get(n, "role")) || (v = scn_doc_get(n, "node")))) {
+        scn_chk_path_key(sub, path, v->key);
+        return scn_chk_fail(c, v, true, sub, "only used with 'model'");
+    }
+    if (model) {
+        if (check_model_texture(c, n, model, path, t) != 0)
+            return -1;
+    } else if (file) {
         scn_chk_path_key(sub, path, "file");
         if (scn_chk_string(c, file, sub, SCN_CHECK_MAX_PATH, &s) != 0)
             return -1;

@@ -125,7 +125,8 @@ int scn_session_prepare(struct scn_session *s, const struct scn_session_options 
         scn_session_close(s);
         return -1;
     }
-    if (scn_plan_build(s->scene, &s->path, &s->plan, err) < 0) {
+    if (scn_plan_build(s->scene, &s->path, &s->plan, err) < 0 ||
+        scn_assets_resolve_model_textures(s->scene, &s->plan, err) < 0) {
         scn_session_close(s);
         return -1;
     }
@@ -231,6 +232,10 @@ int scn_session_rebuild(struct scn_session *s, struct scn_error *err)
     struct scn_plan plan;
     if (scn_plan_build(s->scene, &s->path, &plan, err) < 0)
         return -1;
+    if (scn_assets_resolve_model_textures(s->scene, &plan, err) < 0) {
+        scn_plan_free(&plan);
+        return -1;
+    }
     /* A window's quality keys can ask for more than the scene first did. */
     struct scn_estimate estimate;
     if (scn_estimate_scene(s->scene, &plan, s->width, s->height, s->float_target,

@@ -6,7 +6,9 @@
  *                              and normals, as OBJ ("-flat": no normals)
  *   knot-gltf                  a (2,3) torus knot tube with normals and uvs,
  *                              no tangents, as glTF 2.0 (one .gltf, buffer
- *                              embedded as a data: URI)
+ *                              embedded as a data: URI), its material's base
+ *                              colour and normal textures two of
+ *                              scenes/textures/ (../textures/...)
  *   tangent-gltf               the quad [-1,1]^2 at z = 0 facing +z, u along
  *                              +x, v along +y, with TANGENT (0,1,0,+1): not
  *                              the tangent its uvs give (+x)
@@ -112,8 +114,11 @@ static void base64(FILE *f, const unsigned char *b, size_t n)
 }
 
 /* One glTF 2.0 file: a mesh of one triangle primitive, one node, the buffer
- * (positions, normals, uvs, tangents, indices, in that order) embedded. */
-static int write_gltf(const struct model *m, const char *path)
+ * (positions, normals, uvs, tangents, indices, in that order) embedded.
+ * color_uri and normal_uri: image files of its material's base colour and
+ * normal textures (relative to the file), or NULL for no material. */
+static int write_gltf(const struct model *m, const char *path, const char *color_uri,
+                      const char *normal_uri)
 {
     size_t sizes[5] = {(size_t)m->vc * 12, m->n ? (size_t)m->vc * 12 : 0, (size_t)m->vc * 8,
                        m->t ? (size_t)m->vc * 16 : 0, (size_t)m->ic * 4};
@@ -166,7 +171,14 @@ static int write_gltf(const struct model *m, const char *path)
         first = false;
     }
     acc[4] = view;
-    fprintf(f, "},\"indices\":%d,\"mode\":4}]}],\n\"accessors\":[", acc[4]);
+    fprintf(f, "},\"indices\":%d,\"mode\":4%s}]}],\n", acc[4],
+            color_uri ? ",\"material\":0" : "");
+    if (color_uri)
+        fprintf(f, "\"materials\":[{\"name\":\"model\",\"pbrMetallicRoughness\":"
+                   "{\"baseColorTexture\":{\"index\":0}},\"normalTexture\":{\"index\":1}}],\n"
+                   "\"textures\":[{\"source\":0},{\"source\":1}],\n"
+                   "\"images\":[{\"uri\":\"%s\"},{\"uri\":\"%s\"}],\n", color_uri, normal_uri);
+    fprintf(f, "\"accessors\":[");
     for (int k = 0; k < 4; k++) {
         if (acc[k] < 0)
             continue;
@@ -360,7 +372,9 @@ int main(int argc, char **argv)
         rc = write_obj(&m, out);
     } else if (strcmp(name, "knot-gltf") == 0 && argc == 3) {
         knot(&m);
-        rc = write_gltf(&m, out);
+        /* Its material names two of the generated textures (scenes/textures/),
+         * which a scene may use by role (docs/scene-format.md). */
+        rc = write_gltf(&m, out, "../textures/bricks.png", "../textures/bumps_normal.png");
     } else if (strcmp(name, "tangent-gltf") == 0 && argc == 3) {
         model_alloc(&m, 4, 6, true, true);
         quad(&m, 0, -1, false);
@@ -368,7 +382,7 @@ int main(int argc, char **argv)
             m.t[4 * v + 1] = 1; /* T = +y: its uvs would give +x */
             m.t[4 * v + 3] = 1;
         }
-        rc = write_gltf(&m, out);
+        rc = write_gltf(&m, out, NULL, NULL);
     } else if (strcmp(name, "mirror-gltf") == 0 && (argc == 3 || argc == 4)) {
         const char *variant = argc == 4 ? argv[3] : "";
         bool tangents = strcmp(variant, "notangents") != 0;
@@ -382,7 +396,7 @@ int main(int argc, char **argv)
             m.t[4 * v] = mirrored ? -1.0f : 1.0f;
             m.t[4 * v + 3] = mirrored && strcmp(variant, "badw") != 0 ? -1.0f : 1.0f;
         }
-        rc = write_gltf(&m, out);
+        rc = write_gltf(&m, out, NULL, NULL);
     } else if ((strcmp(name, "nan-gltf") == 0 || strcmp(name, "index-gltf") == 0) && argc == 3) {
         model_alloc(&m, 3, 3, true, false);
         float p[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
@@ -395,7 +409,7 @@ int main(int argc, char **argv)
             m.p[4] = NAN;
         else
             m.idx[2] = 7;
-        rc = write_gltf(&m, out);
+        rc = write_gltf(&m, out, NULL, NULL);
     } else if (strcmp(name, "tilt-ppm") == 0 && argc == 5) {
         if (write_tilt_ppm(atof(argv[3]), atof(argv[4]), out) != 0) {
             fprintf(stderr, "modelgen: cannot write %s\n", out);
