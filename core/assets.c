@@ -42,18 +42,68 @@ static uint32_t mesh_attributes(uint32_t fx)
            (fx & FX_ATTR_TANGENT ? SCN_MESH_TANGENTS : 0);
 }
 
+static bool same_model(const struct scn_object *a, const struct scn_object *b)
+{
+    if (a->type != SCN_OBJECT_MESH || b->type != SCN_OBJECT_MESH ||
+        strcmp(a->model_path, b->model_path) != 0)
+        return false;
+    if (!a->model_select || !b->model_select)
+        return !a->model_select && !b->model_select;
+    return strcmp(a->model_select, b->model_select) == 0;
+}
+
+/* What object o's file is read with: the attributes of every mesh object
+ * of that file (and node), so that it is read once for all of them. */
+static uint32_t shared_attributes(const struct scene *scene, const struct scn_plan *plan, int o)
+{
+    uint32_t attrs = 0;
+    for (int j = 0; j < scene->object_count; j++)
+        if (same_model(&scene->objects[o], &scene->objects[j]))
+            attrs |= mesh_attributes(plan->object_attributes[j]);
+    return attrs;
+}
+
 static int load_model(const struct scene *scene, const struct scn_plan *plan, int index,
-                      struct scn_mesh *mesh, struct scn_model_report *report,
+                      uint32_t attributes, struct scn_mesh *mesh, struct scn_model_report *report,
                       struct scn_error *err)
 {
     char where[4200]; /* for scn_scene_where */
     const struct scn_object *o = &scene->objects[index];
-    if (scn_model_load(o->model_path, o->model_select,
-                       mesh_attributes(plan->object_attributes[index]), scene->quality.tangents,
+    if (scn_model_load(o->model_path, o->model_select, attributes, scene->quality.tangents,
                        mesh, report, err) < 0)
         return scn_fail_prefix(err, "%s: objects[%d].file",
                                scn_scene_where(scene, o->pos, where, sizeof where), index);
     return 0;
+}
+
+/* The model of object o, the first mesh object of its file and node: read
+ * once with the attributes all of them need, then each such object gets a
+ * copy with only its own effect's attributes (and a report saying so). */
+static int model_assets(const struct scene *scene, const struct scn_plan *plan,
+                        struct scn_assets *a, int o, struct scn_error *err)
+{
+    struct scn_mesh all;
+    struct scn_model_report report;
+    if (load_model(scene, plan, o, shared_attributes(scene, plan, o), &all, &report, err) < 0)
+        return -1;
+    int rc = 0;
+    for (int j = o; j < scene->object_count && rc == 0; j++) {
+        if (!same_model(&scene->objects[o], &scene->objects[j]))
+            continue;
+        uint32_t own = mesh_attributes(plan->object_attributes[j]);
+        rc = scn_mesh_copy(&all, own, &a->models[j], err);
+        struct scn_model_report *r = &a->model_reports[j];
+        *r = report;
+        bool t = own & SCN_MESH_TANGENTS;
+        if (!t)
+            r->tangents = SCN_MODEL_NOT_NEEDED;
+        if (!t && !(own & SCN_MESH_NORMALS))
+            r->normals = SCN_MODEL_NOT_NEEDED;
+        if (!t && !(own & SCN_MESH_UVS))
+            r->uvs = SCN_MODEL_NOT_NEEDED;
+    }
+    scn_mesh_free(&all);
+    return rc;
 }
 
 static const char *const cube_generators[6] = {"sky_px", "sky_nx", "sky_py",
@@ -144,8 +194,8 @@ int scn_assets_load(const struct scene *scene, const struct scn_plan *plan,
     }
     int rc = 0;
     for (int o = 0; o < scene->object_count && rc == 0; o++)
-        if (scene->objects[o].type == SCN_OBJECT_MESH)
-            rc = load_model(scene, plan, o, &a.models[o], &a.model_reports[o], err);
+        if (scene->objects[o].type == SCN_OBJECT_MESH && !a.models[o].positions)
+            rc = model_assets(scene, plan, &a, o, err);
     for (int t = 0; t < scene->texture_count && rc == 0; t++)
         if (plan->texture_used[t])
             rc = load_texture(scene, &scene->textures[t], &a.textures[t], err);
@@ -172,7 +222,8 @@ int scn_assets_check_files(const struct scene *scene, const struct scn_plan *pla
             continue;
         struct scn_mesh mesh = { 0 };
         struct scn_model_report report;
-        int rc = load_model(scene, plan, o, &mesh, &report, err);
+        int rc = load_model(scene, plan, o, mesh_attributes(plan->object_attributes[o]), &mesh,
+                            &report, err);
         scn_mesh_free(&mesh);
         if (rc < 0)
             return -1;

@@ -103,6 +103,12 @@ void scn_mesh_angle_weighted_normals(const float *positions, uint32_t vertex_cou
 int scn_mesh_split_mirror_seams(struct scn_mesh *mesh, uint32_t max_vertices, uint32_t *split,
                                 struct scn_error *err);
 
+/* A deep copy of src with only the attributes asked for (SCN_MESH_* bits;
+ * tangents bring normals and uvs; one src lacks stays NULL), mesh_copy.c.
+ * The water cache is not copied. */
+int scn_mesh_copy(const struct scn_mesh *src, uint32_t attributes, struct scn_mesh *out,
+                  struct scn_error *err);
+
 void scn_mesh_free(struct scn_mesh *mesh);
 
 #endif /* SCN_MESH_H */

@@ -18,40 +18,6 @@ static void upload_attribute(GLuint buffer, GLuint location, int components,
     glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE, 0, NULL);
 }
 
-/* A copy of n floats (NULL stays NULL); false when out of memory. */
-static bool copy_floats(float **dst, const float *src, size_t n)
-{
-    *dst = NULL;
-    if (!src)
-        return true;
-    if (!(*dst = malloc(n * sizeof **dst)))
-        return false;
-    memcpy(*dst, src, n * sizeof **dst);
-    return true;
-}
-
-/* The model assets.c read, copied: the assets may be freed once the GPU
- * has everything, while gm->cpu lives as long as the renderer. Its
- * attributes and tangents are final (model.c computed what was missing). */
-static int copy_model(const struct scn_mesh *src, struct scn_mesh *m, struct scn_error *err)
-{
-    size_t n = src->vertex_count;
-    memset(m, 0, sizeof *m);
-    m->vertex_count = src->vertex_count;
-    m->index_count = src->index_count;
-    bool ok = copy_floats(&m->positions, src->positions, 3 * n) &&
-              copy_floats(&m->normals, src->normals, 3 * n) &&
-              copy_floats(&m->uvs, src->uvs, 2 * n) &&
-              copy_floats(&m->tangents, src->tangents, 4 * n);
-    if (ok && (m->indices = malloc((size_t)src->index_count * sizeof *m->indices)))
-        memcpy(m->indices, src->indices, (size_t)src->index_count * sizeof *m->indices);
-    if (!ok || !m->indices) {
-        scn_mesh_free(m);
-        return scn_fail(err, "out of memory copying a model of %u vertices", src->vertex_count);
-    }
-    return 0;
-}
-
 static void upload_mesh(struct gpu_mesh *gm, bool dynamic)
 {
     const struct scn_mesh *m = &gm->cpu;
@@ -188,7 +154,9 @@ int scn_render_build_mesh(struct scn_renderer *r, int index, struct scn_error *e
         break;
     }
     case SCN_OBJECT_MESH:
-        rc = copy_model(&r->assets->models[index], &gm->cpu, err);
+        /* A copy: the assets may be freed once the GPU has everything,
+         * while gm->cpu lives as long as the renderer. */
+        rc = scn_mesh_copy(&r->assets->models[index], attrs, &gm->cpu, err);
         attrs &= ~SCN_MESH_TANGENTS; /* supplied or computed by model.c already */
         scn_mat4_translate_rotate_scale(o->position, o->rotation, o->scale, gm->model);
         break;

@@ -191,8 +191,6 @@ static int index_names(const struct scn_check *c, const struct scn_doc_node *sec
     return 0;
 }
 
-const char *const scn_model_roles[] = {"base_color", "normal", "emissive", "occlusion", NULL};
-
 /* A model's own texture: "model" (the file), "role" (required: which of
  * its material's textures), "node" (optional: whose material). The file is
  * read only once the plan uses the texture (assets.c). */

@@ -29,7 +29,8 @@ cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 -fno-omit-fr
         -Wall -Wextra -Wno-unused-parameter -Icore $(pkg-config --cflags libfyaml)"
 libs="$(pkg-config --libs libfyaml) -ldl -lm"
 scene_src="core/scene.c core/scene_check.c core/scene_doc.c core/scene_materials.c
-           core/scene_objects.c core/quality.c core/error.c core/envmap.c core/optics.c core/file_read.c"
+           core/scene_objects.c core/quality.c core/error.c core/envmap.c core/optics.c core/file_read.c
+           core/model_roles.c"
 # fuzz_image reads through the image module, dlopen()ed as in `scene`:
 # one built here with the same sanitizers, found through SCENE_MODULE_DIR.
 # UBSan's C++ checks in the module need its C++ runtime, so fuzz_image is
@@ -52,8 +53,9 @@ for t in $targets; do
     case $t in
     fuzz_descriptor) src="$scene_src core/plugin.c" ;;
     fuzz_image) src="core/image.c core/error.c core/file_read.c core/file_write.c" ;;
-    fuzz_model) src="core/model.c core/module_open.c core/mesh.c core/mesh_normals.c
-                     core/mesh_seams.c core/optics.c core/error.c core/file_read.c" ;;
+    fuzz_model) src="core/model.c core/module_open.c core/mesh.c core/mesh_normals.c core/mesh_copy.c
+                     core/mesh_seams.c core/optics.c core/model_roles.c core/error.c
+                     core/file_read.c" ;;
     *) src=$scene_src ;;
     esac
     echo "  CC      $B/$t"
@@ -155,7 +157,11 @@ for t in $targets; do
     log="$B/$t.log"
     echo "  FUZZ    $t for ${share}s (corpus $B/corpus/$t, log $log)"
     set +e
+    # Assimp's own leaks on malformed files are its, not ours (tests/lsan.supp).
+    supp=""
+    [ "$t" = fuzz_model ] && supp="suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0"
     # shellcheck disable=SC2086
+    LSAN_OPTIONS="${LSAN_OPTIONS:-$supp}" \
     SCENE_MODULE_DIR="$B/modules" "$B/$t" "$B/corpus/$t" $dict -max_total_time="$share" -max_len=16384 -timeout=10 \
         -rss_limit_mb=2048 -print_final_stats=1 $parallel \
         -artifact_prefix="$B/artifacts/$t/" >"$log" 2>&1

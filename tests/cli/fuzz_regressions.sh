@@ -24,7 +24,8 @@ cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 -Wall -Wextr
         -Wno-unused-parameter -Icore $(pkg-config --cflags libfyaml)"
 libs="$(pkg-config --libs libfyaml) -ldl -lm"
 scene_src="core/scene.c core/scene_check.c core/scene_doc.c core/scene_materials.c
-           core/scene_objects.c core/quality.c core/error.c core/envmap.c core/optics.c core/file_read.c"
+           core/scene_objects.c core/quality.c core/error.c core/envmap.c core/optics.c core/file_read.c
+           core/model_roles.c"
 
 fail=0
 total=0
@@ -36,6 +37,9 @@ for dir in tests/fuzz/regressions/*/; do
     case $target in
     fuzz_descriptor) src="$scene_src core/plugin.c" ;;
     fuzz_image) src="core/image.c core/error.c" ;; # the module: SCENE_MODULE_DIR
+    fuzz_model) src="core/model.c core/module_open.c core/mesh.c core/mesh_normals.c
+                     core/mesh_copy.c core/mesh_seams.c core/optics.c core/model_roles.c
+                     core/error.c core/file_read.c" ;; # the module: SCENE_MODULE_DIR
     *) src=$scene_src ;;
     esac
     # shellcheck disable=SC2086 # word lists on purpose

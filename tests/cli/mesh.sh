@@ -39,7 +39,7 @@ render() { # scene out [options]
 }
 # psnr A B: the PSNR in dB `scene compare` prints ("inf" for identical).
 psnr() {
-    "$bin" compare "$tmp/$1" "$tmp/$2" 2>&1 | sed -n 's/.*PSNR \([0-9.inf]*\) dB.*/\1/p'
+    "$bin" compare "$tmp/$1" "$tmp/$2" 2>&1 | sed -n 's/.*PSNR \([^ ]*\) .*/\1/p'
 }
 # above A B FLOOR WHAT / below A B CEILING WHAT
 above() {
@@ -147,6 +147,37 @@ above left_ok.png right_ok.png 40 "mirrored halves, the file's tangents: lit ali
 above left_notangents.png right_notangents.png 40 "mirrored halves, computed tangents: lit alike"
 below left_badw.png right_badw.png 40 "control: mirrored half with w = +1 (handedness ignored)"
 verbose_has mirror_notangents.json "tangents computed (2 vertices split at mirror seams)"
+
+# --- (5) a model's own texture named by role: the knot's material gives
+# ../textures/bumps_normal.png as its normal texture; by role or by file,
+# the picture is the same (and only -v tells them apart).
+mkdir -p "$tmp/models" "$tmp/textures"
+"$gen" knot-gltf "$tmp/models/knot.gltf" || die "modelgen knot-gltf failed"
+cp "$root/scenes/textures/bumps_normal.png" "$tmp/textures/" || die "no scenes/textures (run make)"
+cat >"$tmp/role.json" <<'JSON'
+{
+  "camera": { "position": [0, 0.5, 3.5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 40 },
+  "image": { "width": 96, "height": 96 },
+  "lights": [ { "position": [-4, 5, 6] } ],
+  "textures": { "n": { "model": "models/knot.gltf", "role": "normal" } },
+  "materials": { "m": { "diffuse": [0.8, 0.6, 0.4], "specular": [0.3, 0.3, 0.3], "shininess": 20,
+                        "effect": { "name": "bump", "normal_map": "n" } } },
+  "objects": [ { "type": "mesh", "file": "models/knot.gltf", "material": "m" } ]
+}
+JSON
+sed 's#{ "model": "models/knot.gltf", "role": "normal" }#"textures/bumps_normal.png"#' \
+    "$tmp/role.json" >"$tmp/byfile.json"
+render role.json role.png
+render byfile.json byfile.png
+above role.png byfile.png 99 "the knot's normal texture by role = by file"
+verbose_has role.json "texture n: normal of the model $tmp/models/knot.gltf (used)"
+if "$bin" render "$tmp/role.json" -o "$tmp/x.png" --set textures.n.role=emissive 2>"$tmp/err.log"; then
+    bad "a role the model's material lacks was accepted"
+elif grep -q "models/knot.gltf: the model's material has no emissive texture" "$tmp/err.log"; then
+    ok "a role the model's material lacks: $(cat "$tmp/err.log")"
+else
+    bad "a role the model's material lacks: $(cat "$tmp/err.log")"
+fi
 
 [ "$failures" -eq 0 ] || exit 1
 echo "mesh: models are drawn with their own attributes, computed ones where missing"
