@@ -12,6 +12,8 @@ trap 'rm -rf "$T"' EXIT INT TERM
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/tests/lsan.supp:print_suppressions=0:intercept_tls_get_addr=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+# fuzz_model and fuzz_image read through the built modules.
+export SCENE_MODULE_DIR="${SCENE_MODULE_DIR:-$root/$build/lib/scene/modules}"
 
 san="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 echo 'int main(void) { return 0; }' > "$T/probe.c"
