@@ -110,7 +110,7 @@ help:
 	@echo "make test       all tests (unit, snapshots, window, bad input, the GL oracle)"
 	@echo "make goldens    re-render the snapshot goldens (the only way they change)"
 	@echo "make bench      the speed/accuracy sweep into docs/"
-	@echo "make fuzz       fuzz the scene parser, --set, descriptors, image decoders (FUZZ_SECONDS=60)"
+	@echo "make fuzz       fuzz the scene parser, --set, descriptors, image decoders, models (FUZZ_SECONDS=60)"
 	@echo "make valgrind   the unit tests under valgrind (suppressions: tests/valgrind.supp)"
 	@echo "make install    PREFIX=$(PREFIX) DESTDIR=..."
 	@echo "make deps       install the Debian packages this needs (apt-get)"
