@@ -71,7 +71,7 @@ static int check_file(const char *path, struct scn_error *err)
     static const char *const exts[] = {".obj", ".ply", ".gltf", ".glb"};
     for (size_t i = 0; i < sizeof exts / sizeof exts[0]; i++)
         if (has_extension(path, exts[i]))
-            return 0;
+            return i == 1 ? scn_model_check_ply_header(path, err) : 0;
     return scn_fail(err, "%s: unsupported model format (expected .obj, .ply, .gltf or .glb)",
                     path);
 }

@@ -62,6 +62,11 @@ int scn_model_load(const char *path, const char *select, uint32_t attributes,
 int scn_model_texture(const char *path, const char *select, const char *role, char **out,
                       struct scn_error *err);
 
+/* model_ply.c: 0 when path's PLY header follows the format's grammar, else
+ * -1 with "PATH:LINE: ..." (Assimp 5.2 loops forever on some malformed
+ * ones). */
+int scn_model_check_ply_header(const char *path, struct scn_error *err);
+
 /* "supplied", "computed", ... for -v. */
 const char *scn_model_source_name(enum scn_model_source s);
 

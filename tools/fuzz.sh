@@ -53,7 +53,7 @@ for t in $targets; do
     case $t in
     fuzz_descriptor) src="$scene_src core/plugin.c" ;;
     fuzz_image) src="core/image.c core/error.c core/file_read.c core/file_write.c" ;;
-    fuzz_model) src="core/model.c core/module_open.c core/mesh.c core/mesh_normals.c core/mesh_copy.c
+    fuzz_model) src="core/model.c core/model_ply.c core/module_open.c core/mesh.c core/mesh_normals.c core/mesh_copy.c
                      core/mesh_seams.c core/optics.c core/model_roles.c core/error.c
                      core/file_read.c" ;;
     *) src=$scene_src ;;

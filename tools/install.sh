@@ -7,7 +7,7 @@
 #
 # Installs
 #   DEST/bin/scene                          the binary (a real file)
-#   DEST/lib/scene/modules/*.so             backends and the image module
+#   DEST/lib/scene/modules/*.so             backends, the image and model modules
 #   DEST/lib/scene/effects/<name>/          <name>.so, its GLSL and README.md
 #   DEST/lib/scene/glsl/*.glsl              the core's GLSL snippets
 #   DEST/include/scene/effect.h             the plugin contract

@@ -39,7 +39,7 @@ for dir in tests/fuzz/regressions/*/; do
     case $target in
     fuzz_descriptor) src="$scene_src core/plugin.c" ;;
     fuzz_image) src="core/image.c core/error.c" ;; # the module: SCENE_MODULE_DIR
-    fuzz_model) src="core/model.c core/module_open.c core/mesh.c core/mesh_normals.c
+    fuzz_model) src="core/model.c core/model_ply.c core/module_open.c core/mesh.c core/mesh_normals.c
                      core/mesh_copy.c core/mesh_seams.c core/optics.c core/model_roles.c
                      core/error.c core/file_read.c" ;; # the module: SCENE_MODULE_DIR
     *) src=$scene_src ;;
