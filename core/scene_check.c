@@ -283,6 +283,30 @@ char *scn_chk_join_path(const struct scn_check *c, const struct scn_doc_node *n,
     return p;
 }
 
+int scn_chk_model_ref(const struct scn_check *c, const struct scn_doc_node *map,
+                      const struct scn_doc_node *file, const char *path, char **model_path,
+                      char **node)
+{
+    char sub[SCN_CHECK_PATH_SIZE];
+    const char *s;
+    scn_chk_path_key(sub, path, file->key);
+    if (scn_chk_string(c, file, sub, SCN_CHECK_MAX_PATH, &s) != 0)
+        return -1;
+    if (!*s)
+        return scn_chk_fail(c, file, false, sub, "must not be empty");
+    if (!(*model_path = scn_chk_join_path(c, file, sub, s)))
+        return -1;
+    const struct scn_doc_node *v = scn_doc_get(map, "node");
+    if (!v)
+        return 0;
+    scn_chk_path_key(sub, path, "node");
+    if (scn_chk_string(c, v, sub, SCN_CHECK_MAX_NAME, &s) != 0)
+        return -1;
+    if (!*s)
+        return scn_chk_fail(c, v, false, sub, "must not be empty");
+    return (*node = scn_chk_keep(c, v, sub, s)) ? 0 : -1;
+}
+
 static int compare_names(const void *a, const void *b)
 {
     const struct scn_chk_name *x = a, *y = b;

@@ -96,6 +96,14 @@ char *scn_chk_keep(const struct scn_check *c, const struct scn_doc_node *n, cons
 char *scn_chk_join_path(const struct scn_check *c, const struct scn_doc_node *n,
                         const char *path, const char *file);
 
+/* A model file and, optionally, a node of it: the value `file` (a mesh
+ * object's "file", a texture's "model") of the mapping `map`, a non-empty
+ * path joined like scn_chk_join_path, and map's "node", a non-empty name
+ * (*node stays NULL without one). */
+int scn_chk_model_ref(const struct scn_check *c, const struct scn_doc_node *map,
+                      const struct scn_doc_node *file, const char *path, char **model_path,
+                      char **node);
+
 /* Names of materials or textures, sorted for lookup. */
 struct scn_chk_names {
     struct scn_chk_name {

@@ -199,18 +199,12 @@ static int check_model_texture(const struct scn_check *c, const struct scn_doc_n
                                struct scn_texture *t)
 {
     char sub[SCN_CHECK_PATH_SIZE];
-    const char *s;
     const struct scn_doc_node *v;
     if ((v = scn_doc_get(n, "width")) || (v = scn_doc_get(n, "height"))) {
         scn_chk_path_key(sub, path, v->key);
         return scn_chk_fail(c, v, true, sub, "only used with 'generate'");
     }
-    scn_chk_path_key(sub, path, "model");
-    if (scn_chk_string(c, model, sub, SCN_CHECK_MAX_PATH, &s) != 0)
-        return -1;
-    if (!*s)
-        return scn_chk_fail(c, model, false, sub, "must not be empty");
-    if (!(t->model_path = scn_chk_join_path(c, model, sub, s)))
+    if (scn_chk_model_ref(c, n, model, path, &t->model_path, &t->model_node) != 0)
         return -1;
     int role;
     scn_chk_path_key(sub, path, "role");
@@ -218,15 +212,6 @@ static int check_model_texture(const struct scn_check *c, const struct scn_doc_n
         scn_chk_enum(c, v, sub, scn_model_roles, &role) != 0 ||
         !(t->model_role = scn_chk_keep(c, v, sub, scn_model_roles[role])))
         return -1;
-    scn_chk_path_key(sub, path, "node");
-    if ((v = scn_doc_get(n, "node"))) {
-        if (scn_chk_string(c, v, sub, SCN_CHECK_MAX_NAME, &s) != 0)
-            return -1;
-        if (!*s)
-            return scn_chk_fail(c, v, false, sub, "must not be empty");
-        if (!(t->model_node = scn_chk_keep(c, v, sub, s)))
-            return -1;
-    }
     return 0;
 }
 

@@ -313,23 +313,8 @@ static int check_mesh(const struct scn_check *c, const struct scn_doc_node *n,
 {
     char sub[SCN_CHECK_PATH_SIZE];
     const struct scn_doc_node *v = scn_chk_required(c, n, path, "file");
-    const char *s;
-    scn_chk_path_key(sub, path, "file");
-    if (!v || scn_chk_string(c, v, sub, SCN_CHECK_MAX_PATH, &s) != 0)
+    if (!v || scn_chk_model_ref(c, n, v, path, &o->model_path, &o->model_select) != 0)
         return -1;
-    if (!*s)
-        return scn_chk_fail(c, v, false, sub, "must not be empty");
-    if (!(o->model_path = scn_chk_join_path(c, v, sub, s)))
-        return -1;
-    scn_chk_path_key(sub, path, "node");
-    if ((v = scn_doc_get(n, "node"))) {
-        if (scn_chk_string(c, v, sub, SCN_CHECK_MAX_NAME, &s) != 0)
-            return -1;
-        if (!*s)
-            return scn_chk_fail(c, v, false, sub, "must not be empty");
-        if (!(o->model_select = scn_chk_keep(c, v, sub, s)))
-            return -1;
-    }
     if (optional_vec(c, n, path, "position", 3, o->position) != 0 ||
         optional_vec(c, n, path, "rotation", 3, o->rotation) != 0)
         return -1;

@@ -17,6 +17,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "fuzz_file.h"
 #include "image.h"
 
 /* Small enough that a header claiming a huge image costs little time. */
@@ -42,21 +43,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         return 0;
     const char *ext = extensions[(data[0] >> 1) % EXTENSION_COUNT];
     bool as_float = data[0] & 1;
-    const char *tmp = getenv("TMPDIR");
     char path[512];
-    snprintf(path, sizeof path, "%s/fuzz_image_XXXXXX%s", tmp && *tmp ? tmp : "/tmp", ext);
-    int fd = mkstemps(path, (int)strlen(ext));
-    if (fd < 0)
-        return 0;
-    size_t done = 0;
-    while (done < size - 1) {
-        ssize_t w = write(fd, data + 1 + done, size - 1 - done);
-        if (w <= 0)
-            break;
-        done += (size_t)w;
-    }
-    close(fd);
-    if (done == size - 1) {
+    if (fuzz_write_file(data + 1, size - 1, "fuzz_image", ext, path, sizeof path) == 0) {
         struct scn_image img = {.width = -7};
         struct scn_error err;
         memset(&err, 0, sizeof err);
@@ -82,7 +70,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             require(strchr(err.message, '\n') == NULL && strchr(err.message, '\r') == NULL,
                     "message spans lines", err.message);
         }
+        unlink(path);
     }
-    unlink(path);
     return 0;
 }

@@ -19,6 +19,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "fuzz_file.h"
 #include "model.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -59,21 +60,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     const char *ext = extensions[data[0] & 3];
     /* bits 2-4: normals, uvs, tangents */
     uint32_t attrs = (data[0] >> 2) & 7;
-    const char *tmp = getenv("TMPDIR");
     char path[512];
-    snprintf(path, sizeof path, "%s/fuzz_model_XXXXXX%s", tmp && *tmp ? tmp : "/tmp", ext);
-    int fd = mkstemps(path, (int)strlen(ext));
-    if (fd < 0)
-        return 0;
-    size_t done = 0;
-    while (done < size - 1) {
-        ssize_t w = write(fd, data + 1 + done, size - 1 - done);
-        if (w <= 0)
-            break;
-        done += (size_t)w;
-    }
-    close(fd);
-    if (done == size - 1) {
+    if (fuzz_write_file(data + 1, size - 1, "fuzz_model", ext, path, sizeof path) == 0) {
         struct scn_mesh mesh = {.vertex_count = 7};
         struct scn_error err;
         memset(&err, 0, sizeof err);
@@ -93,7 +81,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             require(strchr(err.message, '\n') == NULL && strchr(err.message, '\r') == NULL,
                     "message spans lines", err.message);
         }
+        unlink(path);
     }
-    unlink(path);
     return 0;
 }
