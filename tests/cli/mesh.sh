@@ -22,6 +22,9 @@
 #     computed ones (the seam vertices split, -v says so); the file with
 #     w = +1 on the mirrored half (the handedness ignored) scores 3.6 dB,
 #     and computed tangents without the seam split 27.8 dB.
+# (5) a model's normal texture by role draws as the same file named
+#     directly; a role its material lacks is one line.
+# (6) a node's transform (see there).
 # (4) -v says what was supplied and computed; a scene without a mesh does
 #     not load the model module.
 . "$(dirname "$0")/prelude.sh"
@@ -178,6 +181,25 @@ elif grep -q "models/knot.gltf: the model's material has no emissive texture" "$
 else
     bad "a role the model's material lacks: $(cat "$tmp/err.log")"
 fi
+
+# --- (6) a node's transform is the model's: the knot mirrored, squashed and
+# moved by its glTF node (scale (-1.3, 0.8, 1)) draws as the plain knot
+# given the same transform by the scene (normals by the inverse transpose,
+# triangles re-wound, the computed tangents' handedness), bump-mapped.
+# Floor 40 dB. Measured 74.1 dB; normals moved by the node's matrix instead
+# of its inverse transpose 13.1 dB; the node transform ignored 11.9 dB.
+sed 's/"nodes":\[{"name":"model","mesh":0}\]/"nodes":[{"name":"model","mesh":0,"scale":[-1.3,0.8,1],"translation":[0.3,0,0]}]/' \
+    "$tmp/models/knot.gltf" >"$tmp/models/knot_node.gltf"
+grep -q '"translation":\[0.3,0,0\]' "$tmp/models/knot_node.gltf" || die "the knot's node was not rewritten"
+sed -e 's#"file": "models/knot.gltf", "material": "m"#"file": "models/knot_node.gltf", "material": "m"#' \
+    "$tmp/role.json" >"$tmp/node.json"
+sed -e 's#"file": "models/knot.gltf", "material": "m"#"file": "models/knot.gltf", "material": "m", "position": [0.3, 0, 0], "scale": [-1.3, 0.8, 1]#' \
+    "$tmp/role.json" >"$tmp/scaled.json"
+render node.json node.png
+render scaled.json scaled.png
+render role.json plain.png --set 'objects.0.position=[0.3,0,0]'
+above node.png scaled.png 40 "the knot mirrored by its node = mirrored by the scene"
+below node.png plain.png 40 "control: the knot not mirrored"
 
 [ "$failures" -eq 0 ] || exit 1
 echo "mesh: models are drawn with their own attributes, computed ones where missing"
