@@ -217,10 +217,25 @@ static void test_load_errors(void **state)
     assert_non_null(strstr(err.message, "no node or mesh named 'nope'"));
     assert_non_null(strstr(err.message, in_dir("square.obj")));
     assert_int_equal(m.vertex_count, 5);
+    scratch_write_text(in_dir("empty.obj"), "");
+    assert_int_equal(scn_model_load(in_dir("empty.obj"), NULL, 0, SCN_TANGENTS_PER_VERTEX, &m,
+                                    NULL, &err), -1);
+    assert_non_null(strstr(err.message, "cannot read the model"));
+    /* PLY headers are checked before Assimp reads them (model_ply.c). */
     scratch_write_text(in_dir("empty.ply"), "");
     assert_int_equal(scn_model_load(in_dir("empty.ply"), NULL, 0, SCN_TANGENTS_PER_VERTEX, &m,
                                     NULL, &err), -1);
-    assert_non_null(strstr(err.message, "cannot read the model"));
+    assert_non_null(strstr(err.message, "a PLY header without 'end_header'"));
+    scratch_write_text(in_dir("bad.ply"), "ply\nformat ascii 1.0\nproperty float x\nend_header\n");
+    assert_int_equal(scn_model_load(in_dir("bad.ply"), NULL, 0, SCN_TANGENTS_PER_VERTEX, &m,
+                                    NULL, &err), -1);
+    assert_non_null(strstr(err.message, "bad.ply:3: a property before any element"));
+    scratch_write_text(in_dir("good.ply"), "ply\r\nformat binary_little_endian 1.0\r\n"
+                       "comment crlf\r\nelement vertex 0\r\nproperty float x\r\n"
+                       "element face 0\r\nproperty list uchar int vertex_indices\r\n"
+                       "end_header\r\n");
+    struct scn_error ply_err;
+    assert_int_equal(scn_model_check_ply_header(in_dir("good.ply"), &ply_err), 0);
     assert_int_equal(scn_model_load(in_dir("square.fbx"), NULL, 0, SCN_TANGENTS_PER_VERTEX, &m,
                                     NULL, &err), -1);
     /* Not there: the regular-file check speaks first. */
