@@ -1,5 +1,5 @@
 /* mesh_seams.c -- splitting a model's vertices at mirror seams before its
- * tangents are computed.
+ * tangents are computed (docs/spec.md §3.4).
  *
  * docs/spec.md §3.2 averages each vertex's triangle frames. Where a uv
  * island is mirrored against its neighbour (the halves of glTF's
