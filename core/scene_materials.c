@@ -240,9 +240,11 @@ static int check_texture(const struct scn_check *c, const struct scn_doc_node *n
     const struct scn_doc_node *gen = scn_doc_get(n, "generate");
     const struct scn_doc_node *model = scn_doc_get(n, "model");
     const struct scn_doc_node *v;
-    if ((file != NULL) + (gen != NULL) + (model != NULL) > 1)
-        return scn_chk_fail(c, model && (file || gen) ? model : gen, true, path,
-                            "give one of 'file', 'generate' or 'model'");
+    if (file && gen)
+        return scn_chk_fail(c, gen, true, path, "give either 'file' or 'generate', not both");
+    if (model && (file || gen))
+        return scn_chk_fail(c, model, true, path, "give either 'model' or '%s', not both",
+                            file ? "file" : "generate");
     if (!file && !gen && !model)
         return scn_chk_fail(c, n, false, path,
                             "missing required key 'file' (or 'generate', or 'model')");

@@ -112,7 +112,7 @@ if plan unused "$tmp/unused.json"; then
     fi
     # Generated textures only and PNG output: OpenImageIO is needed for the
     # output alone, not for any input.
-    if grep -q "^assets: .* (image module not loaded)" "$tmp/unused.log"; then
+    if grep -q "^assets: .* (image module not loaded[,)]" "$tmp/unused.log"; then
         ok "unused: no image file read, so the image module was not loaded for assets"
     else
         bad "unused: $(grep '^assets' "$tmp/unused.log")"

@@ -554,8 +554,8 @@ static void test_type_errors(void **state)
     expect_error("{\"camera\": {\"position\": [0, 0, 1]}, \"lights\": {}}", "x.json",
                  "x.json:1:47: lights: expected an array of lights, got a mapping");
     expect_error("{\"camera\": {\"position\": [0, 0, 1]}, \"textures\": {\"t\": 5}}", "x.json",
-                 "x.json:1:55: textures.t: expected a file name or {\"file\": ...} or "
-                 "{\"generate\": ...}, got a number");
+                 "x.json:1:55: textures.t: expected a file name or {\"file\": ...}, "
+                 "{\"generate\": ...} or {\"model\": ...}, got a number");
     expect_error("{\"camera\": {\"position\": [0, 0, 1]}, \"quality\": {\"filter\": \"cubic\"}}",
                  "x.json",
                  "x.json:1:59: quality.filter: must be one of: nearest, bilinear, trilinear, "
@@ -595,8 +595,8 @@ static void test_unknown_and_missing_keys(void **state)
     expect_error("{\"camera\": {\"position\": [0, 0, 1]}, \"materials\": {\"m\": {}},\n"
                  " \"objects\": [{\"type\": \"cube\", \"material\": \"m\"}]}",
                  "x.json",
-                 "x.json:2:23: objects[0].type: must be one of: sphere, triangle, quad, water; "
-                 "got 'cube'");
+                 "x.json:2:23: objects[0].type: must be one of: sphere, triangle, quad, water, "
+                 "mesh; got 'cube'");
     expect_error("{\"camera\": {\"position\": [0, 0, 1]},\n"
                  " \"objects\": [{\"type\": \"sphere\", \"radius\": 1}]}",
                  "x.json", "x.json:2:14: objects[0]: missing required key 'material'");
@@ -733,7 +733,7 @@ static void test_environment_and_texture_errors(void **state)
                  "x.json", "x.json:2:38: textures.t.width: only used with 'generate'");
     expect_error("{\"camera\": {\"position\": [0, 0, 1]},\n"
                  " \"textures\": {\"t\": {\"filter\": \"nearest\"}}}",
-                 "x.json", "x.json:2:20: textures.t: missing required key 'file' (or 'generate')");
+                 "x.json", "x.json:2:20: textures.t: missing required key 'file' (or 'generate', or 'model')");
     expect_error("{\"camera\": {\"position\": [0, 0, 1]},\n"
                  " \"textures\": {\"t\": \"a.png\", \"t\": \"b.png\"}}",
                  "x.json", "x.json:2:29: textures: duplicate key 't'");
