@@ -38,8 +38,10 @@ enum scn_estimate_mode {
 
 /* A mesh object counts SCN_MODEL_BYTES_PER_FILE_BYTE times its model file's
  * size: its vertex count is unknown before Assimp has read it. Measured
- * peaks (Assimp's import, its post-processing and our copies) are 3-6 times
- * the file for OBJ and glTF; 8 keeps the estimate above them. */
+ * (peak RSS over a one-sphere scene, OSMesa): a 40.7 MB OBJ sphere of 180k
+ * vertices +150 MB (3.7 times the file); the 0.94 MB glTF knot +15 MB, most
+ * of it Assimp's own library, a fixed cost this estimate leaves out like
+ * Mesa's and OpenImageIO's. */
 #define SCN_MODEL_BYTES_PER_FILE_BYTE 8
 /* Texture files are asked for their size (headers only, scn_image_probe);
  * one whose header cannot be read counts as nothing (loading it fails next,
