@@ -54,6 +54,77 @@ static int load_texture(const struct scene *scene, const struct scn_texture *tex
     return 0;
 }
 
+/* The FX_ATTR_* bits of the plan as mesh.h's SCN_MESH_* bits. */
+static uint32_t mesh_attributes(uint32_t fx)
+{
+    return (fx & FX_ATTR_NORMAL ? SCN_MESH_NORMALS : 0) | (fx & FX_ATTR_UV ? SCN_MESH_UVS : 0) |
+           (fx & FX_ATTR_TANGENT ? SCN_MESH_TANGENTS : 0);
+}
+
+static bool same_model(const struct scn_object *a, const struct scn_object *b)
+{
+    if (a->type != SCN_OBJECT_MESH || b->type != SCN_OBJECT_MESH ||
+        strcmp(a->model_path, b->model_path) != 0)
+        return false;
+    if (!a->model_select || !b->model_select)
+        return !a->model_select && !b->model_select;
+    return strcmp(a->model_select, b->model_select) == 0;
+}
+
+/* What object o's file is read with: the attributes of every mesh object
+ * of that file (and node), so that it is read once for all of them. */
+static uint32_t shared_attributes(const struct scene *scene, const struct scn_plan *plan, int o)
+{
+    uint32_t attrs = 0;
+    for (int j = 0; j < scene->object_count; j++)
+        if (same_model(&scene->objects[o], &scene->objects[j]))
+            attrs |= mesh_attributes(plan->object_attributes[j]);
+    return attrs;
+}
+
+static int load_model(const struct scene *scene, const struct scn_plan *plan, int index,
+                      uint32_t attributes, struct scn_mesh *mesh, struct scn_model_report *report,
+                      struct scn_error *err)
+{
+    char where[4200]; /* for scn_scene_where */
+    const struct scn_object *o = &scene->objects[index];
+    if (scn_model_load(o->model_path, o->model_select, attributes, scene->quality.tangents,
+                       mesh, report, err) < 0)
+        return scn_fail_prefix(err, "%s: objects[%d].file",
+                               scn_scene_where(scene, o->pos, where, sizeof where), index);
+    return 0;
+}
+
+/* The model of object o, the first mesh object of its file and node: read
+ * once with the attributes all of them need, then each such object gets a
+ * copy with only its own effect's attributes (and a report saying so). */
+static int model_assets(const struct scene *scene, const struct scn_plan *plan,
+                        struct scn_assets *a, int o, struct scn_error *err)
+{
+    struct scn_mesh all;
+    struct scn_model_report report;
+    if (load_model(scene, plan, o, shared_attributes(scene, plan, o), &all, &report, err) < 0)
+        return -1;
+    int rc = 0;
+    for (int j = o; j < scene->object_count && rc == 0; j++) {
+        if (!same_model(&scene->objects[o], &scene->objects[j]))
+            continue;
+        uint32_t own = mesh_attributes(plan->object_attributes[j]);
+        rc = scn_mesh_copy(&all, own, &a->models[j], err);
+        struct scn_model_report *r = &a->model_reports[j];
+        *r = report;
+        bool t = own & SCN_MESH_TANGENTS;
+        if (!t)
+            r->tangents = SCN_MODEL_NOT_NEEDED;
+        if (!t && !(own & SCN_MESH_NORMALS))
+            r->normals = SCN_MODEL_NOT_NEEDED;
+        if (!t && !(own & SCN_MESH_UVS))
+            r->uvs = SCN_MODEL_NOT_NEEDED;
+    }
+    scn_mesh_free(&all);
+    return rc;
+}
+
 static const char *const cube_generators[6] = {"sky_px", "sky_nx", "sky_py",
                                                "sky_ny", "sky_pz", "sky_nz"};
 
@@ -135,13 +206,16 @@ int scn_assets_load(const struct scene *scene, const struct scn_plan *plan,
     a.textures = calloc((size_t)scene->texture_count + 1, sizeof *a.textures);
     a.texture_mips = calloc((size_t)scene->texture_count + 1, sizeof *a.texture_mips);
     a.environments = calloc((size_t)scene->environment_count + 1, sizeof *a.environments);
-    if (!a.textures || !a.texture_mips || !a.environments) {
-        free(a.textures);
-        free(a.texture_mips);
-        free(a.environments);
+    a.models = calloc((size_t)scene->object_count + 1, sizeof *a.models);
+    a.model_reports = calloc((size_t)scene->object_count + 1, sizeof *a.model_reports);
+    if (!a.textures || !a.texture_mips || !a.environments || !a.models || !a.model_reports) {
+        scn_assets_free(&a, scene);
         return scn_fail(err, "out of memory");
     }
     int rc = 0;
+    for (int o = 0; o < scene->object_count && rc == 0; o++)
+        if (scene->objects[o].type == SCN_OBJECT_MESH && !a.models[o].positions)
+            rc = model_assets(scene, plan, &a, o, err);
     for (int t = 0; t < scene->texture_count && rc == 0; t++)
         if (plan->texture_used[t])
             rc = load_texture(scene, &scene->textures[t], &a.textures[t], &a.texture_mips[t],
@@ -162,7 +236,19 @@ int scn_assets_load(const struct scene *scene, const struct scn_plan *plan,
 int scn_assets_check_files(const struct scene *scene, const struct scn_plan *plan,
                            struct scn_error *err)
 {
-    /* One image at a time: each is decoded, checked and dropped. */
+    /* One model, then one image at a time: each is read, checked and
+     * dropped. */
+    for (int o = 0; o < scene->object_count; o++) {
+        if (scene->objects[o].type != SCN_OBJECT_MESH)
+            continue;
+        struct scn_mesh mesh = { 0 };
+        struct scn_model_report report;
+        int rc = load_model(scene, plan, o, mesh_attributes(plan->object_attributes[o]), &mesh,
+                            &report, err);
+        scn_mesh_free(&mesh);
+        if (rc < 0)
+            return -1;
+    }
     for (int t = 0; t < scene->texture_count; t++) {
         if (!plan->texture_used[t] || !scene->textures[t].path)
             continue;
@@ -205,8 +291,51 @@ void scn_assets_free(struct scn_assets *assets, const struct scene *scene)
                 scn_mips_free(&assets->environments[e].face_mips[f]);
             }
         }
+    if (assets->models)
+        for (int o = 0; o < scene->object_count; o++)
+            scn_mesh_free(&assets->models[o]);
+    free(assets->models);
+    free(assets->model_reports);
     free(assets->textures);
     free(assets->texture_mips);
     free(assets->environments);
     memset(assets, 0, sizeof *assets);
+}
+
+void scn_assets_describe_models(const struct scn_assets *assets, const struct scene *scene,
+                                FILE *out)
+{
+    if (!assets->model_reports)
+        return;
+    for (int o = 0; o < scene->object_count; o++) {
+        const struct scn_object *obj = &scene->objects[o];
+        if (obj->type != SCN_OBJECT_MESH)
+            continue;
+        const struct scn_model_report *r = &assets->model_reports[o];
+        fprintf(out, "  object %d mesh %s%s%s: %d mesh%s, %u vertices, %u triangles; normals %s, "
+                "uvs %s, tangents %s", o, obj->model_path, obj->model_select ? " node " : "",
+                obj->model_select ? obj->model_select : "", r->parts, r->parts == 1 ? "" : "es",
+                r->vertices, r->triangles, scn_model_source_name(r->normals),
+                scn_model_source_name(r->uvs), scn_model_source_name(r->tangents));
+        if (r->seam_splits)
+            fprintf(out, " (%u vertices split at mirror seams)", r->seam_splits);
+        fputc('\n', out);
+    }
+}
+
+int scn_assets_resolve_model_textures(struct scene *scene, const struct scn_plan *plan,
+                                      struct scn_error *err)
+{
+    char where[4200]; /* for scn_scene_where */
+    for (int t = 0; t < scene->texture_count; t++) {
+        struct scn_texture *tex = &scene->textures[t];
+        if (!plan->texture_used[t] || !tex->model_path || tex->path)
+            continue;
+        if (scn_model_texture(tex->model_path, tex->model_node, tex->model_role, &tex->path,
+                              err) < 0)
+            return scn_fail_prefix(err, "%s: textures.%s",
+                                   scn_scene_where(scene, tex->pos, where, sizeof where),
+                                   tex->name);
+    }
+    return 0;
 }

@@ -140,6 +140,7 @@ int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
     struct scn_renderer *r = scn_render_alloc(scene, plan, options);
     if (!r)
         return scn_fail(err, "out of memory");
+    r->assets = assets;
     r->textures = calloc((size_t)scene->texture_count + 1, sizeof *r->textures);
     r->latlong = calloc((size_t)scene->texture_count + 1, sizeof *r->latlong);
     r->latlong_gradients =
@@ -209,6 +210,7 @@ int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
     if (rc == 0)
         glGenVertexArrays(1, &r->empty_vao);
     r->upload_seconds = now_seconds() - t0;
+    r->assets = NULL; /* the caller may free them once the GPU has them */
     double t1 = now_seconds();
     if (rc == 0)
         rc = scn_render_build_programs(r, err);

@@ -47,6 +47,9 @@ void scn_scene_free(struct scene *s)
         free(s->textures[i].name);
         free(s->textures[i].path);
         free(s->textures[i].generator);
+        free(s->textures[i].model_path);
+        free(s->textures[i].model_node);
+        free(s->textures[i].model_role);
     }
     free(s->textures);
     for (int i = 0; i < s->environment_count; i++) {
@@ -68,6 +71,8 @@ void scn_scene_free(struct scene *s)
         free(s->objects[i].normals);
         free(s->objects[i].uvs);
         free(s->objects[i].waves);
+        free(s->objects[i].model_path);
+        free(s->objects[i].model_select);
     }
     free(s->objects);
     free(s);

@@ -141,11 +141,20 @@ static const struct scn_key texture_keys[] = {
      .doc = "with generate: the generated height"},
     {.name = "filter", .type = SCN_KEY_ENUM, .names = scn_chk_filter_names,
      .default_text = "quality.filter", .doc = "this texture's filtering"},
+    {.name = "model", .type = SCN_KEY_STRING,
+     .doc = "a model file (OBJ, PLY, glTF): the texture is the image its material names "
+            "for role, relative to the model (not one embedded in a .glb)"},
+    {.name = "role", .type = SCN_KEY_ENUM, .names = scn_model_roles,
+     .default_text = "required with model", .doc = "with model: which of its material's textures"},
+    {.name = "node", .type = SCN_KEY_STRING, .max = SCN_CHECK_MAX_NAME,
+     .default_text = "the first mesh drawn",
+     .doc = "with model: the node (or, failing that, the mesh) whose material is meant, "
+            "as a mesh object's node"},
 };
 
 const struct scn_section scn_schema_texture = {
     .name = "textures", .path = "textures.NAME",
-    .doc = "Each texture has a name (its key) and either file or generate. Materials and "
+    .doc = "Each texture has a name (its key) and one of file, generate or model. Materials and "
            "effect parameters refer to it by name.",
     SECTION_KEYS(texture_keys)};
 
@@ -289,6 +298,21 @@ static const struct scn_key water_keys[] = {
      .default_text = "none (flat)", .doc = "circular waves summed into the height (section waves[i])"},
 };
 
+static const struct scn_key mesh_keys[] = {
+    {.name = "file", .type = SCN_KEY_STRING, .required = true,
+     .doc = "a model file: OBJ, PLY or glTF 2.0 (.gltf with its buffers, or .glb), read by "
+            "the model module"},
+    {.name = "node", .type = SCN_KEY_STRING, .max = SCN_CHECK_MAX_NAME,
+     .default_text = "every mesh of every node",
+     .doc = "a node of the file (with its children) or, failing that, a mesh"},
+    {.name = "position", .type = SCN_KEY_VEC, .dim = 3, DFLT(0, 0, 0),
+     .doc = "the translation, in world space"},
+    {.name = "rotation", .type = SCN_KEY_VEC, .dim = 3, .unit = "degrees", DFLT(0, 0, 0),
+     .doc = "degrees about x, then y, then z (model to world: translate Rz Ry Rx scale)"},
+    {.name = "scale", .type = SCN_KEY_VEC, .dim = 3, DFLT(1, 1, 1),
+     .doc = "scales the model about its origin; no component zero"},
+};
+
 const struct scn_section scn_schema_object_types[] = {
     {.name = "sphere", .path = "objects[i] (type sphere)", .common = &scn_schema_object_common,
      .doc = "A sphere (a mesh of quality.sphere_slices x sphere_stacks, or ray-cast with "
@@ -305,6 +329,11 @@ const struct scn_section scn_schema_object_types[] = {
      .doc = "A height field y = sum of waves over the [-1, 1] square in x and z, animated "
             "by time.",
      SECTION_KEYS(water_keys)},
+    {.name = "mesh", .path = "objects[i] (type mesh)", .common = &scn_schema_object_common,
+     .doc = "A model file's triangles, placed by its nodes' transforms and then position, "
+            "rotation and scale; missing normals and tangents are computed when the "
+            "effect needs them (docs/spec.md section 3.4).",
+     SECTION_KEYS(mesh_keys)},
 };
 const int scn_schema_object_type_count = COUNT(scn_schema_object_types);
 _Static_assert(COUNT(scn_schema_object_types) <= SCN_SCHEMA_MAX_OBJECT_TYPES,

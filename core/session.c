@@ -118,6 +118,7 @@ int scn_session_prepare(struct scn_session *s, const struct scn_session_options 
         char mod[PATH_MAX + 128];
         snprintf(mod, sizeof mod, "%s/modules", scn_libdir());
         scn_image_set_module_dir(mod);
+        scn_model_set_module_dir(mod);
     }
     if (scn_session_load_scene(o, &s->scene, err) < 0)
         return -1;
@@ -135,7 +136,8 @@ int scn_session_prepare(struct scn_session *s, const struct scn_session_options 
         scn_session_close(s);
         return -1;
     }
-    if (scn_plan_build(s->scene, &s->path, &s->plan, err) < 0) {
+    if (scn_plan_build(s->scene, &s->path, &s->plan, err) < 0 ||
+        scn_assets_resolve_model_textures(s->scene, &s->plan, err) < 0) {
         scn_session_close(s);
         return -1;
     }
@@ -227,8 +229,12 @@ int scn_session_start(struct scn_session *s, const struct scn_session_options *o
         goto fail;
     s->assets_seconds = s->assets.load_seconds;
     if (o->verbose && o->log)
-        fprintf(o->log, "assets: %.1f ms (image module %s)\n", s->assets.load_seconds * 1e3,
-                scn_image_module_loaded() ? "loaded" : "not loaded");
+    {
+        fprintf(o->log, "assets: %.1f ms (image module %s, model module %s)\n",
+                s->assets.load_seconds * 1e3, scn_image_module_loaded() ? "loaded" : "not loaded",
+                scn_model_module_loaded() ? "loaded" : "not loaded");
+        scn_assets_describe_models(&s->assets, s->scene, o->log);
+    }
     if (o->verbose && o->log && s->assets.cache_hits + s->assets.cache_misses > 0) {
         char dir[PATH_MAX];
         if (scn_texcache_dir(dir, sizeof dir))
@@ -264,6 +270,10 @@ int scn_session_rebuild(struct scn_session *s, struct scn_error *err)
     struct scn_plan plan;
     if (scn_plan_build(s->scene, &s->path, &plan, err) < 0)
         return -1;
+    if (scn_assets_resolve_model_textures(s->scene, &plan, err) < 0) {
+        scn_plan_free(&plan);
+        return -1;
+    }
     /* A window's quality keys can ask for more than the scene first did. */
     struct scn_estimate estimate;
     if (scn_estimate_scene(s->scene, &plan, s->width, s->height, s->float_target,
