@@ -19,7 +19,7 @@ for s in earth pool; do
         2>"$tmp/$s-warm.log" || bad "$s: warm render failed: $(tail -3 "$tmp/$s-warm.log")"
     if grep -q "^scene render: texture cache: 0 of [1-9][0-9]* image files from $cache$" "$tmp/$s-cold.log" &&
        grep -q "^scene render: texture cache: \([1-9][0-9]*\) of \1 image files from $cache$" "$tmp/$s-warm.log" &&
-       grep -q "^scene render: assets: .* (image module not loaded)" "$tmp/$s-warm.log"; then
+       grep -q "^scene render: assets: .* (image module not loaded[,)]" "$tmp/$s-warm.log"; then
         ok "$s: the second render takes every image file from the cache, OpenImageIO unloaded"
     else
         bad "$s: cache lines: $(grep 'texture cache\|assets' "$tmp/$s-cold.log" "$tmp/$s-warm.log")"
