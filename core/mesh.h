@@ -87,6 +87,28 @@ void scn_mesh_water_update(struct scn_mesh *mesh, int res_x, int res_z,
                            const struct scn_wave *waves, int wave_count, double t,
                            enum scn_water_normals normals);
 
+/* Unit vertex normals from the triangles (mesh_normals.c): each adds its
+ * face normal (counter-clockwise front) weighted by its angle at the
+ * vertex. A vertex of no triangle with area gets (0, 0, 1). Indices must be
+ * < vertex_count. normals: 3 * vertex_count floats, overwritten. */
+void scn_mesh_angle_weighted_normals(const float *positions, uint32_t vertex_count,
+                                     const uint32_t *indices, uint32_t index_count,
+                                     float *normals);
+
+/* Before scn_mesh_compute_tangents on a model (mesh_seams.c): each vertex
+ * used by triangles of both uv windings (a mirror seam) gets a copy, which
+ * the negative-winding triangles use, so that each side's frame is averaged
+ * apart. Needs uvs and no tangents yet; appends the copies (*split of them)
+ * and refuses to pass max_vertices. */
+int scn_mesh_split_mirror_seams(struct scn_mesh *mesh, uint32_t max_vertices, uint32_t *split,
+                                struct scn_error *err);
+
+/* A deep copy of src with only the attributes asked for (SCN_MESH_* bits;
+ * tangents bring normals and uvs; one src lacks stays NULL), mesh_copy.c.
+ * The water cache is not copied. */
+int scn_mesh_copy(const struct scn_mesh *src, uint32_t attributes, struct scn_mesh *out,
+                  struct scn_error *err);
+
 void scn_mesh_free(struct scn_mesh *mesh);
 
 #endif /* SCN_MESH_H */

@@ -1,7 +1,8 @@
 /* render_meshes.c -- each object's mesh on the GPU (see
  * render_internal.h): spheres (tessellated, or the bounding cube of a
- * ray-cast impostor), triangles and water grids, with only the vertex
- * attributes their effect asked for; the water's rebuild at each new time. */
+ * ray-cast impostor), triangles, water grids and models read by assets.c,
+ * with only the vertex attributes their effect asked for; the water's
+ * rebuild at each new time. */
 #include "render_internal.h"
 
 #include <stdlib.h>
@@ -172,6 +173,13 @@ int scn_render_build_mesh(struct scn_renderer *r, int index, struct scn_error *e
         gm->last_time = s->time;
         break;
     }
+    case SCN_OBJECT_MESH:
+        /* A copy: the assets may be freed once the GPU has everything,
+         * while gm->cpu lives as long as the renderer. */
+        rc = scn_mesh_copy(&r->assets->models[index], attrs, &gm->cpu, err);
+        attrs &= ~SCN_MESH_TANGENTS; /* supplied or computed by model.c already */
+        scn_mat4_translate_rotate_scale(o->position, o->rotation, o->scale, gm->model);
+        break;
     }
     /* The water's update already wrote exact per-vertex frames from the
      * height field's gradient (and rewrites them every frame); averaging

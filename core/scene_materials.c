@@ -191,6 +191,31 @@ static int index_names(const struct scn_check *c, const struct scn_doc_node *sec
     return 0;
 }
 
+/* A model's own texture: "model" (the file), "role" (required: which of
+ * its material's textures), "node" (optional: whose material). The file is
+ * read only once the plan uses the texture (assets.c). */
+static int check_model_texture(const struct scn_check *c, const struct scn_doc_node *n,
+                               const struct scn_doc_node *model, const char *path,
+                               struct scn_texture *t)
+{
+    char sub[SCN_CHECK_PATH_SIZE];
+    const struct scn_doc_node *v;
+    if ((v = scn_doc_get(n, "width")) || (v = scn_doc_get(n, "height"))) {
+        scn_chk_path_key(sub, path, v->key);
+        return scn_chk_fail(c, v, true, sub, "only used with 'generate'");
+    }
+    if (scn_chk_model_ref(c, n, model, path, &t->model_path, &t->model_node) != 0)
+        return -1;
+    /* role is required with model only, so its table row cannot say so. */
+    int role;
+    scn_chk_path_key(sub, path, "role");
+    if (!(v = scn_chk_required(c, n, path, "role")) ||
+        scn_chk_key(c, n, path, &scn_schema_texture, "role", &role) < 0 ||
+        !(t->model_role = scn_chk_keep(c, v, sub, scn_model_roles[role])))
+        return -1;
+    return 0;
+}
+
 static int check_texture(const struct scn_check *c, const struct scn_doc_node *n,
                          const char *path, struct scn_texture *t)
 {
@@ -201,8 +226,8 @@ static int check_texture(const struct scn_check *c, const struct scn_doc_node *n
     if (n->type != SCN_DOC_MAP) {
         if (scn_doc_kind(n) != SCN_KIND_STRING)
             return scn_chk_fail(c, n, false, path,
-                                "expected a file name or {\"file\": ...} or "
-                                "{\"generate\": ...}, got %s",
+                                "expected a file name or {\"file\": ...}, "
+                                "{\"generate\": ...} or {\"model\": ...}, got %s",
                                 scn_doc_kind_name(scn_doc_kind(n)));
         if (scn_chk_string(c, n, path, SCN_CHECK_MAX_PATH, &s) != 0)
             return -1;
@@ -213,12 +238,24 @@ static int check_texture(const struct scn_check *c, const struct scn_doc_node *n
         return -1;
     const struct scn_doc_node *file = scn_doc_get(n, "file");
     const struct scn_doc_node *gen = scn_doc_get(n, "generate");
+    const struct scn_doc_node *model = scn_doc_get(n, "model");
     const struct scn_doc_node *v;
     if (file && gen)
         return scn_chk_fail(c, gen, true, path, "give either 'file' or 'generate', not both");
-    if (!file && !gen)
-        return scn_chk_fail(c, n, false, path, "missing required key 'file' (or 'generate')");
-    if (file) {
+    if (model && (file || gen))
+        return scn_chk_fail(c, model, true, path, "give either 'model' or '%s', not both",
+                            file ? "file" : "generate");
+    if (!file && !gen && !model)
+        return scn_chk_fail(c, n, false, path,
+                            "missing required key 'file' (or 'generate', or 'model')");
+    if (!model && ((v = scn_doc_get(n, "role")) || (v = scn_doc_get(n, "node")))) {
+        scn_chk_path_key(sub, path, v->key);
+        return scn_chk_fail(c, v, true, sub, "only used with 'model'");
+    }
+    if (model) {
+        if (check_model_texture(c, n, model, path, t) != 0)
+            return -1;
+    } else if (file) {
         scn_chk_path_key(sub, path, "file");
         if (scn_chk_key(c, n, path, S, "file", &s) < 0)
             return -1;

@@ -1,5 +1,6 @@
 /* scene_objects.c -- the "objects" section of a scene: spheres, triangles,
- * quads (expanded to two triangles) and water height fields. */
+ * quads (expanded to two triangles), water height fields and meshes from
+ * model files (only named and placed here: model.c reads them). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -260,6 +261,28 @@ static int check_water(const struct scn_check *c, const struct scn_doc_node *n,
     return 0;
 }
 
+/* A mesh: "file" (required) and "node" name the model, placed by
+ * "position", "rotation" and "scale". The file is not opened here
+ * (assets.c reads it, `check` included). */
+static int check_mesh(const struct scn_check *c, const struct scn_doc_node *n,
+                      const char *path, const struct scn_section *S, struct scn_object *o)
+{
+    char sub[SCN_CHECK_PATH_SIZE];
+    const char *s;
+    if (scn_chk_key(c, n, path, S, "file", &s) < 0 ||
+        scn_chk_key(c, n, path, S, "node", &s) < 0 ||
+        scn_chk_model_ref(c, n, scn_doc_get(n, "file"), path, &o->model_path,
+                          &o->model_select) != 0)
+        return -1;
+    scn_chk_path_key(sub, path, "scale");
+    if (scn_chk_key(c, n, path, S, "position", o->position) < 0 ||
+        scn_chk_key(c, n, path, S, "rotation", o->rotation) < 0 ||
+        scn_chk_key(c, n, path, S, "scale", o->scale) < 0 ||
+        check_scale(c, scn_doc_get(n, "scale"), sub, o->scale) != 0)
+        return -1;
+    return 0;
+}
+
 /* The code of each object type of scene_schema.c's table, by name: a new
  * type is its key table there and its row here. */
 typedef int (*check_fn)(const struct scn_check *c, const struct scn_doc_node *n,
@@ -273,6 +296,7 @@ static const struct {
     {"triangle", SCN_OBJECT_TRIANGLES, check_triangle},
     {"quad", SCN_OBJECT_TRIANGLES, check_quad},
     {"water", SCN_OBJECT_WATER, check_water},
+    {"mesh", SCN_OBJECT_MESH, check_mesh},
 };
 
 static int check_object(const struct scn_check *c, const struct scn_doc_node *n,

@@ -174,6 +174,8 @@ static const struct {
     {"quad", "{type: quad, material: m, corner: [0, 0, 0], edge_u: [1, 0, 0], "
              "edge_v: [0, 1, 0]}"},
     {"water", "{type: water, material: m}"},
+    /* the file is read by assets.c, not by the parser */
+    {"mesh", "{type: mesh, material: m, file: model.obj}"},
 };
 
 static void test_every_type_parses(void **state)
