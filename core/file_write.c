@@ -5,6 +5,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
+#include <pthread.h>
 #include <signal.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -12,17 +13,25 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-/* The temporary file now being written, for the signal handler: the name is
- * complete before `pending_tmp_set` turns on, and the flag turns off before
- * the name is reused, so the handler never reads a half-copied name. */
-static char pending_tmp[PATH_MAX];
-static volatile sig_atomic_t pending_tmp_set;
+/* The temporary files now being written, for the signal handler. Several
+ * threads may write at once (a sequence's encoders, an ffmpeg child's
+ * output), so each write claims a slot: the name is complete before the
+ * slot's `set` flag turns on, and the flag turns off before the name is
+ * reused, so the handler never reads a half-copied name. `claimed` is only
+ * touched under the lock; the handler reads only `set`. */
+#define MAX_PENDING 64
+static char pending_tmp[MAX_PENDING][PATH_MAX];
+static volatile sig_atomic_t pending_set[MAX_PENDING];
+static bool pending_claimed[MAX_PENDING];
+static unsigned pending_counter;
+static pthread_mutex_t pending_lock = PTHREAD_MUTEX_INITIALIZER;
 
 static void cleanup_and_die(int sig)
 {
     /* Only async-signal-safe calls: unlink, sigaction, raise. */
-    if (pending_tmp_set)
-        unlink(pending_tmp);
+    for (int i = 0; i < MAX_PENDING; i++)
+        if (pending_set[i])
+            unlink(pending_tmp[i]);
     struct sigaction dfl;
     memset(&dfl, 0, sizeof dfl);
     dfl.sa_handler = SIG_DFL;
@@ -136,11 +145,77 @@ static int sync_folder(const char *dir)
     return rc;
 }
 
-static int fail_removing(const char *path, const char *what, int e, struct scn_error *err)
+static void release_slot(int slot)
 {
-    unlink(pending_tmp);
-    pending_tmp_set = 0;
-    return scn_fail(err, "%s: %s: %s", path, what, strerror(e));
+    pending_set[slot] = 0;
+    pthread_mutex_lock(&pending_lock);
+    pending_claimed[slot] = false;
+    pthread_mutex_unlock(&pending_lock);
+}
+
+static int fail_removing(struct scn_file_temp *t, const char *what, int e,
+                         struct scn_error *err)
+{
+    scn_file_temp_abandon(t);
+    return scn_fail(err, "%s: %s: %s", t->target, what, strerror(e));
+}
+
+int scn_file_temp_begin(const char *path, const char *suffix, struct scn_file_temp *t,
+                        struct scn_error *err)
+{
+    if (scn_file_check_target(path, err) != 0)
+        return -1;
+    const char *slash = strrchr(path, '/');
+    const char *base = slash ? slash + 1 : path;
+    char dir[PATH_MAX];
+    folder_of(path, dir, sizeof dir);
+    int slot = -1;
+    unsigned serial;
+    pthread_mutex_lock(&pending_lock);
+    for (int i = 0; i < MAX_PENDING && slot < 0; i++)
+        if (!pending_claimed[i]) {
+            pending_claimed[i] = true;
+            slot = i;
+        }
+    serial = ++pending_counter;
+    pthread_mutex_unlock(&pending_lock);
+    if (slot < 0)
+        return scn_fail(err, "%s: more than %d files being written at once", path, MAX_PENDING);
+    /* Same folder (so the rename is atomic), hidden, and unique to this
+     * process and call; `suffix` keeps an extension a writer such as ffmpeg
+     * chooses its format by. */
+    int n = snprintf(pending_tmp[slot], PATH_MAX, "%s/.%s.tmp-%ld-%u%s", dir, base,
+                     (long)getpid(), serial, suffix);
+    int m = snprintf(t->target, sizeof t->target, "%s", path);
+    if (n < 0 || n >= PATH_MAX || m < 0 || (size_t)m >= sizeof t->target) {
+        release_slot(slot);
+        return scn_fail(err, "%s: file name too long", path);
+    }
+    memcpy(t->name, pending_tmp[slot], (size_t)n + 1);
+    t->slot = slot;
+    pending_set[slot] = 1;
+    return 0;
+}
+
+void scn_file_temp_abandon(struct scn_file_temp *t)
+{
+    unlink(t->name);
+    release_slot(t->slot);
+}
+
+int scn_file_temp_commit(struct scn_file_temp *t, struct scn_error *err)
+{
+    if (rename(t->name, t->target) != 0) {
+        int e = errno;
+        return fail_removing(t, "cannot move the written file into place", e, err);
+    }
+    release_slot(t->slot);
+    char dir[PATH_MAX];
+    folder_of(t->target, dir, sizeof dir);
+    if (sync_folder(dir) != 0)
+        return scn_fail(err, "%s: written, but the folder %s could not be synced: %s",
+                        t->target, dir, strerror(errno));
+    return 0;
 }
 
 int scn_file_replace(const char *path, const void *bytes, size_t size, struct scn_error *err)
@@ -151,55 +226,33 @@ int scn_file_replace(const char *path, const void *bytes, size_t size, struct sc
 int scn_file_replace_parts(const char *path, const void *const *parts, const size_t *sizes,
                            int count, struct scn_error *err)
 {
-    if (scn_file_check_target(path, err) != 0)
-        return -1;
-    const char *slash = strrchr(path, '/');
-    const char *base = slash ? slash + 1 : path;
     char dir[PATH_MAX];
     folder_of(path, dir, sizeof dir);
-
-    /* Same folder (so the rename is atomic), hidden, and unique to this
-     * process and call. */
-    static unsigned counter;
-    char tmp[PATH_MAX];
-    int n = snprintf(tmp, sizeof tmp, "%s/.%s.tmp-%ld-%u", dir, base, (long)getpid(),
-                     ++counter);
-    if (n < 0 || (size_t)n >= sizeof tmp)
-        return scn_fail(err, "%s: file name too long", path);
-
-    pending_tmp_set = 0;
-    memcpy(pending_tmp, tmp, (size_t)n + 1);
-    pending_tmp_set = 1;
-    int fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    struct scn_file_temp t;
+    if (scn_file_temp_begin(path, "", &t, err) != 0)
+        return -1;
+    int fd = open(t.name, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0) {
         int e = errno;
-        pending_tmp_set = 0;
+        release_slot(t.slot);
         return scn_fail(err, "%s: cannot create a file in %s: %s", path, dir, strerror(e));
     }
     for (int i = 0; i < count; i++)
         if (write_all(fd, parts[i], sizes[i]) != 0) {
             int e = errno;
             close(fd);
-            return fail_removing(path, "cannot write", e, err);
+            return fail_removing(&t, "cannot write", e, err);
         }
     /* A delayed write error (EIO, ENOSPC on a network or thin file system)
      * shows only at fsync or close. */
     if (fsync(fd) != 0 && errno != EINVAL) {
         int e = errno;
         close(fd);
-        return fail_removing(path, "cannot write", e, err);
+        return fail_removing(&t, "cannot write", e, err);
     }
     if (close(fd) != 0) {
         int e = errno;
-        return fail_removing(path, "cannot write", e, err);
+        return fail_removing(&t, "cannot write", e, err);
     }
-    if (rename(tmp, path) != 0) {
-        int e = errno;
-        return fail_removing(path, "cannot move the written file into place", e, err);
-    }
-    pending_tmp_set = 0;
-    if (sync_folder(dir) != 0)
-        return scn_fail(err, "%s: written, but the folder %s could not be synced: %s", path,
-                        dir, strerror(errno));
-    return 0;
+    return scn_file_temp_commit(&t, err);
 }

@@ -7,7 +7,8 @@
  * file is left as it was, and the message names the file and the reason
  * (strerror of ENOSPC, EFBIG, EIO ...).
  *
- * While a temporary file exists its name is kept where a signal handler can
+ * Writes from several threads at once are safe. While a temporary file
+ * exists its name is kept where a signal handler can
  * reach it: scn_file_install_signal_cleanup() (called once by main) makes
  * SIGINT, SIGTERM and SIGHUP remove it before the process dies of the
  * signal as it would have, and ignores SIGXFSZ so that exceeding
@@ -28,6 +29,22 @@ int scn_file_replace(const char *path, const void *bytes, size_t size, struct sc
 /* The same for a file made of `count` pieces, written one after another. */
 int scn_file_replace_parts(const char *path, const void *const *parts, const size_t *sizes,
                            int count, struct scn_error *err);
+
+/* A temporary file for a writer that is not scn_file_replace (an ffmpeg
+ * child writing a video): begin makes a hidden, unique name in path's
+ * folder ending in `suffix` and registers it with the signal handler (it
+ * creates nothing); commit renames it over path and syncs the folder;
+ * abandon removes it. Either ends the registration. Safe from several
+ * threads at once (at most 64 names at a time). */
+struct scn_file_temp {
+    char name[4096];
+    char target[4096];
+    int slot;
+};
+int scn_file_temp_begin(const char *path, const char *suffix, struct scn_file_temp *t,
+                        struct scn_error *err);
+int scn_file_temp_commit(struct scn_file_temp *t, struct scn_error *err);
+void scn_file_temp_abandon(struct scn_file_temp *t);
 
 void scn_file_install_signal_cleanup(void);
 

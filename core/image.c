@@ -158,7 +158,8 @@ static const struct scn_image_module *load_module(struct scn_error *err)
         return NULL;
     }
     if (!table->read || !table->encode || !table->compare || !table->difference ||
-        !table->side_by_side || !table->probe) {
+        !table->side_by_side || !table->probe || !table->format_info ||
+        !table->writable_extensions) {
         fail_unload(handle, err, "image module %s: %s", path, "incomplete function table");
         return NULL;
     }
@@ -415,7 +416,46 @@ int scn_image_probe(const char *path, int *width, int *height, struct scn_error 
     return 0;
 }
 
-int scn_image_write(const char *path, const struct scn_image *img, struct scn_error *err)
+/* The checks every encode makes: an image, a name with an extension. */
+static const struct scn_image_module *encoder_for(const char *name, const struct scn_image *img,
+                                                  struct scn_error *err)
+{
+    if (!name || !*name) {
+        scn_fail(err, "image: no file name to write");
+        return NULL;
+    }
+    if (img && check_image(img, name, err) != 0)
+        return NULL;
+    const char *slash = strrchr(name, '/');
+    const char *base = slash ? slash + 1 : name;
+    const char *dot = strrchr(base, '.');
+    if (!dot || dot == base || !dot[1]) {
+        scn_fail(err, "%s: no extension to choose the format by (.png, .exr ...)", name);
+        return NULL;
+    }
+    const struct scn_image_module *m = load_module(err);
+    if (!m)
+        scn_fail_prefix(err, "%s", name);
+    return m;
+}
+
+int scn_image_encode(const char *format_name, const struct scn_image *img,
+                     const struct scn_encode_options *options, void **bytes, size_t *size,
+                     struct scn_error *err)
+{
+    int level = options ? options->compression : -1;
+    if (level < -1 || level > 9)
+        return scn_fail(err, "%s: compression level %d is not in 0..9", format_name, level);
+    const struct scn_image_module *m = encoder_for(format_name, img, err);
+    if (!m)
+        return -1;
+    if (m->encode(format_name, img, level, bytes, size, err) != 0)
+        return scn_fail_prefix(err, "%s", format_name);
+    return 0;
+}
+
+int scn_image_write_with(const char *path, const struct scn_image *img,
+                         const struct scn_encode_options *options, struct scn_error *err)
 {
     if (!path || !*path)
         return scn_fail(err, "image: no file name to write");
@@ -423,22 +463,39 @@ int scn_image_write(const char *path, const struct scn_image *img, struct scn_er
         return -1;
     if (scn_file_check_target(path, err) != 0)
         return -1;
-    const char *slash = strrchr(path, '/');
-    const char *base = slash ? slash + 1 : path;
-    const char *dot = strrchr(base, '.');
-    if (!dot || dot == base || !dot[1])
-        return scn_fail(err, "%s: no extension to choose the format by (.png, .exr)", path);
-
-    const struct scn_image_module *m = load_module(err);
-    if (!m)
-        return scn_fail_prefix(err, "%s", path);
     void *bytes = NULL;
     size_t size = 0;
-    if (m->encode(path, img, &bytes, &size, err) != 0)
-        return scn_fail_prefix(err, "%s", path);
+    if (scn_image_encode(path, img, options, &bytes, &size, err) != 0)
+        return -1;
     int rc = scn_file_replace(path, bytes, size, err);
     free(bytes);
     return rc;
+}
+
+int scn_image_write(const char *path, const struct scn_image *img, struct scn_error *err)
+{
+    return scn_image_write_with(path, img, NULL, err);
+}
+
+int scn_image_format_info(const char *format_name, bool *is_float, struct scn_error *err)
+{
+    const struct scn_image_module *m = encoder_for(format_name, NULL, err);
+    if (!m)
+        return -1;
+    return m->format_info(format_name, is_float, err);
+}
+
+int scn_image_writable_extensions(char *text, size_t size, struct scn_error *err)
+{
+    const struct scn_image_module *m = load_module(err);
+    if (!m)
+        return -1;
+    return m->writable_extensions(text, size, err);
+}
+
+int scn_image_module_load(struct scn_error *err)
+{
+    return load_module(err) ? 0 : -1;
 }
 
 /* --- comparison -------------------------------------------------------- */

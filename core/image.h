@@ -14,6 +14,7 @@
 #define SCN_IMAGE_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
 
 #include "error.h"
@@ -50,6 +51,35 @@ int scn_image_probe(const char *path, int *width, int *height, struct scn_error 
  * file. The format follows the extension: .png (8-bit; float input is
  * clamped to [0,1] and rounded), .exr (half float; 8-bit input scaled). */
 int scn_image_write(const char *path, const struct scn_image *img, struct scn_error *err);
+
+/* How hard to compress, one number for every format: -1 the format's own
+ * default (what scn_image_write uses); 0 (fastest, largest) to 9 (slowest,
+ * smallest). PNG: the zlib level. EXR: 0 none, 1 RLE, 2..9 ZIP at that
+ * level. TIFF: 0 none, else ZIP. JPEG, WebP: quality 100 - 5 * level.
+ * Other formats ignore it. Lossless formats give the same pixels at every
+ * level. */
+struct scn_encode_options {
+    int compression;
+};
+/* scn_image_write with options (NULL: the defaults). */
+int scn_image_write_with(const char *path, const struct scn_image *img,
+                         const struct scn_encode_options *options, struct scn_error *err);
+/* The bytes of the file scn_image_write_with would write, in memory:
+ * format_name's extension picks the format (no file is touched); *bytes is
+ * malloc'd (the caller frees it). Safe from several threads at once once
+ * the module is loaded (scn_image_module_load). */
+int scn_image_encode(const char *format_name, const struct scn_image *img,
+                     const struct scn_encode_options *options, void **bytes, size_t *size,
+                     struct scn_error *err);
+/* Whether format_name's extension names a format this can write, and
+ * whether that format holds float pixels (EXR as half, HDR) rather than
+ * 8-bit ones; -1 with the reason when it cannot be written. */
+int scn_image_format_info(const char *format_name, bool *is_float, struct scn_error *err);
+/* Every extension that can be written, space separated (".bmp .exr ..."). */
+int scn_image_writable_extensions(char *text, size_t size, struct scn_error *err);
+/* Load the image module now: before threads encode at once, so that none
+ * races to load it. */
+int scn_image_module_load(struct scn_error *err);
 
 /* The snapshot policy (README "Snapshot tests"): identical passes; otherwise
  * pass when at most `fail_fraction` of pixels have a channel differing by

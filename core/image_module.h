@@ -28,7 +28,7 @@
 extern "C" {
 #endif
 
-#define SCN_IMAGE_MODULE_ABI 3
+#define SCN_IMAGE_MODULE_ABI 4
 #define SCN_IMAGE_MODULE_FILE "image_oiio.so"
 #define SCN_IMAGE_MODULE_SYMBOL "scn_image_module_v1"
 
@@ -63,8 +63,10 @@ struct scn_image_module {
      * writes the bytes itself, so that every write, sync and close is
      * checked (OpenImageIO 2.4's PNG writer does not report a failed
      * fwrite, so a full disk gave a truncated file and success). */
-    int (*encode)(const char *format_name, const struct scn_image *img, void **bytes,
-                  size_t *size, struct scn_error *err);
+    /* compression (ABI 4): -1 the format's default, else 0..9 as
+     * scn_encode_options says. */
+    int (*encode)(const char *format_name, const struct scn_image *img, int compression,
+                  void **bytes, size_t *size, struct scn_error *err);
 
     /* Images of equal size; thresholds as given to ImageBufAlgo::compare. */
     int (*compare)(const struct scn_image *a, const struct scn_image *b, double fail_threshold,
@@ -83,6 +85,13 @@ struct scn_image_module {
     /* The size of the image in `path` from its header alone (ABI 3): no
      * pixels are decoded, so the memory estimate can ask before loading. */
     int (*probe)(const char *path, int *width, int *height, struct scn_error *err);
+
+    /* ABI 4: whether the format that `format_name`'s extension names can be
+     * encoded into memory, and whether it holds float pixels (*is_float);
+     * -1 with the reason when it cannot. */
+    int (*format_info)(const char *format_name, bool *is_float, struct scn_error *err);
+    /* ABI 4: every extension format_info accepts, space separated, sorted. */
+    int (*writable_extensions)(char *text, size_t size, struct scn_error *err);
 };
 
 typedef const struct scn_image_module *(*scn_image_module_entry)(void);

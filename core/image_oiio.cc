@@ -16,13 +16,16 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
+#include <OpenImageIO/strutil.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -200,30 +203,76 @@ int probe_impl(const char *path, int *width, int *height, struct scn_error *err)
     return 0;
 }
 
-int encode_impl(const char *format_name, const struct scn_image *img, void **bytes,
-                size_t *size, struct scn_error *err)
+// Formats whose pixels are float: written as float (EXR as half).
+bool float_format(const char *oiio_name)
 {
-    // create() only picks the plugin from the extension.
+    return strcmp(oiio_name, "openexr") == 0 || strcmp(oiio_name, "hdr") == 0;
+}
+
+// The writer for format_name's extension, if it can encode into memory: a
+// format that cannot write through an I/O proxy would write the file
+// itself, unchecked.
+std::unique_ptr<ImageOutput> memory_writer(const char *format_name, struct scn_error *err)
+{
     auto out = ImageOutput::create(format_name);
     if (!out) {
         OIIO::geterror();
         const char *dot = strrchr(format_name, '.');
-        return fail(err, "no image format for the extension '%s' (try .png or .exr)",
-                    dot ? dot : "");
+        fail(err, "no image format for the extension '%s'", dot ? dot : "");
+        return nullptr;
     }
-    // Into memory only: a format that cannot write through an I/O proxy
-    // would write the file itself, unchecked.
-    if (!out->supports("ioproxy"))
-        return fail(err, "the %s writer cannot encode into memory (try .png or .exr)",
-                    out->format_name());
+    if (!out->supports("ioproxy")) {
+        fail(err, "the %s writer cannot encode into memory", out->format_name());
+        return nullptr;
+    }
+    // OpenImageIO's "null" format writes nothing: no file a user wants.
+    if (strcmp(out->format_name(), "null") == 0) {
+        fail(err, "the null format writes no image");
+        return nullptr;
+    }
+    return out;
+}
+
+// The format's own compression setting for a level 0..9 (image.h,
+// scn_encode_options): PNG's zlib level; EXR none, rle, then zip at that
+// level; JPEG and WebP a quality that falls as the level rises.
+void set_compression(ImageSpec &spec, const char *oiio_name, int level)
+{
+    if (level < 0)
+        return;
+    if (strcmp(oiio_name, "png") == 0) {
+        spec.attribute("png:compressionLevel", level);
+    } else if (strcmp(oiio_name, "openexr") == 0) {
+        if (level == 0)
+            spec.attribute("compression", "none");
+        else if (level == 1)
+            spec.attribute("compression", "rle");
+        else
+            spec.attribute("compression", OIIO::Strutil::fmt::format("zip:{}", level));
+    } else if (strcmp(oiio_name, "tiff") == 0) {
+        spec.attribute("compression", level == 0 ? "none" : "zip");
+    } else if (strcmp(oiio_name, "jpeg") == 0 || strcmp(oiio_name, "webp") == 0) {
+        spec.attribute("CompressionQuality", 100 - 5 * level);
+    }
+}
+
+int encode_impl(const char *format_name, const struct scn_image *img, int compression,
+                void **bytes, size_t *size, struct scn_error *err)
+{
+    auto out = memory_writer(format_name, err);
+    if (!out)
+        return -1;
+    bool is_float = float_format(out->format_name());
     bool exr = strcmp(out->format_name(), "openexr") == 0;
     // Formats without alpha (JPEG, PPM, HDR) get RGB: the stride below
     // skips the fourth channel.
     int channels = out->supports("alpha") ? 4 : 3;
-    ImageSpec spec(img->width, img->height, channels, exr ? TypeDesc::HALF : TypeDesc::UINT8);
+    ImageSpec spec(img->width, img->height, channels,
+                   exr ? TypeDesc::HALF : is_float ? TypeDesc::FLOAT : TypeDesc::UINT8);
     // Our RGBA is written as it is; without this PNG output would divide
     // the colour by alpha (it takes its input for premultiplied).
     spec.attribute("oiio:UnassociatedAlpha", 1);
+    set_compression(spec, out->format_name(), compression);
     std::vector<unsigned char> encoded;
     OIIO::Filesystem::IOVecOutput proxy(encoded);
     void *proxy_ptr = &proxy;
@@ -236,7 +285,7 @@ int encode_impl(const char *format_name, const struct scn_image *img, void **byt
     }
 
     bool ok;
-    if (img->is_float && !exr) {
+    if (img->is_float && !is_float) {
         std::vector<uint8_t> px(4 * pixel_count(img));
         for (size_t i = 0; i < px.size(); i++)
             px[i] = to_u8(img->pixelsf[i]);
@@ -244,7 +293,7 @@ int encode_impl(const char *format_name, const struct scn_image *img, void **byt
     } else if (img->is_float) {
         ok = out->write_image(TypeDesc::FLOAT, img->pixelsf, 4 * sizeof(float));
     } else {
-        // 8-bit into EXR: OpenImageIO scales by 1/255 on the way to half.
+        // 8-bit into a float format: OpenImageIO scales by 1/255.
         ok = out->write_image(TypeDesc::UINT8, img->pixels8, 4);
     }
     bool closed = out->close();
@@ -259,6 +308,42 @@ int encode_impl(const char *format_name, const struct scn_image *img, void **byt
     memcpy(mem, encoded.data(), encoded.size());
     *bytes = mem;
     *size = encoded.size();
+    return 0;
+}
+
+int format_info_impl(const char *format_name, bool *is_float, struct scn_error *err)
+{
+    auto out = memory_writer(format_name, err);
+    if (!out)
+        return -1;
+    *is_float = float_format(out->format_name());
+    return 0;
+}
+
+// OpenImageIO's "extension_list" is "tiff:tif,tiff;png:png;..."; of those
+// the extensions whose writer encodes into memory.
+int writable_extensions_impl(char *text, size_t size, struct scn_error *err)
+{
+    std::string list = OIIO::get_string_attribute("extension_list");
+    std::vector<std::string> found;
+    for (const std::string &entry : OIIO::Strutil::splits(list, ";")) {
+        size_t colon = entry.find(':');
+        if (colon == std::string::npos)
+            continue;
+        for (const std::string &ext : OIIO::Strutil::splits(entry.substr(colon + 1), ",")) {
+            std::string name = "x." + ext;
+            struct scn_error ignored;
+            if (memory_writer(name.c_str(), &ignored))
+                found.push_back("." + ext);
+            OIIO::geterror();
+        }
+    }
+    std::sort(found.begin(), found.end());
+    found.erase(std::unique(found.begin(), found.end()), found.end());
+    std::string joined = OIIO::Strutil::join(found, " ");
+    if (joined.size() + 1 > size)
+        return fail(err, "the list of image formats is too long");
+    memcpy(text, joined.c_str(), joined.size() + 1);
     return 0;
 }
 
@@ -364,11 +449,23 @@ int mod_read(const char *path, bool as_float, int max_side, const struct scn_ima
     return guarded(err, path, [&] { return read_impl(path, as_float, max_side, host, out, err); });
 }
 
-int mod_encode(const char *format_name, const struct scn_image *img, void **bytes,
-               size_t *size, struct scn_error *err)
+int mod_encode(const char *format_name, const struct scn_image *img, int compression,
+               void **bytes, size_t *size, struct scn_error *err)
 {
-    return guarded(err, "encode",
-                   [&] { return encode_impl(format_name, img, bytes, size, err); });
+    return guarded(err, "encode", [&] {
+        return encode_impl(format_name, img, compression, bytes, size, err);
+    });
+}
+
+int mod_format_info(const char *format_name, bool *is_float, struct scn_error *err)
+{
+    return guarded(err, format_name,
+                   [&] { return format_info_impl(format_name, is_float, err); });
+}
+
+int mod_writable_extensions(char *text, size_t size, struct scn_error *err)
+{
+    return guarded(err, "formats", [&] { return writable_extensions_impl(text, size, err); });
 }
 
 int mod_compare(const struct scn_image *a, const struct scn_image *b, double fail_threshold,
@@ -400,7 +497,8 @@ int mod_probe(const char *path, int *width, int *height, struct scn_error *err)
 
 const struct scn_image_module table = {
     SCN_IMAGE_MODULE_ABI, mod_read,         mod_encode, mod_compare,
-    mod_difference,       mod_side_by_side, mod_probe,
+    mod_difference,       mod_side_by_side, mod_probe,  mod_format_info,
+    mod_writable_extensions,
 };
 
 } // namespace

@@ -190,14 +190,24 @@ int scn_session_start(struct scn_session *s, const struct scn_session_options *o
                 scn_image_module_loaded() ? "loaded" : "not loaded");
     double t1 = now_seconds();
     const char *backend = o->backend ? o->backend : "osmesa";
-    if (scn_backend_load(backend, &s->backend, &s->backend_handle, err) < 0)
-        goto fail;
-    char msg[512] = "";
-    struct scn_backend_options bo = {s->width, s->height, s->scene->path, o->window_visible};
-    s->ctx = s->backend->create(&bo, msg, sizeof msg);
-    if (!s->ctx) {
-        scn_fail(err, "backend %s: %s", backend, msg);
-        goto fail;
+    bool reused = o->context && o->context->ctx;
+    if (reused) {
+        /* Every session renders into its own framebuffer object, so any
+         * size draws in a context made for another. */
+        s->backend = o->context->backend;
+        s->backend_handle = o->context->backend_handle;
+        s->ctx = o->context->ctx;
+        memset(o->context, 0, sizeof *o->context);
+    } else {
+        if (scn_backend_load(backend, &s->backend, &s->backend_handle, err) < 0)
+            goto fail;
+        char msg[512] = "";
+        struct scn_backend_options bo = {s->width, s->height, s->scene->path, o->window_visible};
+        s->ctx = s->backend->create(&bo, msg, sizeof msg);
+        if (!s->ctx) {
+            scn_fail(err, "backend %s: %s", backend, msg);
+            goto fail;
+        }
     }
     current_api = s->backend;
     if (scn_gl_load(get_proc_trampoline, s->ctx, err) < 0)
@@ -217,7 +227,11 @@ int scn_session_start(struct scn_session *s, const struct scn_session_options *o
     s->setup_seconds = now_seconds() - t0;
     return 0;
 fail:
-    scn_session_close(s);
+    /* A context lent by the caller goes back to it, not down with s. */
+    if (o->context && s->ctx && !o->context->ctx)
+        scn_session_close_keeping_context(s, o->context);
+    else
+        scn_session_close(s);
     return -1;
 }
 
@@ -273,6 +287,25 @@ int scn_backend_renderer(const char *name, char *text, size_t size, struct scn_e
     api->destroy(ctx);
     dlclose(handle);
     return rc;
+}
+
+void scn_session_close_keeping_context(struct scn_session *s, struct scn_session_context *kept)
+{
+    kept->backend = s->backend;
+    kept->backend_handle = s->backend_handle;
+    kept->ctx = s->ctx;
+    s->ctx = NULL;
+    s->backend_handle = NULL;
+    scn_session_close(s);
+}
+
+void scn_session_context_close(struct scn_session_context *kept)
+{
+    if (kept->ctx)
+        kept->backend->destroy(kept->ctx);
+    if (kept->backend_handle)
+        dlclose(kept->backend_handle);
+    memset(kept, 0, sizeof *kept);
 }
 
 void scn_session_close(struct scn_session *s)

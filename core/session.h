@@ -18,6 +18,14 @@
 
 #define SCN_MAX_OVERRIDES 64
 
+/* A GL context kept from one session for the next (a batch of scenes drawn
+ * in one context): see scn_session_close_keeping_context. */
+struct scn_session_context {
+    const struct scn_backend_api *backend;
+    void *backend_handle;
+    void *ctx; /* NULL: none kept */
+};
+
 struct scn_session_options {
     const char *scene_path;
     const char *backend;     /* "osmesa" (default), "egl", "glfw" */
@@ -34,6 +42,10 @@ struct scn_session_options {
     bool window_visible;     /* glfw */
     bool keep_assets;        /* keep CPU pixels after upload (view rebuilds) */
     FILE *log;               /* notes and -v lines (the app: stderr); NULL: nowhere */
+    /* A kept context to draw in instead of creating one (NULL or empty:
+     * create one): start takes it over and empties it, and gives it back
+     * on failure. */
+    struct scn_session_context *context;
 };
 
 struct scn_session {
@@ -74,6 +86,11 @@ int scn_session_open(struct scn_session *s, const struct scn_session_options *o,
  * scene->quality (the window's quality and environment keys). */
 int scn_session_rebuild(struct scn_session *s, struct scn_error *err);
 void scn_session_close(struct scn_session *s);
+/* Close s but keep its context for the next session's start (the
+ * renderer's GL objects are deleted first); close the kept one with
+ * scn_session_context_close. */
+void scn_session_close_keeping_context(struct scn_session *s, struct scn_session_context *kept);
+void scn_session_context_close(struct scn_session_context *kept);
 
 /* Load a backend module by name (also used by tests). */
 int scn_backend_load(const char *name, const struct scn_backend_api **api, void **handle,

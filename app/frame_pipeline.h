@@ -1,0 +1,55 @@
+/* frame_pipeline.h -- read-back frames handed from the render thread to
+ * worker threads that encode and write them, through a bounded queue.
+ *
+ * The render thread draws and reads back (GL lives on that thread alone);
+ * workers take frames in the order they were handed over and give each to
+ * the sink (encode + atomic write, a pipe ...). With one worker the sink
+ * sees frames in order, as a stream needs; with several, frames complete
+ * in any order. The first failure stops the run: frames not yet started
+ * are dropped, those being written finish (or their sink removes what it
+ * wrote), and push/finish report that first failure. */
+#ifndef SCN_FRAME_PIPELINE_H
+#define SCN_FRAME_PIPELINE_H
+
+#include <stdbool.h>
+
+#include "libscene.h"
+
+struct frame {
+    long number;         /* the frame number (--frames A:B) */
+    double started;      /* monotonic seconds when its draw began */
+    struct scn_image image;
+    char path[4096];     /* where it goes (or a label for a stream) */
+};
+
+/* Writes one frame; must be safe to call from several workers at once. */
+typedef int (*frame_sink_fn)(void *ctx, const struct frame *f, struct scn_error *err);
+/* Called once per frame written, one call at a time (progress). */
+typedef void (*frame_done_fn)(void *ctx, const struct frame *f);
+
+struct frame_pipeline_options {
+    int workers;     /* 1..FRAME_PIPELINE_MAX_WORKERS */
+    int queue_depth; /* frames waiting, 1..; read-back memory is bounded by it */
+    frame_sink_fn sink;
+    void *sink_ctx;
+    frame_done_fn done; /* may be NULL */
+    void *done_ctx;
+};
+#define FRAME_PIPELINE_MAX_WORKERS 16
+
+struct frame_pipeline;
+
+int frame_pipeline_start(struct frame_pipeline **out, const struct frame_pipeline_options *o,
+                         struct scn_error *err);
+/* Hand f over (malloc'd; the pipeline frees it and its image from now on,
+ * also on failure). Blocks while the queue is full. -1 once any frame has
+ * failed, with that failure in err. */
+int frame_pipeline_push(struct frame_pipeline *p, struct frame *f, struct scn_error *err);
+/* Wait for every frame handed over, end the workers, free p; -1 with the
+ * first failure. */
+int frame_pipeline_finish(struct frame_pipeline *p, struct scn_error *err);
+
+/* Monotonic seconds, for frame times. */
+double frame_clock(void);
+
+#endif /* SCN_FRAME_PIPELINE_H */

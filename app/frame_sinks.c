@@ -1,0 +1,77 @@
+/* frame_sinks.c -- frames into files or onto standard output (frame_sinks.h). */
+#include "frame_sinks.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+int frame_sink_file(void *ctx, const struct frame *f, struct scn_error *err)
+{
+    const struct scn_encode_options *encode = ctx;
+    return scn_image_write_with(f->path, &f->image, encode, err);
+}
+
+/* As image.h converts float to 8 bits: clamp, round half up, NaN to 0. */
+static uint8_t float_to_byte(float v)
+{
+    if (!(v > 0.0f))
+        return 0;
+    if (v >= 1.0f)
+        return 255;
+    return (uint8_t)(v * 255.0f + 0.5f);
+}
+
+uint8_t *frame_to_rgb24(const struct scn_image *img, struct scn_error *err)
+{
+    size_t n = (size_t)img->width * (size_t)img->height;
+    uint8_t *rgb = malloc(3 * n);
+    if (!rgb) {
+        scn_fail(err, "out of memory converting a frame to RGB");
+        return NULL;
+    }
+    for (size_t i = 0; i < n; i++)
+        for (int c = 0; c < 3; c++)
+            rgb[3 * i + c] = img->is_float ? float_to_byte(img->pixelsf[4 * i + c])
+                                           : img->pixels8[4 * i + c];
+    return rgb;
+}
+
+int write_fully(int fd, const void *bytes, size_t size)
+{
+    const unsigned char *p = bytes;
+    while (size > 0) {
+        ssize_t n = write(fd, p, size);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0) {
+            if (n == 0)
+                errno = EIO;
+            return -1;
+        }
+        p += n;
+        size -= (size_t)n;
+    }
+    return 0;
+}
+
+int frame_sink_stream(void *ctx, const struct frame *f, struct scn_error *err)
+{
+    const struct stream_sink *s = ctx;
+    void *bytes;
+    size_t size;
+    if (s->raw) {
+        bytes = frame_to_rgb24(&f->image, err);
+        size = 3 * (size_t)f->image.width * (size_t)f->image.height;
+        if (!bytes)
+            return -1;
+    } else if (scn_image_encode(".png", &f->image, &s->encode, &bytes, &size, err) != 0) {
+        return -1;
+    }
+    int rc = write_fully(s->fd, bytes, size);
+    int e = errno;
+    free(bytes);
+    if (rc != 0)
+        return scn_fail(err, "%s: cannot write frame %ld: %s", f->path, f->number, strerror(e));
+    return 0;
+}

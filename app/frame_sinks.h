@@ -1,0 +1,30 @@
+/* frame_sinks.h -- where a read-back frame goes (a frame_pipeline sink):
+ * an image file written atomically, or standard output as PNG or as raw
+ * RGB bytes (8 bits a channel, rows top first, frames one after another:
+ * ffmpeg's rawvideo rgb24). */
+#ifndef SCN_FRAME_SINKS_H
+#define SCN_FRAME_SINKS_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "frame_pipeline.h"
+
+/* ctx: a const struct scn_encode_options *. Writes f->path. */
+int frame_sink_file(void *ctx, const struct frame *f, struct scn_error *err);
+
+struct stream_sink {
+    int fd;
+    bool raw; /* raw RGB; else PNG */
+    struct scn_encode_options encode;
+};
+/* ctx: a struct stream_sink *. Frames must come in order (one worker). */
+int frame_sink_stream(void *ctx, const struct frame *f, struct scn_error *err);
+
+/* The frame as raw RGB (float clamped to [0,1] and rounded as PNG is):
+ * 3 * width * height bytes, malloc'd. */
+uint8_t *frame_to_rgb24(const struct scn_image *img, struct scn_error *err);
+/* Every byte written to fd, retrying on EINTR; -1 with errno. */
+int write_fully(int fd, const void *bytes, size_t size);
+
+#endif /* SCN_FRAME_SINKS_H */

@@ -1,0 +1,59 @@
+/* progress.c -- a sequence's progress lines and bar (progress.h). */
+#include "progress.h"
+
+#include <unistd.h>
+
+#include "frame_pipeline.h"
+
+#define BAR_WIDTH 30
+
+void progress_begin(struct progress *p, FILE *out, int total, bool quiet)
+{
+    p->out = out;
+    p->quiet = quiet;
+    p->tty = isatty(fileno(out));
+    p->total = total;
+    p->done = 0;
+    p->start = frame_clock();
+}
+
+/* m:ss, or h:mm:ss past an hour. */
+static void format_duration(double seconds, char *text, size_t size)
+{
+    long s = seconds > 0 ? (long)(seconds + 0.5) : 0;
+    if (s >= 3600)
+        snprintf(text, size, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
+    else
+        snprintf(text, size, "%ld:%02ld", s / 60, s % 60);
+}
+
+void progress_frame(struct progress *p, long number, double seconds, const char *written)
+{
+    p->done++;
+    if (p->quiet)
+        return;
+    double elapsed = frame_clock() - p->start;
+    double rate = elapsed > 0 ? p->done / elapsed : 0;
+    char eta[32];
+    format_duration(rate > 0 ? (p->total - p->done) / rate : 0, eta, sizeof eta);
+    if (!p->tty) {
+        fprintf(p->out, "frame %ld (%d/%d) %.1f ms, %.1f frames/s, ETA %s, wrote %s\n", number,
+                p->done, p->total, seconds * 1e3, rate, eta, written);
+    } else {
+        int filled = p->total ? p->done * BAR_WIDTH / p->total : BAR_WIDTH;
+        fputs("\r[", p->out);
+        for (int i = 0; i < BAR_WIDTH; i++)
+            fputc(i < filled ? '#' : '.', p->out);
+        /* Trailing spaces cover a longer line drawn before. */
+        fprintf(p->out, "] %d/%d %.1f frames/s ETA %s   ", p->done, p->total, rate, eta);
+    }
+    fflush(p->out);
+}
+
+void progress_end(struct progress *p)
+{
+    if (!p->quiet && p->tty && p->done > 0) {
+        fputc('\n', p->out);
+        fflush(p->out);
+    }
+}

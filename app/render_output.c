@@ -1,0 +1,60 @@
+/* render_output.c -- classifying `-o` and naming a batch's images
+ * (render_output.h). */
+#include "render_output.h"
+
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "video_pipe.h"
+
+static bool is_folder(const char *output)
+{
+    size_t n = strlen(output);
+    struct stat st;
+    return (n > 0 && output[n - 1] == '/') || (stat(output, &st) == 0 && S_ISDIR(st.st_mode));
+}
+
+int render_output_classify(const char *output, const char *folder_ext,
+                           struct render_output *out, struct scn_error *err)
+{
+    memset(out, 0, sizeof *out);
+    const char *probe = output;
+    char name[64];
+    if (strcmp(output, "-") == 0) {
+        out->kind = OUTPUT_STDOUT;
+        return 0;
+    }
+    if (is_folder(output)) {
+        out->kind = OUTPUT_FOLDER;
+        snprintf(name, sizeof name, "x%s", folder_ext);
+        probe = name;
+    } else if (video_is_container(output)) {
+        out->kind = OUTPUT_VIDEO;
+        return 0;
+    } else {
+        out->kind = OUTPUT_IMAGE;
+    }
+    struct scn_error why;
+    if (scn_image_format_info(probe, &out->is_float, &why) == 0)
+        return 0;
+    char list[2048] = "";
+    struct scn_error ignored;
+    if (scn_image_writable_extensions(list, sizeof list, &ignored) != 0)
+        snprintf(list, sizeof list, "(the image module did not say)");
+    return scn_fail(err, "-o %s: %s; supported: images %s; videos through ffmpeg "
+                    VIDEO_EXTENSIONS "; - for standard output", output, why.message, list);
+}
+
+int render_output_batch_name(const char *dir, const char *scene_path, const char *ext,
+                             char *path, size_t size)
+{
+    const char *slash = strrchr(scene_path, '/');
+    const char *base = slash ? slash + 1 : scene_path;
+    const char *dot = strrchr(base, '.');
+    int stem = dot && dot != base ? (int)(dot - base) : (int)strlen(base);
+    size_t n = strlen(dir);
+    const char *sep = n > 0 && dir[n - 1] == '/' ? "" : "/";
+    int written = snprintf(path, size, "%s%s%.*s%s", dir, sep, stem, base, ext);
+    return written < 0 || (size_t)written >= size ? -1 : 0;
+}
