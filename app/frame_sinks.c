@@ -65,7 +65,7 @@ int frame_sink_stream(void *ctx, const struct frame *f, struct scn_error *err)
         size = 3 * (size_t)f->image.width * (size_t)f->image.height;
         if (!bytes)
             return -1;
-    } else if (scn_image_encode(".png", &f->image, &s->encode, &bytes, &size, err) != 0) {
+    } else if (scn_image_encode("frame.png", &f->image, &s->encode, &bytes, &size, err) != 0) {
         return -1;
     }
     int rc = write_fully(s->fd, bytes, size);

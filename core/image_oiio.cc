@@ -242,6 +242,15 @@ void set_compression(ImageSpec &spec, const char *oiio_name, int level)
         return;
     if (strcmp(oiio_name, "png") == 0) {
         spec.attribute("png:compressionLevel", level);
+        // libpng's adaptive row filter tries all five filters on every row:
+        // on an 800x600 frame about 13 ms of a level-1 encode's 34 (its
+        // deflate about 17). Fast levels take SUB alone (within 2 % of the
+        // adaptive size at level 1) and level 0, stored, no filter at all;
+        // 4..9 keep the adaptive choice (docs/tradeoffs.md).
+        if (level == 0)
+            spec.attribute("png:filter", 8);  // PNG_FILTER_NONE
+        else if (level <= 3)
+            spec.attribute("png:filter", 16); // PNG_FILTER_SUB
     } else if (strcmp(oiio_name, "openexr") == 0) {
         if (level == 0)
             spec.attribute("compression", "none");
