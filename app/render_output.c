@@ -15,6 +15,23 @@ static bool is_folder(const char *output)
     return (n > 0 && output[n - 1] == '/') || (stat(output, &st) == 0 && S_ISDIR(st.st_mode));
 }
 
+/* A video extension (.gif) names ffmpeg's container, not the image writer:
+ * the list of images leaves it out. */
+static void drop_video_extensions(char *list)
+{
+    char kept[2048] = "";
+    size_t used = 0;
+    for (char *ext = strtok(list, " "); ext; ext = strtok(NULL, " ")) {
+        if (video_is_container(ext))
+            continue;
+        int n = snprintf(kept + used, sizeof kept - used, "%s%s", used ? " " : "", ext);
+        if (n < 0 || (size_t)n >= sizeof kept - used)
+            break;
+        used += (size_t)n;
+    }
+    memcpy(list, kept, used + 1);
+}
+
 int render_output_classify(const char *output, const char *folder_ext,
                            struct render_output *out, struct scn_error *err)
 {
@@ -42,6 +59,7 @@ int render_output_classify(const char *output, const char *folder_ext,
     struct scn_error ignored;
     if (scn_image_writable_extensions(list, sizeof list, &ignored) != 0)
         snprintf(list, sizeof list, "(the image module did not say)");
+    drop_video_extensions(list);
     return scn_fail(err, "-o %s: %s; supported: images %s; videos through ffmpeg "
                     VIDEO_EXTENSIONS "; - for standard output", output, why.message, list);
 }

@@ -1,0 +1,123 @@
+#!/bin/sh
+# render_outputs.sh -- `scene render -o` by extension: every image format
+# the error message lists as supported is written and read back (lossless
+# ones pass the snapshot policy against the PNG, lossy ones keep PSNR above
+# 30 dB); -o - gives the same bytes as a file render (PNG) or the frames'
+# raw RGB (--raw), frames one after another; a video goes through ffmpeg
+# (frame count by ffprobe, nothing but the video left in its folder); with
+# no ffmpeg on PATH, one clear message and no file.
+. "$(dirname "$0")/prelude.sh"
+[ -x "$bin" ] || { echo "render_outputs: no $bin (run make)"; exit 1; }
+T=$(mktemp -d "${TMPDIR:-/tmp}/render_outputs.XXXXXX") || exit 1
+trap 'rm -rf "$T"' EXIT INT TERM
+scene=scenes/pool.json
+size=64x48
+"$bin" render "$scene" --size $size -o "$T/ref.png" || { bad "reference render"; exit 1; }
+# Float formats (EXR, HDR) render into a float target: their reference too.
+"$bin" render "$scene" --size $size --float -o "$T/ref_float.png" || { bad "float reference"; exit 1; }
+
+# The unknown extension's message lists what is supported.
+if "$bin" render "$scene" --size $size -o "$T/x.nosuchformat" 2>"$T/unknown.log"; then
+    bad "an unknown extension was accepted"
+fi
+msg=$(cat "$T/unknown.log")
+case $msg in
+"scene render: -o $T/x.nosuchformat: no image format for the extension '.nosuchformat'; supported: images "*" .exr "*" .png "*"; videos through ffmpeg "*".mp4"*)
+    ok "an unknown extension: one message listing the formats" ;;
+*) bad "unknown extension message: $msg" ;;
+esac
+[ -e "$T/x.nosuchformat" ] && bad "an unknown extension left a file"
+list=$(echo "$msg" | sed 's/.*supported: images \(.*\); videos.*/\1/')
+count=0
+for ext in $list; do
+    out="$T/o$ext"
+    if ! "$bin" render "$scene" --size $size -o "$out" 2>"$T/fmt.log"; then
+        bad "$ext: render failed: $(cat "$T/fmt.log")"
+        continue
+    fi
+    ref=$T/ref.png
+    case $ext in .exr | .sxr | .mxr | .hdr | .rgbe) ref=$T/ref_float.png ;; esac
+    result=$("$bin" compare "$ref" "$out" 2>&1)
+    status=$?
+    # Float files keep highlights above 1 that the PNG clamps: a closer
+    # PSNR bound than the lossy formats', not the snapshot policy.
+    floor=
+    case $ext in
+    .jpg | .jpeg | .jpe | .jfif | .jfi | .jif | .webp | .hdr | .rgbe) floor=30 ;;
+    .exr | .sxr | .mxr) floor=45 ;;
+    esac
+    case $floor in
+    ?*)
+        psnr=$(echo "$result" | sed -n 's/.*PSNR \([0-9.inf]*\) .*/\1/p')
+        if [ -n "$psnr" ] && echo "$psnr" | awk -v f="$floor" '{exit !($1 == "inf" || $1 > f)}'; then
+            count=$((count + 1))
+        else
+            bad "$ext (lossy): $result"
+        fi ;;
+    *)
+        if [ "$status" -eq 0 ]; then count=$((count + 1)); else bad "$ext: $result"; fi ;;
+    esac
+done
+[ "$count" -gt 10 ] && ok "$count image extensions written and read back"
+
+# Standard output: PNG byte for byte as the file; raw RGB as the frames.
+if "$bin" render "$scene" --size $size -o - >"$T/stdout.png" && cmp -s "$T/ref.png" "$T/stdout.png"; then
+    ok "-o - writes the PNG a file render writes, byte for byte"
+else
+    bad "-o - differs from the file render"
+fi
+"$bin" render "$scene" --size $size --frames 0:2 -q -o "$T/seq_%d.png"
+if "$bin" render "$scene" --size $size --frames 0:2 -q -o - >"$T/seq.png" &&
+    cat "$T/seq_0.png" "$T/seq_1.png" "$T/seq_2.png" | cmp -s - "$T/seq.png"; then
+    ok "-o - with --frames: the frames' PNG files one after another, in order"
+else
+    bad "-o - with --frames differs from the files"
+fi
+"$bin" render "$scene" --size $size --frames 0:2 -q --raw -o - >"$T/seq.rgb"
+bytes=$(wc -c <"$T/seq.rgb")
+[ "$bytes" -eq $((64 * 48 * 3 * 3)) ] && ok "--raw: 3 frames of 64x48 RGB, $bytes bytes" ||
+    bad "--raw: $bytes bytes"
+if command -v ffmpeg >/dev/null 2>&1; then
+    # The raw frames decoded by ffmpeg equal the PNG frames' RGB.
+    ffmpeg -v error -f rawvideo -pix_fmt rgb24 -video_size $size -i "$T/seq.rgb" -f rawvideo "$T/back.rgb" &&
+    ffmpeg -v error -i "$T/seq_%d.png" -pix_fmt rgb24 -f rawvideo "$T/png.rgb" &&
+    cmp -s "$T/back.rgb" "$T/png.rgb" && cmp -s "$T/seq.rgb" "$T/png.rgb" &&
+        ok "--raw bytes equal the PNG frames' RGB (decoded by ffmpeg)" ||
+        bad "--raw bytes differ from the PNG frames"
+fi
+if "$bin" render "$scene" --size $size --raw -o "$T/r.png" 2>"$T/raw.log"; then
+    bad "--raw with a file was accepted"
+else
+    grep -q "^scene render: --raw writes to standard output" "$T/raw.log" && ok "--raw needs -o -" ||
+        bad "--raw message: $(cat "$T/raw.log")"
+fi
+
+# Videos through ffmpeg.
+if command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1; then
+    mkdir "$T/video"
+    for ext in mp4 mkv webm gif; do
+        if "$bin" render "$scene" --size 65x48 --frames 0:4 -q -o "$T/video/v.$ext" 2>"$T/v.log"; then
+            n=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries \
+                stream=nb_read_frames -of csv=p=0 "$T/video/v.$ext")
+            [ "$n" = 5 ] && ok "-o v.$ext: ffprobe counts 5 frames" || bad "v.$ext: $n frames"
+        else
+            bad "v.$ext: $(cat "$T/v.log")"
+        fi
+    done
+    left=$(ls -A "$T/video" | grep -v '^v\.\(mp4\|mkv\|webm\|gif\)$')
+    [ -z "$left" ] && ok "no temporary file left beside the videos" || bad "left: $left"
+else
+    echo "skip: ffmpeg/ffprobe not installed (tools/install-deps.sh installs them)"
+fi
+# No ffmpeg on PATH: one message, exit 1, no file.
+mkdir "$T/nobin"
+if PATH="$T/nobin" "$bin" render "$scene" --size $size -o "$T/nf.mp4" 2>"$T/nf.log"; then
+    bad "a video without ffmpeg succeeded"
+else
+    [ "$(cat "$T/nf.log")" = "scene render: -o $T/nf.mp4: a video needs the ffmpeg program, which is not on PATH (install ffmpeg, or write frames with -o out_%04d.png)" ] &&
+        [ ! -e "$T/nf.mp4" ] && ok "no ffmpeg on PATH: one clear message, no file" ||
+        bad "no ffmpeg: $(cat "$T/nf.log")"
+fi
+
+[ "$failures" -eq 0 ] || { echo "render_outputs: $failures check(s) failed"; exit 1; }
+echo "render_outputs: all checks passed"
