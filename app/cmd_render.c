@@ -299,6 +299,9 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
     for (int i = 0; i < scene_count; i++) {
         if (render_scene(scenes[i], o, rq, pipe, &context, &err) == 0)
             continue;
+        /* A frame that failed to write stops everything; finish says why. */
+        if (frame_pipeline_failed(pipe))
+            break;
         progress_end(&progress);
         fprintf(stderr, "%s\n", err.message);
         failed++;
@@ -397,7 +400,7 @@ static int check_request(const char *const *scenes, int scene_count, const char 
     /* Sequences default to fast compression: encoding is most of a frame's
      * cost (docs/tradeoffs.md). */
     if (rq->ro.compression == RENDER_COMPRESSION_UNSET)
-        rq->ro.compression = rq->sequence || scene_count > 1 ? SEQUENCE_COMPRESSION : -1;
+        rq->ro.compression = rq->sequence ? SEQUENCE_COMPRESSION : -1;
     return SCN_EXIT_OK;
 }
 

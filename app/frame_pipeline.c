@@ -137,6 +137,14 @@ int frame_pipeline_push(struct frame_pipeline *p, struct frame *f, struct scn_er
     return 0;
 }
 
+bool frame_pipeline_failed(struct frame_pipeline *p)
+{
+    pthread_mutex_lock(&p->lock);
+    bool failed = p->failed;
+    pthread_mutex_unlock(&p->lock);
+    return failed;
+}
+
 int frame_pipeline_finish(struct frame_pipeline *p, struct scn_error *err)
 {
     stop_workers(p);

@@ -45,6 +45,8 @@ int frame_pipeline_start(struct frame_pipeline **out, const struct frame_pipelin
  * also on failure). Blocks while the queue is full. -1 once any frame has
  * failed, with that failure in err. */
 int frame_pipeline_push(struct frame_pipeline *p, struct frame *f, struct scn_error *err);
+/* True once a frame has failed (finish will report it). */
+bool frame_pipeline_failed(struct frame_pipeline *p);
 /* Wait for every frame handed over, end the workers, free p; -1 with the
  * first failure. */
 int frame_pipeline_finish(struct frame_pipeline *p, struct scn_error *err);

@@ -7,7 +7,7 @@
 #include <stdbool.h>
 
 /* --compression not given: -1 (the format's default) for one image,
- * SEQUENCE_COMPRESSION for sequences and batches. */
+ * SEQUENCE_COMPRESSION for sequences. */
 #define RENDER_COMPRESSION_UNSET (-2)
 /* The fast default of sequences, from the measurement in docs/tradeoffs.md. */
 #define SEQUENCE_COMPRESSION 1
@@ -24,7 +24,7 @@ struct render_output_options {
     "  --compression N      0 (fastest) .. 9 (smallest): PNG's zlib level; EXR 0 none,\n" \
     "                       1 RLE, 2-9 ZIP; TIFF 0 none else ZIP; JPEG/WebP quality\n"  \
     "                       100-5N (default: the format's own for one image, 1 for\n"   \
-    "                       --frames and batches)\n"                                      \
+    "                       --frames)\n"                                      \
     "  --encoders N         threads encoding and writing frames (default: the CPUs)\n"   \
     "  -q, --quiet          no progress (on a terminal a bar; elsewhere one line per\n"  \
     "                       frame: frame, its time, rate, ETA, file written)\n"          \

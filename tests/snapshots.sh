@@ -16,6 +16,12 @@ pass=0
 fail=0
 missing=0
 golden_renderer=$(cat tests/goldens/RENDERER 2>/dev/null || echo unknown)
+# Every scene in one batch render (one process, one GL context): each
+# writes $out/batch/<name without .json>.png; a failed scene is reported in
+# batch.log and leaves no image.
+rm -rf "$out/batch"
+mkdir -p "$out/batch"
+"$bin" render scenes/*.json tests/scenes/*.json -q -o "$out/batch/" 2>"$out/batch.log"
 for scene in scenes/*.json tests/scenes/*.json; do
     [ -f "$scene" ] || continue
     name=$(echo "$scene" | sed 's|/|_|g; s|\.json$||')
@@ -27,8 +33,8 @@ for scene in scenes/*.json tests/scenes/*.json; do
     fi
     actual="$out/$name.actual.png"
     rm -f "$actual"
-    if ! "$bin" render "$scene" -o "$actual" 2>"$out/$name.log"; then
-        echo "snapshot $scene: render failed: $(cat "$out/$name.log")"
+    if ! mv "$out/batch/$(basename "$scene" .json).png" "$actual" 2>/dev/null; then
+        echo "snapshot $scene: render failed: $(grep -F "$scene" "$out/batch.log")"
         fail=$((fail + 1))
         continue
     fi
