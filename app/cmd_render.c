@@ -471,7 +471,7 @@ int scn_cmd_render(int argc, char **argv)
         return SCN_EXIT_OK;
     }
     if (scene_count == 0 || !rq.output) {
-        fputs("scene render: needs SCENE and -o OUTPUT (see scene render --help)\n", stderr);
+        fputs("scene render: needs SCENE and -o FILE (see scene render --help)\n", stderr);
         return SCN_EXIT_USAGE;
     }
     int status = check_request(scenes, scene_count, frames, &rq, &o);

@@ -4,15 +4,15 @@
 
 #include <stdio.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "video_pipe.h"
 
+/* Only a trailing slash names a folder: an existing folder named without
+ * one stays the error it was ("is a folder"), not a batch into it. */
 static bool is_folder(const char *output)
 {
     size_t n = strlen(output);
-    struct stat st;
-    return (n > 0 && output[n - 1] == '/') || (stat(output, &st) == 0 && S_ISDIR(st.st_mode));
+    return n > 0 && output[n - 1] == '/';
 }
 
 /* A video extension (.gif) names ffmpeg's container, not the image writer:

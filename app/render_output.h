@@ -13,7 +13,7 @@ enum render_output_kind {
     OUTPUT_IMAGE,  /* a file (with --frames, a pattern of files) */
     OUTPUT_STDOUT, /* "-": PNG, or raw RGB with --raw */
     OUTPUT_VIDEO,  /* .mp4, .mkv ... through ffmpeg */
-    OUTPUT_FOLDER, /* "DIR/" or an existing folder: DIR/<scene name>.<ext> */
+    OUTPUT_FOLDER, /* "DIR/" (the slash says so): DIR/<scene name>.<ext> */
 };
 
 struct render_output {

@@ -4,7 +4,7 @@
 set -eu
 packages="build-essential pkg-config libosmesa6-dev libegl-dev libegl1 libegl-mesa0
 libgl1-mesa-dri libglfw3-dev libopenimageio-dev libcmocka-dev libfyaml-dev
-libpng-dev mesa-common-dev xvfb xauth xdotool gnuplot-nox parallel valgrind clang
+libpng-dev mesa-common-dev ffmpeg xvfb xauth xdotool gnuplot-nox parallel valgrind clang
 libclang-rt-14-dev"
 missing=""
 for p in $packages; do

@@ -27,8 +27,8 @@ fi
 
 # --format
 mkdir "$T/exr"
-"$bin" render scenes/pool.json --size $size --format exr -o "$T/exr" &&
-    [ -f "$T/exr/pool.exr" ] && ok "--format exr into a folder named without a slash" || bad "--format exr"
+"$bin" render scenes/pool.json --size $size --format exr -o "$T/exr/" &&
+    [ -f "$T/exr/pool.exr" ] && ok "--format exr: DIR/pool.exr" || bad "--format exr"
 
 # Two scenes, one name.
 mkdir "$T/dup" "$T/dupout"
