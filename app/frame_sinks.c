@@ -12,31 +12,6 @@ int frame_sink_file(void *ctx, const struct frame *f, struct scn_error *err)
     return scn_image_write_with(f->path, &f->image, encode, err);
 }
 
-/* As image.h converts float to 8 bits: clamp, round half up, NaN to 0. */
-static uint8_t float_to_byte(float v)
-{
-    if (!(v > 0.0f))
-        return 0;
-    if (v >= 1.0f)
-        return 255;
-    return (uint8_t)(v * 255.0f + 0.5f);
-}
-
-uint8_t *frame_to_rgb24(const struct scn_image *img, struct scn_error *err)
-{
-    size_t n = (size_t)img->width * (size_t)img->height;
-    uint8_t *rgb = malloc(3 * n);
-    if (!rgb) {
-        scn_fail(err, "out of memory converting a frame to RGB");
-        return NULL;
-    }
-    for (size_t i = 0; i < n; i++)
-        for (int c = 0; c < 3; c++)
-            rgb[3 * i + c] = img->is_float ? float_to_byte(img->pixelsf[4 * i + c])
-                                           : img->pixels8[4 * i + c];
-    return rgb;
-}
-
 int write_fully(int fd, const void *bytes, size_t size)
 {
     const unsigned char *p = bytes;
@@ -61,7 +36,7 @@ int frame_sink_stream(void *ctx, const struct frame *f, struct scn_error *err)
     void *bytes;
     size_t size;
     if (s->raw) {
-        bytes = frame_to_rgb24(&f->image, err);
+        bytes = scn_image_to_rgb8(&f->image, err);
         size = 3 * (size_t)f->image.width * (size_t)f->image.height;
         if (!bytes)
             return -1;

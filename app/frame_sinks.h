@@ -21,9 +21,6 @@ struct stream_sink {
 /* ctx: a struct stream_sink *. Frames must come in order (one worker). */
 int frame_sink_stream(void *ctx, const struct frame *f, struct scn_error *err);
 
-/* The frame as raw RGB (float clamped to [0,1] and rounded as PNG is):
- * 3 * width * height bytes, malloc'd. */
-uint8_t *frame_to_rgb24(const struct scn_image *img, struct scn_error *err);
 /* Every byte written to fd, retrying on EINTR; -1 with errno. */
 int write_fully(int fd, const void *bytes, size_t size);
 

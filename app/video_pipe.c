@@ -120,7 +120,7 @@ int video_pipe_open(struct video_pipe *v, const char *path, int width, int heigh
 int video_pipe_frame(void *ctx, const struct frame *f, struct scn_error *err)
 {
     struct video_pipe *v = ctx;
-    uint8_t *rgb = frame_to_rgb24(&f->image, err);
+    uint8_t *rgb = scn_image_to_rgb8(&f->image, err);
     if (!rgb)
         return -1;
     int rc = write_fully(v->fd, rgb, 3 * (size_t)v->width * (size_t)v->height);

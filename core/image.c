@@ -498,6 +498,34 @@ int scn_image_module_load(struct scn_error *err)
     return load_module(err) ? 0 : -1;
 }
 
+/* The same rule as image_oiio.cc's to_u8, which writes PNG bytes (the
+ * module links OpenImageIO alone, so it cannot call this one). */
+static uint8_t float_to_byte(float v)
+{
+    if (!(v > 0.0f))
+        return 0;
+    if (v >= 1.0f)
+        return 255;
+    return (uint8_t)(v * 255.0f + 0.5f);
+}
+
+uint8_t *scn_image_to_rgb8(const struct scn_image *img, struct scn_error *err)
+{
+    if (check_image(img, "image", err) != 0)
+        return NULL;
+    size_t n = (size_t)img->width * (size_t)img->height;
+    uint8_t *rgb = malloc(3 * n);
+    if (!rgb) {
+        scn_fail(err, "out of memory converting a %dx%d image to RGB", img->width, img->height);
+        return NULL;
+    }
+    for (size_t i = 0; i < n; i++)
+        for (int c = 0; c < 3; c++)
+            rgb[3 * i + c] = img->is_float ? float_to_byte(img->pixelsf[4 * i + c])
+                                           : img->pixels8[4 * i + c];
+    return rgb;
+}
+
 /* --- comparison -------------------------------------------------------- */
 
 void scn_compare_policy_default(struct scn_compare_policy *policy)

@@ -123,6 +123,11 @@ int scn_image_difference(const struct scn_image *a, const struct scn_image *b, d
 int scn_image_side_by_side(const struct scn_image *images, int count, struct scn_image *out,
                            struct scn_error *err);
 
+/* The image as raw RGB, 3 * width * height bytes, rows top first (float
+ * converted as a PNG write converts it: clamped to [0,1], rounded half up,
+ * NaN 0), malloc'd; NULL with err on failure. */
+uint8_t *scn_image_to_rgb8(const struct scn_image *img, struct scn_error *err);
+
 /* Where the core looks for image_oiio.so; set once by main() from the
  * executable's location. */
 void scn_image_set_module_dir(const char *dir);

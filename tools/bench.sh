@@ -2,7 +2,8 @@
 # bench.sh -- `make bench`: the speed/accuracy sweep (`scene bench --sweep`)
 # over the staff scenes into docs/ (tradeoffs.csv, the tables of
 # tradeoffs.md, and the plot tradeoffs.png drawn by tools/plot_tradeoffs.gp),
-# then the time it all took.
+# then a sequence's rate against the read-back rate (tools/bench-sequence.sh,
+# into OUT_DIR/sequence.csv), then the time it all took.
 # Usage: tools/bench.sh BUILD_DIR [OUT_DIR]   (OUT_DIR defaults to docs)
 # SWEEP_FRAMES and SWEEP_WARMUP (default 20 and 3) set the frames per row;
 # the CPU reference is cached in BUILD_DIR/sweep-cache between runs;
@@ -31,6 +32,9 @@ if [ -f "$out/tradeoffs.csv" ]; then
         echo "bench.sh: gnuplot not found: no $out/tradeoffs.png (apt-get install gnuplot-nox)" >&2
     fi
 fi
+# A sequence's rate against the read-back rate (docs/tradeoffs.md,
+# "Sequences"): its table printed, its rows in $out/sequence.csv.
+tools/bench-sequence.sh "$build" "$out" || status=$?
 end=$(date +%s)
-echo "bench.sh: the sweep and the plot took $((end - start)) s"
+echo "bench.sh: the sweep, the plot and the sequence rates took $((end - start)) s"
 exit $status
