@@ -40,6 +40,19 @@ last=$(grep -c "(8/8)" "$T/progress.log")
 [ ! -s "$T/quiet.log" ] && [ -f "$T/seq/q_2.png" ] && ok "--quiet: no progress, frames written" ||
     bad "--quiet printed: $(cat "$T/quiet.log")"
 
+# On a terminal (script(1) gives one): a bar redrawn in place, reaching 4/4.
+if command -v script >/dev/null 2>&1; then
+    script -qc "'$bin' render '$scene' --size $size --frames 0:3 -o '$T/seq/tty_%d.png'" /dev/null >"$T/tty.log" 2>&1
+    if grep -q "] 4/4 [0-9.]* frames/s ETA 0:00" "$T/tty.log" && [ "$(tr -cd '\r' <"$T/tty.log" | wc -c)" -ge 4 ] &&
+        ! grep -q "^frame " "$T/tty.log"; then
+        ok "terminal progress: a bar redrawn with \\r, rate and ETA, reaching 4/4"
+    else
+        bad "terminal progress: $(od -c "$T/tty.log" | head -5)"
+    fi
+else
+    echo "skip: no script(1) to give the render a terminal"
+fi
+
 # Compression: other bytes, the same pixels.
 "$bin" render "$scene" --size $size --compression 9 -o "$T/c9.png"
 "$bin" render "$scene" --size $size --compression 0 -o "$T/c0.png"
