@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -106,8 +107,11 @@ int video_pipe_open(struct video_pipe *v, const char *path, int width, int heigh
         dup2(fds[0], STDIN_FILENO);
         close(fds[0]);
         close(fds[1]);
-        /* ffmpeg's own messages go to the same stderr as ours. */
+        /* ffmpeg's own messages go to the same stderr as ours. If this
+         * process dies (a signal: its handler removes the temporary name),
+         * ffmpeg dies too rather than create the file after that. */
         signal(SIGPIPE, SIG_DFL);
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
         execvp("ffmpeg", argv);
         _exit(127);
     }
