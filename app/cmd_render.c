@@ -261,12 +261,6 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
     /* A single image keeps quiet unless asked (-v says what it wrote). */
     progress_begin(&progress, stderr, total, rq->ro.quiet || total == 1);
 
-    /* Before any thread starts: the module loads once, and ffmpeg is forked
-     * from a process of one thread. */
-    if (scn_image_module_load(&err) < 0) {
-        fprintf(stderr, "scene render: %s\n", err.message);
-        return SCN_EXIT_FAILURE;
-    }
     struct frame_pipeline_options po = {
         .workers = ordered ? 1 : rq->ro.encoders,
         .queue_depth = ordered ? 2 : 2 * rq->ro.encoders,

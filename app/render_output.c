@@ -52,6 +52,16 @@ int render_output_classify(const char *output, const char *folder_ext,
     } else {
         out->kind = OUTPUT_IMAGE;
     }
+    /* PNG and EXR are answered here, without loading OpenImageIO before
+     * the scene's assets (-v tells whether they needed it; generated
+     * textures do not). */
+    const char *slash = strrchr(probe, '/');
+    const char *base = slash ? slash + 1 : probe;
+    const char *dot = strrchr(base, '.');
+    if (dot && dot != base && (strcmp(dot, ".png") == 0 || strcmp(dot, ".exr") == 0)) {
+        out->is_float = strcmp(dot, ".exr") == 0;
+        return 0;
+    }
     struct scn_error why;
     if (scn_image_format_info(probe, &out->is_float, &why) == 0)
         return 0;

@@ -13,6 +13,7 @@
 #include "image_module.h"
 
 #include <dlfcn.h>
+#include <pthread.h>
 #include <errno.h>
 #include <limits.h>
 #include <math.h>
@@ -112,7 +113,21 @@ static int fail_unload(void *handle, struct scn_error *err, const char *fmt, con
     return scn_fail(err, fmt, path, why);
 }
 
+static const struct scn_image_module *load_module_once(struct scn_error *err);
+
+/* Encoder threads may be the first to need the module: one loads it, the
+ * others wait for it. */
+static pthread_mutex_t module_lock = PTHREAD_MUTEX_INITIALIZER;
+
 static const struct scn_image_module *load_module(struct scn_error *err)
+{
+    pthread_mutex_lock(&module_lock);
+    const struct scn_image_module *m = load_module_once(err);
+    pthread_mutex_unlock(&module_lock);
+    return m;
+}
+
+static const struct scn_image_module *load_module_once(struct scn_error *err)
 {
     if (module)
         return module;
@@ -491,11 +506,6 @@ int scn_image_writable_extensions(char *text, size_t size, struct scn_error *err
     if (!m)
         return -1;
     return m->writable_extensions(text, size, err);
-}
-
-int scn_image_module_load(struct scn_error *err)
-{
-    return load_module(err) ? 0 : -1;
 }
 
 /* The same rule as image_oiio.cc's to_u8, which writes PNG bytes (the

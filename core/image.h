@@ -67,8 +67,7 @@ int scn_image_write_with(const char *path, const struct scn_image *img,
                          const struct scn_encode_options *options, struct scn_error *err);
 /* The bytes of the file scn_image_write_with would write, in memory:
  * format_name's extension picks the format (no file is touched); *bytes is
- * malloc'd (the caller frees it). Safe from several threads at once once
- * the module is loaded (scn_image_module_load). */
+ * malloc'd (the caller frees it). Safe from several threads at once. */
 int scn_image_encode(const char *format_name, const struct scn_image *img,
                      const struct scn_encode_options *options, void **bytes, size_t *size,
                      struct scn_error *err);
@@ -78,9 +77,6 @@ int scn_image_encode(const char *format_name, const struct scn_image *img,
 int scn_image_format_info(const char *format_name, bool *is_float, struct scn_error *err);
 /* Every extension that can be written, space separated (".bmp .exr ..."). */
 int scn_image_writable_extensions(char *text, size_t size, struct scn_error *err);
-/* Load the image module now: before threads encode at once, so that none
- * races to load it. */
-int scn_image_module_load(struct scn_error *err);
 
 /* The snapshot policy (README "Snapshot tests"): identical passes; otherwise
  * pass when at most `fail_fraction` of pixels have a channel differing by

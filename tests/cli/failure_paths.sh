@@ -157,7 +157,7 @@ interrupt() {
     sig=$1 want=$2
     dir=$T/frames_$sig
     mkdir "$dir"
-    "$bin" render "$scene" --size 48x48 --frames 0:100000 -o "$dir/f_%06d.png" \
+    "$bin" render "$scene" --size 48x48 --frames 0:100000 -q -o "$dir/f_%06d.png" \
         2>"$T/err" >/dev/null &
     pid=$!
     tries=0
