@@ -1,5 +1,6 @@
-/* cmd_render.c -- `scene render` (one image or a frame sequence, headless)
- * and `scene check` (validation only). */
+/* cmd_render.c -- `scene render` (one image or a frame sequence, headless,
+ * or a batch of scenes; frames encoded and written on worker threads while
+ * the next is drawn) and `scene check` (validation only). */
 #include <errno.h>
 #include <limits.h>
 #include <math.h>
@@ -9,36 +10,65 @@
 #include <unistd.h>
 
 #include "commands.h"
+#include "frame_pipeline.h"
+#include "frame_sinks.h"
 #include "libscene.h"
+#include "progress.h"
+#include "render_output.h"
+#include "render_output_options.h"
+#include "video_pipe.h"
 
-/* What the command line asked for, beyond the scene options. */
-struct render_args {
-    struct scn_session_options o;
-    const char *output, *frames;
-    double fps;
-    bool check_finite, print_renderer;
+enum {
+    OPT_FRAMES = SCN_OPT_OWN,
+    OPT_FPS,
+    OPT_FLOAT,
+    OPT_CHECK_FINITE,
+    OPT_PRINT_RENDERER,
+    OPT_COMPRESSION,
+    OPT_ENCODERS,
+    OPT_RAW,
+    OPT_FORMAT,
 };
 
-enum { OPT_FRAMES = SCN_OPT_OWN, OPT_FPS, OPT_FLOAT, OPT_CHECK_FINITE, OPT_PRINT_RENDERER };
-
 static const struct scn_option render_options[] = {
-    {'o', "output", "FILE", "the image; with --frames a pattern such as out_%04d.png", 0},
+    {'o', "output", "FILE",
+     "the image; with --frames a pattern such as out_%04d.png\n(a video or - takes every frame "
+     "in order); with\nseveral scenes a folder DIR/", 0},
     {OPT_FRAMES, "frames", "A:B",
      "render frames A..B (inclusive), frame N at time\nT0 + N/fps (T0: the scene's \"time\" or "
      "--time); any\nchunk renders the same frames the same way", 0},
     {OPT_FPS, "fps", "N", "frames per second for --frames (default 30)", 0},
-    {OPT_FLOAT, "float", NULL, "render into a float target (implied by .exr)", 0},
+    {OPT_FLOAT, "float", NULL, "render into a float target (implied by .exr, .hdr)", 0},
     {OPT_CHECK_FINITE, "check-finite", NULL,
      "render into a float target and report NaN/Inf pixels;\nexits 1 if any", 0},
     {OPT_PRINT_RENDERER, "print-renderer", NULL, "print the backend's GL renderer string and exit",
      0},
+    {OPT_COMPRESSION, "compression", "N",
+     "0 (fastest) .. 9 (smallest): PNG's zlib level; EXR 0 none,\n1 RLE, 2-9 ZIP; TIFF 0 none "
+     "else ZIP; JPEG/WebP quality\n100-5N (default: the format's own for one image, 1 for\n"
+     "--frames)", 0},
+    {OPT_ENCODERS, "encoders", "N", "threads encoding and writing frames (default: the CPUs)", 0},
+    {'q', "quiet", NULL,
+     "no progress (on a terminal a bar; elsewhere one line per\nframe: frame, its time, rate, "
+     "ETA, file written)", 0},
+    {OPT_RAW, "raw", NULL,
+     "with -o -: raw 8-bit RGB frames, one after another (for\nffmpeg -f rawvideo -pix_fmt "
+     "rgb24 -video_size WxH)", 0},
+    {OPT_FORMAT, "format", "EXT",
+     "with -o DIR/: the images' extension (default png); each\nscene writes DIR/<scene file "
+     "name without extension>.EXT", 0},
     {0, NULL, NULL, NULL, 0},
 };
 
 static const struct scn_command_spec render_spec = {
-    "render", "SCENE -o FILE [options]",
-    "Render SCENE headless into FILE: .png (8-bit) or .exr (float). The file is\n"
-    "written atomically: it appears complete or not at all.\n",
+    "render", "SCENE -o OUTPUT [options]\n       scene render SCENE... -o DIR/ [options]",
+    "Render SCENE headless. OUTPUT is chosen by its extension: .png (8-bit, written\n"
+    "through libpng), any other image format OpenImageIO writes (.jpg, .tif ...\n"
+    "8-bit; .exr, .hdr float; an unknown extension lists them), a video through\n"
+    "the ffmpeg program (.mp4 .mkv .webm .mov .avi .gif), or - for standard output\n"
+    "(PNG, or --raw). Several scenes render one after another in one GL context,\n"
+    "each into DIR/. Files are written atomically: they appear complete or not at\n"
+    "all.\n",
     render_options, SCN_COMMON_ALL, NULL,
 };
 
@@ -51,6 +81,8 @@ static const struct scn_command_spec render_spec = {
 /* Frames per second: INT_MAX frames at MIN_FPS are about 2e12 seconds. */
 #define MIN_FPS 1e-3
 #define MAX_FPS 1e4
+/* A command line's scenes at most (a batch). */
+#define MAX_SCENES 1024
 
 /* A frame pattern must hold exactly one integer conversion (%d, %04d ...)
  * of at most MAX_PATTERN_WIDTH digits, and nothing else printf would
@@ -102,26 +134,46 @@ static int parse_frames(const char *text, long *first, long *last)
     return 0;
 }
 
-/* The file name of frame f; -1 when it does not fit. */
-static int frame_path(const char *pattern, long f, char *path, size_t size)
+/* What one `scene render` command line asks for. */
+struct render_request {
+    const char *output;
+    struct render_output out;
+    bool sequence; /* --frames given */
+    long first, last;
+    double fps;
+    bool check_finite;
+    struct render_output_options ro;
+};
+
+/* The file name of frame f of one scene's output; -1 when it does not fit. */
+static int output_path(const struct render_request *rq, const char *scene_path, long f,
+                       char *path, size_t size)
 {
-    int n = snprintf(path, size, pattern, (int)f);
+    int n;
+    if (rq->out.kind == OUTPUT_FOLDER)
+        return render_output_batch_name(rq->output, scene_path, rq->ro.folder_ext, path, size);
+    if (rq->out.kind == OUTPUT_STDOUT)
+        n = snprintf(path, size, "standard output");
+    else if (rq->out.kind == OUTPUT_IMAGE && rq->sequence)
+        n = snprintf(path, size, rq->output, (int)f);
+    else
+        n = snprintf(path, size, "%s", rq->output);
     return n < 0 || (size_t)n >= size ? -1 : 0;
 }
 
-/* Every output (one file, or each frame's) checked against the scene's
- * inputs: against the scene file alone while sc is NULL (before it is
- * read), then against everything it names. */
-static int check_outputs(const char *output, bool frames, long first, long last,
-                         const char *scene_path, const struct scene *sc,
-                         struct scn_error *err)
+/* Every output of a scene (one file, or each frame's) checked against the
+ * scene's inputs: against the scene file alone while sc is NULL (before it
+ * is read), then against everything it names. */
+static int check_outputs(const struct render_request *rq, const char *scene_path,
+                         const struct scene *sc, struct scn_error *err)
 {
-    for (long f = frames ? first : 0; f <= (frames ? last : 0); f++) {
+    if (rq->out.kind == OUTPUT_STDOUT)
+        return 0;
+    bool per_frame = rq->out.kind == OUTPUT_IMAGE && rq->sequence;
+    for (long f = per_frame ? rq->first : 0; f <= (per_frame ? rq->last : 0); f++) {
         char path[4096];
-        if (!frames)
-            snprintf(path, sizeof path, "%s", output);
-        else if (frame_path(output, f, path, sizeof path) != 0)
-            return scn_fail(err, "-o %s: the name of frame %ld is too long", output, f);
+        if (output_path(rq, scene_path, f, path, sizeof path) != 0)
+            return scn_fail(err, "-o %s: the name of frame %ld is too long", rq->output, f);
         int rc = sc ? scn_output_not_scene_input(path, sc, err)
                     : scn_output_not(path, scene_path, "the scene file", err);
         if (rc != 0)
@@ -142,37 +194,239 @@ static long count_non_finite(const struct scn_image *img)
     return bad;
 }
 
-static void progress(int done, int total)
+/* Draw and read back frame f at time t and hand it to the pipeline. */
+static int render_frame(struct scn_session *s, const struct render_request *rq, long f, double t,
+                        struct frame_pipeline *pipe, struct scn_error *err)
 {
-    int width = 40, filled = total ? done * width / total : width;
-    fprintf(stderr, "\r[");
-    for (int i = 0; i < width; i++)
-        fputc(i < filled ? '#' : '.', stderr);
-    fprintf(stderr, "] %d/%d", done, total);
-    if (done == total)
-        fputc('\n', stderr);
-    fflush(stderr);
-}
-
-static int render_one(struct scn_session *s, double t, const char *path, bool check_finite,
-                      struct scn_error *err)
-{
-    if (scn_renderer_draw(s->renderer, t, NULL, err) < 0)
+    struct frame *fr = calloc(1, sizeof *fr);
+    if (!fr)
+        return scn_fail(err, "out of memory for frame %ld", f);
+    fr->number = f;
+    fr->started = frame_clock();
+    /* check_outputs() has made every frame's name already. */
+    output_path(rq, s->scene->path, f, fr->path, sizeof fr->path);
+    if (scn_renderer_draw(s->renderer, t, NULL, err) < 0 ||
+        scn_renderer_read(s->renderer, &fr->image, err) < 0) {
+        free(fr);
         return -1;
-    struct scn_image img;
-    if (scn_renderer_read(s->renderer, &img, err) < 0)
-        return -1;
-    if (check_finite) {
-        long bad = count_non_finite(&img);
+    }
+    if (rq->check_finite) {
+        long bad = count_non_finite(&fr->image);
         if (bad) {
-            scn_image_free(&img);
+            scn_image_free(&fr->image);
+            free(fr);
             return scn_fail(err, "%s: %ld non-finite (NaN or Inf) pixels at time %g; no image "
                             "written", s->scene->path, bad, t);
         }
     }
-    int rc = scn_image_write(path, &img, err);
-    scn_image_free(&img);
+    return frame_pipeline_push(pipe, fr, err);
+}
+
+/* One scene: every frame asked for, into the pipeline. `context` carries
+ * the GL context from one scene of a batch to the next. */
+static int render_scene(const char *scene_path, struct scn_session_options *o,
+                        const struct render_request *rq, struct frame_pipeline *pipe,
+                        struct scn_session_context *context, struct scn_error *err)
+{
+    struct scn_session s;
+    o->scene_path = scene_path;
+    o->context = context;
+    /* No output may replace an input: the scene file is checked before it
+     * is read, the files it names before any of them is. */
+    if (check_outputs(rq, scene_path, NULL, err) < 0 || scn_session_prepare(&s, o, err) < 0)
+        return -1;
+    if (check_outputs(rq, scene_path, s.scene, err) < 0) {
+        scn_session_close(&s);
+        return -1;
+    }
+    if (scn_session_start(&s, o, err) < 0)
+        return -1;
+    int rc = 0;
+    if (!rq->sequence) {
+        rc = render_frame(&s, rq, 0, s.scene->time, pipe, err);
+    } else {
+        for (long f = rq->first; f <= rq->last && rc == 0; f++) {
+            /* Time from the frame number alone, so frame N is the same image
+             * whichever chunk (or machine) renders it. */
+            double t = s.scene->time + (double)f / rq->fps;
+            rc = render_frame(&s, rq, f, t, pipe, err);
+        }
+    }
+    scn_session_close_keeping_context(&s, context);
     return rc;
+}
+
+static void frame_written(void *ctx, const struct frame *f)
+{
+    progress_frame(ctx, f->number, frame_clock() - f->started, f->path);
+}
+
+/* The size a video's frames have: the scene's, or --size. */
+static int video_size(struct scn_session_options *o, const char *scene_path, int *w, int *h,
+                      struct scn_error *err)
+{
+    struct scn_session s;
+    o->scene_path = scene_path;
+    if (scn_session_prepare(&s, o, err) < 0)
+        return -1;
+    *w = s.width;
+    *h = s.height;
+    scn_session_close(&s);
+    return 0;
+}
+
+/* Render every scene of the command line through one pipeline. A batch
+ * keeps going past a scene that fails (each failure reported with its
+ * file:line:col) and exits 1 at the end; a single scene stops at its first
+ * failure. */
+static int run_render(const char *const *scenes, int scene_count, struct scn_session_options *o,
+                      struct render_request *rq)
+{
+    struct scn_error err;
+    struct stream_sink stream = {STDOUT_FILENO, rq->ro.raw, {rq->ro.compression}};
+    struct scn_encode_options encode = {rq->ro.compression};
+    struct video_pipe video;
+    bool ordered = rq->out.kind == OUTPUT_STDOUT || rq->out.kind == OUTPUT_VIDEO;
+    int total = (int)(rq->sequence ? rq->last - rq->first + 1 : 1) * scene_count;
+    struct progress progress;
+    /* A single image keeps quiet unless asked (-v says what it wrote). */
+    progress_begin(&progress, stderr, total, rq->ro.quiet || total == 1);
+
+    struct frame_pipeline_options po = {
+        .workers = ordered ? 1 : rq->ro.encoders,
+        .queue_depth = ordered ? 2 : 2 * rq->ro.encoders,
+        .sink = frame_sink_file, .sink_ctx = &encode,
+        .done = frame_written, .done_ctx = &progress,
+    };
+    if (rq->out.kind == OUTPUT_STDOUT) {
+        po.sink = frame_sink_stream;
+        po.sink_ctx = &stream;
+    } else if (rq->out.kind == OUTPUT_VIDEO) {
+        int w, h;
+        if (check_outputs(rq, scenes[0], NULL, &err) < 0 ||
+            video_size(o, scenes[0], &w, &h, &err) < 0 ||
+            video_pipe_open(&video, rq->output, w, h, rq->fps, &err) < 0) {
+            scn_app_error(&err);
+            return SCN_EXIT_FAILURE;
+        }
+        po.sink = video_pipe_frame;
+        po.sink_ctx = &video;
+    }
+    struct frame_pipeline *pipe;
+    if (frame_pipeline_start(&pipe, &po, &err) < 0) {
+        if (rq->out.kind == OUTPUT_VIDEO)
+            video_pipe_close(&video, false, NULL);
+        scn_app_error(&err);
+        return SCN_EXIT_FAILURE;
+    }
+    struct scn_session_context context = {0};
+    int failed = 0;
+    for (int i = 0; i < scene_count; i++) {
+        if (render_scene(scenes[i], o, rq, pipe, &context, &err) == 0)
+            continue;
+        /* A frame that failed to write stops everything; finish says why. */
+        if (frame_pipeline_failed(pipe))
+            break;
+        progress_end(&progress);
+        scn_app_error(&err);
+        failed++;
+        if (scene_count == 1)
+            break;
+    }
+    int rc = frame_pipeline_finish(pipe, &err);
+    progress_end(&progress);
+    if (rc < 0) {
+        scn_app_error(&err);
+        failed++;
+    }
+    if (rq->out.kind == OUTPUT_VIDEO && video_pipe_close(&video, failed == 0, &err) < 0 &&
+        failed == 0) {
+        scn_app_error(&err);
+        failed++;
+    }
+    scn_session_context_close(&context);
+    if (failed == 0 && o->verbose && rq->out.kind != OUTPUT_STDOUT)
+        scn_app_message("wrote %s", rq->output);
+    if (failed && scene_count > 1)
+        scn_app_message("%d of %d scenes failed", failed, scene_count);
+    return failed ? SCN_EXIT_FAILURE : SCN_EXIT_OK;
+}
+
+/* The checks of a command line that need no scene read; SCN_EXIT_OK or
+ * the exit status (the message printed). */
+static int check_request(const char *const *scenes, int scene_count, const char *frames,
+                         struct render_request *rq, struct scn_session_options *o)
+{
+    struct scn_error err;
+    /* The output's format is the image module's to say. */
+    char modules[PATH_MAX + 16];
+    snprintf(modules, sizeof modules, "%s/modules", scn_libdir());
+    scn_image_set_module_dir(modules);
+    if (render_output_classify(rq->output, rq->ro.folder_ext, &rq->out, &err) < 0) {
+        scn_app_error(&err);
+        return SCN_EXIT_USAGE;
+    }
+    if (rq->out.is_float)
+        o->float_target = true;
+    if (rq->ro.raw && rq->out.kind != OUTPUT_STDOUT) {
+        scn_app_message("--raw writes to standard output (-o -)");
+        return SCN_EXIT_USAGE;
+    }
+    if (rq->out.kind == OUTPUT_STDOUT && isatty(STDOUT_FILENO)) {
+        scn_app_message("-o -: standard output is a terminal; redirect it to a file or "
+              "a pipe");
+        return SCN_EXIT_USAGE;
+    }
+    if (rq->out.kind == OUTPUT_VIDEO && video_find_ffmpeg(rq->output, &err) < 0) {
+        scn_app_error(&err);
+        return SCN_EXIT_FAILURE;
+    }
+    if (scene_count > 1 && rq->out.kind != OUTPUT_FOLDER) {
+        scn_app_message("%d scenes need a folder to write into (-o DIR/)",
+                scene_count);
+        return SCN_EXIT_USAGE;
+    }
+    if (rq->out.kind == OUTPUT_FOLDER && frames) {
+        scn_app_message("--frames writes one scene's frames: give a pattern such as "
+              "-o DIR/out_%%04d.png");
+        return SCN_EXIT_USAGE;
+    }
+    if (frames) {
+        if (parse_frames(frames, &rq->first, &rq->last) < 0) {
+            scn_app_message("--frames %s: expected A:B with 0 <= A <= B <= %d "
+                    "and at most %ld frames", frames, INT_MAX, MAX_FRAME_SPAN);
+            return SCN_EXIT_USAGE;
+        }
+        rq->sequence = true;
+        if (rq->out.kind == OUTPUT_IMAGE && check_pattern(rq->output) < 0) {
+            scn_app_message("-o %s: with --frames the output needs one %%d "
+                    "of width at most %d (e.g. out_%%04d.png)", rq->output,
+                    MAX_PATTERN_WIDTH);
+            return SCN_EXIT_USAGE;
+        }
+    }
+    /* Two scenes of a batch must not write one file. */
+    for (int i = 0; rq->out.kind == OUTPUT_FOLDER && i < scene_count; i++)
+        for (int j = 0; j < i; j++) {
+            char a[4096], b[4096];
+            if (render_output_batch_name(rq->output, scenes[i], rq->ro.folder_ext, a,
+                                         sizeof a) != 0 ||
+                render_output_batch_name(rq->output, scenes[j], rq->ro.folder_ext, b,
+                                         sizeof b) != 0) {
+                scn_app_message("-o %s: a file name is too long", rq->output);
+                return SCN_EXIT_USAGE;
+            }
+            if (strcmp(a, b) == 0) {
+                scn_app_message("%s and %s would both write %s (rename one, or "
+                        "render them in two calls)", scenes[j], scenes[i], a);
+                return SCN_EXIT_USAGE;
+            }
+        }
+    /* Sequences default to fast compression: encoding is most of a frame's
+     * cost (docs/tradeoffs.md). */
+    if (rq->ro.compression == RENDER_COMPRESSION_UNSET)
+        rq->ro.compression = rq->sequence ? SEQUENCE_COMPRESSION : -1;
+    return SCN_EXIT_OK;
 }
 
 /* Frames per second: from below too, a frame's time N / fps must stay
@@ -188,22 +442,37 @@ static int parse_fps(const char *text, double *fps)
     return 0;
 }
 
+/* What the command line asked for, beyond the scene options. */
+struct render_args {
+    struct scn_session_options o;
+    struct render_request rq;
+    const char *frames;
+    const char *scenes[MAX_SCENES];
+    int scene_count;
+    bool print_renderer;
+};
+
 static int render_option(void *ctx, int id, const char *value)
 {
     struct render_args *r = ctx;
     switch (id) {
-    case 'o': r->output = value; return 0;
+    case 'o': r->rq.output = value; return 0;
     case OPT_FRAMES: r->frames = value; return 0;
-    case OPT_FPS: return parse_fps(value, &r->fps);
+    case OPT_FPS: return parse_fps(value, &r->rq.fps);
     case OPT_FLOAT: r->o.float_target = true; return 0;
-    case OPT_CHECK_FINITE: r->check_finite = r->o.float_target = true; return 0;
+    case OPT_CHECK_FINITE: r->rq.check_finite = r->o.float_target = true; return 0;
     case OPT_PRINT_RENDERER: r->print_renderer = true; return 0;
+    case OPT_COMPRESSION: return render_parse_compression(value, &r->rq.ro);
+    case OPT_ENCODERS: return render_parse_encoders(value, &r->rq.ro);
+    case 'q': r->rq.ro.quiet = true; return 0;
+    case OPT_RAW: r->rq.ro.raw = true; return 0;
+    case OPT_FORMAT: return render_parse_format(value, &r->rq.ro);
     case SCN_OPT_ARGUMENT:
-        if (r->o.scene_path) {
-            scn_app_message("unexpected argument '%s'", value);
+        if (r->scene_count == MAX_SCENES) {
+            scn_app_message("more than %d scenes", MAX_SCENES);
             return -1;
         }
-        r->o.scene_path = value;
+        r->scenes[r->scene_count++] = value;
         return 0;
     }
     return -1;
@@ -211,96 +480,35 @@ static int render_option(void *ctx, int id, const char *value)
 
 int scn_cmd_render(int argc, char **argv)
 {
-    struct render_args r = {.fps = 30};
+    /* Static: a thousand scene names are too many for the stack's taste. */
+    static struct render_args r;
+    memset(&r, 0, sizeof r);
     scn_session_options_init(&r.o);
+    r.rq.fps = 30;
+    render_output_options_default(&r.rq.ro);
     enum scn_parse_result parsed =
         scn_options_parse(&render_spec, argc, argv, &r.o, render_option, &r);
     if (parsed != SCN_PARSE_GO_ON)
         return scn_parse_exit_status(parsed);
-    struct scn_session_options o = r.o;
-    const char *output = r.output, *frames = r.frames;
-    double fps = r.fps;
-    bool check_finite = r.check_finite, print_renderer = r.print_renderer;
-    if (print_renderer) {
+    if (r.print_renderer) {
         struct scn_error perr;
         char text[512];
-        if (scn_backend_renderer(o.backend ? o.backend : "osmesa", text, sizeof text, &perr) < 0) {
+        if (scn_backend_renderer(r.o.backend ? r.o.backend : "osmesa", text, sizeof text,
+                                 &perr) < 0) {
             scn_app_error(&perr);
             return SCN_EXIT_FAILURE;
         }
         printf("%s\n", text);
         return SCN_EXIT_OK;
     }
-    if (!o.scene_path || !output) {
+    if (r.scene_count == 0 || !r.rq.output) {
         scn_app_message("needs SCENE and -o FILE (see scene render --help)");
         return SCN_EXIT_USAGE;
     }
-    const char *ext = strrchr(output, '.');
-    if (!ext || (strcmp(ext, ".png") != 0 && strcmp(ext, ".exr") != 0)) {
-        scn_app_message("%s: the output must end in .png or .exr", output);
-        return SCN_EXIT_USAGE;
-    }
-    if (strcmp(ext, ".exr") == 0)
-        o.float_target = true;
-    long first = 0, last = -1;
-    if (frames) {
-        if (parse_frames(frames, &first, &last) < 0) {
-            scn_app_message("--frames %s: expected A:B with 0 <= A <= B <= %d "
-                    "and at most %ld frames", frames, INT_MAX, MAX_FRAME_SPAN);
-            return SCN_EXIT_USAGE;
-        }
-        if (check_pattern(output) < 0) {
-            scn_app_message("-o %s: with --frames the output needs one %%d "
-                    "of width at most %d (e.g. out_%%04d.png)", output, MAX_PATTERN_WIDTH);
-            return SCN_EXIT_USAGE;
-        }
-    }
-
-    struct scn_session s;
-    struct scn_error err;
-    /* No output may replace an input: the scene file is checked before it
-     * is read, the files it names before any of them is. */
-    if (check_outputs(output, frames, first, last, o.scene_path, NULL, &err) < 0) {
-        scn_app_error(&err);
-        return SCN_EXIT_FAILURE;
-    }
-    if (scn_session_prepare(&s, &o, &err) < 0) {
-        scn_app_error(&err);
-        return SCN_EXIT_FAILURE;
-    }
-    if (check_outputs(output, frames, first, last, o.scene_path, s.scene, &err) < 0) {
-        scn_app_error(&err);
-        scn_session_close(&s);
-        return SCN_EXIT_FAILURE;
-    }
-    if (scn_session_start(&s, &o, &err) < 0) {
-        scn_app_error(&err);
-        return SCN_EXIT_FAILURE;
-    }
-    int rc = 0;
-    if (!frames) {
-        rc = render_one(&s, s.scene->time, output, check_finite, &err);
-        if (rc == 0 && o.verbose)
-            scn_app_message("wrote %s", output);
-    } else {
-        bool bar = isatty(STDERR_FILENO);
-        int total = (int)(last - first + 1);
-        for (long f = first; f <= last && rc == 0; f++) {
-            char path[4096];
-            /* check_outputs() has made every frame's name already. */
-            frame_path(output, f, path, sizeof path);
-            /* Time from the frame number alone, so frame N is the same image
-             * whichever chunk (or machine) renders it. */
-            double t = s.scene->time + (double)f / fps;
-            rc = render_one(&s, t, path, check_finite, &err);
-            if (bar)
-                progress((int)(f - first + 1), total);
-        }
-    }
-    if (rc < 0)
-        scn_app_error(&err);
-    scn_session_close(&s);
-    return rc < 0 ? SCN_EXIT_FAILURE : SCN_EXIT_OK;
+    int status = check_request(r.scenes, r.scene_count, r.frames, &r.rq, &r.o);
+    if (status != SCN_EXIT_OK)
+        return status;
+    return run_render(r.scenes, r.scene_count, &r.o, &r.rq);
 }
 
 static const struct scn_command_spec check_spec = {

@@ -14,6 +14,7 @@
 #define SCN_IMAGE_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
 
 #include "error.h"
@@ -50,6 +51,32 @@ int scn_image_probe(const char *path, int *width, int *height, struct scn_error 
  * file. The format follows the extension: .png (8-bit; float input is
  * clamped to [0,1] and rounded), .exr (half float; 8-bit input scaled). */
 int scn_image_write(const char *path, const struct scn_image *img, struct scn_error *err);
+
+/* How hard to compress, one number for every format: -1 the format's own
+ * default (what scn_image_write uses); 0 (fastest, largest) to 9 (slowest,
+ * smallest). PNG: the zlib level (0 with no row filter, 1..3 the SUB
+ * filter alone, 4..9 libpng's adaptive filter). EXR: 0 none, 1 RLE, 2..9 ZIP at that
+ * level. TIFF: 0 none, else ZIP. JPEG, WebP: quality 100 - 5 * level.
+ * Other formats ignore it. Lossless formats give the same pixels at every
+ * level. */
+struct scn_encode_options {
+    int compression;
+};
+/* scn_image_write with options (NULL: the defaults). */
+int scn_image_write_with(const char *path, const struct scn_image *img,
+                         const struct scn_encode_options *options, struct scn_error *err);
+/* The bytes of the file scn_image_write_with would write, in memory:
+ * format_name's extension picks the format (no file is touched); *bytes is
+ * malloc'd (the caller frees it). Safe from several threads at once. */
+int scn_image_encode(const char *format_name, const struct scn_image *img,
+                     const struct scn_encode_options *options, void **bytes, size_t *size,
+                     struct scn_error *err);
+/* Whether format_name's extension names a format this can write, and
+ * whether that format holds float pixels (EXR as half, HDR) rather than
+ * 8-bit ones; -1 with the reason when it cannot be written. */
+int scn_image_format_info(const char *format_name, bool *is_float, struct scn_error *err);
+/* Every extension that can be written, space separated (".bmp .exr ..."). */
+int scn_image_writable_extensions(char *text, size_t size, struct scn_error *err);
 
 /* The snapshot policy (README "Snapshot tests"): identical passes; otherwise
  * pass when at most `fail_fraction` of pixels have a channel differing by
@@ -91,6 +118,11 @@ int scn_image_difference(const struct scn_image *a, const struct scn_image *b, d
                          struct scn_image *out, struct scn_error *err);
 int scn_image_side_by_side(const struct scn_image *images, int count, struct scn_image *out,
                            struct scn_error *err);
+
+/* The image as raw RGB, 3 * width * height bytes, rows top first (float
+ * converted as a PNG write converts it: clamped to [0,1], rounded half up,
+ * NaN 0), malloc'd; NULL with err on failure. */
+uint8_t *scn_image_to_rgb8(const struct scn_image *img, struct scn_error *err);
 
 /* Where the core looks for image_oiio.so; set once by main() from the
  * executable's location. */

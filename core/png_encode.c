@@ -61,7 +61,34 @@ static void on_warning(png_structp png, png_const_charp message)
     (void)message; /* a warning leaves a valid file: nothing to say */
 }
 
-int scn_png_encode(const struct scn_image *img, void **bytes, size_t *size,
+/* The row filter and zlib strategy of each --compression level; -1 is
+ * the default of a single image. Measured on the pool frame (800x600) in
+ * docs/tradeoffs.md, "PNG levels": Up + Z_RLE is the fastest encoder that
+ * still compresses well, so it serves the default and the fast levels;
+ * 0 stores (no filter, no deflate search); 4..9 trade time for size with
+ * libpng's adaptive filter and zlib's default strategy. */
+static void choose_filter(int level, int *filter, int *strategy, int *zlib_level)
+{
+    if (level < 0) {
+        *filter = PNG_FILTER_UP;
+        *strategy = Z_RLE;
+        *zlib_level = Z_DEFAULT_COMPRESSION;
+    } else if (level == 0) {
+        *filter = PNG_FILTER_NONE;
+        *strategy = Z_DEFAULT_STRATEGY;
+        *zlib_level = 0;
+    } else if (level <= 3) {
+        *filter = PNG_FILTER_UP;
+        *strategy = Z_RLE;
+        *zlib_level = level;
+    } else {
+        *filter = PNG_ALL_FILTERS;
+        *strategy = Z_DEFAULT_STRATEGY;
+        *zlib_level = level;
+    }
+}
+
+int scn_png_encode(const struct scn_image *img, int level, void **bytes, size_t *size,
                    struct scn_error *err)
 {
     size_t row = (size_t)img->width * 4;
@@ -105,9 +132,13 @@ int scn_png_encode(const struct scn_image *img, void **bytes, size_t *size,
      * search: renders are mostly runs of equal bytes after the Up filter.
      * The encode of an 800x600 render took a third of a cached render's
      * CPU; this makes it 4 to 6 times faster for files 10% (earth) to 25%
-     * (pool) larger than OpenImageIO wrote (docs/tradeoffs.md, "Start-up"). */
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
-    png_set_compression_strategy(png, Z_RLE);
+     * (pool) larger than OpenImageIO wrote (docs/tradeoffs.md, "Start-up").
+     * --compression picks others (choose_filter). */
+    int filter, strategy, zlib_level;
+    choose_filter(level, &filter, &strategy, &zlib_level);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, filter);
+    png_set_compression_strategy(png, strategy);
+    png_set_compression_level(png, zlib_level);
     png_set_IHDR(png, info, (png_uint_32)img->width, (png_uint_32)img->height, 8,
                  PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);

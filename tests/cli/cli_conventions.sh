@@ -43,7 +43,7 @@ sample() {
     case $1 in
     FILE) echo "$tmp/x.png" ;; A:B) echo 0:1 ;; N | W) echo 3 ;; PRESET) echo draft ;;
     WxH) echo 64x48 ;; T) echo 0.5 ;; F) echo 0.01 ;; NAME) echo egl ;; DIR) echo "$tmp" ;;
-    SIZE) echo 512M ;; KEY=VALUE) echo camera.fov=45 ;;
+    SIZE) echo 512M ;; KEY=VALUE) echo camera.fov=45 ;; EXT) echo png ;;
     *) echo "no sample value for $1" >&2; echo "?" ;;
     esac
 }

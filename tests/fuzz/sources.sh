@@ -8,4 +8,5 @@ fuzz_scene_src="core/scene.c core/scene_check.c core/scene_doc.c core/scene_mate
            core/scene_objects.c core/quality.c core/error.c core/envmap.c core/optics.c core/file_read.c
            core/scene_schema.c core/suggest.c core/texgen.c core/image.c core/png_encode.c core/file_write.c"
 fuzz_image_src="core/image.c core/png_encode.c core/error.c core/file_read.c core/file_write.c"
-fuzz_libs="$(pkg-config --libs libfyaml libpng) -lz -ldl -lm"
+# image.c and file_write.c lock (several encoder threads): -pthread.
+fuzz_libs="$(pkg-config --libs libfyaml libpng) -lz -ldl -lm -pthread"

@@ -1,0 +1,32 @@
+/* render_output_options.h -- the values of `scene render`'s output-pipeline
+ * options (compression, encoder threads, progress, raw stream, batch
+ * format) and their checks; the options themselves are rows of render's
+ * table in cmd_render.c, so --help lists them with the rest. */
+#ifndef SCN_RENDER_OUTPUT_OPTIONS_H
+#define SCN_RENDER_OUTPUT_OPTIONS_H
+
+#include <stdbool.h>
+
+/* --compression not given: -1 (the format's default) for one image,
+ * SEQUENCE_COMPRESSION for sequences. */
+#define RENDER_COMPRESSION_UNSET (-2)
+/* The fast default of sequences, from the measurement in docs/tradeoffs.md. */
+#define SEQUENCE_COMPRESSION 1
+
+struct render_output_options {
+    int compression;        /* -1..9, or RENDER_COMPRESSION_UNSET */
+    int encoders;           /* worker threads encoding and writing files */
+    bool quiet;             /* no progress */
+    bool raw;               /* -o -: raw RGB instead of PNG */
+    char folder_ext[32];    /* a batch's image extension, ".png" */
+};
+
+void render_output_options_default(struct render_output_options *o);
+
+/* The values of --compression, --encoders and --format: 0, or -1 after
+ * printing why the value is wrong (a usage error). */
+int render_parse_compression(const char *text, struct render_output_options *o);
+int render_parse_encoders(const char *text, struct render_output_options *o);
+int render_parse_format(const char *text, struct render_output_options *o);
+
+#endif /* SCN_RENDER_OUTPUT_OPTIONS_H */
