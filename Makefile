@@ -182,6 +182,12 @@ $(TEXGEN): $(B)/obj/tools/texgen.o $(CORE_LIB) $(LIBDIR)/modules/image_oiio.so
 	@mkdir -p $(dir $@) $(B)/obj
 	@echo "  LINK    $@"
 	$(Q)$(CC) $(LDFLAGS_ALL) -o $@ $(B)/obj/tools/texgen.o $(CORE_LIB) $(CORE_LIBS)
+# The PNG encoder's measurement (docs/tradeoffs.md, "PNG levels").
+PNG_LEVELS := $(B)/bin/png-levels
+$(PNG_LEVELS): $(B)/obj/tools/png-levels.o $(CORE_LIB)
+	@mkdir -p $(dir $@) $(B)/obj
+	@echo "  LINK    $@"
+	$(Q)$(CC) $(LDFLAGS_ALL) -o $@ $(B)/obj/tools/png-levels.o $(CORE_LIB) $(CORE_LIBS) -lz
 $(B)/obj/tools/%.o: tools/%.c
 	@mkdir -p $(dir $@) $(B)/obj
 	@echo "  CC      $<"

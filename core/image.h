@@ -54,8 +54,10 @@ int scn_image_write(const char *path, const struct scn_image *img, struct scn_er
 
 /* How hard to compress, one number for every format: -1 the format's own
  * default (what scn_image_write uses); 0 (fastest, largest) to 9 (slowest,
- * smallest). PNG: the zlib level (0 with no row filter, 1..3 the SUB
- * filter alone, 4..9 libpng's adaptive filter). EXR: 0 none, 1 RLE, 2..9 ZIP at that
+ * smallest). PNG (written through libpng, png_encode.c): 0 stored with no
+ * row filter, 1..3 the Sub filter with zlib's run-length strategy, 4..9
+ * libpng's adaptive filter at that zlib level; the default Up with
+ * run-length. EXR: 0 none, 1 RLE, 2..9 ZIP at that
  * level. TIFF: 0 none, else ZIP. JPEG, WebP: quality 100 - 5 * level.
  * Other formats ignore it. Lossless formats give the same pixels at every
  * level. */

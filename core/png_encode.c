@@ -62,11 +62,15 @@ static void on_warning(png_structp png, png_const_charp message)
 }
 
 /* The row filter and zlib strategy of each --compression level; -1 is
- * the default of a single image. Measured on the pool frame (800x600) in
- * docs/tradeoffs.md, "PNG levels": Up + Z_RLE is the fastest encoder that
- * still compresses well, so it serves the default and the fast levels;
- * 0 stores (no filter, no deflate search); 4..9 trade time for size with
- * libpng's adaptive filter and zlib's default strategy. */
+ * the default of a single image. Measured with tools/png-levels on the pool
+ * and earth frames (800x600; docs/tradeoffs.md, "PNG levels"): 0 stores
+ * (no filter, 2 ms); 1..3 take Sub + Z_RLE, as fast as any filtered choice
+ * (~40 ms pool) and the smallest of them (486 KiB pool, where Up + Z_RLE
+ * writes 541, the adaptive filter at level 1 492 in 66 ms); Z_RLE ignores
+ * the level, so 1..3 write the same file. 4..9 are for size: the adaptive
+ * filter and zlib's search (level 6: 434 KiB in 200 ms, 9: 422 in 1.2 s).
+ * The default stays start-up's Up + Z_RLE: as fast as Sub + Z_RLE, and a
+ * single render's bytes do not change under it. */
 static void choose_filter(int level, int *filter, int *strategy, int *zlib_level)
 {
     if (level < 0) {
@@ -78,7 +82,7 @@ static void choose_filter(int level, int *filter, int *strategy, int *zlib_level
         *strategy = Z_DEFAULT_STRATEGY;
         *zlib_level = 0;
     } else if (level <= 3) {
-        *filter = PNG_FILTER_UP;
+        *filter = PNG_FILTER_SUB;
         *strategy = Z_RLE;
         *zlib_level = level;
     } else {
@@ -90,6 +94,21 @@ static void choose_filter(int level, int *filter, int *strategy, int *zlib_level
 
 int scn_png_encode(const struct scn_image *img, int level, void **bytes, size_t *size,
                    struct scn_error *err)
+{
+    /* One row filter (Up) instead of libpng's default of trying all five on
+     * every row, and zlib's run-length strategy instead of its level-6
+     * search: renders are mostly runs of equal bytes after the Up filter.
+     * The encode of an 800x600 render took a third of a cached render's
+     * CPU; this makes it 4 to 6 times faster for files 10% (earth) to 25%
+     * (pool) larger than OpenImageIO wrote (docs/tradeoffs.md, "Start-up").
+     * --compression picks others (choose_filter). */
+    struct scn_png_choice c;
+    choose_filter(level, &c.filter, &c.strategy, &c.zlib_level);
+    return scn_png_encode_with(img, &c, bytes, size, err);
+}
+
+int scn_png_encode_with(const struct scn_image *img, const struct scn_png_choice *c, void **bytes,
+                        size_t *size, struct scn_error *err)
 {
     size_t row = (size_t)img->width * 4;
     /* volatile: read after a longjmp out of libpng. */
@@ -127,18 +146,9 @@ int scn_png_encode(const struct scn_image *img, int level, void **bytes, size_t 
     for (int y = 0; y < img->height; y++)
         rows[y] = (png_bytep)(uintptr_t)(pixels + row * (size_t)y);
     png_set_write_fn(png, &buffer, buffer_write, buffer_flush);
-    /* One row filter (Up) instead of libpng's default of trying all five on
-     * every row, and zlib's run-length strategy instead of its level-6
-     * search: renders are mostly runs of equal bytes after the Up filter.
-     * The encode of an 800x600 render took a third of a cached render's
-     * CPU; this makes it 4 to 6 times faster for files 10% (earth) to 25%
-     * (pool) larger than OpenImageIO wrote (docs/tradeoffs.md, "Start-up").
-     * --compression picks others (choose_filter). */
-    int filter, strategy, zlib_level;
-    choose_filter(level, &filter, &strategy, &zlib_level);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, filter);
-    png_set_compression_strategy(png, strategy);
-    png_set_compression_level(png, zlib_level);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, c->filter);
+    png_set_compression_strategy(png, c->strategy);
+    png_set_compression_level(png, c->zlib_level);
     png_set_IHDR(png, info, (png_uint_32)img->width, (png_uint_32)img->height, 8,
                  PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);

@@ -23,4 +23,13 @@
 int scn_png_encode(const struct scn_image *img, int level, void **bytes, size_t *size,
                    struct scn_error *err);
 
+/* The encoder's choices: a libpng row filter set (PNG_FILTER_*), a zlib
+ * strategy (Z_*) and level; scn_png_encode picks them per level, the
+ * measurement (tools/png-levels) tries others. */
+struct scn_png_choice {
+    int filter, strategy, zlib_level;
+};
+int scn_png_encode_with(const struct scn_image *img, const struct scn_png_choice *c, void **bytes,
+                        size_t *size, struct scn_error *err);
+
 #endif /* SCN_PNG_ENCODE_H */

@@ -38,7 +38,7 @@ render_time() { # n pattern env options...
 
 # the rows: label | pattern | environment | options
 rows="png, --compression 1 (sequence default)|f_%04d.png|LP_NUM_THREADS=2|
-png, --compression 6 (single-image default)|f_%04d.png|LP_NUM_THREADS=2|--compression 6
+png, --compression 6 (adaptive filter, zlib search)|f_%04d.png|LP_NUM_THREADS=2|--compression 6
 png, --compression 0|f_%04d.png|LP_NUM_THREADS=2|--compression 0
 png, --compression 1, --encoders 1|f_%04d.png|LP_NUM_THREADS=2|--encoders 1
 png, --compression 1, LP_NUM_THREADS=1|f_%04d.png|LP_NUM_THREADS=1|
