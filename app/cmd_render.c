@@ -28,6 +28,7 @@ enum {
     OPT_ENCODERS,
     OPT_RAW,
     OPT_FORMAT,
+    OPT_NO_SHARE,
 };
 
 static const struct scn_option render_options[] = {
@@ -57,6 +58,9 @@ static const struct scn_option render_options[] = {
     {OPT_FORMAT, "format", "EXT",
      "with -o DIR/: the images' extension (default png); each\nscene writes DIR/<scene file "
      "name without extension>.EXT", 0},
+    {OPT_NO_SHARE, "no-share", NULL,
+     "in a batch, decode each scene's image files anew instead\nof sharing those an earlier "
+     "scene decoded (for measuring)", 0},
     {0, NULL, NULL, NULL, 0},
 };
 
@@ -142,6 +146,7 @@ struct render_request {
     long first, last;
     double fps;
     bool check_finite;
+    bool no_share; /* --no-share */
     struct render_output_options ro;
 };
 
@@ -320,6 +325,15 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
         return SCN_EXIT_FAILURE;
     }
     struct scn_session_context context = {0};
+    /* A batch's scenes share the image files they have in common. */
+    if (scene_count > 1 && !rq->no_share) {
+        o->texshare = scn_texshare_new();
+        if (!o->texshare) {
+            scn_app_message("out of memory");
+            frame_pipeline_finish(pipe, &err);
+            return SCN_EXIT_FAILURE;
+        }
+    }
     int failed = 0;
     for (int i = 0; i < scene_count; i++) {
         if (render_scene(scenes[i], o, rq, pipe, &context, &err) == 0)
@@ -345,6 +359,8 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
         failed++;
     }
     scn_session_context_close(&context);
+    scn_texshare_free(o->texshare);
+    o->texshare = NULL;
     if (failed == 0 && o->verbose && rq->out.kind != OUTPUT_STDOUT)
         scn_app_message("wrote %s", rq->output);
     if (failed && scene_count > 1)
@@ -467,6 +483,7 @@ static int render_option(void *ctx, int id, const char *value)
     case 'q': r->rq.ro.quiet = true; return 0;
     case OPT_RAW: r->rq.ro.raw = true; return 0;
     case OPT_FORMAT: return render_parse_format(value, &r->rq.ro);
+    case OPT_NO_SHARE: r->rq.no_share = true; return 0;
     case SCN_OPT_ARGUMENT:
         if (r->scene_count == MAX_SCENES) {
             scn_app_message("more than %d scenes", MAX_SCENES);

@@ -10,6 +10,7 @@
 #include "envmap.h"
 #include "texcache.h"
 #include "texgen.h"
+#include "texshare.h"
 
 static double now_seconds(void)
 {
@@ -25,6 +26,21 @@ static int read_file(const char *path, struct scn_image *img, struct scn_mips *m
 {
     if (!mips)
         return scn_image_read(path, false, SCN_MAX_IMAGE_SIDE, img, err);
+    /* A file that cannot be identified is read as ever, so its error is
+     * the read's own message. */
+    struct scn_texshare_key key;
+    struct scn_error ignored;
+    bool shareable = a->share && scn_texshare_identify(path, &key, &ignored) == 0;
+    if (shareable) {
+        a->files_read++;
+        int found = scn_texshare_find(a->share, &key, img, mips, err);
+        if (found < 0)
+            return -1;
+        if (found) {
+            a->files_shared++;
+            return 0;
+        }
+    }
     enum scn_texcache_outcome outcome;
     if (scn_texcache_read(path, SCN_MAX_IMAGE_SIDE, img, mips, &outcome, err) < 0)
         return -1;
@@ -32,6 +48,11 @@ static int read_file(const char *path, struct scn_image *img, struct scn_mips *m
         a->cache_hits++;
     else
         a->cache_misses++;
+    if (shareable && scn_texshare_add(a->share, &key, img, mips, err) < 0) {
+        scn_image_free(img);
+        scn_mips_free(mips);
+        return -1;
+    }
     return 0;
 }
 
@@ -129,9 +150,17 @@ static int load_environment(const struct scene *scene, const struct scn_environm
 int scn_assets_load(const struct scene *scene, const struct scn_plan *plan,
                     struct scn_assets *assets, struct scn_error *err)
 {
+    return scn_assets_load_shared(scene, plan, NULL, assets, err);
+}
+
+int scn_assets_load_shared(const struct scene *scene, const struct scn_plan *plan,
+                           struct scn_texshare *share, struct scn_assets *assets,
+                           struct scn_error *err)
+{
     double start = now_seconds();
     struct scn_assets a;
     memset(&a, 0, sizeof a);
+    a.share = share;
     a.textures = calloc((size_t)scene->texture_count + 1, sizeof *a.textures);
     a.texture_mips = calloc((size_t)scene->texture_count + 1, sizeof *a.texture_mips);
     a.environments = calloc((size_t)scene->environment_count + 1, sizeof *a.environments);
@@ -155,6 +184,7 @@ int scn_assets_load(const struct scene *scene, const struct scn_plan *plan,
         return -1;
     }
     a.load_seconds = now_seconds() - start;
+    a.share = NULL;
     *assets = a;
     return 0;
 }

@@ -23,10 +23,21 @@ struct scn_assets {
     struct scn_env_assets *environments; /* per scene environment */
     double load_seconds;            /* wall time spent reading/generating */
     int cache_hits, cache_misses;   /* image files from / not from texcache.h */
+    /* With a share (a batch): the image files read, and how many of them
+     * an earlier scene had decoded already. */
+    int files_read, files_shared;
+    struct scn_texshare *share;     /* during the load only */
 };
+
+struct scn_texshare;
 
 int scn_assets_load(const struct scene *scene, const struct scn_plan *plan,
                     struct scn_assets *assets, struct scn_error *err);
+/* The same, image files taken from and given to share (texshare.h; NULL:
+ * none), as a batch's scenes do. */
+int scn_assets_load_shared(const struct scene *scene, const struct scn_plan *plan,
+                           struct scn_texshare *share, struct scn_assets *assets,
+                           struct scn_error *err);
 /* What `scene check` runs: every image file the plan uses read and checked
  * exactly as scn_assets_load does (so check and render give the same
  * message), one at a time and dropped; generated images are not made (their

@@ -36,6 +36,7 @@
 #include "assets.h"
 #include "image.h"
 #include "texgen.h"
+#include "texshare.h"
 
 /* One scene made ready to draw, and the renderer it holds. */
 #include "camera.h"

@@ -232,9 +232,12 @@ int scn_session_start(struct scn_session *s, const struct scn_session_options *o
                       struct scn_error *err)
 {
     double t0 = now_seconds();
-    if (scn_assets_load(s->scene, &s->plan, &s->assets, err) < 0)
+    if (scn_assets_load_shared(s->scene, &s->plan, o->texshare, &s->assets, err) < 0)
         goto fail;
     s->assets_seconds = s->assets.load_seconds;
+    if (o->verbose && o->log && o->texshare)
+        fprintf(o->log, "textures: %d of %d image files shared with earlier scenes\n",
+                s->assets.files_shared, s->assets.files_read);
     if (o->verbose && o->log)
         fprintf(o->log, "assets: %.1f ms (image module %s)\n", s->assets.load_seconds * 1e3,
                 scn_image_module_loaded() ? "loaded" : "not loaded");

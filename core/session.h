@@ -46,6 +46,9 @@ struct scn_session_options {
      * create one): start takes it over and empties it, and gives it back
      * on failure. */
     struct scn_session_context *context;
+    /* Decoded image files shared with the other scenes of a batch
+     * (texshare.h; NULL: none). */
+    struct scn_texshare *texshare;
 };
 
 struct scn_session {
