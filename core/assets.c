@@ -68,10 +68,28 @@ static int load_texture(const struct scene *scene, const struct scn_texture *tex
                                    tex->name);
         return 0;
     }
+    /* a is NULL for scene check, which shares nothing. */
+    bool shared = a && a->share;
+    struct scn_texshare_key key;
+    if (shared) {
+        scn_texshare_generated_key(tex->generator, tex->gen_width, tex->gen_height, &key);
+        a->generated++;
+        int found = scn_texshare_find(a->share, &key, img, mips, err);
+        if (found < 0)
+            return -1;
+        if (found) {
+            a->generated_shared++;
+            return 0;
+        }
+    }
     if (scn_texgen(tex->generator, tex->gen_width, tex->gen_height, img, err) < 0)
         return scn_fail_prefix(err, "%s: textures.%s",
                                scn_scene_where(scene, tex->pos, where, sizeof where),
                                tex->name);
+    if (shared && scn_texshare_add(a->share, &key, img, mips, err) < 0) {
+        scn_image_free(img);
+        return -1;
+    }
     return 0;
 }
 

@@ -23,9 +23,9 @@ struct scn_assets {
     struct scn_env_assets *environments; /* per scene environment */
     double load_seconds;            /* wall time spent reading/generating */
     int cache_hits, cache_misses;   /* image files from / not from texcache.h */
-    /* With a share (a batch): the image files read, and how many of them
-     * an earlier scene had decoded already. */
-    int files_read, files_shared;
+    /* With a share (a batch): the image files read and the textures
+     * generated, and how many of each an earlier scene had made already. */
+    int files_read, files_shared, generated, generated_shared;
     struct scn_texshare *share;     /* during the load only */
 };
 

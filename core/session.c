@@ -236,8 +236,9 @@ int scn_session_start(struct scn_session *s, const struct scn_session_options *o
         goto fail;
     s->assets_seconds = s->assets.load_seconds;
     if (o->verbose && o->log && o->texshare)
-        fprintf(o->log, "textures: %d of %d image files shared with earlier scenes\n",
-                s->assets.files_shared, s->assets.files_read);
+        fprintf(o->log, "textures: %d of %d image files and %d of %d generated shared with "
+                "earlier scenes\n", s->assets.files_shared, s->assets.files_read,
+                s->assets.generated_shared, s->assets.generated);
     if (o->verbose && o->log)
         fprintf(o->log, "assets: %.1f ms (image module %s)\n", s->assets.load_seconds * 1e3,
                 scn_image_module_loaded() ? "loaded" : "not loaded");

@@ -4,6 +4,7 @@
 
 #include <limits.h>
 #include <stdbool.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -47,6 +48,14 @@ int scn_texshare_identify(const char *path, struct scn_texshare_key *id, struct 
     id->size = st.st_size;
     id->mtime_ns = (long long)st.st_mtim.tv_sec * 1000000000LL + st.st_mtim.tv_nsec;
     return 0;
+}
+
+void scn_texshare_generated_key(const char *generator, int width, int height,
+                                struct scn_texshare_key *key)
+{
+    memset(key, 0, sizeof *key);
+    snprintf(key->path, sizeof key->path, "{\"generate\": \"%s\", %dx%d}", generator, width,
+             height);
 }
 
 static bool same_file(const struct scn_texshare_key *a, const struct scn_texshare_key *b)

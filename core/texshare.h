@@ -3,6 +3,9 @@
  * copy of the pixels and mip levels the first decoded, instead of reading
  * and decoding them again (or the texture cache's entry, texcache.h).
  *
+ * Generated textures are shared too, by generator and size: texgen.c makes
+ * the same pixels for them every time, and a planet takes a second or two.
+ *
  * A file is the same when its resolved path and its identity (device,
  * inode, size, modification time in nanoseconds) are: a file rewritten
  * between two scenes of a batch is read again. Copies, not references: a
@@ -31,6 +34,10 @@ struct scn_texshare_key {
     long long mtime_ns;
 };
 int scn_texshare_identify(const char *path, struct scn_texshare_key *key, struct scn_error *err);
+/* The key of a generated texture (texgen.h, deterministic): its generator
+ * and size; it never equals a file's (no path starts with '{'). */
+void scn_texshare_generated_key(const char *generator, int width, int height,
+                                struct scn_texshare_key *key);
 
 struct scn_texshare *scn_texshare_new(void);
 void scn_texshare_free(struct scn_texshare *share);

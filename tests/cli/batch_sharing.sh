@@ -17,14 +17,22 @@ mkdir "$T/v"
 grep "textures: " "$T/v.log" >"$T/shared"
 first=$(sed -n 1p "$T/shared") second=$(sed -n 2p "$T/shared")
 [ "$(wc -l <"$T/shared")" -eq 3 ] &&
-    [ "$first" = "scene render: textures: 0 of 4 image files shared with earlier scenes" ] &&
-    [ "$second" = "scene render: textures: 4 of 4 image files shared with earlier scenes" ] &&
+    [ "$first" = "scene render: textures: 0 of 4 image files and 0 of 0 generated shared with earlier scenes" ] &&
+    [ "$second" = "scene render: textures: 4 of 4 image files and 0 of 0 generated shared with earlier scenes" ] &&
     ok "-v: the first scene shares none, the second all 4 of its files" ||
     bad "sharing lines: $(cat "$T/shared")"
 "$bin" render scenes/pool.json scenes/pool_sky.json --size $size -q -v --no-share -o "$T/v/" \
     2>"$T/none.log"
 ! grep -q "textures: " "$T/none.log" && ok "--no-share: nothing shared, nothing said" ||
     bad "--no-share: $(grep "textures: " "$T/none.log")"
+
+# Generated textures by generator and size: the two bump planes make the
+# same bumps.
+mkdir "$T/g"
+"$bin" render tests/scenes/bump_plane_bumps.json tests/scenes/bump_plane_mirrored.json --size $size \
+    -q -v -o "$T/g/" 2>"$T/g.log"
+[ "$(grep "textures: " "$T/g.log" | sed -n 2p)" = "scene render: textures: 0 of 0 image files and 1 of 1 generated shared with earlier scenes" ] &&
+    ok "a generated texture: made once, shared with the next scene" || bad "generated: $(grep "textures: " "$T/g.log")"
 
 # Two scenes naming one file (by different spellings of its folder): the
 # second is handed the first's pixels. (A file rewritten between two scenes
@@ -36,7 +44,7 @@ printf '{"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "fov": 40},\n "
 sed 's|"tex.png"|"../tex.png"|' "$T/w/a.json" >"$T/w/sub/b.json"
 mkdir "$T/w/out"
 "$bin" render "$T/w/a.json" "$T/w/sub/b.json" -q -v -o "$T/w/out/" 2>"$T/w.log" &&
-    grep -q "textures: 1 of 1 image files shared" "$T/w.log" &&
+    grep -q "textures: 1 of 1 image files and 0 of 0 generated shared" "$T/w.log" &&
     ok "one file under two spellings: the second scene shares it" || bad "one file: $(cat "$T/w.log")"
 
 # Every scene: batch (shared) == batch (--no-share) == alone, byte for byte.
