@@ -19,6 +19,19 @@ static double now_seconds(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* key's texture from the batch's share, counted: 1 taken (copies in img
+ * and mips), 0 not there, -1 out of memory. */
+static int take_shared(struct scn_assets *a, const struct scn_texshare_key *key,
+                       struct scn_image *img, struct scn_mips *mips, int *asked, int *taken,
+                       struct scn_error *err)
+{
+    (*asked)++;
+    int found = scn_texshare_find(a->share, key, img, mips, err);
+    if (found > 0)
+        (*taken)++;
+    return found;
+}
+
 /* An image file: with its mip levels through the texture cache when mips
  * is given (counted in a), else decoded alone (scene check). */
 static int read_file(const char *path, struct scn_image *img, struct scn_mips *mips,
@@ -32,14 +45,9 @@ static int read_file(const char *path, struct scn_image *img, struct scn_mips *m
     struct scn_error ignored;
     bool shareable = a->share && scn_texshare_identify(path, &key, &ignored) == 0;
     if (shareable) {
-        a->files_read++;
-        int found = scn_texshare_find(a->share, &key, img, mips, err);
-        if (found < 0)
-            return -1;
-        if (found) {
-            a->files_shared++;
-            return 0;
-        }
+        int found = take_shared(a, &key, img, mips, &a->files_read, &a->files_shared, err);
+        if (found != 0)
+            return found < 0 ? -1 : 0;
     }
     enum scn_texcache_outcome outcome;
     if (scn_texcache_read(path, SCN_MAX_IMAGE_SIDE, img, mips, &outcome, err) < 0)
@@ -73,14 +81,9 @@ static int load_texture(const struct scene *scene, const struct scn_texture *tex
     struct scn_texshare_key key;
     if (shared) {
         scn_texshare_generated_key(tex->generator, tex->gen_width, tex->gen_height, &key);
-        a->generated++;
-        int found = scn_texshare_find(a->share, &key, img, mips, err);
-        if (found < 0)
-            return -1;
-        if (found) {
-            a->generated_shared++;
-            return 0;
-        }
+        int found = take_shared(a, &key, img, mips, &a->generated, &a->generated_shared, err);
+        if (found != 0)
+            return found < 0 ? -1 : 0;
     }
     if (scn_texgen(tex->generator, tex->gen_width, tex->gen_height, img, err) < 0)
         return scn_fail_prefix(err, "%s: textures.%s",
