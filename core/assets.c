@@ -10,12 +10,26 @@
 #include "envmap.h"
 #include "texcache.h"
 #include "texgen.h"
+#include "texshare.h"
 
 static double now_seconds(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* key's texture from the batch's share, counted: 1 taken (copies in img
+ * and mips), 0 not there, -1 out of memory. */
+static int take_shared(struct scn_assets *a, const struct scn_texshare_key *key,
+                       struct scn_image *img, struct scn_mips *mips, int *asked, int *taken,
+                       struct scn_error *err)
+{
+    (*asked)++;
+    int found = scn_texshare_find(a->share, key, img, mips, err);
+    if (found > 0)
+        (*taken)++;
+    return found;
 }
 
 /* An image file: with its mip levels through the texture cache when mips
@@ -25,6 +39,16 @@ static int read_file(const char *path, struct scn_image *img, struct scn_mips *m
 {
     if (!mips)
         return scn_image_read(path, false, SCN_MAX_IMAGE_SIDE, img, err);
+    /* A file that cannot be identified is read as ever, so its error is
+     * the read's own message. */
+    struct scn_texshare_key key;
+    struct scn_error ignored;
+    bool shareable = a->share && scn_texshare_identify(path, &key, &ignored) == 0;
+    if (shareable) {
+        int found = take_shared(a, &key, img, mips, &a->files_read, &a->files_shared, err);
+        if (found != 0)
+            return found < 0 ? -1 : 0;
+    }
     enum scn_texcache_outcome outcome;
     if (scn_texcache_read(path, SCN_MAX_IMAGE_SIDE, img, mips, &outcome, err) < 0)
         return -1;
@@ -44,6 +68,11 @@ static int read_file(const char *path, struct scn_image *img, struct scn_mips *m
                                                    : scn_image_decoder_name(path),
         };
     }
+    if (shareable && scn_texshare_add(a->share, &key, img, mips, err) < 0) {
+        scn_image_free(img);
+        scn_mips_free(mips);
+        return -1;
+    }
     return 0;
 }
 
@@ -59,10 +88,23 @@ static int load_texture(const struct scene *scene, const struct scn_texture *tex
                                    tex->name);
         return 0;
     }
+    /* a is NULL for scene check, which shares nothing. */
+    bool shared = a && a->share;
+    struct scn_texshare_key key;
+    if (shared) {
+        scn_texshare_generated_key(tex->generator, tex->gen_width, tex->gen_height, &key);
+        int found = take_shared(a, &key, img, mips, &a->generated, &a->generated_shared, err);
+        if (found != 0)
+            return found < 0 ? -1 : 0;
+    }
     if (scn_texgen(tex->generator, tex->gen_width, tex->gen_height, img, err) < 0)
         return scn_fail_prefix(err, "%s: textures.%s",
                                scn_scene_where(scene, tex->pos, where, sizeof where),
                                tex->name);
+    if (shared && scn_texshare_add(a->share, &key, img, mips, err) < 0) {
+        scn_image_free(img);
+        return -1;
+    }
     return 0;
 }
 
@@ -212,9 +254,17 @@ static int load_environment(const struct scene *scene, const struct scn_environm
 int scn_assets_load(const struct scene *scene, const struct scn_plan *plan,
                     struct scn_assets *assets, struct scn_error *err)
 {
+    return scn_assets_load_shared(scene, plan, NULL, assets, err);
+}
+
+int scn_assets_load_shared(const struct scene *scene, const struct scn_plan *plan,
+                           struct scn_texshare *share, struct scn_assets *assets,
+                           struct scn_error *err)
+{
     double start = now_seconds();
     struct scn_assets a;
     memset(&a, 0, sizeof a);
+    a.share = share;
     a.textures = calloc((size_t)scene->texture_count + 1, sizeof *a.textures);
     a.texture_mips = calloc((size_t)scene->texture_count + 1, sizeof *a.texture_mips);
     a.environments = calloc((size_t)scene->environment_count + 1, sizeof *a.environments);
@@ -241,6 +291,7 @@ int scn_assets_load(const struct scene *scene, const struct scn_plan *plan,
         return -1;
     }
     a.load_seconds = now_seconds() - start;
+    a.share = NULL;
     *assets = a;
     return 0;
 }

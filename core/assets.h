@@ -41,10 +41,21 @@ struct scn_assets {
     int cache_hits, cache_misses;   /* image files from / not from texcache.h */
     struct scn_asset_source *sources; /* every image file read, in order */
     int source_count;
+    /* With a share (a batch): the image files read and the textures
+     * generated, and how many of each an earlier scene had made already. */
+    int files_read, files_shared, generated, generated_shared;
+    struct scn_texshare *share;     /* during the load only */
 };
+
+struct scn_texshare;
 
 int scn_assets_load(const struct scene *scene, const struct scn_plan *plan,
                     struct scn_assets *assets, struct scn_error *err);
+/* The same, image files taken from and given to share (texshare.h; NULL:
+ * none), as a batch's scenes do. */
+int scn_assets_load_shared(const struct scene *scene, const struct scn_plan *plan,
+                           struct scn_texshare *share, struct scn_assets *assets,
+                           struct scn_error *err);
 /* What `scene check` runs: every image file the plan uses read and checked
  * exactly as scn_assets_load does (so check and render give the same
  * message), one at a time and dropped; generated images are not made (their

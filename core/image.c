@@ -16,6 +16,7 @@
 #include "png_encode.h"
 
 #include <dlfcn.h>
+#include <pthread.h>
 #include <errno.h>
 #include <limits.h>
 #include <math.h>
@@ -116,7 +117,21 @@ static int fail_unload(void *handle, struct scn_error *err, const char *fmt, con
     return scn_fail(err, fmt, path, why);
 }
 
+static const struct scn_image_module *load_module_once(struct scn_error *err);
+
+/* Encoder threads may be the first to need the module: one loads it, the
+ * others wait for it. */
+static pthread_mutex_t module_lock = PTHREAD_MUTEX_INITIALIZER;
+
 static const struct scn_image_module *load_module(struct scn_error *err)
+{
+    pthread_mutex_lock(&module_lock);
+    const struct scn_image_module *m = load_module_once(err);
+    pthread_mutex_unlock(&module_lock);
+    return m;
+}
+
+static const struct scn_image_module *load_module_once(struct scn_error *err)
 {
     if (module)
         return module;
@@ -162,7 +177,8 @@ static const struct scn_image_module *load_module(struct scn_error *err)
         return NULL;
     }
     if (!table->read || !table->encode || !table->compare || !table->difference ||
-        !table->side_by_side || !table->probe) {
+        !table->side_by_side || !table->probe || !table->format_info ||
+        !table->writable_extensions) {
         fail_unload(handle, err, "image module %s: %s", path, "incomplete function table");
         return NULL;
     }
@@ -485,7 +501,65 @@ int scn_image_probe(const char *path, int *width, int *height, struct scn_error 
     return 0;
 }
 
-int scn_image_write(const char *path, const struct scn_image *img, struct scn_error *err)
+/* The checks every encode makes: an image, a name with an extension. */
+/* Whether name ends in .png (any case): the one format written without
+ * the image module. */
+static bool is_png(const char *name)
+{
+    const char *slash = name ? strrchr(name, '/') : NULL;
+    const char *base = slash ? slash + 1 : name;
+    const char *dot = base ? strrchr(base, '.') : NULL;
+    return dot && dot != base && strcasecmp(dot, ".png") == 0;
+}
+
+static const struct scn_image_module *encoder_for(const char *name, const struct scn_image *img,
+                                                  struct scn_error *err)
+{
+    if (!name || !*name) {
+        scn_fail(err, "image: no file name to write");
+        return NULL;
+    }
+    if (img && check_image(img, name, err) != 0)
+        return NULL;
+    const char *slash = strrchr(name, '/');
+    const char *base = slash ? slash + 1 : name;
+    const char *dot = strrchr(base, '.');
+    if (!dot || dot == base || !dot[1]) {
+        scn_fail(err, "%s: no extension to choose the format by (.png, .exr ...)", name);
+        return NULL;
+    }
+    const struct scn_image_module *m = load_module(err);
+    if (!m)
+        scn_fail_prefix(err, "%s", name);
+    return m;
+}
+
+int scn_image_encode(const char *format_name, const struct scn_image *img,
+                     const struct scn_encode_options *options, void **bytes, size_t *size,
+                     struct scn_error *err)
+{
+    int level = options ? options->compression : -1;
+    if (level < -1 || level > 9)
+        return scn_fail(err, "%s: compression level %d is not in 0..9", format_name, level);
+    /* PNG without OpenImageIO: loading it would cost more than the render
+     * (png_encode.h). */
+    if (is_png(format_name)) {
+        if (img && check_image(img, format_name, err) != 0)
+            return -1;
+        if (scn_png_encode(img, level, bytes, size, err) != 0)
+            return scn_fail_prefix(err, "%s", format_name);
+        return 0;
+    }
+    const struct scn_image_module *m = encoder_for(format_name, img, err);
+    if (!m)
+        return -1;
+    if (m->encode(format_name, img, level, bytes, size, err) != 0)
+        return scn_fail_prefix(err, "%s", format_name);
+    return 0;
+}
+
+int scn_image_write_with(const char *path, const struct scn_image *img,
+                         const struct scn_encode_options *options, struct scn_error *err)
 {
     if (!path || !*path)
         return scn_fail(err, "image: no file name to write");
@@ -493,29 +567,66 @@ int scn_image_write(const char *path, const struct scn_image *img, struct scn_er
         return -1;
     if (scn_file_check_target(path, err) != 0)
         return -1;
-    const char *slash = strrchr(path, '/');
-    const char *base = slash ? slash + 1 : path;
-    const char *dot = strrchr(base, '.');
-    if (!dot || dot == base || !dot[1])
-        return scn_fail(err, "%s: no extension to choose the format by (.png, .exr)", path);
-
     void *bytes = NULL;
     size_t size = 0;
-    /* PNG without OpenImageIO: loading it would cost more than the render
-     * (png_encode.h). */
-    if (strcasecmp(dot, ".png") == 0) {
-        if (scn_png_encode(img, &bytes, &size, err) != 0)
-            return scn_fail_prefix(err, "%s", path);
-    } else {
-        const struct scn_image_module *m = load_module(err);
-        if (!m)
-            return scn_fail_prefix(err, "%s", path);
-        if (m->encode(path, img, &bytes, &size, err) != 0)
-            return scn_fail_prefix(err, "%s", path);
-    }
+    if (scn_image_encode(path, img, options, &bytes, &size, err) != 0)
+        return -1;
     int rc = scn_file_replace(path, bytes, size, err);
     free(bytes);
     return rc;
+}
+
+int scn_image_write(const char *path, const struct scn_image *img, struct scn_error *err)
+{
+    return scn_image_write_with(path, img, NULL, err);
+}
+
+int scn_image_format_info(const char *format_name, bool *is_float, struct scn_error *err)
+{
+    if (is_png(format_name)) {
+        *is_float = false;
+        return 0;
+    }
+    const struct scn_image_module *m = encoder_for(format_name, NULL, err);
+    if (!m)
+        return -1;
+    return m->format_info(format_name, is_float, err);
+}
+
+int scn_image_writable_extensions(char *text, size_t size, struct scn_error *err)
+{
+    const struct scn_image_module *m = load_module(err);
+    if (!m)
+        return -1;
+    return m->writable_extensions(text, size, err);
+}
+
+/* The same rule as image_oiio.cc's to_u8, which writes PNG bytes (the
+ * module links OpenImageIO alone, so it cannot call this one). */
+static uint8_t float_to_byte(float v)
+{
+    if (!(v > 0.0f))
+        return 0;
+    if (v >= 1.0f)
+        return 255;
+    return (uint8_t)(v * 255.0f + 0.5f);
+}
+
+uint8_t *scn_image_to_rgb8(const struct scn_image *img, struct scn_error *err)
+{
+    if (check_image(img, "image", err) != 0)
+        return NULL;
+    size_t n = (size_t)img->width * (size_t)img->height;
+    uint8_t *rgb = malloc(3 * n);
+    if (!rgb) {
+        scn_fail(err, "out of memory converting a %dx%d image to RGB", img->width, img->height);
+        return NULL;
+    }
+    for (size_t i = 0; i < n; i++)
+        for (int c = 0; c < 3; c++)
+            rgb[3 * i + c] = img->is_float ? float_to_byte(img->pixelsf[4 * i + c])
+                                           : img->pixels8[4 * i + c];
+    return rgb;
 }
 
 /* --- comparison -------------------------------------------------------- */

@@ -18,8 +18,18 @@
 #include "image.h"
 
 /* *bytes (malloc'd, the caller frees) holds *size bytes of a complete PNG
- * file: 8-bit RGBA, non-interlaced. */
-int scn_png_encode(const struct scn_image *img, void **bytes, size_t *size,
+ * file: 8-bit RGBA, non-interlaced. level: -1 the default, 0 (fastest) ..
+ * 9 (smallest), as scn_encode_options says. Safe from several threads. */
+int scn_png_encode(const struct scn_image *img, int level, void **bytes, size_t *size,
                    struct scn_error *err);
+
+/* The encoder's choices: a libpng row filter set (PNG_FILTER_*), a zlib
+ * strategy (Z_*) and level; scn_png_encode picks them per level, the
+ * measurement (tools/png-levels) tries others. */
+struct scn_png_choice {
+    int filter, strategy, zlib_level;
+};
+int scn_png_encode_with(const struct scn_image *img, const struct scn_png_choice *c, void **bytes,
+                        size_t *size, struct scn_error *err);
 
 #endif /* SCN_PNG_ENCODE_H */

@@ -17,7 +17,19 @@ pass=0
 fail=0
 missing=0
 golden_renderer=$(cat tests/goldens/RENDERER 2>/dev/null || echo unknown)
+# Every scene, JSON or YAML (the globs that match nothing dropped).
+scenes=""
 for scene in scenes/*.json scenes/*.yaml scenes/*.yml tests/scenes/*.json tests/scenes/*.yaml tests/scenes/*.yml; do
+    [ -f "$scene" ] && scenes="$scenes $scene"
+done
+# Every scene in one batch render (one process, one GL context): each
+# writes $out/batch/<name without extension>.png; a failed scene is reported
+# in batch.log and leaves no image.
+rm -rf "$out/batch"
+mkdir -p "$out/batch"
+# shellcheck disable=SC2086 # the list is split on purpose (no spaces in names)
+"$bin" render $scenes -q -o "$out/batch/" 2>"$out/batch.log"
+for scene in $scenes; do
     [ -f "$scene" ] || continue
     name=$(echo "$scene" | sed 's|/|_|g; s|\.json$||; s|\.ya*ml$||')
     golden="tests/goldens/$name.png"
@@ -29,8 +41,8 @@ for scene in scenes/*.json scenes/*.yaml scenes/*.yml tests/scenes/*.json tests/
     fi
     actual="$out/$name.actual.png"
     rm -f "$actual"
-    if ! "$bin" render "$scene" -o "$actual" 2>"$out/$name.log"; then
-        echo "snapshot $scene: render failed: $(cat "$out/$name.log")"
+    if ! mv "$out/batch/$(basename "$scene" | sed 's|\.[^.]*$||').png" "$actual" 2>/dev/null; then
+        echo "snapshot $scene: render failed: $(grep -F "$scene" "$out/batch.log")"
         fail=$((fail + 1))
         continue
     fi

@@ -16,4 +16,5 @@ fuzz_image_src="core/image.c core/png_decode.c core/png_encode.c core/error.c co
 fuzz_model_src="core/model.c core/model_ply.c core/module_open.c core/mesh.c core/mesh_normals.c
            core/mesh_copy.c core/mesh_seams.c core/optics.c core/model_roles.c core/error.c
            core/file_read.c"
-fuzz_libs="$(pkg-config --libs libfyaml libpng) -lz -ldl -lm"
+# image.c and file_write.c lock (several encoder threads): -pthread.
+fuzz_libs="$(pkg-config --libs libfyaml libpng) -lz -ldl -lm -pthread"
