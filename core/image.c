@@ -11,6 +11,7 @@
 
 #include "file_read.h"
 #include "file_write.h"
+#include "image_compare.h"
 #include "image_module.h"
 #include "png_decode.h"
 #include "png_encode.h"
@@ -572,15 +573,14 @@ int scn_image_compare(const struct scn_image *expected, const struct scn_image *
         return scn_fail(err, "sizes differ: %dx%d vs %dx%d", expected->width, expected->height,
                         actual->width, actual->height);
 
-    const struct scn_image_module *m = load_module(err);
-    if (!m)
-        return -1;
+    /* Computed here, not by the module: loading OpenImageIO would cost a
+     * `scene compare` of two PNGs far more than the comparison. The numbers
+     * are ImageBufAlgo::compare's, bit for bit (image_compare.c). */
     bool both_8bit = !expected->is_float && !actual->is_float;
     double fail_t = effective_threshold(policy->fail_threshold, both_8bit);
     double warn_t = effective_threshold(policy->warn_threshold, both_8bit);
     struct scn_image_module_compare raw = { 0 };
-    if (m->compare(expected, actual, fail_t, warn_t, &raw, err) != 0)
-        return -1;
+    scn_compare_pixels(expected, actual, fail_t, warn_t, &raw);
 
     struct scn_compare_result r = { 0 };
     long long pixels = (long long)expected->width * expected->height;
@@ -616,16 +616,10 @@ int scn_image_difference(const struct scn_image *a, const struct scn_image *b, d
         return scn_fail(err, "sizes differ: %dx%d vs %dx%d", a->width, a->height, b->width,
                         b->height);
 
-    const struct scn_image_module *m = load_module(err);
-    if (!m)
-        return -1;
     struct scn_image tmp;
     if (scn_image_alloc(&tmp, a->width, a->height, a->is_float || b->is_float, err) != 0)
         return -1;
-    if (m->difference(a, b, gain, &tmp, err) != 0) {
-        scn_image_free(&tmp);
-        return -1;
-    }
+    scn_difference_pixels(a, b, gain, &tmp);
     *out = tmp;
     return 0;
 }
@@ -655,16 +649,10 @@ int scn_image_side_by_side(const struct scn_image *images, int count, struct scn
         return scn_fail(err, "side by side: %ld pixels wide exceeds the %d limit", width,
                         SCN_IMAGE_MAX_SIDE);
 
-    const struct scn_image_module *m = load_module(err);
-    if (!m)
-        return -1;
     struct scn_image tmp;
     if (scn_image_alloc(&tmp, (int)width, height, any_float, err) != 0)
         return -1;
-    if (m->side_by_side(images, count, &tmp, err) != 0) {
-        scn_image_free(&tmp);
-        return -1;
-    }
+    scn_side_by_side_pixels(images, count, &tmp);
     *out = tmp;
     return 0;
 }

@@ -2,7 +2,8 @@
  * OpenImageIO.
  *
  * PNG files are read and written through libpng in the core (png_decode.h,
- * png_encode.h); every other format by a separate module (image_oiio.so,
+ * png_encode.h), and images are compared in the core (image_compare.h);
+ * every other format by a separate module (image_oiio.so,
  * the only C++ in the project) that the core dlopen()s the first time such
  * a file is touched: a scene whose textures are all PNG or generated never
  * loads OpenImageIO and its ~260 libraries (docs/tradeoffs.md, "Start-up";
@@ -84,8 +85,10 @@ struct scn_compare_result {
 };
 void scn_compare_policy_default(struct scn_compare_policy *policy);
 
-/* Compare two images of the same size through OpenImageIO's comparison
- * (ImageBufAlgo::compare), RGB and A; policy NULL means the default. */
+/* Compare two images of the same size, RGB and A, with the numbers
+ * OpenImageIO's comparison (ImageBufAlgo::compare) gives, computed in the
+ * core (image_compare.c: no module is loaded); policy NULL means the
+ * default. */
 int scn_image_compare(const struct scn_image *expected, const struct scn_image *actual,
                       const struct scn_compare_policy *policy,
                       struct scn_compare_result *result, struct scn_error *err);

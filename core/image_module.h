@@ -66,6 +66,11 @@ struct scn_image_module {
     int (*encode)(const char *format_name, const struct scn_image *img, void **bytes,
                   size_t *size, struct scn_error *err);
 
+    /* compare, difference and side_by_side are no longer called by image.c
+     * (image_compare.c computes the same in the core, without loading
+     * OpenImageIO); they stay, unchanged, as the oracle that
+     * tests/unit/test_image_compare.c checks the core against. */
+
     /* Images of equal size; thresholds as given to ImageBufAlgo::compare. */
     int (*compare)(const struct scn_image *a, const struct scn_image *b, double fail_threshold,
                    double warn_threshold, struct scn_image_module_compare *out,

@@ -3,10 +3,10 @@
 # (the replay build), so that a new dependency of a core file is added once
 # and both builds see it.
 # scene_schema.c's tables name texgen's generators (texgen.c, with image.c,
-# which reads and writes PNG through png_decode.c and png_encode.c, and
-# file_write.c). fuzz_png fuzzes that decoder through image.c, no module.
+# which reads and writes PNG through png_decode.c and png_encode.c, compares
+# through image_compare.c, and file_write.c). fuzz_png fuzzes that decoder through image.c, no module.
 fuzz_scene_src="core/scene.c core/scene_check.c core/scene_doc.c core/scene_materials.c
            core/scene_objects.c core/quality.c core/error.c core/envmap.c core/optics.c core/file_read.c
-           core/scene_schema.c core/suggest.c core/texgen.c core/image.c core/png_decode.c core/png_encode.c core/file_write.c"
-fuzz_image_src="core/image.c core/png_decode.c core/png_encode.c core/error.c core/file_read.c core/file_write.c"
+           core/scene_schema.c core/suggest.c core/texgen.c core/image.c core/image_compare.c core/png_decode.c core/png_encode.c core/file_write.c"
+fuzz_image_src="core/image.c core/image_compare.c core/png_decode.c core/png_encode.c core/error.c core/file_read.c core/file_write.c"
 fuzz_libs="$(pkg-config --libs libfyaml libpng) -lz -ldl -lm"
