@@ -1,7 +1,7 @@
 #!/bin/sh
 # slurm.sh -- tools/farm/slurm-array.sh on a real Slurm: a single-node
 # cluster on this machine (munged, slurmctld, slurmd from Debian's munge and
-# slurm-wlm, ../shared/DESIGN.md "Farms"), started here with its key,
+# slurm-wlm; tools/farm/README.md gives the set-up), started here with its key,
 # configuration, state and logs in a temporary folder, runs a job array of
 # four chunks of the pool; the frames must be byte-identical to one
 # `scene render` over the whole range. The daemons are stopped by their pid
