@@ -91,9 +91,16 @@ done
 # file (the image, its CPU levels, the GL copy with its chain), from the
 # IHDR alone; under 1G it is refused before the decode starts. Under
 # `ulimit -v` of 2 GiB an allocation of the image would fail instead, with
-# another message.
+# another message. AddressSanitizer (make test SANITIZE=1) reserves
+# terabytes of address space for its shadow memory and cannot start under
+# any `ulimit -v`, so there the budget check runs without the safety net.
 scene_with big.png
-(ulimit -v 2097152 2>/dev/null
+if ldd "$bin" 2>/dev/null | grep -q 'libasan'; then
+    vlimit=unlimited
+else
+    vlimit=2097152
+fi
+(ulimit -v "$vlimit" 2>/dev/null
  "$bin" render "$tmp/scene_big.png.json" --memory-limit 1G -o "$tmp/out/big.png") >/dev/null 2>"$tmp/err"
 rc=$?
 if [ $rc -ne 0 ] && [ "$(lines)" -eq 1 ] && grep -q "textures 2.67 GiB" "$tmp/err" &&
