@@ -127,10 +127,17 @@ if [ -n "$(echo $patterns)" ]; then
     mv "$state/chosen" "$state/all"
 fi
 
-# Slowest first (by the last run's times; a test not timed yet counts as
-# slow), so a long test does not start last and hold the end of the run.
-awk -v times="$times" '
-    BEGIN { while ((getline line < times) > 0) { split(line, f, " "); t[f[2]] = f[1] } }
+# Slowest first, so a long test does not start last and hold the end of the
+# run: by this build's last run (BUILD_DIR/test-logs/times), else by
+# tests/costs (each test's seconds as last measured, committed so that the
+# first run of a fresh clone, CI's, also starts the long tests first); a
+# test in neither counts as slow.
+awk -v times="$times" -v costs=tests/costs '
+    BEGIN {
+        while ((getline line < costs) > 0)
+            if (line !~ /^#/ && split(line, f, " ") == 2) t[f[2]] = f[1]
+        while ((getline line < times) > 0) { split(line, f, " "); t[f[2]] = f[1] }
+    }
     { print ($2 in t ? t[$2] : 999999), $0 }' "$state/all" |
     sort -k1,1nr | cut -d' ' -f2- >"$state/queue"
 total=$(wc -l <"$state/queue")
@@ -197,7 +204,11 @@ cat "$state"/result.* 2>/dev/null >"$state/results"
 # Times for the next run's order; tests not run this time keep theirs.
 {
     awk '{ print $2 / 1000, $5 }' "$state/results"
-    [ -f "$times" ] && awk 'NR == FNR { seen[$5] = 1; next } !($2 in seen)' "$state/results" "$times"
+    # (an if, not [ ] &&: a false test would fail the group, and the first
+    # run, which has no times yet, would never write any)
+    if [ -f "$times" ]; then
+        awk 'NR == FNR { seen[$5] = 1; next } !($2 in seen)' "$state/results" "$times"
+    fi
 } >"$state/times" && mv "$state/times" "$times"
 pass=$(grep -c '^passed ' "$state/results")
 fail=$(grep -c '^FAILED ' "$state/results")
