@@ -325,12 +325,21 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
         return SCN_EXIT_FAILURE;
     }
     struct scn_session_context context = {0};
-    /* A batch's scenes share the image files they have in common. */
+    /* A batch's scenes share the image files, the effect libraries and the
+     * linked programs they have in common; the programs' table goes with
+     * the context the first scene makes. */
     if (scene_count > 1 && !rq->no_share) {
         o->texshare = scn_texshare_new();
-        if (!o->texshare) {
+        o->plugin_share = scn_plugin_share_new();
+        context.programs = scn_program_share_new();
+        if (!o->texshare || !o->plugin_share || !context.programs) {
             scn_app_message("out of memory");
             frame_pipeline_finish(pipe, &err);
+            scn_session_context_close(&context);
+            scn_plugin_share_free(o->plugin_share);
+            scn_texshare_free(o->texshare);
+            o->plugin_share = NULL;
+            o->texshare = NULL;
             return SCN_EXIT_FAILURE;
         }
     }
@@ -359,6 +368,9 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
         failed++;
     }
     scn_session_context_close(&context);
+    /* After the last plan let its libraries go. */
+    scn_plugin_share_free(o->plugin_share);
+    o->plugin_share = NULL;
     scn_texshare_free(o->texshare);
     o->texshare = NULL;
     if (failed == 0 && o->verbose && rq->out.kind != OUTPUT_STDOUT)

@@ -123,6 +123,27 @@
     X(void, Uniform4fv, (GLint loc, GLsizei n, const GLfloat *v))                    \
     X(void, UniformMatrix3fv, (GLint loc, GLsizei n, GLboolean t, const GLfloat *m)) \
     X(void, UniformMatrix4fv, (GLint loc, GLsizei n, GLboolean t, const GLfloat *m)) \
+    X(void, GetUniformfv, (GLuint program, GLint loc, GLfloat *v))                   \
+    X(void, GetUniformiv, (GLuint program, GLint loc, GLint *v))                     \
+    X(void, GetUniformuiv, (GLuint program, GLint loc, GLuint *v))                   \
+    X(void, Uniform1fv, (GLint loc, GLsizei n, const GLfloat *v))                    \
+    X(void, Uniform2fv, (GLint loc, GLsizei n, const GLfloat *v))                    \
+    X(void, Uniform3fv, (GLint loc, GLsizei n, const GLfloat *v))                    \
+    X(void, Uniform1iv, (GLint loc, GLsizei n, const GLint *v))                      \
+    X(void, Uniform2iv, (GLint loc, GLsizei n, const GLint *v))                      \
+    X(void, Uniform3iv, (GLint loc, GLsizei n, const GLint *v))                      \
+    X(void, Uniform4iv, (GLint loc, GLsizei n, const GLint *v))                      \
+    X(void, Uniform1uiv, (GLint loc, GLsizei n, const GLuint *v))                    \
+    X(void, Uniform2uiv, (GLint loc, GLsizei n, const GLuint *v))                    \
+    X(void, Uniform3uiv, (GLint loc, GLsizei n, const GLuint *v))                    \
+    X(void, Uniform4uiv, (GLint loc, GLsizei n, const GLuint *v))                    \
+    X(void, UniformMatrix2fv, (GLint loc, GLsizei n, GLboolean t, const GLfloat *m)) \
+    X(void, UniformMatrix2x3fv, (GLint loc, GLsizei n, GLboolean t, const GLfloat *m))\
+    X(void, UniformMatrix3x2fv, (GLint loc, GLsizei n, GLboolean t, const GLfloat *m))\
+    X(void, UniformMatrix2x4fv, (GLint loc, GLsizei n, GLboolean t, const GLfloat *m))\
+    X(void, UniformMatrix4x2fv, (GLint loc, GLsizei n, GLboolean t, const GLfloat *m))\
+    X(void, UniformMatrix3x4fv, (GLint loc, GLsizei n, GLboolean t, const GLfloat *m))\
+    X(void, UniformMatrix4x3fv, (GLint loc, GLsizei n, GLboolean t, const GLfloat *m))\
     X(void, GenQueries, (GLsizei n, GLuint *ids))                                    \
     X(void, DeleteQueries, (GLsizei n, const GLuint *ids))                           \
     X(void, QueryCounter, (GLuint id, GLenum target))                                \
@@ -249,6 +270,27 @@ int scn_gl_check(const char *what, struct scn_error *err);
 #define glUniform4fv scn_gl.Uniform4fv
 #define glUniformMatrix3fv scn_gl.UniformMatrix3fv
 #define glUniformMatrix4fv scn_gl.UniformMatrix4fv
+#define glGetUniformfv scn_gl.GetUniformfv
+#define glGetUniformiv scn_gl.GetUniformiv
+#define glGetUniformuiv scn_gl.GetUniformuiv
+#define glUniform1fv scn_gl.Uniform1fv
+#define glUniform2fv scn_gl.Uniform2fv
+#define glUniform3fv scn_gl.Uniform3fv
+#define glUniform1iv scn_gl.Uniform1iv
+#define glUniform2iv scn_gl.Uniform2iv
+#define glUniform3iv scn_gl.Uniform3iv
+#define glUniform4iv scn_gl.Uniform4iv
+#define glUniform1uiv scn_gl.Uniform1uiv
+#define glUniform2uiv scn_gl.Uniform2uiv
+#define glUniform3uiv scn_gl.Uniform3uiv
+#define glUniform4uiv scn_gl.Uniform4uiv
+#define glUniformMatrix2fv scn_gl.UniformMatrix2fv
+#define glUniformMatrix2x3fv scn_gl.UniformMatrix2x3fv
+#define glUniformMatrix3x2fv scn_gl.UniformMatrix3x2fv
+#define glUniformMatrix2x4fv scn_gl.UniformMatrix2x4fv
+#define glUniformMatrix4x2fv scn_gl.UniformMatrix4x2fv
+#define glUniformMatrix3x4fv scn_gl.UniformMatrix3x4fv
+#define glUniformMatrix4x3fv scn_gl.UniformMatrix4x3fv
 #define glGenQueries scn_gl.GenQueries
 #define glDeleteQueries scn_gl.DeleteQueries
 #define glQueryCounter scn_gl.QueryCounter

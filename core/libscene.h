@@ -28,6 +28,7 @@
 #include "budget.h"
 #include "plan.h"
 #include "plugin.h"
+#include "plugin_share.h"
 #include "quality.h"
 #include "scene.h"
 #include "scene_schema.h"
@@ -41,6 +42,7 @@
 /* One scene made ready to draw, and the renderer it holds. */
 #include "camera.h"
 #include "gl.h"
+#include "program_share.h"
 #include "render.h"
 #include "session.h"
 

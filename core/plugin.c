@@ -11,6 +11,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "plugin_share.h"
 #include "suggest.h"
 
 /* The smallest descriptor loaded is effect.h's FX_EFFECT_MIN_SIZE; it is
@@ -260,11 +261,15 @@ int scn_descriptor_validate(const struct fx_effect *fx, size_t fx_size, const ch
     return 0;
 }
 
-int scn_plugin_load_file(const char *so_path, const char *expected_name,
-                         struct scn_plugin *plugin, struct scn_error *err)
+/* scn_plugin_load_file, the library kept loaded by libraries (NULL:
+ * none) for the batch's next scenes. */
+static int load_file(const char *so_path, const char *expected_name,
+                     struct scn_plugin_share *libraries, struct scn_plugin *plugin,
+                     struct scn_error *err)
 {
     struct scn_plugin p;
     memset(&p, 0, sizeof p);
+    p.shared = libraries && scn_plugin_share_holds(libraries, so_path);
     /* RTLD_LOCAL: two effects may use the same static names; RTLD_NOW: an
      * unresolved symbol is an error here, not a crash mid-frame. */
     p.handle = dlopen(so_path, RTLD_NOW | RTLD_LOCAL);
@@ -325,6 +330,8 @@ int scn_plugin_load_file(const char *so_path, const char *expected_name,
                  expected_name, so_path, p.fx.name);
         goto fail;
     }
+    if (libraries && !p.shared && scn_plugin_share_keep(libraries, so_path, err) < 0)
+        goto fail;
     *plugin = p;
     return 0;
 fail:
@@ -333,6 +340,12 @@ fail:
     free(p.so_path);
     free(p.name);
     return -1;
+}
+
+int scn_plugin_load_file(const char *so_path, const char *expected_name,
+                         struct scn_plugin *plugin, struct scn_error *err)
+{
+    return load_file(so_path, expected_name, NULL, plugin, err);
 }
 
 static int compare_names(const void *a, const void *b)
@@ -396,7 +409,7 @@ int scn_plugin_load(const char *name, const struct scn_effect_path *path,
         /* A cut path could name another file: such a folder holds nothing. */
         if (n < 0 || (size_t)n >= sizeof file || !is_regular_file(file))
             continue;
-        if (scn_plugin_load_file(file, name, plugin, err) < 0)
+        if (load_file(file, name, path->libraries, plugin, err) < 0)
             return -1;
         plugin->found_in = path->why[i];
         return 0;

@@ -21,10 +21,15 @@
  * folder. Each entry holds effect folders: DIR/<name>/<name>.so. A
  * scene's folder is not searched by default because loading an effect
  * runs its code: a scene file from elsewhere must not bring its own. */
+struct scn_plugin_share;
+
 struct scn_effect_path {
     char **dirs;
     const char **why; /* "--effects", "SCENE_EFFECT_PATH", ... */
     int count;
+    /* NULL, or the batch's loaded libraries (plugin_share.h), which
+     * scn_plugin_load uses and adds to; set after scn_effect_path_init. */
+    struct scn_plugin_share *libraries;
 };
 
 /* scene_dir: NULL unless the user asked for the scene's folder. A cli_dir
@@ -41,6 +46,7 @@ struct scn_plugin {
     char *so_path;
     const char *found_in; /* which search-path entry (for -v) */
     void *handle;
+    bool shared; /* the library was kept loaded by an earlier scene of the batch */
     /* A copy of the descriptor, zero beyond the plugin's `size`, so the core
      * reads every field safely whatever minor version built the plugin. The
      * strings still point into the plugin, valid while it stays loaded. */

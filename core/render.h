@@ -21,6 +21,8 @@
 
 struct scn_renderer;
 
+struct scn_program_share;
+
 struct scn_render_options {
     int width, height;
     bool float_target;
@@ -31,6 +33,10 @@ struct scn_render_options {
     /* Where notes, -v lines and effects' log lines go: the caller's stream
      * (the app passes stderr); NULL: nowhere. The library prints nothing itself. */
     FILE *log;
+    /* The batch's linked programs (program_share.h), owned by the kept
+     * context; NULL: every program linked anew and deleted with the
+     * renderer (a single render, scene view). */
+    struct scn_program_share *program_share;
 };
 
 /* Upload, compile, build. The scene, plan and assets must outlive it
@@ -44,6 +50,9 @@ int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
  * renderer is ready. */
 void scn_renderer_move_plan(struct scn_renderer *r, const struct scn_plan *plan);
 void scn_renderer_destroy(struct scn_renderer *r);
+/* How many programs the renderer draws with (each effect's variants) and
+ * how many of them an earlier scene of the batch had linked. */
+void scn_renderer_program_counts(const struct scn_renderer *r, int *shared, int *total);
 
 /* Compile and link every program scn_renderer_create would build for this
  * scene (each effect's, with its impostor and water variants and

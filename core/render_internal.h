@@ -47,6 +47,7 @@ struct gpu_program {
     struct core_uniforms u;
     struct param_uniforms p[SCN_MAX_PARAMS];
     struct scn_shader_files files;
+    enum scn_shader_origin origin; /* the batch's share keeps it unless LINKED */
     void *state; /* the plugin's, from its create callback */
 };
 
@@ -95,6 +96,9 @@ struct scn_renderer {
     /* draws water with per-pixel normals (and can: FX_CAP_WATER_PER_PIXEL) */
     bool effect_water[SCN_MAX_EFFECTS];
     struct gpu_program *impostors[SCN_MAX_EFFECTS];
+    /* Of the programs in program_cache, how many an earlier scene of the
+     * batch had linked (options.program_share; -v). */
+    int programs_shared;
     double near_plane;           /* of the camera of the frame being drawn */
     GLuint *textures;    /* per scene texture (0 when unused) */
     GLuint *latlong;     /* per scene texture: its sampler for spheres (repeat u, clamp v) */

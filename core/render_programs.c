@@ -198,6 +198,17 @@ int scn_render_build_programs(struct scn_renderer *r, struct scn_error *err)
     return rc;
 }
 
+/* The GL program of gp back to the batch's share, or deleted when it is
+ * this renderer's alone; its files forgotten. */
+static void give_back_program(struct scn_renderer *r, struct gpu_program *gp)
+{
+    if (gp->program && gp->origin != SCN_SHADER_LINKED)
+        scn_shader_share_release(r->options.program_share, gp->program);
+    else if (gp->program)
+        glDeleteProgram(gp->program);
+    scn_shader_files_free(&gp->files);
+}
+
 /* Effect e's program of this variant. Each gets its own create state: the
  * callback looks up uniforms in the program it is given. */
 static int build_program(struct scn_renderer *r, int e, const struct scn_program_key *key,
@@ -213,18 +224,21 @@ static int build_program(struct scn_renderer *r, int e, const struct scn_program
         return scn_fail_prefix(err, "effect '%s'%s", plugin->name, what);
     r->compile_defines = defines;
     int rc = 0;
-    if (scn_shader_build(plugin->dir, r->options.snippet_dir, plugin->fx.vertex_shader,
-                         plugin->fx.fragment_shader, r->compile_defines, &gp.program, &gp.files,
-                         err) < 0) {
+    if (scn_shader_build_shared(plugin->dir, r->options.snippet_dir, plugin->fx.vertex_shader,
+                                plugin->fx.fragment_shader, r->compile_defines,
+                                r->options.program_share, &gp.program, &gp.files, &gp.origin,
+                                err) < 0) {
         rc = scn_fail_prefix(err, "effect '%s'%s", plugin->name, what);
         goto done;
     }
+    /* A reused program still meets the contract check, its uniforms are
+     * looked up and the plugin's create runs on it, exactly as for a new
+     * one: cheap, and the notes print for every scene. */
     /* Before any uniform is set: a uniform of the wrong type would fail
      * only at the first draw, as a bare GL error naming nothing. */
     if (scn_program_contract_check(&plugin->fx, plugin->name, what, gp.program, &gp.files,
                                    r->contract_notes ? r->options.log : NULL, err) < 0) {
-        glDeleteProgram(gp.program);
-        scn_shader_files_free(&gp.files);
+        give_back_program(r, &gp);
         rc = -1;
         goto done;
     }
@@ -237,12 +251,13 @@ static int build_program(struct scn_renderer *r, int e, const struct scn_program
          * ends here even when it filled the buffer without a terminator. */
         msg[sizeof msg - 1] = '\0';
         if (!gp.state && msg[0]) {
-            glDeleteProgram(gp.program);
-            scn_shader_files_free(&gp.files);
+            give_back_program(r, &gp);
             rc = scn_fail(err, "effect '%s'%s: create refused: %s", plugin->name, what, msg);
             goto done;
         }
     }
+    if (gp.origin == SCN_SHADER_REUSED)
+        r->programs_shared++;
     *out = gp;
 done:
     r->compile_defines = r->base_defines;
@@ -257,9 +272,7 @@ static void destroy_program(struct scn_renderer *r, int e, struct gpu_program *g
         r->host.effect_dir = plugin->dir;
         plugin->fx.destroy(gp->state, &r->host);
     }
-    if (gp->program)
-        glDeleteProgram(gp->program);
-    scn_shader_files_free(&gp->files);
+    give_back_program(r, gp);
     memset(gp, 0, sizeof *gp);
 }
 
@@ -291,6 +304,12 @@ static void free_cached_program(const struct scn_program_entry *entry, void *ctx
 {
     destroy_program(ctx, entry->effect, entry->value);
     free(entry->value);
+}
+
+void scn_renderer_program_counts(const struct scn_renderer *r, int *shared, int *total)
+{
+    *shared = r->programs_shared;
+    *total = r->program_cache.count;
 }
 
 void scn_render_destroy_programs(struct scn_renderer *r)

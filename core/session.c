@@ -12,6 +12,7 @@
 #include "gl.h"
 #include "image.h"
 #include "quality.h"
+#include "shader.h"
 #include "texcache.h"
 
 /* Under AddressSanitizer a backend stays mapped after dlclose(), and the
@@ -136,6 +137,7 @@ int scn_session_prepare(struct scn_session *s, const struct scn_session_options 
         scn_session_close(s);
         return -1;
     }
+    s->path.libraries = o->plugin_share;
     if (scn_plan_build(s->scene, &s->path, &s->plan, err) < 0 ||
         scn_assets_resolve_model_textures(s->scene, &s->plan, err) < 0) {
         scn_session_close(s);
@@ -203,6 +205,7 @@ static int open_context(struct scn_session *s, const struct scn_session_options 
         s->backend = o->context->backend;
         s->backend_handle = o->context->backend_handle;
         s->ctx = o->context->ctx;
+        s->programs = o->context->programs;
         memset(o->context, 0, sizeof *o->context);
     } else {
         if (scn_backend_load(backend, &s->backend, &s->backend_handle, err) < 0)
@@ -212,6 +215,11 @@ static int open_context(struct scn_session *s, const struct scn_session_options 
         s->ctx = s->backend->create(&bo, msg, sizeof msg);
         if (!s->ctx)
             return scn_fail(err, "backend %s: %s", backend, msg);
+        /* The programs' table goes with the context it is made in. */
+        if (o->context) {
+            s->programs = o->context->programs;
+            o->context->programs = NULL;
+        }
     }
     current_api = s->backend;
     return scn_gl_load(get_proc_trampoline, s->ctx, err);
@@ -226,7 +234,7 @@ int scn_session_check_programs(struct scn_session *s, const struct scn_session_o
     char snippets[PATH_MAX + 128];
     snprintf(snippets, sizeof snippets, "%s/glsl", scn_libdir());
     struct scn_render_options ro = {s->width, s->height, o->float_target, snippets,
-                                    get_proc_trampoline, s->ctx, o->verbose, o->log};
+                                    get_proc_trampoline, s->ctx, o->verbose, o->log, NULL};
     return scn_renderer_check_programs(s->scene, &s->plan, &ro, err);
 }
 
@@ -268,9 +276,18 @@ int scn_session_start(struct scn_session *s, const struct scn_session_options *o
     char snippets[PATH_MAX + 128];
     snprintf(snippets, sizeof snippets, "%s/glsl", scn_libdir());
     struct scn_render_options ro = {s->width, s->height, o->float_target, snippets,
-                                    get_proc_trampoline, s->ctx, o->verbose, o->log};
+                                    get_proc_trampoline, s->ctx, o->verbose, o->log,
+                                    s->programs};
     if (scn_renderer_create(s->scene, &s->plan, &s->assets, &ro, &s->renderer, err) < 0)
         goto fail;
+    if (o->verbose && o->log && (s->programs || o->plugin_share)) {
+        int shared = 0, total = 0, effects_shared = 0;
+        scn_renderer_program_counts(s->renderer, &shared, &total);
+        for (int e = 0; e < s->plan.effect_count; e++)
+            effects_shared += s->plan.effects[e].shared;
+        fprintf(o->log, "programs: %d of %d shared with earlier scenes; effects: %d of %d\n",
+                shared, total, effects_shared, s->plan.effect_count);
+    }
     /* The pixels are on the GPU now. */
     if (!o->keep_assets)
         scn_assets_free(&s->assets, s->scene);
@@ -309,8 +326,9 @@ int scn_session_rebuild(struct scn_session *s, struct scn_error *err)
     }
     char snippets[PATH_MAX + 128];
     snprintf(snippets, sizeof snippets, "%s/glsl", scn_libdir());
+    /* The window's own programs: a rebuild shares with no batch. */
     struct scn_render_options ro = {s->width, s->height, false, snippets, get_proc_trampoline,
-                                    s->ctx, false, s->log};
+                                    s->ctx, false, s->log, NULL};
     scn_renderer_destroy(s->renderer);
     s->renderer = NULL;
     scn_plan_free(&s->plan);
@@ -340,7 +358,7 @@ int scn_session_reload_scene(struct scn_session *s, const struct scn_session_opt
     char snippets[PATH_MAX + 128];
     snprintf(snippets, sizeof snippets, "%s/glsl", scn_libdir());
     struct scn_render_options ro = {width, height, s->float_target, snippets,
-                                    get_proc_trampoline, s->ctx, false, s->log};
+                                    get_proc_trampoline, s->ctx, false, s->log, NULL};
     /* The new renderer is built beside the old one, which draws on should
      * anything here fail (a GLSL error too: the old programs are kept). */
     if (scn_estimate_scene(scene, &plan, width, height, s->float_target, SCN_ESTIMATE_GL,
@@ -402,13 +420,17 @@ void scn_session_close_keeping_context(struct scn_session *s, struct scn_session
     kept->backend = s->backend;
     kept->backend_handle = s->backend_handle;
     kept->ctx = s->ctx;
+    kept->programs = s->programs;
     s->ctx = NULL;
+    s->programs = NULL;
     s->backend_handle = NULL;
     scn_session_close(s);
 }
 
 void scn_session_context_close(struct scn_session_context *kept)
 {
+    /* glDeleteProgram while the context that made them is current. */
+    scn_shader_share_free(kept->programs);
     if (kept->ctx)
         kept->backend->destroy(kept->ctx);
     if (kept->backend_handle)
@@ -420,6 +442,8 @@ void scn_session_close(struct scn_session *s)
 {
     if (s->renderer)
         scn_renderer_destroy(s->renderer);
+    /* After the renderer gave its programs back, before the context goes. */
+    scn_shader_share_free(s->programs);
     if (s->ctx)
         s->backend->destroy(s->ctx);
     if (s->backend_handle)

@@ -24,6 +24,10 @@ struct scn_session_context {
     const struct scn_backend_api *backend;
     void *backend_handle;
     void *ctx; /* NULL: none kept */
+    /* The batch's linked programs (program_share.h), which live and die
+     * with the context; NULL: none shared (--no-share). Set it before the
+     * first scene: that scene's start takes it with the context it makes. */
+    struct scn_program_share *programs;
 };
 
 struct scn_session_options {
@@ -49,6 +53,9 @@ struct scn_session_options {
     /* Decoded image files shared with the other scenes of a batch
      * (texshare.h; NULL: none). */
     struct scn_texshare *texshare;
+    /* Effect libraries kept loaded for the other scenes of a batch
+     * (plugin_share.h; NULL: none). */
+    struct scn_plugin_share *plugin_share;
 };
 
 struct scn_session {
@@ -59,6 +66,7 @@ struct scn_session {
     const struct scn_backend_api *backend;
     void *backend_handle; /* dlopen handle */
     void *ctx;
+    struct scn_program_share *programs; /* the context's, while the session holds it */
     struct scn_renderer *renderer;
     struct scn_quality base_quality; /* after parsing and --quality */
     struct scn_estimate estimate;    /* memory the scene needs (budget.h) */
@@ -105,9 +113,10 @@ int scn_session_rebuild(struct scn_session *s, struct scn_error *err);
 int scn_session_reload_scene(struct scn_session *s, const struct scn_session_options *o,
                              struct scn_error *err);
 void scn_session_close(struct scn_session *s);
-/* Close s but keep its context for the next session's start (the
- * renderer's GL objects are deleted first); close the kept one with
- * scn_session_context_close. */
+/* Close s but keep its context, with its shared programs, for the next
+ * session's start (the renderer's GL objects are deleted or given back to
+ * the share first); close the kept one with scn_session_context_close,
+ * which deletes the shared programs before the context. */
 void scn_session_close_keeping_context(struct scn_session *s, struct scn_session_context *kept);
 void scn_session_context_close(struct scn_session_context *kept);
 

@@ -31,6 +31,36 @@ int scn_shader_build(const char *effect_dir, const char *snippet_dir, const char
                      const char *fragment_file, const char *defines, unsigned int *program,
                      struct scn_shader_files *files, struct scn_error *err);
 
+/* --- programs shared by a batch's scenes (program_share.h) ------------- */
+
+struct scn_program_share;
+
+/* Where scn_shader_build_shared's program came from, and so who frees it. */
+enum scn_shader_origin {
+    SCN_SHADER_LINKED, /* linked now, the caller's: glDeleteProgram it */
+    SCN_SHADER_KEPT,   /* linked now and kept by the share: scn_shader_share_release */
+    SCN_SHADER_REUSED, /* an earlier scene's, its uniforms as after link: release too */
+};
+
+/* scn_shader_build, but a program the share holds from byte-identical
+ * sources (both stages, as assembled with these defines) that no one holds
+ * now is reused, with every uniform set back to its value after link
+ * (uniform_snapshot.h), instead of compiled and linked again; a newly
+ * linked one is kept by the share unless its uniforms cannot be
+ * snapshotted. share NULL: exactly scn_shader_build (SCN_SHADER_LINKED).
+ * The files are those the sources were assembled from either way. */
+int scn_shader_build_shared(const char *effect_dir, const char *snippet_dir,
+                            const char *vertex_file, const char *fragment_file,
+                            const char *defines, struct scn_program_share *share,
+                            unsigned int *program, struct scn_shader_files *files,
+                            enum scn_shader_origin *origin, struct scn_error *err);
+/* A holder is done with a program of origin KEPT or REUSED: back to the
+ * share for the next scene (or deleted, should the share not keep it). */
+void scn_shader_share_release(struct scn_program_share *share, unsigned int program);
+/* Delete every program the share keeps and free it, with the context that
+ * made them still current; NULL: nothing. */
+void scn_shader_share_free(struct scn_program_share *share);
+
 /* True when any file's modification time differs from when it was built. */
 int scn_shader_files_changed(const struct scn_shader_files *files);
 /* Record the files' current modification times as seen. */

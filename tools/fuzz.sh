@@ -50,7 +50,7 @@ $cc -std=c11 -g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,un
     core/model_assimp.c $(pkg-config --libs assimp)
 for t in $targets; do
     case $t in
-    fuzz_descriptor) src="$scene_src core/plugin.c" ;;
+    fuzz_descriptor) src="$scene_src $fuzz_plugin_src" ;;
     fuzz_image | fuzz_png) src=$fuzz_image_src ;;
     fuzz_model) src=$fuzz_model_src ;;
     *) src=$scene_src ;;

@@ -36,7 +36,7 @@ for dir in tests/fuzz/regressions/*/; do
     set -- "$dir"*
     [ -e "$1" ] || continue
     case $target in
-    fuzz_descriptor) src="$scene_src core/plugin.c" ;;
+    fuzz_descriptor) src="$scene_src $fuzz_plugin_src" ;;
     fuzz_image) src=$fuzz_image_src ;; # the module: SCENE_MODULE_DIR
     fuzz_png) src=$fuzz_image_src ;;
     fuzz_model) src=$fuzz_model_src ;; # the module: SCENE_MODULE_DIR

@@ -11,6 +11,9 @@ fuzz_scene_src="core/scene.c core/scene_check.c core/scene_doc.c core/scene_mate
            core/scene_schema.c core/suggest.c core/texgen.c core/image.c core/png_decode.c core/png_encode.c
            core/image_compare.c core/file_write.c core/model_roles.c"
 fuzz_image_src="core/image.c core/png_decode.c core/png_encode.c core/image_compare.c core/error.c core/file_read.c core/file_write.c"
+# fuzz_descriptor checks descriptors through plugin.c, which keeps a batch's
+# libraries loaded through plugin_share.c.
+fuzz_plugin_src="core/plugin.c core/plugin_share.c"
 # fuzz_model reads through the model module (model_assimp.so), as fuzz_image
 # through the image module: SCENE_MODULE_DIR.
 fuzz_model_src="core/model.c core/model_ply.c core/module_open.c core/mesh.c core/mesh_normals.c
