@@ -1,9 +1,14 @@
 #!/bin/sh
-# batch_sharing.sh -- a batch's scenes share the image files they have in
-# common (core/texshare.c): -v says how many of each scene's files an
-# earlier scene had decoded, one file under two spellings is one, and sharing changes no pixel: every scene of scenes/ and
-# tests/scenes/ rendered in one batch is byte-identical to its render alone,
-# with sharing and with --no-share.
+# batch_sharing.sh -- a batch's scenes share what they have in common: the
+# image files (core/texshare.c), the effect libraries (core/plugin_share.c)
+# and the linked programs (core/program_share.c). -v says per scene how many
+# of its files, programs and effects an earlier scene had; one file under
+# two spellings is one; a program from other sources (another quality
+# switch) is not shared; a reused program starts with its uniforms as after
+# link (a uniform the first scene set does not leak into the second); and
+# sharing changes no pixel: every scene of scenes/ and tests/scenes/
+# rendered in one batch is byte-identical to its render alone, with sharing
+# and with --no-share.
 . "$(dirname "$0")/prelude.sh"
 [ -x "$bin" ] || { echo "batch_sharing: no $bin (run make)"; exit 1; }
 T=$(mktemp -d "${TMPDIR:-/tmp}/batch_sharing.XXXXXX") || exit 1
@@ -21,10 +26,104 @@ first=$(sed -n 1p "$T/shared") second=$(sed -n 2p "$T/shared")
     [ "$second" = "scene render: textures: 4 of 4 image files and 0 of 0 generated shared with earlier scenes" ] &&
     ok "-v: the first scene shares none, the second all 4 of its files" ||
     bad "sharing lines: $(cat "$T/shared")"
+# Their programs and effects: pool's bump, phong and fresnel programs are
+# pool_sky's too (the same sources), its background is new.
+grep "programs: " "$T/v.log" >"$T/programs"
+[ "$(wc -l <"$T/programs")" -eq 3 ] &&
+    [ "$(sed -n 1p "$T/programs")" = "scene render: programs: 0 of 3 shared with earlier scenes; effects: 0 of 3" ] &&
+    [ "$(sed -n 2p "$T/programs")" = "scene render: programs: 3 of 4 shared with earlier scenes; effects: 3 of 4" ] &&
+    ok "-v: the second scene reuses 3 of its 4 programs and 3 of its 4 effects" ||
+    bad "program sharing lines: $(cat "$T/programs")"
 "$bin" render scenes/pool.json scenes/pool_sky.json --size $size -q -v --no-share -o "$T/v/" \
     2>"$T/none.log"
-! grep -q "textures: " "$T/none.log" && ok "--no-share: nothing shared, nothing said" ||
-    bad "--no-share: $(grep "textures: " "$T/none.log")"
+! grep -q -e "textures: " -e "programs: " "$T/none.log" && ok "--no-share: nothing shared, nothing said" ||
+    bad "--no-share: $(grep -e "textures: " -e "programs: " "$T/none.log")"
+
+# Another quality switch compiles other sources (per-vertex lighting is a
+# #define): the phong library is shared, its program is not.
+mkdir "$T/q"
+printf '{"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "fov": 40},\n "image": {"width": 16, "height": 16},\n "quality": {"lighting": "%s"},\n "lights": [{"position": [2, 2, 2]}],\n "materials": {"m": {"effect": "phong"}},\n "objects": [{"type": "sphere", "material": "m", "center": [0, 0, 0], "radius": 1}]}\n' \
+    per_pixel >"$T/q/pixel.json"
+sed 's|"per_pixel"|"per_vertex"|' "$T/q/pixel.json" >"$T/q/vertex.json"
+"$bin" render "$T/q/pixel.json" "$T/q/vertex.json" -q -v -o "$T/q/" 2>"$T/q.log"
+[ "$(grep "programs: " "$T/q.log" | sed -n 2p)" = "scene render: programs: 0 of 1 shared with earlier scenes; effects: 1 of 1" ] &&
+    ok "another quality switch: the effect shared, its program not" ||
+    bad "quality switch: $(grep "programs: " "$T/q.log")"
+
+# A uniform one scene sets must not leak into the next through the shared
+# program: the test effect's bind sets u_tint (red) only where tint_once is
+# 1; elsewhere u_tint keeps its GLSL initializer (blue). The second scene,
+# drawn with the first one's program, must equal its render alone; as the
+# control, the first scene's image differs from it (the uniform shows).
+mkdir -p "$T/fx/tintonce" "$T/leak/batch"
+cat >"$T/fx/tintonce/tintonce.c" <<'EOF'
+#include <stdlib.h>
+#include "effect.h"
+typedef int (*location_fn)(unsigned int program, const char *name);
+typedef void (*uniform3f_fn)(int location, float x, float y, float z);
+struct tint {
+    int location;
+    uniform3f_fn uniform3f;
+};
+static void *tint_create(const struct fx_host *host, unsigned int program, char *err,
+                         size_t err_size)
+{
+    (void)err, (void)err_size;
+    struct tint *t = calloc(1, sizeof *t);
+    location_fn location = (location_fn)host->gl_proc("glGetUniformLocation");
+    t->uniform3f = (uniform3f_fn)host->gl_proc("glUniform3f");
+    t->location = location(program, "u_tint");
+    return t;
+}
+static void tint_bind(void *state, const struct fx_host *host, const struct fx_draw *draw)
+{
+    (void)host;
+    const struct tint *t = state;
+    if (draw->values[0].v[0] > 0.5f)
+        t->uniform3f(t->location, 1, 0, 0);
+}
+static void tint_destroy(void *state, const struct fx_host *host)
+{
+    (void)host;
+    free(state);
+}
+static const struct fx_param params[] = {
+    {.name = "tint_once", .type = FX_PARAM_FLOAT, .def = {0}, .min = 0, .max = 1,
+     .doc = "1: bind sets u_tint to red; 0: leaves it alone"}};
+static const struct fx_effect effect = FX_EFFECT_DESCRIPTOR(
+    .name = "tintonce", .summary = "u_tint, set by bind only when asked",
+    .kind = FX_KIND_SURFACE, .params = params, .param_count = 1,
+    .vertex_shader = "tintonce.vert", .fragment_shader = "tintonce.frag",
+    .create = tint_create, .bind = tint_bind, .destroy = tint_destroy);
+FX_EXPORT const struct fx_effect *fx_effect_v1(void) { return &effect; }
+EOF
+printf '%s\n' 'layout(location = 0) in vec3 a_position;' 'uniform mat4 u_model_view;' \
+    'uniform mat4 u_projection;' \
+    'void main() { gl_Position = u_projection * (u_model_view * vec4(a_position, 1.0)); }' \
+    >"$T/fx/tintonce/tintonce.vert"
+printf '%s\n' 'uniform vec3 u_tint = vec3(0.0, 0.0, 1.0);' 'out vec4 colour;' \
+    'void main() { colour = vec4(u_tint, 1.0); }' >"$T/fx/tintonce/tintonce.frag"
+fx_compile "$T/fx" tintonce
+# tint_scene FILE EXTRA: the sphere of effect tintonce, EXTRA its parameters.
+tint_scene() {
+    printf '{"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "fov": 40},\n "image": {"width": 16, "height": 16},\n "materials": {"m": {"effect": {"name": "tintonce"%s}}},\n "objects": [{"type": "sphere", "material": "m", "center": [0, 0, 0], "radius": 1}]}\n' \
+        "$2" >"$1"
+}
+tint_scene "$T/leak/set.json" ', "tint_once": 1'
+tint_scene "$T/leak/unset.json" ''
+"$bin" render "$T/leak/set.json" "$T/leak/unset.json" --effects "$T/fx" -q -v \
+    -o "$T/leak/batch/" 2>"$T/leak.log" &&
+    "$bin" render "$T/leak/unset.json" --effects "$T/fx" -o "$T/leak/alone.png" 2>>"$T/leak.log" ||
+    bad "the tint scenes: $(cat "$T/leak.log")"
+[ "$(grep "programs: " "$T/leak.log" | sed -n 2p)" = "scene render: programs: 1 of 1 shared with earlier scenes; effects: 1 of 1" ] &&
+    cmp -s "$T/leak/batch/unset.png" "$T/leak/alone.png" &&
+    ok "a reused program: the uniform the first scene set is back at its default" ||
+    bad "uniform leak: $(grep "programs: " "$T/leak.log"); $(cmp "$T/leak/batch/unset.png" "$T/leak/alone.png" 2>&1)"
+if cmp -s "$T/leak/batch/set.png" "$T/leak/alone.png"; then
+    bad "control: the scene that sets u_tint looks like the one that does not (the check sees nothing)"
+else
+    xfail "control: the scene that sets u_tint differs from the one that does not"
+fi
 
 # Generated textures by generator and size: the two bump planes make the
 # same bumps.
@@ -48,21 +147,28 @@ mkdir "$T/w/out"
     ok "one file under two spellings: the second scene shares it" || bad "one file: $(cat "$T/w.log")"
 
 # Every scene: batch (shared) == batch (--no-share) == alone, byte for byte.
+# Small, since what is compared does not depend on size: --size, and the
+# generated environments baked at 32 texels a side (at their own size the
+# analytic sky's bake was most of the check's cost, about 0.7 s a process):
+# the same bake, sampling and sharing code runs on fewer texels, in all
+# three renders alike.
 scenes=""
 for s in scenes/*.json scenes/*.yaml tests/scenes/*.json; do
     [ -f "$s" ] && scenes="$scenes $s"
 done
+small_env="--set quality.environment_size=32"
 mkdir "$T/shared_out" "$T/plain_out" "$T/alone"
 # shellcheck disable=SC2086 # the list is split on purpose (no spaces in names)
-"$bin" render $scenes --size $size -q -o "$T/shared_out/" 2>"$T/b1.log" || bad "batch: $(cat "$T/b1.log")"
+"$bin" render $scenes --size $size $small_env -q -o "$T/shared_out/" 2>"$T/b1.log" || bad "batch: $(cat "$T/b1.log")"
 # shellcheck disable=SC2086
-"$bin" render $scenes --size $size -q --no-share -o "$T/plain_out/" 2>"$T/b2.log" ||
+"$bin" render $scenes --size $size $small_env -q --no-share -o "$T/plain_out/" 2>"$T/b2.log" ||
     bad "batch --no-share: $(cat "$T/b2.log")"
 same=0 total=0
 for s in $scenes; do
     n=$(basename "$s" | sed 's|\.[^.]*$||')
     total=$((total + 1))
-    "$bin" render "$s" --size $size -o "$T/alone/$n.png" 2>>"$T/alone.log"
+    # shellcheck disable=SC2086
+    "$bin" render "$s" --size $size $small_env -o "$T/alone/$n.png" 2>>"$T/alone.log"
     if cmp -s "$T/shared_out/$n.png" "$T/alone/$n.png" && cmp -s "$T/plain_out/$n.png" "$T/alone/$n.png"; then
         same=$((same + 1))
     else
