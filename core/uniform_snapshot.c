@@ -195,26 +195,36 @@ static void write_floats(const struct value *val)
     }
 }
 
+static void write_ints(const struct value *val)
+{
+    const GLint *v = val->v.i;
+    GLint l = val->location;
+    switch (val->type->components) {
+    case 1: glUniform1iv(l, 1, v); break;
+    case 2: glUniform2iv(l, 1, v); break;
+    case 3: glUniform3iv(l, 1, v); break;
+    default: glUniform4iv(l, 1, v); break;
+    }
+}
+
+static void write_uints(const struct value *val)
+{
+    const GLuint *v = val->v.u;
+    GLint l = val->location;
+    switch (val->type->components) {
+    case 1: glUniform1uiv(l, 1, v); break;
+    case 2: glUniform2uiv(l, 1, v); break;
+    case 3: glUniform3uiv(l, 1, v); break;
+    default: glUniform4uiv(l, 1, v); break;
+    }
+}
+
 static void write_value(const struct value *val)
 {
-    GLint l = val->location;
-    int n = val->type->components;
     switch (val->type->read) {
-    case FLOATS:
-        write_floats(val);
-        break;
-    case INTS:
-        if (n == 1) glUniform1iv(l, 1, val->v.i);
-        else if (n == 2) glUniform2iv(l, 1, val->v.i);
-        else if (n == 3) glUniform3iv(l, 1, val->v.i);
-        else glUniform4iv(l, 1, val->v.i);
-        break;
-    case UINTS:
-        if (n == 1) glUniform1uiv(l, 1, val->v.u);
-        else if (n == 2) glUniform2uiv(l, 1, val->v.u);
-        else if (n == 3) glUniform3uiv(l, 1, val->v.u);
-        else glUniform4uiv(l, 1, val->v.u);
-        break;
+    case FLOATS: write_floats(val); break;
+    case INTS: write_ints(val); break;
+    case UINTS: write_uints(val); break;
     }
 }
 
