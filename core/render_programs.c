@@ -1,6 +1,7 @@
 /* render_programs.c -- the effects' GL programs (see render_internal.h):
  * each program's variant key (program_key.h) and its cache, which variants
- * a scene needs, compiling each effect's GLSL, holding it to the effect
+ * a scene needs, compiling each effect's GLSL (or reusing a batch's
+ * program of the same sources, shader.h), holding it to the effect
  * contract (program_contract.h) and looking up the uniforms the core sets,
  * the services a plugin may call back (fx_host),
  * and rebuilding programs whose files changed (scene view's hot reload). */
@@ -231,11 +232,11 @@ static int build_program(struct scn_renderer *r, int e, const struct scn_program
         rc = scn_fail_prefix(err, "effect '%s'%s", plugin->name, what);
         goto done;
     }
-    /* A reused program still meets the contract check, its uniforms are
-     * looked up and the plugin's create runs on it, exactly as for a new
-     * one: cheap, and the notes print for every scene. */
     /* Before any uniform is set: a uniform of the wrong type would fail
-     * only at the first draw, as a bare GL error naming nothing. */
+     * only at the first draw, as a bare GL error naming nothing. A program
+     * reused from an earlier scene of the batch is checked, has its
+     * uniforms looked up and is handed to create exactly as a new one:
+     * that is cheap, and each scene prints its own notes. */
     if (scn_program_contract_check(&plugin->fx, plugin->name, what, gp.program, &gp.files,
                                    r->contract_notes ? r->options.log : NULL, err) < 0) {
         give_back_program(r, &gp);

@@ -1,5 +1,7 @@
 /* shader.c -- GLSL programs: each stage's source (shader_source.c) compiled
- * and linked, errors mapped back to the effect's files. */
+ * and linked, errors mapped back to the effect's files; in a batch, a
+ * program of byte-identical sources taken from the share (program_share.h)
+ * with its uniforms as after link (uniform_snapshot.h) instead. */
 #include "shader.h"
 
 #include <errno.h>

@@ -1,5 +1,6 @@
 /* shader.h -- GLSL programs from effect files: #include of snippets, the
- * core's prelude and defines, and driver logs mapped back to file:line. */
+ * core's prelude and defines, driver logs mapped back to file:line, and
+ * the programs a batch's scenes share. */
 #ifndef SCN_SHADER_H
 #define SCN_SHADER_H
 
@@ -42,8 +43,8 @@ enum scn_shader_origin {
     SCN_SHADER_REUSED, /* an earlier scene's, its uniforms as after link: release too */
 };
 
-/* scn_shader_build, but a program the share holds from byte-identical
- * sources (both stages, as assembled with these defines) that no one holds
+/* scn_shader_build, but a program the share keeps from byte-identical
+ * sources (both stages, as assembled with these defines) and no renderer holds
  * now is reused, with every uniform set back to its value after link
  * (uniform_snapshot.h), instead of compiled and linked again; a newly
  * linked one is kept by the share unless its uniforms cannot be
