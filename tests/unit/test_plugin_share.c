@@ -47,7 +47,8 @@ static int setup(void **state)
     char phong[512];
     snprintf(phong, sizeof phong, "%s/lib/scene/effects/phong/phong.so",
              build && *build ? build : "build");
-    snprintf(dir, sizeof dir, "/tmp/test_plugin_share.XXXXXX");
+    const char *tmp = getenv("TMPDIR");
+    snprintf(dir, sizeof dir, "%s/test_plugin_share.XXXXXX", tmp && *tmp ? tmp : "/tmp");
     if (!mkdtemp(dir))
         return -1;
     snprintf(lib, sizeof lib, "%s/probe.so", dir);
