@@ -2,9 +2,12 @@
  * the double-precision references of core/envmap.c and core/optics.c, pixel
  * by pixel.
  *
- * Each case writes a small scene (a flat mirror quad, a generated sky), runs
- * `scene render ... --float -o x.exr` and reads the picture back. For every
- * pixel it traces the same ray in C: the camera matrices of core/camera.c,
+ * Each case is a small scene (a flat mirror quad, a generated sky); the
+ * setup writes them all and renders them in one batch, `scene render
+ * a.json b.json ... --float --format exr -o DIR/` (one process, one GL
+ * context: a batch renders each scene as a render of its own would), and
+ * each test reads its cases' pictures back. For every pixel it traces the
+ * same ray in C: the camera matrices of core/camera.c,
  * the ray through the pixel centre, its intersection with the plane, the
  * reflection about the plane's normal, then the environment lookup the
  * effect makes (scn_spheremap_sample of the same baked sphere map, a
@@ -42,6 +45,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "camera.h"
@@ -102,12 +106,13 @@ static const struct mirror TILTED = {
 };
 
 struct render_case {
+    const char *tag;       /* the scene's file name and its picture's */
     const char *effect;    /* "fresnel" or "cubemap" */
     enum env_kind env;
     const struct mirror *mirror;
     double r0_override;    /* < 0: from the indices */
     bool exact_param;      /* the effect's `exact` */
-    bool exact_quality;    /* --set quality.fresnel=exact */
+    bool exact_quality;    /* quality.fresnel = exact */
     double diffuse[3], ior;
     int env_size;          /* the generated environment's "size"; 0: default */
     bool zenith_axes;      /* "spheremap_axes" of the zenith-centred frame */
@@ -120,6 +125,52 @@ struct stats {
     double singular_max;        /* over pixels near the singular direction */
     long over_002;              /* compared pixels with a channel off by > 0.02 */
     double max_texel_step;      /* largest adjacent-texel difference seen in footprints */
+};
+
+/* Every case the tests compare, rendered once, up front, in one batch. */
+enum case_id {
+    CASE_MIRROR_FLOOR,
+    CASE_MIRROR_TILTED,
+    CASE_SCHLICK,
+    CASE_EXACT_PARAM,
+    CASE_EXACT_QUALITY,
+    CASE_CUBEMAP_FLOOR,
+    CASE_CUBEMAP_TILTED,
+    CASE_CUBEMAP_SEAMLESS,
+    CASE_ANALYTIC_FLOOR,
+    CASE_ANALYTIC_TILTED,
+    CASE_CUBEMAP_ANALYTIC_TILTED,
+    CASE_COUNT
+};
+
+/* Water against air: R0 = 0.0201; the diffuse colour shows where F is
+ * small, the environment at grazing angles. */
+#define WATER .r0_override = -1, .diffuse = {0.05, 0.25, 0.4}, .ior = 1.33
+/* A perfect mirror. */
+#define MIRROR .r0_override = 1.0, .ior = 1.33
+
+static const struct render_case CASES[CASE_COUNT] = {
+    /* A non-black diffuse must not show through a perfect mirror. */
+    [CASE_MIRROR_FLOOR] = {"fresnel_mirror_floor", "fresnel", ENV_SPHEREMAP, &FLOOR, MIRROR,
+                           .diffuse = {1, 0, 0}},
+    /* The zenith-centred frame, named by its axes: the centre pixel
+     * reflects straight down, the map's singular direction. */
+    [CASE_MIRROR_TILTED] = {"fresnel_mirror_tilted", "fresnel", ENV_SPHEREMAP, &TILTED,
+                            MIRROR, .zenith_axes = true},
+    [CASE_SCHLICK] = {"fresnel_schlick", "fresnel", ENV_SPHEREMAP, &FLOOR, WATER},
+    [CASE_EXACT_PARAM] = {"fresnel_exact_param", "fresnel", ENV_SPHEREMAP, &FLOOR, WATER,
+                          .exact_param = true},
+    [CASE_EXACT_QUALITY] = {"fresnel_exact_quality", "fresnel", ENV_SPHEREMAP, &FLOOR, WATER,
+                            .exact_quality = true},
+    [CASE_CUBEMAP_FLOOR] = {"cubemap_mirror_floor", "cubemap", ENV_CUBEMAP, &FLOOR, MIRROR},
+    [CASE_CUBEMAP_TILTED] = {"cubemap_mirror_tilted", "cubemap", ENV_CUBEMAP, &TILTED, MIRROR},
+    [CASE_CUBEMAP_SEAMLESS] = {"cubemap_seamless", "cubemap", ENV_CUBEMAP, &FLOOR, MIRROR,
+                               .env_size = 8},
+    [CASE_ANALYTIC_FLOOR] = {"fresnel_analytic_floor", "fresnel", ENV_ANALYTIC, &FLOOR, MIRROR},
+    [CASE_ANALYTIC_TILTED] = {"fresnel_analytic_tilted", "fresnel", ENV_ANALYTIC, &TILTED,
+                              MIRROR},
+    [CASE_CUBEMAP_ANALYTIC_TILTED] = {"cubemap_analytic_tilted", "cubemap", ENV_ANALYTIC,
+                                      &TILTED, MIRROR},
 };
 
 /* ------------------------------------------------------------- helpers */
@@ -150,6 +201,13 @@ static void scene_text(const struct render_case *rc, char *out, size_t size)
     if (rc->zenith_axes)
         strncat(env_size, ", \"spheremap_axes\": { \"center\": [0, 1, 0], \"up\": [0, 0, -1] }",
                 sizeof env_size - strlen(env_size) - 1);
+    /* The quality knobs a case sets are the scene's own, since one batch
+     * (one command line) renders every case. */
+    char quality[96] = "";
+    if (rc->env == ENV_ANALYTIC)
+        strncat(quality, ", \"environment\": \"analytic\"", sizeof quality - strlen(quality) - 1);
+    if (rc->exact_quality)
+        strncat(quality, ", \"fresnel\": \"exact\"", sizeof quality - strlen(quality) - 1);
     snprintf(out, size,
              "{\n"
              "  \"camera\": { \"position\": [%.17g, %.17g, %.17g],\n"
@@ -163,31 +221,41 @@ static void scene_text(const struct render_case *rc, char *out, size_t size)
              "  \"objects\": [ { \"type\": \"quad\", \"material\": \"mirror\",\n"
              "    \"corner\": [%.17g, %.17g, %.17g], \"edge_u\": [%.17g, %.17g, %.17g],\n"
              "    \"edge_v\": [%.17g, %.17g, %.17g], \"normal\": [%.17g, %.17g, %.17g] } ],\n"
-             "  \"quality\": { \"filter\": \"bilinear\", \"msaa\": 0 }\n"
+             "  \"quality\": { \"filter\": \"bilinear\", \"msaa\": 0%s }\n"
              "}\n",
              m->camera[0], m->camera[1], m->camera[2], m->look_at[0], m->look_at[1],
              m->look_at[2], WIDTH, HEIGHT, env_size, rc->diffuse[0], rc->diffuse[1], rc->diffuse[2],
              rc->ior, rc->effect, extra, corner[0], corner[1], corner[2], m->edge_u[0],
              m->edge_u[1], m->edge_u[2], m->edge_v[0], m->edge_v[1], m->edge_v[2],
-             m->normal[0], m->normal[1], m->normal[2]);
+             m->normal[0], m->normal[1], m->normal[2], quality);
 }
 
 /* The sphere map the renderer bakes for this scene's environment (default
- * size), and its frame, into the globals the reference reads. */
-static void bake_spheremap(const struct scene *scene)
+ * size), and its frame, into the globals the reference reads. Only a
+ * sphere-map case reads the map's texels; cases that share the frame and
+ * size (the floor's) share one bake, the same bytes as a bake of their own. */
+static void bake_spheremap(const struct render_case *rc, const struct scene *scene)
 {
+    static int baked_size;
+    static double baked_frame[9];
     struct scn_view_matrices v;
     double e2w[9];
     scn_camera_matrices(&scene->camera, 1.0, &v);
     scn_view_eye_to_world3(&v, e2w);
     scn_env_spheremap_frame(&scene->environments[0], e2w, map_frame);
+    if (rc->env != ENV_SPHEREMAP)
+        return;
     int n = scene->environments[0].gen_size ? scene->environments[0].gen_size
                                             : SCN_TEXGEN_SKY_SPHEREMAP_SIZE;
+    if (spheremap.pixels8 && baked_size == n && memcmp(baked_frame, map_frame, sizeof map_frame) == 0)
+        return;
     struct scn_error err;
     scn_image_free(&spheremap);
     if (scn_image_alloc(&spheremap, n, n, false, &err) != 0)
         fail_msg("%s", err.message);
     scn_texgen_sky_spheremap_rows(&spheremap, map_frame, 0, n);
+    baked_size = n;
+    memcpy(baked_frame, map_frame, sizeof map_frame);
 }
 
 /* The sphere map's singular direction in world space: map -z. */
@@ -197,35 +265,62 @@ static void singular_world(double out[3])
         out[i] = -map_frame[6 + i];
 }
 
-/* Render a case; returns the float picture and the parsed scene (for its
- * camera, exactly as the renderer read it). */
-static void render(const struct render_case *rc, const char *tag, struct scn_image *img,
-                   struct scene **scene)
+/* The batch's folder, and its log. */
+static void batch_paths(char *out_dir, size_t out_size, char *log_path, size_t log_size)
 {
-    char text[4096], scene_path[320], out_path[320], log_path[320], cmd[2048];
-    scene_text(rc, text, sizeof text);
-    snprintf(scene_path, sizeof scene_path, "%s/%s.json", tmpdir, tag);
-    snprintf(out_path, sizeof out_path, "%s/%s.exr", tmpdir, tag);
-    snprintf(log_path, sizeof log_path, "%s/%s.log", tmpdir, tag);
-    scratch_write_text(scene_path, text);
+    snprintf(out_dir, out_size, "%s/out", tmpdir);
+    snprintf(log_path, log_size, "%s/batch.log", tmpdir);
+}
 
-    struct scn_error err;
-    if (scn_scene_parse(text, strlen(text), tag, tmpdir, NULL, 0, scene, &err) != 0)
-        fail_msg("%s: the test scene does not parse: %s", tag, err.message);
-    bake_spheremap(*scene);
-
-    const char *env = rc->env == ENV_ANALYTIC ? " --set quality.environment=analytic" : "";
-    const char *fres = rc->exact_quality ? " --set quality.fresnel=exact" : "";
-    snprintf(cmd, sizeof cmd, "'%s' render '%s' --float -o '%s'%s%s >'%s' 2>&1", scene_bin,
-             scene_path, out_path, env, fres, log_path);
+/* Writes every case's scene and renders them all in one `scene render`
+ * batch into DIR/<tag>.exr; 0 on success. */
+static int render_all(void)
+{
+    char out_dir[320], log_path[320], cmd[8192];
+    batch_paths(out_dir, sizeof out_dir, log_path, sizeof log_path);
+    int n = snprintf(cmd, sizeof cmd, "'%s' render", scene_bin);
+    for (int i = 0; i < CASE_COUNT; i++) {
+        char text[4096], scene_path[320];
+        scene_text(&CASES[i], text, sizeof text);
+        snprintf(scene_path, sizeof scene_path, "%s/%s.json", tmpdir, CASES[i].tag);
+        FILE *f = fopen(scene_path, "w");
+        if (!f || fputs(text, f) == EOF || fclose(f) != 0) {
+            fprintf(stderr, "test_fresnel_mirror: cannot write %s\n", scene_path);
+            return -1;
+        }
+        n += snprintf(cmd + n, sizeof cmd - (size_t)n, " '%s'", scene_path);
+    }
+    snprintf(cmd + n, sizeof cmd - (size_t)n, " --float --format exr -q -o '%s/' >'%s' 2>&1",
+             out_dir, log_path);
     int status = system(cmd);
     if (status != 0) {
-        print_message("%s: `%s` failed (status %d):\n", tag, cmd, status);
-        scratch_print_file(log_path);
-        fail_msg("%s: render failed", tag);
+        fprintf(stderr, "test_fresnel_mirror: `%s` failed (status %d):\n", cmd, status);
+        FILE *f = fopen(log_path, "r");
+        char line[1024];
+        while (f && fgets(line, sizeof line, f))
+            fprintf(stderr, "  | %s", line);
+        if (f)
+            fclose(f);
+        return -1;
     }
+    return 0;
+}
+
+/* A case's picture from the batch, and its parsed scene (for its camera,
+ * exactly as the renderer read it). */
+static void render(const struct render_case *rc, struct scn_image *img, struct scene **scene)
+{
+    char text[4096], out_dir[320], log_path[320], out_path[700];
+    scene_text(rc, text, sizeof text);
+    struct scn_error err;
+    if (scn_scene_parse(text, strlen(text), rc->tag, tmpdir, NULL, 0, scene, &err) != 0)
+        fail_msg("%s: the test scene does not parse: %s", rc->tag, err.message);
+    bake_spheremap(rc, *scene);
+
+    batch_paths(out_dir, sizeof out_dir, log_path, sizeof log_path);
+    snprintf(out_path, sizeof out_path, "%s/%s.exr", out_dir, rc->tag);
     if (scn_image_read(out_path, true, 0, img, &err) != 0)
-        fail_msg("%s: reading %s: %s", tag, out_path, err.message);
+        fail_msg("%s: reading %s: %s", rc->tag, out_path, err.message);
     assert_int_equal(img->width, WIDTH);
     assert_int_equal(img->height, HEIGHT);
 }
@@ -520,14 +615,13 @@ static void report(const char *tag, const struct stats *st)
     print_message("\n");
 }
 
-static void run_case(const struct render_case *rc, const char *tag, double near_singular_deg,
-                     struct stats *st)
+static void run_case(const struct render_case *rc, double near_singular_deg, struct stats *st)
 {
     struct scn_image img = {0};
     struct scene *scene = NULL;
-    render(rc, tag, &img, &scene);
+    render(rc, &img, &scene);
     compare(rc, &img, scene, near_singular_deg, st);
-    report(tag, st);
+    report(rc->tag, st);
     scn_image_free(&img);
     scn_scene_free(scene);
 }
@@ -574,33 +668,24 @@ static void assert_bounds(const char *tag, const struct stats *st, long min_comp
 
 /* --------------------------------------------------------------- tests */
 
-static const double BLACK[3] = {0, 0, 0};
-
 static void test_spheremap_mirror_floor(void **state)
 {
-    struct render_case rc = {.effect = "fresnel", .env = ENV_SPHEREMAP, .mirror = &FLOOR, .r0_override = 1.0, .ior = 1.33};
-    memcpy(rc.diffuse, BLACK, sizeof rc.diffuse);
-    /* A non-black diffuse must not show through a perfect mirror. */
-    rc.diffuse[0] = 1.0;
     struct stats st;
-    run_case(&rc, "fresnel_mirror_floor", 0, &st);
+    run_case(&CASES[CASE_MIRROR_FLOOR], 0, &st);
     assert_bounds("fresnel_mirror_floor", &st, WIDTH * HEIGHT * 9 / 10);
 }
 
 static void test_spheremap_mirror_near_singular(void **state)
 {
-    /* The zenith-centred frame, named by its axes: the centre pixel
-     * reflects straight down, the map's singular direction. */
-    struct render_case rc = {.effect = "fresnel", .env = ENV_SPHEREMAP, .mirror = &TILTED, .r0_override = 1.0, .ior = 1.33,
-                             .zenith_axes = true};
+    const struct render_case *rc = &CASES[CASE_MIRROR_TILTED];
     struct stats st;
     struct scn_image img = {0};
     struct scene *scene = NULL;
-    render(&rc, "fresnel_mirror_tilted", &img, &scene);
-    compare(&rc, &img, scene, SINGULAR_DEG, &st);
+    render(rc, &img, &scene);
+    compare(rc, &img, scene, SINGULAR_DEG, &st);
     report("fresnel_mirror_tilted", &st);
     double s_mean, s_max;
-    double all_mean = supersampled_error(&rc, &img, scene, 4, SINGULAR_DEG, &s_mean, &s_max);
+    double all_mean = supersampled_error(rc, &img, scene, 4, SINGULAR_DEG, &s_mean, &s_max);
     print_message("  against 4x4 supersampling: mean %.6f; near the singular direction "
                   "mean %.6f max %.6f\n", all_mean, s_mean, s_max);
     scn_image_free(&img);
@@ -625,31 +710,26 @@ static void test_spheremap_mirror_near_singular(void **state)
 
 static void test_spheremap_schlick_and_exact(void **state)
 {
-    /* Water against air: R0 = 0.0201; the diffuse colour shows where F is
-     * small, the environment at grazing angles. */
-    struct render_case rc = {.effect = "fresnel", .env = ENV_SPHEREMAP, .mirror = &FLOOR, .r0_override = -1,
-                             .diffuse = {0.05, 0.25, 0.4}, .ior = 1.33};
     struct stats schlick, exact_param, exact_quality, schlick_vs_exact;
-    run_case(&rc, "fresnel_schlick", 0, &schlick);
+    run_case(&CASES[CASE_SCHLICK], 0, &schlick);
     assert_bounds("fresnel_schlick", &schlick, WIDTH * HEIGHT * 9 / 10);
 
-    rc.exact_param = true;
-    run_case(&rc, "fresnel_exact_param", 0, &exact_param);
+    run_case(&CASES[CASE_EXACT_PARAM], 0, &exact_param);
     assert_bounds("fresnel_exact_param", &exact_param, WIDTH * HEIGHT * 9 / 10);
 
     /* quality.fresnel = exact (the core's SCN_FRESNEL_EXACT) with the
      * parameter off must give the exact equations too. */
-    rc.exact_param = false;
-    rc.exact_quality = true;
-    run_case(&rc, "fresnel_exact_quality", 0, &exact_quality);
+    run_case(&CASES[CASE_EXACT_QUALITY], 0, &exact_quality);
     assert_bounds("fresnel_exact_quality", &exact_quality, WIDTH * HEIGHT * 9 / 10);
 
     /* And the two models differ enough here for the checks above to tell
-     * them apart: Schlick's render against the exact reference. */
+     * them apart: Schlick's render against the exact reference. (Schlick's
+     * picture is the batch's fresnel_schlick: a second render of the same
+     * scene gives the same pixels, so it is not rendered again.) */
     struct scn_image img = {0};
     struct scene *scene = NULL;
-    rc.exact_quality = false;
-    render(&rc, "fresnel_schlick_again", &img, &scene);
+    struct render_case rc = CASES[CASE_SCHLICK];
+    render(&rc, &img, &scene);
     rc.exact_quality = true;
     compare(&rc, &img, scene, 0, &schlick_vs_exact);
     report("schlick render vs exact", &schlick_vs_exact);
@@ -663,12 +743,10 @@ static void test_spheremap_schlick_and_exact(void **state)
 
 static void test_cubemap_mirror(void **state)
 {
-    struct render_case rc = {.effect = "cubemap", .env = ENV_CUBEMAP, .mirror = &FLOOR, .r0_override = 1.0, .ior = 1.33};
     struct stats st;
-    run_case(&rc, "cubemap_mirror_floor", 0, &st);
+    run_case(&CASES[CASE_CUBEMAP_FLOOR], 0, &st);
     assert_bounds("cubemap_mirror_floor", &st, WIDTH * HEIGHT * 3 / 4);
-    rc.mirror = &TILTED;
-    run_case(&rc, "cubemap_mirror_tilted", 0, &st);
+    run_case(&CASES[CASE_CUBEMAP_TILTED], 0, &st);
     assert_bounds("cubemap_mirror_tilted", &st, WIDTH * HEIGHT * 3 / 4);
 }
 
@@ -682,10 +760,10 @@ static void test_cubemap_mirror(void **state)
  * 0.0012 and 0.0034). */
 static void test_cubemap_seamless(void **state)
 {
-    struct render_case rc = {.effect = "cubemap", .env = ENV_CUBEMAP, .mirror = &FLOOR, .r0_override = 1.0, .ior = 1.33, .env_size = 8};
+    const struct render_case rc = CASES[CASE_CUBEMAP_SEAMLESS];
     struct scn_image img = {0};
     struct scene *scene = NULL;
-    render(&rc, "cubemap_seamless", &img, &scene);
+    render(&rc, &img, &scene);
     struct scn_view_matrices v;
     scn_camera_matrices(&scene->camera, (double)WIDTH / HEIGHT, &v);
     double across = 0, within = 0;
@@ -743,16 +821,13 @@ static void test_analytic_sky(void **state)
 {
     /* sky.glsl against scn_sky_radiance: both effects, both mirrors (the
      * sky above, with the sun and the blocks; the ground below). */
-    struct render_case rc = {.effect = "fresnel", .env = ENV_ANALYTIC, .mirror = &FLOOR, .r0_override = 1.0, .ior = 1.33};
-    struct stats st;
-    run_case(&rc, "fresnel_analytic_floor", 0, &st);
-    assert_analytic("fresnel_analytic_floor", &st);
-    rc.mirror = &TILTED;
-    run_case(&rc, "fresnel_analytic_tilted", 0, &st);
-    assert_analytic("fresnel_analytic_tilted", &st);
-    rc.effect = "cubemap";
-    run_case(&rc, "cubemap_analytic_tilted", 0, &st);
-    assert_analytic("cubemap_analytic_tilted", &st);
+    static const enum case_id analytic[] = {CASE_ANALYTIC_FLOOR, CASE_ANALYTIC_TILTED,
+                                            CASE_CUBEMAP_ANALYTIC_TILTED};
+    for (size_t i = 0; i < sizeof analytic / sizeof analytic[0]; i++) {
+        struct stats st;
+        run_case(&CASES[analytic[i]], 0, &st);
+        assert_analytic(CASES[analytic[i]].tag, &st);
+    }
 }
 
 /* ------------------------------------------------------------- fixture */
@@ -778,7 +853,17 @@ static int setup(void **state)
             return -1;
         }
     snprintf(tmpdir, sizeof tmpdir, "/tmp/scn_test_fresnel_XXXXXX");
-    return mkdtemp(tmpdir) ? 0 : -1;
+    char out_dir[320], log_path[320];
+    if (!mkdtemp(tmpdir))
+        return -1;
+    batch_paths(out_dir, sizeof out_dir, log_path, sizeof log_path);
+    /* cmocka runs no teardown after a failed setup: clean up here. */
+    if (mkdir(out_dir, 0700) != 0 || render_all() != 0) {
+        fprintf(stderr, "test_fresnel_mirror: no pictures to compare in %s\n", out_dir);
+        scratch_remove_tree(tmpdir);
+        return -1;
+    }
+    return 0;
 }
 
 static int teardown(void **state)
