@@ -63,14 +63,19 @@ rm -f "$W/fifofx/phong/phong.glsl"
 mkfifo "$W/fifofx/phong/phong.glsl"
 
 # The state of every file of the inputs' and the output's folders (names,
-# sizes, checksums): a case must leave it as it found it.
+# sizes, checksums): a case must leave it as it found it. Every name is
+# listed: a regular file's by cksum (checksum, size, name), anything else's
+# (folders, FIFOs) by find. This runs twice for most of the ~300 runs, so it
+# is kept to few processes (one find, one cksum, one sort). Called only as
+# $(state), whose subshell keeps the cd.
 state() {
-    (cd "$T" && find in out | LC_ALL=C sort && find in out -type f -exec cksum {} + |
-        LC_ALL=C sort)
+    cd "$T" && find in out ! -type f -print -o -type f -exec cksum {} + | LC_ALL=C sort
 }
 
-# 0 when $1 matches the pattern $2, in which only '*' is special.
+# 0 when $1 matches the pattern $2, in which only '*' is special. Most
+# patterns have none: those are compared in the shell, without awk.
 glob_match() {
+    case $2 in *'*'*) ;; *) [ "$1" = "$2" ]; return ;; esac
     TEXT=$1 PAT=$2 awk 'BEGIN {
         t = ENVIRON["TEXT"]; p = ENVIRON["PAT"]
         n = split(p, part, "[*]")
@@ -88,9 +93,26 @@ glob_match() {
     }'
 }
 
+# replace_all TEXT FROM TO: TEXT with every FROM replaced by TO (literally),
+# into $replaced; in the shell, since it runs twice for each of the ~180
+# cases.
+replace_all() {
+    replaced="" rest_=$1
+    while :; do
+        case $rest_ in
+        *"$2"*) replaced=$replaced${rest_%%"$2"*}$3 rest_=${rest_#*"$2"} ;;
+        *) break ;;
+        esac
+    done
+    replaced=$replaced$rest_
+}
+# The table's names replaced, $OUTDIR before $OUT (its prefix); into $replaced.
 subst() {
-    printf '%s\n' "$1" | sed -e "s#\$OUTDIR#$OUTDIR#g" -e "s#\$OUT#$OUT#g" \
-        -e "s#\$IN#$IN#g" -e "s#\$FX#$FX#g" -e "s#\$W#$W#g"
+    replace_all "$1" '$OUTDIR' "$OUTDIR"
+    replace_all "$replaced" '$OUT' "$OUT"
+    replace_all "$replaced" '$IN' "$IN"
+    replace_all "$replaced" '$FX' "$FX"
+    replace_all "$replaced" '$W' "$W"
 }
 
 failures=0
@@ -102,22 +124,34 @@ fail() {
 }
 
 # One run of the case: exit status, exactly the one expected line on
-# stderr, nothing on stdout, nothing under $T changed.
+# stderr, nothing on stdout, nothing under $T changed: the output planted
+# before the run ($planted, when set) byte for byte as it was, and once it
+# is removed, everything else as in $clean.
 run_case() {
-    before=$(state)
     set -f
     # shellcheck disable=SC2086 # the arguments are split on purpose
     "$bin" $args >"$T/stdout" 2>"$T/stderr"
     rc=$?
     set +f
     runs=$((runs + 1))
-    after=$(state)
-    lines=$(wc -l < "$T/stderr")
-    msg=$(head -n 1 "$T/stderr")
     ok=1
+    if [ -n "$planted" ]; then
+        cmp -s "$planted" "$T/expected_output" || { fail "the existing output changed$1"; ok=0; }
+        rm -f "$planted"
+    fi
+    after=$(state)
+    # The lines on stderr (as wc -l counts them), the first of them, and
+    # whatever follows the last newline (as tail -c 1 would see it), read
+    # by the shell itself.
+    lines=0 msg="" partial=""
+    while IFS= read -r line_ || { partial=$line_; false; }; do
+        [ "$lines" -eq 0 ] && msg=$line_
+        lines=$((lines + 1))
+    done < "$T/stderr"
+    [ "$lines" -eq 0 ] && msg=$partial
     [ "$rc" -eq "$want_rc" ] || { fail "exit status $rc, expected $want_rc$1"; ok=0; }
     [ "$rc" -lt 128 ] || { fail "killed by a signal$1"; ok=0; }
-    if [ "$lines" -ne 1 ] || [ -n "$(tail -c 1 "$T/stderr")" ]; then
+    if [ "$lines" -ne 1 ] || [ -n "$partial" ]; then
         fail "$lines lines on stderr, expected exactly one$1:"
         sed 's/^/    | /' "$T/stderr" | head -n 20
         ok=0
@@ -128,22 +162,32 @@ run_case() {
         ok=0
     fi
     [ -s "$T/stdout" ] && { fail "wrote to stdout$1: $(head -c 200 "$T/stdout")"; ok=0; }
-    if [ "$before" != "$after" ]; then
+    if [ "$clean" != "$after" ]; then
         fail "files changed$1:"
-        printf '%s\n' "$before" > "$T/before"
+        printf '%s\n' "$clean" > "$T/before"
         printf '%s\n' "$after" > "$T/after"
         diff "$T/before" "$T/after" | sed 's/^/    | /' | head -n 20
         ok=0
+        # What is there now is the next case's starting state.
+        clean=""
     fi
     return $((1 - ok))
 }
 
+# The state of the inputs with an empty output folder, which every case
+# starts from: taken once, and again only after a case changed something.
+clean=""
 while IFS= read -r line; do
     case $line in '' | '#'*) continue ;; esac
-    input=$(printf '%s\n' "$line" | awk -F ' [|] ' '{print $1}')
-    raw_args=$(printf '%s\n' "$line" | awk -F ' [|] ' '{print $2}')
-    want_rc=$(printf '%s\n' "$line" | awk -F ' [|] ' '{print $3}')
-    raw_msg=$(printf '%s\n' "$line" | awk -F ' [|] ' '{print $4}')
+    # The four fields between " | " (as awk -F ' [|] ' splits them).
+    input="" raw_args="" want_rc="" raw_msg="" rest_=$line
+    for field in input raw_args want_rc raw_msg; do
+        case $rest_ in
+        *" | "*) eval "$field=\${rest_%%\" | \"*}"; rest_=${rest_#*" | "} ;;
+        *) eval "$field=\$rest_"; rest_=""; break ;;
+        esac
+    done
+    case $rest_ in ?*) raw_msg="" ;; esac # more than four fields: malformed
     cases=$((cases + 1))
     where="case $cases ($input | $raw_args)"
     if [ -z "$raw_msg" ] || [ -z "$want_rc" ]; then
@@ -153,21 +197,37 @@ while IFS= read -r line; do
     IN=$W/$input
     [ "$input" = "-" ] && IN=$W
     [ "$input" = "-" ] || [ -e "$IN" ] || { fail "no input file $input"; continue; }
-    args=$(subst "$raw_args")
-    want_msg=$(subst "$raw_msg")
-    rm -rf "$OUTDIR"
-    mkdir "$OUTDIR"
+    subst "$raw_args"
+    args=$replaced
+    subst "$raw_msg"
+    want_msg=$replaced
+    # An empty output folder: the last case left it so, unless its check of
+    # the files failed (then made anew, and the state taken again).
+    if [ -z "$clean" ]; then
+        rm -rf "$OUTDIR"
+        mkdir "$OUTDIR"
+        clean=$(state)
+    fi
 
+    planted=""
     run_case "" || continue
     # The same with the output already there: it must stay byte for byte.
-    out=$(printf '%s\n' "$args" | awk '{for (i = 1; i < NF; i++) if ($i == "-o" || $i == "--output") print $(i + 1)}')
+    # (The last word after each -o or --output, as awk's fields give it.)
+    out="" prev_=""
+    set -f
+    # shellcheck disable=SC2086 # split into words on purpose
+    for word in $args; do
+        case $prev_ in -o | --output) out=$word ;; esac
+        prev_=$word
+    done
+    set +f
     case $out in *%*) out="" ;; esac
-    if [ -n "$out" ] && [ -d "$(dirname "$out")" ] && [ ! -e "$out" ]; then
+    case $out in */*) out_dir=${out%/*} ;; *) out_dir=. ;; esac # dirname, no trailing /
+    if [ -n "$out" ] && [ -d "$out_dir" ] && [ ! -e "$out" ]; then
         printf 'an older image: case %d\n' "$cases" > "$out"
-        cp "$out" "$T/expected_output"
-        run_case " (with $out already there)" || { rm -f "$out"; continue; }
-        cmp -s "$out" "$T/expected_output" || fail "the existing output changed"
-        rm -f "$out"
+        printf 'an older image: case %d\n' "$cases" > "$T/expected_output"
+        planted=$out
+        run_case " (with $out already there)" || continue
     fi
     echo "ok   $input | $raw_args -> $want_rc"
 done < "$table"
