@@ -33,14 +33,18 @@ bad() {
 }
 
 # A scene of its own, generated texture only (no file is read but it), so
-# that another user can read everything the render needs.
+# that another user can read everything the render needs. The planet at
+# 512x256 rather than its default 2048x1024: every process here generates
+# it, and at a sixteenth of the texels (0.2 s of CPU a render against 1.1 s)
+# the 256x256 picture keeps its detail and its size (18 KiB as PNG, 60 KiB
+# as EXR), which is all the write failures below depend on.
 scene=$T/scene.json
 cat > "$scene" <<'EOF'
 {
   "camera": { "position": [0, 0, 5], "look_at": [0, 0, 0] },
   "image": { "width": 256, "height": 256 },
   "lights": [ { "position": [5, 5, 5] } ],
-  "textures": { "t": { "generate": "planet" } },
+  "textures": { "t": { "generate": "planet", "width": 512, "height": 256 } },
   "materials": { "m": { "texture": "t" } },
   "objects": [ { "type": "sphere", "radius": 1.5, "material": "m" } ]
 }
@@ -85,7 +89,7 @@ expect_write_failure() {
 if [ "$(id -u)" -eq 0 ] && mkdir "$full" && mount -t tmpfs -o size=64k tmpfs "$full" 2>/dev/null; then
     mounted=1
     # Leave about 8 KiB: room for the small old files, not for a 256x256
-    # PNG (some 60 KiB) nor its EXR.
+    # PNG (some 18 KiB) nor its EXR (60 KiB).
     dd if=/dev/zero of="$full/filler" bs=1024 count=52 2>/dev/null
     for ext in png exr; do
         printf '%s' "$old_bytes" > "$full/out.$ext"
