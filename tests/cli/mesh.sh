@@ -34,11 +34,14 @@ trap 'rm -rf "$tmp"' EXIT INT TERM
 [ -x "$gen" ] || { echo "mesh: no $gen (run make)"; exit 1; }
 
 die() { echo "mesh: $*"; exit 1; }
+# Every render runs with -v, its lines kept in OUT.log for verbose_has: the
+# picture and what -v says come from one process (a render's picture does
+# not depend on -v).
 render() { # scene out [options]
     s=$1 o=$2
     shift 2
-    "$bin" render "$tmp/$s" -o "$tmp/$o" "$@" 2>"$tmp/render.log" ||
-        die "render $s failed: $(cat "$tmp/render.log")"
+    "$bin" render "$tmp/$s" -o "$tmp/$o" -v "$@" 2>"$tmp/$o.log" ||
+        die "render $s failed: $(cat "$tmp/$o.log")"
 }
 # psnr A B: the PSNR in dB `scene compare` prints ("inf" for identical).
 psnr() {
@@ -63,9 +66,9 @@ below() {
         bad "$4: $p dB, expected below $3 dB"
     fi
 }
-verbose_has() { # scene text: a -v line, with the command's prefix, says text
-    "$bin" render "$tmp/$1" -o "$tmp/v.png" -v 2>&1 | grep -F "$2" | grep -q '^scene render: ' &&
-        ok "-v of $1 says: $2" || bad "-v of $1 does not say: scene render: ...$2"
+verbose_has() { # scene out text: a -v line of `render scene out`, with the command's prefix, says text
+    grep -F "$3" "$tmp/$2.log" | grep -q '^scene render: ' &&
+        ok "-v of $1 says: $3" || bad "-v of $1 does not say: scene render: ...$3"
 }
 
 # --- (1) the OBJ sphere against the built-in one
@@ -98,9 +101,9 @@ awk '$1 == "vt" { printf "vt %s %.9g\n", $2, 1 - $3; next } { print }' "$tmp/sph
 sed 's#sphere.obj#vflip.obj#' "$tmp/obj.json" >"$tmp/vflip.json"
 render vflip.json vflip.png
 below builtin.png vflip.png 45 "control: the OBJ sphere with v flipped"
-verbose_has obj.json "1225 vertices, 2304 triangles; normals supplied, uvs supplied, tangents not needed"
-verbose_has flat.json "normals computed, uvs supplied"
-verbose_has sphere.json "model module not loaded"
+verbose_has obj.json obj.png "1225 vertices, 2304 triangles; normals supplied, uvs supplied, tangents not needed"
+verbose_has flat.json flat.png "normals computed, uvs supplied"
+verbose_has sphere.json builtin.png "model module not loaded"
 
 # --- (2) supplied tangents are drawn, not computed ones
 "$gen" tangent-gltf "$tmp/tangent.gltf" && "$gen" tilt-ppm "$tmp/tilt_t.ppm" 0.6 0 &&
@@ -131,10 +134,17 @@ else
     bad "glTF with TANGENT +y differs from the built-in quad with u along +y: $(psnr quad_y.png tangent.png) dB"
 fi
 below tangent.png computed.png 20 "the same glTF without TANGENT (computed +x) differs"
-verbose_has tangent.json "normals supplied, uvs supplied, tangents supplied"
-verbose_has computed.json "tangents computed"
+verbose_has tangent.json tangent.png "normals supplied, uvs supplied, tangents supplied"
+verbose_has computed.json computed.png "tangents computed"
 
 # --- (3) mirrored uv halves
+# Each file seen by a camera centred on its left half (left_*.json) and on
+# its right half (right_*.json). The pictures come from one batch (`scene
+# render a.json b.json ... -o DIR/`: one process, the PPM decoded once, each
+# scene drawn as a render of its own would), but for the one whose -v lines
+# are checked (a batch's -v lines do not say which scene they are of).
+mkdir "$tmp/halves" || die "cannot make $tmp/halves"
+halves=""
 for v in ok notangents badw; do
     arg=$v
     [ "$v" = ok ] && arg=""
@@ -142,14 +152,21 @@ for v in ok notangents badw; do
     "$gen" mirror-gltf "$tmp/mirror_$v.gltf" $arg || die "modelgen mirror-gltf failed"
     sed -e "s#tangent.gltf#mirror_$v.gltf#" -e 's#tilt_t.ppm#tilt_tb.ppm#' \
         -e 's#"position": \[0, 0, 3\], "look_at": \[0, 0, 0\]#"position": [-1, 0, 3], "look_at": [-1, 0, 0]#' \
-        -e 's#"fov": 40#"fov": 30#' "$tmp/tangent.json" >"$tmp/mirror_$v.json"
-    render "mirror_$v.json" "left_$v.png"
-    render "mirror_$v.json" "right_$v.png" --set 'camera.position=[1,0,3]' --set 'camera.look_at=[1,0,0]'
+        -e 's#"fov": 40#"fov": 30#' "$tmp/tangent.json" >"$tmp/left_$v.json"
+    sed 's#"position": \[-1, 0, 3\], "look_at": \[-1, 0, 0\]#"position": [1, 0, 3], "look_at": [1, 0, 0]#' \
+        "$tmp/left_$v.json" >"$tmp/right_$v.json"
+    grep -q '"position": \[1, 0, 3\]' "$tmp/right_$v.json" || die "right_$v.json has not its camera"
+    [ "$v" = notangents ] || halves="$halves $tmp/left_$v.json"
+    halves="$halves $tmp/right_$v.json"
 done
-above left_ok.png right_ok.png 40 "mirrored halves, the file's tangents: lit alike"
-above left_notangents.png right_notangents.png 40 "mirrored halves, computed tangents: lit alike"
-below left_badw.png right_badw.png 40 "control: mirrored half with w = +1 (handedness ignored)"
-verbose_has mirror_notangents.json "tangents computed (2 vertices split at mirror seams)"
+render left_notangents.json halves/left_notangents.png
+# shellcheck disable=SC2086 # one word a scene (the folder has no blanks: mktemp's)
+"$bin" render $halves -o "$tmp/halves/" -q 2>"$tmp/halves.log" ||
+    die "render of the halves failed: $(cat "$tmp/halves.log")"
+above halves/left_ok.png halves/right_ok.png 40 "mirrored halves, the file's tangents: lit alike"
+above halves/left_notangents.png halves/right_notangents.png 40 "mirrored halves, computed tangents: lit alike"
+below halves/left_badw.png halves/right_badw.png 40 "control: mirrored half with w = +1 (handedness ignored)"
+verbose_has left_notangents.json halves/left_notangents.png "tangents computed (2 vertices split at mirror seams)"
 
 # --- (5) a model's own texture named by role: the knot's material gives
 # ../textures/bumps_normal.png as its normal texture; by role or by file,
@@ -173,7 +190,7 @@ sed 's#{ "model": "models/knot.gltf", "role": "normal" }#"textures/bumps_normal.
 render role.json role.png
 render byfile.json byfile.png
 above role.png byfile.png 99 "the knot's normal texture by role = by file"
-verbose_has role.json "texture n: normal of the model $tmp/models/knot.gltf (used)"
+verbose_has role.json role.png "texture n: normal of the model $tmp/models/knot.gltf (used)"
 if "$bin" render "$tmp/role.json" -o "$tmp/x.png" --set textures.n.role=emissive 2>"$tmp/err.log"; then
     bad "a role the model's material lacks was accepted"
 elif grep -q "models/knot.gltf: the model's material has no emissive texture" "$tmp/err.log"; then
