@@ -68,13 +68,23 @@ scene_with() { # image -> a scene whose sphere is textured with it
 }
 lines() { wc -l < "$tmp/err" | tr -d ' '; }
 
+# The undamaged ones in one batch (`scene render a.json b.json ... -o
+# DIR/`: one process loads the image module once, and each scene is read
+# and drawn as a render of its own would be); silent, a picture for each.
+mkdir "$tmp/good" || exit 1
+goods=""
 for good in good.png good.tif good.jpg good.exr good.hdr; do
     scene_with "$good"
-    if "$bin" render "$tmp/scene_$good.json" -o "$tmp/out/$good.png" 2>"$tmp/err" &&
-       [ -s "$tmp/out/$good.png" ] && [ "$(lines)" -eq 0 ]; then
+    goods="$goods $tmp/scene_$good.json"
+done
+# shellcheck disable=SC2086 # one word a scene (mktemp's folder has no blanks)
+"$bin" render $goods -q -o "$tmp/good/" 2>"$tmp/err"
+rc=$?
+for good in good.png good.tif good.jpg good.exr good.hdr; do
+    if [ "$rc" -eq 0 ] && [ -s "$tmp/good/scene_$good.png" ] && [ "$(lines)" -eq 0 ]; then
         ok "the undamaged $good is a texture"
     else
-        bad "the undamaged $good is refused: $(cat "$tmp/err")"
+        bad "the undamaged $good is refused (exit $rc): $(cat "$tmp/err")"
     fi
 done
 
