@@ -120,10 +120,12 @@ expect pass "strength 0 = phong" "$tmp/phong.png" "$tmp/s0.png" "$flat_tol"
 expect pass "strength 0 on a grey map = phong" "$tmp/phong.png" "$tmp/s0grey.png" "$flat_tol"
 expect fail "strength 1 = phong" "$tmp/phong.png" "$tmp/bumps.png" "$flat_tol"
 
-# (5) texels that are no unit normals stay finite.
+# (5) texels that are no unit normals stay finite. --check-finite looks at
+# the float target itself, before any file is encoded, so the picture is
+# written as PNG: an EXR would only load the image module (0.35 s a render).
 for map in bumps_height checker; do
     for strength in 0 1 4; do
-        if "$bin" render "$scene" -o "$tmp/finite.exr" --check-finite \
+        if "$bin" render "$scene" -o "$tmp/finite.png" --check-finite \
             --set "textures.odd={generate: $map}" \
             --set "materials.plane.effect={name: bump, normal_map: odd, strength: $strength}" \
             >"$tmp/finite.log" 2>&1; then
