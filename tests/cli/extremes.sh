@@ -25,9 +25,42 @@ variant="--set quality.lighting=per_vertex --set quality.sphere_impostor=true
 pass=0
 fail=0
 skip=0
+# Each mode first renders every scene in one batch (`scene render a.json
+# b.json ... -o DIR/`: one process and GL context, each scene drawn as a
+# render of its own would be; 0.6 s of CPU against 7 s for 19 processes).
+# A batch that passes, silent and with every picture written, passes each
+# of its scenes: --check-finite fails the batch on any scene's non-finite
+# pixel, and a scene whose effect is not built fails it too. Only when a
+# batch fails are its scenes rendered one by one, to name the culprit (and
+# to skip, by name, a scene for an effect not built yet).
+mkdir "$T/plain" "$T/variant" || exit 1
+batch_ok=0
+for mode in plain variant; do
+    opts=""
+    [ "$mode" = variant ] && opts=$variant
+    # shellcheck disable=SC2086 # the options are split on purpose
+    if "$bin" render tests/scenes/extreme_*.json -q -o "$T/$mode/" --check-finite $opts \
+        2>"$T/log" && [ ! -s "$T/log" ]; then
+        batch_ok=$((batch_ok + 1))
+    else
+        echo "the $mode batch failed, rendering its scenes one by one: $(head -c 300 "$T/log")"
+    fi
+done
 for scene in tests/scenes/extreme_*.json; do
     [ -f "$scene" ] || continue
     name=$(basename "$scene" .json)
+    if [ "$batch_ok" -eq 2 ]; then
+        for mode in plain variant; do
+            if [ -s "$T/$mode/$name.png" ]; then
+                echo "ok   $name ($mode): every pixel finite"
+                pass=$((pass + 1))
+            else
+                echo "FAIL $name ($mode): no image from the batch"
+                fail=$((fail + 1))
+            fi
+        done
+        continue
+    fi
     # A scene for an effect that is not built yet (another engineer's work
     # in progress) is skipped, by name, never silently.
     if ! "$bin" check "$scene" >/dev/null 2>"$T/check.log"; then
