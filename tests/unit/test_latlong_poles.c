@@ -45,6 +45,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "camera.h"
@@ -146,14 +147,17 @@ static void count(const struct scene *scene, const struct scn_image *img, bool n
         }
 }
 
-/* Render (or, reference, ray-trace) a 320x160 picture: on the left a
- * sphere (scale `scale`) seen from `camera_y` above or below, on the right
- * a quad with v over [0, 2]. */
-static void render(const char *tag, double camera_y, const char *scale, const char *options,
-                   bool reference, struct scn_image *img, struct scene **scene)
+/* The scene of a 320x160 picture: on the left a sphere (scale `scale`)
+ * seen from `camera_y` above or below, on the right a quad with v over
+ * [0, 2]; `quality` is the text of the scene's quality section ("" for
+ * none). */
+static void scene_text(double camera_y, const char *scale, const char *quality, char *text,
+                       size_t size)
 {
-    char text[4096], scene_path[320], out_path[320], log_path[320], cmd[2048];
-    snprintf(text, sizeof text,
+    char quality_section[256] = "";
+    if (*quality)
+        snprintf(quality_section, sizeof quality_section, ",\n  \"quality\": { %s }", quality);
+    snprintf(text, size,
              "{\n"
              "  \"camera\": { \"position\": [0, %g, 6], \"look_at\": [0, 0, 0],\n"
              "              \"up\": [0, 1, 0], \"fov\": 50 },\n"
@@ -166,39 +170,111 @@ static void render(const char *tag, double camera_y, const char *scale, const ch
              "    { \"type\": \"sphere\", \"center\": [-1.6, 0, 0], \"radius\": 1.3,\n"
              "      \"scale\": %s, \"material\": \"m\" },\n"
              "    { \"type\": \"quad\", \"corner\": [0.5, -1.5, 0], \"edge_u\": [2.6, 0, 0],\n"
-             "      \"edge_v\": [0, 3, 0], \"uv_scale\": [1, 2], \"material\": \"m\" } ]\n"
+             "      \"edge_v\": [0, 3, 0], \"uv_scale\": [1, 2], \"material\": \"m\" } ]%s\n"
              "}\n",
-             camera_y, scale);
-    snprintf(scene_path, sizeof scene_path, "%s/%s.json", tmpdir, tag);
-    snprintf(out_path, sizeof out_path, "%s/%s.exr", tmpdir, tag);
-    snprintf(log_path, sizeof log_path, "%s/%s.log", tmpdir, tag);
-    scratch_write_text(scene_path, text);
-    struct scn_error err;
-    if (scn_scene_parse(text, strlen(text), tag, tmpdir, NULL, 0, scene, &err) != 0)
-        fail_msg("%s: the test scene does not parse: %s", tag, err.message);
-    snprintf(cmd, sizeof cmd, "'%s' %s '%s' -o '%s' %s >'%s' 2>&1", scene_bin,
-             reference ? "reference" : "render --float", scene_path, out_path, options,
-             log_path);
+             camera_y, scale, quality_section);
+}
+
+/* The GPU configurations, each seen from both poles. They are rendered
+ * once, in setup, by one batch (`scene render a.json b.json ... --float
+ * --format exr -o DIR/`: one process loading the image module once, each
+ * scene drawn as a render of its own would be), so the quality settings
+ * are the scenes' own. The CPU reference (test_reference) is its own
+ * command. */
+struct config {
+    const char *tag, *scale, *quality;
+};
+static const struct config CONFIGS[] = {
+    {"mesh", "[1, 1, 1]", ""},
+    {"impostor", "[1, 1, 1]", "\"sphere_impostor\": true"},
+    {"anisotropic", "[1, 1, 1]", "\"filter\": \"anisotropic\", \"anisotropy\": 16"},
+    {"ellipsoid", "[-1, 0.6, 1]", ""},
+};
+#define CONFIG_COUNT (sizeof CONFIGS / sizeof CONFIGS[0])
+
+static void side_name(const char *tag, bool north, char *name, size_t size)
+{
+    snprintf(name, size, "%s_%s", tag, north ? "north" : "south");
+}
+
+/* Writes every configuration's two scenes and renders them all; 0 on
+ * success. */
+static int render_all(void)
+{
+    char cmd[4096], log_path[320];
+    snprintf(log_path, sizeof log_path, "%s/batch.log", tmpdir);
+    int n = snprintf(cmd, sizeof cmd, "'%s' render", scene_bin);
+    for (size_t k = 0; k < CONFIG_COUNT; k++)
+        for (int side = 0; side < 2; side++) {
+            char text[4096], name[64], path[400];
+            side_name(CONFIGS[k].tag, side == 0, name, sizeof name);
+            scene_text(side == 0 ? 5.0 : -5.0, CONFIGS[k].scale, CONFIGS[k].quality, text,
+                       sizeof text);
+            snprintf(path, sizeof path, "%s/%s.json", tmpdir, name);
+            FILE *f = fopen(path, "w");
+            if (!f || fputs(text, f) == EOF || fclose(f) != 0) {
+                fprintf(stderr, "test_latlong_poles: cannot write %s\n", path);
+                return -1;
+            }
+            n += snprintf(cmd + n, sizeof cmd - (size_t)n, " '%s'", path);
+        }
+    snprintf(cmd + n, sizeof cmd - (size_t)n, " --float --format exr -q -o '%s/out/' >'%s' 2>&1",
+             tmpdir, log_path);
     int status = system(cmd);
-    if (status != 0)
-        fail_msg("%s: `%s` failed (status %d)", tag, cmd, status);
+    if (status != 0) {
+        fprintf(stderr, "test_latlong_poles: `%s` failed (status %d):\n", cmd, status);
+        FILE *f = fopen(log_path, "r");
+        char line[1024];
+        while (f && fgets(line, sizeof line, f))
+            fprintf(stderr, "  | %s", line);
+        if (f)
+            fclose(f);
+        return -1;
+    }
+    return 0;
+}
+
+/* One side's picture, and its parsed scene: from the batch, or (reference)
+ * ray-traced now by `scene reference OPTIONS`. */
+static void render(const char *name, double camera_y, const struct config *config,
+                   const char *options, bool reference, struct scn_image *img,
+                   struct scene **scene)
+{
+    char text[4096], scene_path[320], out_path[320], log_path[320], cmd[2048];
+    scene_text(camera_y, config->scale, config->quality, text, sizeof text);
+    struct scn_error err;
+    if (scn_scene_parse(text, strlen(text), name, tmpdir, NULL, 0, scene, &err) != 0)
+        fail_msg("%s: the test scene does not parse: %s", name, err.message);
+    if (reference) {
+        snprintf(scene_path, sizeof scene_path, "%s/%s.json", tmpdir, name);
+        snprintf(out_path, sizeof out_path, "%s/%s.exr", tmpdir, name);
+        snprintf(log_path, sizeof log_path, "%s/%s.log", tmpdir, name);
+        scratch_write_text(scene_path, text);
+        snprintf(cmd, sizeof cmd, "'%s' reference '%s' -o '%s' %s >'%s' 2>&1", scene_bin,
+                 scene_path, out_path, options, log_path);
+        int status = system(cmd);
+        if (status != 0)
+            fail_msg("%s: `%s` failed (status %d)", name, cmd, status);
+    } else {
+        snprintf(out_path, sizeof out_path, "%s/out/%s.exr", tmpdir, name);
+    }
     if (scn_image_read(out_path, true, 0, img, &err) != 0)
-        fail_msg("%s: reading %s: %s", tag, out_path, err.message);
+        fail_msg("%s: reading %s: %s", name, out_path, err.message);
     assert_int_equal(img->width, 320);
     assert_int_equal(img->height, 160);
 }
 
 /* Both poles of one configuration: no bleed in the sphere's pole cap, which
  * shows its own colour; the quad repeats. */
-static void check_poles(const char *tag, const char *scale, const char *options, bool reference)
+static void check_poles(const struct config *config, const char *options, bool reference)
 {
     for (int side = 0; side < 2; side++) {
         bool north = side == 0;
         char name[64];
-        snprintf(name, sizeof name, "%s_%s", tag, north ? "north" : "south");
+        side_name(reference ? "reference" : config->tag, north, name, sizeof name);
         struct scn_image img;
         struct scene *scene = NULL;
-        render(name, north ? 5.0 : -5.0, scale, options, reference, &img, &scene);
+        render(name, north ? 5.0 : -5.0, config, options, reference, &img, &scene);
         struct counts c;
         count(scene, &img, north, &c);
         print_message("%-20s cap: %ld pixels, %ld of its own colour, %ld with the other "
@@ -223,32 +299,32 @@ static void check_poles(const char *tag, const char *scale, const char *options,
 static void test_mesh(void **state)
 {
     (void)state;
-    check_poles("mesh", "[1, 1, 1]", "", false);
+    check_poles(&CONFIGS[0], "", false);
 }
 
 static void test_impostor(void **state)
 {
     (void)state;
-    check_poles("impostor", "[1, 1, 1]", "--set quality.sphere_impostor=true", false);
+    check_poles(&CONFIGS[1], "", false);
 }
 
 static void test_anisotropic(void **state)
 {
     (void)state;
-    check_poles("anisotropic", "[1, 1, 1]",
-                "--set quality.filter=anisotropic --set quality.anisotropy=16", false);
+    check_poles(&CONFIGS[2], "", false);
 }
 
 static void test_mirrored_ellipsoid(void **state)
 {
     (void)state;
-    check_poles("ellipsoid", "[-1, 0.6, 1]", "", false);
+    check_poles(&CONFIGS[3], "", false);
 }
 
 static void test_reference(void **state)
 {
     (void)state;
-    check_poles("reference", "[-1, 0.6, 1]", "--samples 2", true);
+    /* The mirrored ellipsoid, ray-traced. */
+    check_poles(&CONFIGS[3], "--samples 2", true);
 }
 
 static int setup(void **state)
@@ -270,7 +346,15 @@ static int setup(void **state)
         return -1;
     char path[320];
     snprintf(path, sizeof path, "%s/poles.png", tmpdir);
-    return write_pole_texture(path);
+    if (write_pole_texture(path) != 0)
+        return -1;
+    /* cmocka runs no teardown after a failed setup: clean up here. */
+    snprintf(path, sizeof path, "%s/out", tmpdir);
+    if (mkdir(path, 0700) != 0 || render_all() != 0) {
+        scratch_remove_tree(tmpdir);
+        return -1;
+    }
+    return 0;
 }
 
 static int teardown(void **state)
