@@ -459,6 +459,44 @@ static double texel_step(enum env_kind env, const struct lookup *l)
     return fmax(hi[0] - lo[0], fmax(hi[1] - lo[1], hi[2] - lo[2]));
 }
 
+/* What the reference needs of one pixel centre: its ray, whether it meets
+ * the mirror, the reflected direction and where that lands in the map.
+ * compare() reads each pixel's cell and its four neighbours', so every
+ * ray is traced once (the same arithmetic as tracing it where it is read)
+ * instead of five times. */
+struct cell {
+    bool hit;
+    double dir[3], r[3];
+    struct lookup at;
+};
+
+/* The cells of every pixel centre and of a one-pixel border around the
+ * image (the neighbours of edge pixels); index with cell_at(). */
+static struct cell *trace_cells(const struct render_case *rc,
+                                const struct scn_view_matrices *v)
+{
+    struct cell *cells = malloc(sizeof *cells * (size_t)(WIDTH + 2) * (HEIGHT + 2));
+    if (!cells)
+        fail_msg("out of memory for the rays of %s", rc->tag);
+    for (int y = -1; y <= HEIGHT; y++)
+        for (int x = -1; x <= WIDTH; x++) {
+            struct cell *c = cells + (size_t)(y + 1) * (WIDTH + 2) + (size_t)(x + 1);
+            double hit[3];
+            memset(c, 0, sizeof *c);
+            c->hit = trace(v, rc->mirror, x, y, c->dir, hit);
+            if (!c->hit)
+                continue;
+            scn_reflect(c->dir, rc->mirror->normal, c->r);
+            locate(rc->env, c->r, &c->at);
+        }
+    return cells;
+}
+
+static const struct cell *cell_at(const struct cell *cells, int x, int y)
+{
+    return cells + (size_t)(y + 1) * (WIDTH + 2) + (size_t)(x + 1);
+}
+
 /* Compare a render with the reference; near_singular_deg > 0 puts pixels
  * whose reflection is within that angle of straight down (the sphere map's
  * singular direction) in their own class. */
@@ -472,12 +510,13 @@ static void compare(const struct render_case *rc, const struct scn_image *img,
     double sum = 0;
     double down[3];
     singular_world(down); /* straight down for the zenith-centred frame */
+    struct cell *cells = trace_cells(rc, &v);
     for (int y = 0; y < HEIGHT; y++)
         for (int x = 0; x < WIDTH; x++) {
-            double dir[3], hit[3], r[3];
-            if (!trace(&v, m, x, y, dir, hit))
+            const struct cell *cell = cell_at(cells, x, y);
+            if (!cell->hit)
                 continue;
-            scn_reflect(dir, m->normal, r);
+            const double *dir = cell->dir, *r = cell->r;
             double cos_i = -dot3(dir, m->normal);
             double ref[3];
             reference(rc, r, cos_i, ref);
@@ -498,20 +537,17 @@ static void compare(const struct render_case *rc, const struct scn_image *img,
             }
             /* The footprint: how far the lookup moves, in texels, to the
              * four neighbouring pixels (all must hit the same cube face). */
-            struct lookup here;
-            locate(rc->env, r, &here);
+            struct lookup here = cell->at;
             double rho = 0;
             bool edge = false;
             static const int nb[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
             for (int k = 0; k < 4 && rc->env != ENV_ANALYTIC; k++) {
-                double d2[3], h2[3], r2[3];
-                if (!trace(&v, m, x + nb[k][0], y + nb[k][1], d2, h2)) {
+                const struct cell *next = cell_at(cells, x + nb[k][0], y + nb[k][1]);
+                if (!next->hit) {
                     edge = true;
                     break;
                 }
-                scn_reflect(d2, m->normal, r2);
-                struct lookup there;
-                locate(rc->env, r2, &there);
+                struct lookup there = next->at;
                 if (there.face != here.face) {
                     edge = true;
                     break;
@@ -544,6 +580,7 @@ static void compare(const struct render_case *rc, const struct scn_image *img,
             if (e > 0.02)
                 st->over_002++;
         }
+    free(cells);
     st->mean = st->compared ? sum / (3.0 * (double)st->compared) : 0;
 }
 
