@@ -107,6 +107,7 @@ replace_all() {
     replaced=$replaced$rest_
 }
 # The table's names replaced, $OUTDIR before $OUT (its prefix); into $replaced.
+# shellcheck disable=SC2016 # the names are literal text of the table
 subst() {
     replace_all "$1" '$OUTDIR' "$OUTDIR"
     replace_all "$replaced" '$OUT' "$OUT"
