@@ -23,14 +23,33 @@ else
     bad "scene effects output:"; cat "$tmp/effects.txt"
 fi
 
-# Every pixel finite (float target), the singular direction included.
-for s in tests/scenes/fresnel_*.json tests/scenes/extreme_reflection_pole.json; do
-    if "$bin" render "$s" --check-finite -o "$tmp/finite.png" >"$tmp/finite.log" 2>&1; then
-        ok "$s: renders, every pixel finite"
-    else
-        bad "$s: $(cat "$tmp/finite.log")"
-    fi
-done
+# Every pixel finite (float target), the singular direction included. All
+# the scenes in one batch first (`scene render a.json b.json ... -o DIR/`:
+# one process, each scene drawn as a render of its own would be; a scene
+# with a non-finite pixel fails the batch); only when it fails is each
+# scene rendered alone, to name the one.
+finite_scenes="tests/scenes/fresnel_*.json tests/scenes/extreme_reflection_pole.json"
+mkdir "$tmp/finite"
+# shellcheck disable=SC2086 # the globs expand on purpose
+if "$bin" render $finite_scenes --check-finite -q -o "$tmp/finite/" >"$tmp/finite.log" 2>&1; then
+    # shellcheck disable=SC2086 # the globs expand on purpose
+    for s in $finite_scenes; do
+        if [ -s "$tmp/finite/$(basename "$s" .json).png" ]; then
+            ok "$s: renders, every pixel finite"
+        else
+            bad "$s: no picture from the batch: $(cat "$tmp/finite.log")"
+        fi
+    done
+else
+    # shellcheck disable=SC2086 # the globs expand on purpose
+    for s in $finite_scenes; do
+        if "$bin" render "$s" --check-finite -o "$tmp/finite.png" >"$tmp/finite.log" 2>&1; then
+            ok "$s: renders, every pixel finite"
+        else
+            bad "$s: $(cat "$tmp/finite.log")"
+        fi
+    done
+fi
 
 # expect_refusal NAME MATERIAL_JSON ENVIRONMENTS_JSON MESSAGE
 expect_refusal() {
