@@ -55,6 +55,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "camera.h"
@@ -118,6 +119,39 @@ static void render_with(const char *command, const char *tag, const char *text,
 static void render(const char *tag, const char *text, struct scn_image *img)
 {
     render_with("render", tag, text, img);
+}
+
+/* Two scenes (saved as tagN.json) rendered by one batch, `scene render
+ * a.json b.json --float --format exr -o DIR/` (one process loading the image
+ * module once, each scene drawn as a render of its own would be), into
+ * float pictures. */
+static void render_pair(const char *const tags[2], const char *const texts[2],
+                        struct scn_image imgs[2])
+{
+    char scene_paths[2][320], out_dir[320], log_path[320], cmd[1600];
+    snprintf(out_dir, sizeof out_dir, "%s/%s_batch", tmpdir, tags[0]);
+    snprintf(log_path, sizeof log_path, "%s/%s_batch.log", tmpdir, tags[0]);
+    if (mkdir(out_dir, 0700) != 0)
+        fail_msg("cannot make %s", out_dir);
+    for (int k = 0; k < 2; k++) {
+        snprintf(scene_paths[k], sizeof scene_paths[k], "%s/%s.json", tmpdir, tags[k]);
+        scratch_write_text(scene_paths[k], texts[k]);
+    }
+    snprintf(cmd, sizeof cmd, "'%s' render '%s' '%s' --float --format exr -q -o '%s/' >'%s' 2>&1",
+             scene_bin, scene_paths[0], scene_paths[1], out_dir, log_path);
+    int status = system(cmd);
+    if (status != 0) {
+        print_message("`%s` failed (status %d):\n", cmd, status);
+        scratch_print_file(log_path);
+        fail_msg("%s, %s: render failed", tags[0], tags[1]);
+    }
+    for (int k = 0; k < 2; k++) {
+        char out_path[700];
+        struct scn_error err;
+        snprintf(out_path, sizeof out_path, "%s/%s.exr", out_dir, tags[k]);
+        if (scn_image_read(out_path, true, 0, &imgs[k], &err) != 0)
+            fail_msg("%s: reading %s: %s", tags[k], out_path, err.message);
+    }
 }
 
 /* Bilinear lookup of an 8-bit image at (u, v), GL's rules: texel centres at
@@ -364,12 +398,13 @@ static double ball_psnr(const struct scn_image *a, const struct scn_image *b,
 static void test_generated_sky_matches_cubemap(void **state)
 {
     (void)state;
-    char text[2048];
-    struct scn_image sphere, cube;
-    sky_scene("fresnel", 1024, text, sizeof text);
-    render("sky_fresnel", text, &sphere);
+    char sphere_text[2048], text[2048];
+    struct scn_image pictures[2];
+    sky_scene("fresnel", 1024, sphere_text, sizeof sphere_text);
     sky_scene("cubemap", 1024, text, sizeof text);
-    render("sky_cubemap", text, &cube);
+    render_pair((const char *const[]){"sky_fresnel", "sky_cubemap"},
+                (const char *const[]){sphere_text, text}, pictures);
+    struct scn_image sphere = pictures[0], cube = pictures[1];
     struct scene *scene = NULL;
     struct scn_error err;
     if (scn_scene_parse(text, strlen(text), "sky", tmpdir, NULL, 0, &scene, &err) != 0)
