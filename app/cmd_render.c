@@ -300,10 +300,11 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
     struct frame_pipeline_options po = {
         .workers = ordered ? 1 : rq->ro.encoders,
         .queue_depth = ordered ? 2 : 2 * rq->ro.encoders,
-        .sink = frame_sink_file, .sink_ctx = &encode,
+        .prepare = frame_prepare_file, .sink = frame_sink_file, .sink_ctx = &encode,
         .done = frame_written, .done_ctx = &progress,
     };
     if (rq->out.kind == OUTPUT_STDOUT) {
+        po.prepare = NULL;
         po.sink = frame_sink_stream;
         po.sink_ctx = &stream;
     } else if (rq->out.kind == OUTPUT_VIDEO) {
@@ -314,6 +315,7 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
             scn_app_error(&err);
             return SCN_EXIT_FAILURE;
         }
+        po.prepare = NULL;
         po.sink = video_pipe_frame;
         po.sink_ctx = &video;
     }

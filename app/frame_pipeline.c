@@ -11,8 +11,11 @@ struct frame_pipeline {
     struct frame_pipeline_options o;
     pthread_mutex_t lock;
     pthread_cond_t not_empty, not_full;
+    pthread_cond_t turn;   /* next_to_write moved on */
     struct frame **ring; /* queue_depth slots */
     int head, count;
+    long handed_over;      /* frames pushed: the next one's sequence */
+    long next_to_write;    /* the sequence whose sink runs next */
     bool closing; /* no more frames will come */
     bool failed;
     struct scn_error first_error;
@@ -30,7 +33,20 @@ double frame_clock(void)
 static void free_frame(struct frame *f)
 {
     scn_image_free(&f->image);
+    free(f->encoded);
     free(f);
+}
+
+/* Record a failure (the first one wins) and wake everyone waiting: the
+ * producer for room, the workers for their turn. Under the lock. */
+static void fail_locked(struct frame_pipeline *p, const struct scn_error *err)
+{
+    if (p->failed)
+        return;
+    p->failed = true;
+    p->first_error = *err;
+    pthread_cond_broadcast(&p->not_full);
+    pthread_cond_broadcast(&p->turn);
 }
 
 static void *worker(void *arg)
@@ -53,15 +69,26 @@ static void *worker(void *arg)
         }
         pthread_mutex_unlock(&p->lock);
         struct scn_error err;
-        int rc = p->o.sink(p->o.sink_ctx, f, &err);
+        int rc = p->o.prepare ? p->o.prepare(p->o.sink_ctx, f, &err) : 0;
         pthread_mutex_lock(&p->lock);
-        if (rc != 0 && !p->failed) {
-            p->failed = true;
-            p->first_error = err;
-            /* The producer may be waiting for room it no longer needs. */
-            pthread_cond_broadcast(&p->not_full);
-        } else if (rc == 0 && p->o.done) {
-            p->o.done(p->o.done_ctx, f);
+        if (rc != 0) {
+            fail_locked(p, &err);
+        } else {
+            /* Written in the order handed over: wait for the frames before
+             * this one, unless the run has failed (then it is dropped). */
+            while (p->next_to_write != f->sequence && !p->failed)
+                pthread_cond_wait(&p->turn, &p->lock);
+            if (!p->failed) {
+                pthread_mutex_unlock(&p->lock);
+                rc = p->o.sink(p->o.sink_ctx, f, &err);
+                pthread_mutex_lock(&p->lock);
+                if (rc != 0)
+                    fail_locked(p, &err);
+                else if (p->o.done)
+                    p->o.done(p->o.done_ctx, f);
+                p->next_to_write++;
+                pthread_cond_broadcast(&p->turn);
+            }
         }
         free_frame(f);
     }
@@ -84,6 +111,7 @@ static void destroy(struct frame_pipeline *p)
     pthread_mutex_destroy(&p->lock);
     pthread_cond_destroy(&p->not_empty);
     pthread_cond_destroy(&p->not_full);
+    pthread_cond_destroy(&p->turn);
     free(p->ring);
     free(p);
 }
@@ -107,6 +135,7 @@ int frame_pipeline_start(struct frame_pipeline **out, const struct frame_pipelin
     pthread_mutex_init(&p->lock, NULL);
     pthread_cond_init(&p->not_empty, NULL);
     pthread_cond_init(&p->not_full, NULL);
+    pthread_cond_init(&p->turn, NULL);
     for (; p->started < o->workers; p->started++)
         if (pthread_create(&p->threads[p->started], NULL, worker, p) != 0)
             break;
@@ -130,6 +159,7 @@ int frame_pipeline_push(struct frame_pipeline *p, struct frame *f, struct scn_er
         free_frame(f);
         return -1;
     }
+    f->sequence = p->handed_over++;
     p->ring[(p->head + p->count) % p->o.queue_depth] = f;
     p->count++;
     pthread_cond_signal(&p->not_empty);

@@ -6,10 +6,23 @@
 #include <string.h>
 #include <unistd.h>
 
-int frame_sink_file(void *ctx, const struct frame *f, struct scn_error *err)
+#include "file_write.h"
+
+/* The encode, on a worker, several frames at once; the file is written
+ * by frame_sink_file in frame order (frame_pipeline.h). What
+ * scn_image_write_with does, in two steps. */
+int frame_prepare_file(void *ctx, struct frame *f, struct scn_error *err)
 {
     const struct scn_encode_options *encode = ctx;
-    return scn_image_write_with(f->path, &f->image, encode, err);
+    if (scn_file_check_target(f->path, err) != 0)
+        return -1;
+    return scn_image_encode(f->path, &f->image, encode, &f->encoded, &f->encoded_size, err);
+}
+
+int frame_sink_file(void *ctx, const struct frame *f, struct scn_error *err)
+{
+    (void)ctx;
+    return scn_file_replace(f->path, f->encoded, f->encoded_size, err);
 }
 
 int write_fully(int fd, const void *bytes, size_t size)

@@ -10,7 +10,10 @@
 
 #include "frame_pipeline.h"
 
-/* ctx: a const struct scn_encode_options *. Writes f->path. */
+/* An image file, in two steps: frame_prepare_file encodes f (ctx: a
+ * const struct scn_encode_options *) into f->encoded, frame_sink_file
+ * writes that to f->path atomically (file_write.h). */
+int frame_prepare_file(void *ctx, struct frame *f, struct scn_error *err);
 int frame_sink_file(void *ctx, const struct frame *f, struct scn_error *err);
 
 struct stream_sink {
