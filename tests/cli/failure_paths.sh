@@ -7,7 +7,8 @@
 # the file and the reason, leave no temporary file, and leave an older
 # output byte for byte as it was. An interrupted --frames must exit 130 or
 # 143 (the signal's own status), leave no temporary file, and keep the
-# frames already written, each one a complete image.
+# frames already written, each one a complete image, with no gap from the
+# first (frames are encoded side by side but written in order).
 #
 # Cases needing root (mount) or another user are skipped, with a line that
 # says so, where they cannot run. Run from the repository root
