@@ -28,6 +28,21 @@ cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 -Wall -Wextr
 libs=$fuzz_libs
 scene_src=$fuzz_scene_src
 
+# Each distinct source is compiled once into $T/obj with the same flags and
+# every target is linked from those objects: the targets share most of the
+# core, and compiling it per target repeated about a hundred compiler runs.
+mkdir "$T/obj" || exit 1
+# object SOURCE: compile SOURCE once (later calls reuse the object); prints
+# the object's path. The build log is kept for the caller's message.
+object() {
+    obj="$T/obj/$(echo "$1" | tr / _).o"
+    if [ ! -f "$obj" ]; then
+        # shellcheck disable=SC2086 # word lists on purpose
+        $cc $cflags $san -c -o "$obj" "$1" 2>>"$T/build.log" || return 1
+    fi
+    echo "$obj"
+}
+
 fail=0
 total=0
 for dir in tests/fuzz/regressions/*/; do
@@ -42,9 +57,14 @@ for dir in tests/fuzz/regressions/*/; do
     fuzz_model) src=$fuzz_model_src ;; # the module: SCENE_MODULE_DIR
     *) src=$scene_src ;;
     esac
+    : >"$T/build.log"
+    objs=
+    for file in "tests/fuzz/$target.c" tests/fuzz/replay_main.c $src; do
+        o=$(object "$file") || { objs=; break; }
+        objs="$objs $o"
+    done
     # shellcheck disable=SC2086 # word lists on purpose
-    if ! $cc $cflags $san -o "$T/$target" "tests/fuzz/$target.c" tests/fuzz/replay_main.c \
-         $src $libs 2>"$T/build.log"; then
+    if [ -z "$objs" ] || ! $cc $san -o "$T/$target" $objs $libs 2>>"$T/build.log"; then
         echo "FAIL: cannot build $target: $(head -n 5 "$T/build.log")"
         fail=1
         continue
