@@ -151,14 +151,17 @@ static const struct scn_option compare_options[] = {
 };
 
 static const struct scn_command_spec compare_spec = {
-    "compare", "EXPECTED ACTUAL [options]",
+    "compare", "EXPECTED ACTUAL... [options]",
     "Compare two images through OpenImageIO with the snapshot policy: pass when\n"
     "identical; else pass when at most FRACTION of the pixels have a channel\n"
     "differing by more than WARN, and no channel anywhere differs by more than\n"
-    "FAIL. Thresholds are in [0,1] or written as N/255.\n",
+    "FAIL. Thresholds are in [0,1] or written as N/255. Several ACTUALs are each\n"
+    "compared with EXPECTED (read once): one line each, prefixed 'ACTUAL: '.\n",
     compare_options, 0,
     "Exit status: 0 pass, 1 fail, 2 usage, unreadable images or an output that\n"
-    "cannot be written (nothing is left half-written), as diff(1)'s 2 for trouble.\n",
+    "cannot be written (nothing is left half-written), as diff(1)'s 2 for trouble.\n"
+    "With several ACTUALs: 2 if any was trouble (the others still compared), else\n"
+    "1 if any failed, else 0. --diff and --sheet take one ACTUAL.\n",
 };
 
 static int parse_threshold(const char *text, double *out)
@@ -182,7 +185,7 @@ static int parse_threshold(const char *text, double *out)
 
 struct compare_args {
     struct scn_compare_policy *policy;
-    const char *files[2];
+    const char **files; /* EXPECTED, then each ACTUAL: room for every operand */
     int nfiles;
     const char *diff, *sheet;
 };
@@ -206,27 +209,76 @@ static int compare_option(void *ctx, int id, const char *value)
     case OPT_DIFF: c->diff = value; return 0;
     case OPT_SHEET: c->sheet = value; return 0;
     }
-    if (c->nfiles == 2) {
-        scn_app_message("unexpected argument '%s'", value);
-        return -1;
-    }
     c->files[c->nfiles++] = value;
     return 0;
 }
 
-int scn_cmd_compare(int argc, char **argv)
+/* One ACTUAL against the EXPECTED image a: its result line (prefixed with
+ * `label` unless NULL), its difference and sheet written when asked; the
+ * command's exit status for this image. */
+static int compare_one(const struct scn_image *a, const char *actual, const char *label,
+                       const struct scn_compare_policy *policy, const char *diff,
+                       const char *sheet)
 {
-    struct scn_compare_policy policy;
-    scn_compare_policy_default(&policy);
-    struct compare_args args = {&policy, {NULL, NULL}, 0, NULL, NULL};
+    struct scn_error err;
+    struct scn_image b;
+    if (scn_image_read(actual, true, SCN_MAX_IMAGE_SIDE, &b, &err) < 0) {
+        scn_app_error(&err);
+        return SCN_EXIT_USAGE;
+    }
+    struct scn_compare_result r;
+    int rc = scn_image_compare(a, &b, policy, &r, &err);
+    if (rc == 0 && (diff || sheet)) {
+        struct scn_image d;
+        if (scn_image_difference(a, &b, 8.0, &d, &err) == 0) {
+            if (diff)
+                rc = scn_image_write(diff, &d, &err);
+            if (rc == 0 && sheet) {
+                struct scn_image parts[3] = {*a, b, d}, s;
+                rc = scn_image_side_by_side(parts, 3, &s, &err);
+                if (rc == 0) {
+                    rc = scn_image_write(sheet, &s, &err);
+                    scn_image_free(&s);
+                }
+            }
+            scn_image_free(&d);
+        } else {
+            rc = -1;
+        }
+    }
+    scn_image_free(&b);
+    if (rc < 0) {
+        scn_app_error(&err);
+        return SCN_EXIT_USAGE;
+    }
+    printf("%s%s%s: max error %.1f/255 at (%d, %d), mean %.4f/255, RMSE %.4f/255, PSNR %s%.2f dB, "
+           "%.4f%% of pixels over %.1f/255, %ld over %.1f/255\n",
+           label ? label : "", label ? ": " : "",
+           r.identical ? "identical" : r.pass ? "pass" : "FAIL", r.max_error * 255, r.max_x,
+           r.max_y, r.mean_error * 255, r.rmse * 255, isinf(r.psnr) ? "inf " : "",
+           isinf(r.psnr) ? 0.0 : r.psnr, r.fraction_over * 100, policy->warn_threshold * 255,
+           r.pixels_over_fail, policy->fail_threshold * 255);
+    return r.pass ? SCN_EXIT_OK : SCN_EXIT_FAILURE;
+}
+
+/* The command, its operands collected into `files` (room for argc). */
+static int compare_files(int argc, char **argv, struct scn_compare_policy *policy,
+                         const char **files)
+{
+    struct compare_args args = {policy, files, 0, NULL, NULL};
     enum scn_parse_result parsed =
         scn_options_parse(&compare_spec, argc, argv, NULL, compare_option, &args);
     if (parsed != SCN_PARSE_GO_ON)
         return scn_parse_exit_status(parsed);
-    const char **files = args.files, *diff = args.diff, *sheet = args.sheet;
+    const char *diff = args.diff, *sheet = args.sheet;
     int nfiles = args.nfiles;
-    if (nfiles != 2) {
+    if (nfiles < 2) {
         scn_app_message("needs EXPECTED and ACTUAL (see scene compare --help)");
+        return SCN_EXIT_USAGE;
+    }
+    if ((diff || sheet) && nfiles > 2) {
+        scn_app_message("--%s writes one comparison's images: give one ACTUAL",
+                        diff ? "diff" : "sheet");
         return SCN_EXIT_USAGE;
     }
     struct scn_error err;
@@ -249,47 +301,34 @@ int scn_cmd_compare(int argc, char **argv)
     char mod[4200];
     snprintf(mod, sizeof mod, "%s/modules", scn_libdir());
     scn_image_set_module_dir(mod);
-    struct scn_image a, b;
+    struct scn_image a;
     if (scn_image_read(files[0], true, SCN_MAX_IMAGE_SIDE, &a, &err) < 0) {
         scn_app_error(&err);
         return SCN_EXIT_USAGE;
     }
-    if (scn_image_read(files[1], true, SCN_MAX_IMAGE_SIDE, &b, &err) < 0) {
-        scn_app_error(&err);
-        scn_image_free(&a);
-        return SCN_EXIT_USAGE;
-    }
-    struct scn_compare_result r;
-    int rc = scn_image_compare(&a, &b, &policy, &r, &err);
-    if (rc == 0 && (diff || sheet)) {
-        struct scn_image d;
-        if (scn_image_difference(&a, &b, 8.0, &d, &err) == 0) {
-            if (diff)
-                rc = scn_image_write(diff, &d, &err);
-            if (rc == 0 && sheet) {
-                struct scn_image parts[3] = {a, b, d}, s;
-                rc = scn_image_side_by_side(parts, 3, &s, &err);
-                if (rc == 0) {
-                    rc = scn_image_write(sheet, &s, &err);
-                    scn_image_free(&s);
-                }
-            }
-            scn_image_free(&d);
-        } else {
-            rc = -1;
-        }
+    /* Trouble (2) outweighs a failure (1), a failure a pass (0); an
+     * unreadable ACTUAL does not stop the others' comparisons. */
+    int status = SCN_EXIT_OK;
+    for (int i = 1; i < nfiles; i++) {
+        int one = compare_one(&a, files[i], nfiles > 2 ? files[i] : NULL, policy, diff, sheet);
+        if (one == SCN_EXIT_USAGE || (one == SCN_EXIT_FAILURE && status == SCN_EXIT_OK))
+            status = one;
     }
     scn_image_free(&a);
-    scn_image_free(&b);
-    if (rc < 0) {
-        scn_app_error(&err);
+    return status;
+}
+
+int scn_cmd_compare(int argc, char **argv)
+{
+    struct scn_compare_policy policy;
+    scn_compare_policy_default(&policy);
+    /* No more operands than arguments. */
+    const char **files = calloc((size_t)argc + 1, sizeof *files);
+    if (!files) {
+        scn_app_message("out of memory");
         return SCN_EXIT_USAGE;
     }
-    printf("%s: max error %.1f/255 at (%d, %d), mean %.4f/255, RMSE %.4f/255, PSNR %s%.2f dB, "
-           "%.4f%% of pixels over %.1f/255, %ld over %.1f/255\n",
-           r.identical ? "identical" : r.pass ? "pass" : "FAIL", r.max_error * 255, r.max_x,
-           r.max_y, r.mean_error * 255, r.rmse * 255, isinf(r.psnr) ? "inf " : "",
-           isinf(r.psnr) ? 0.0 : r.psnr, r.fraction_over * 100, policy.warn_threshold * 255,
-           r.pixels_over_fail, policy.fail_threshold * 255);
-    return r.pass ? SCN_EXIT_OK : SCN_EXIT_FAILURE;
+    int status = compare_files(argc, argv, &policy, files);
+    free(files);
+    return status;
 }

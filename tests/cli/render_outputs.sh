@@ -28,17 +28,36 @@ case $msg in
 esac
 [ -e "$T/x.nosuchformat" ] && bad "an unknown extension left a file"
 list=$(echo "$msg" | sed 's/.*supported: images \(.*\); videos.*/\1/')
-count=0
+# Each format's render, then every file read back by one `scene compare`
+# per reference (several ACTUALs against one EXPECTED): each process that
+# reads a non-PNG file loads OpenImageIO once, so two comparisons instead of
+# one per format.
+rendered=
+int_files=
+float_files=
 for ext in $list; do
     out="$T/o$ext"
     if ! "$bin" render "$scene" --size $size -o "$out" 2>"$T/fmt.log"; then
         bad "$ext: render failed: $(cat "$T/fmt.log")"
         continue
     fi
-    ref=$T/ref.png
-    case $ext in .exr | .sxr | .mxr | .hdr | .rgbe) ref=$T/ref_float.png ;; esac
-    result=$("$bin" compare "$ref" "$out" 2>&1)
-    status=$?
+    rendered="$rendered $ext"
+    case $ext in
+    .exr | .sxr | .mxr | .hdr | .rgbe) float_files="$float_files $out" ;;
+    *) int_files="$int_files $out" ;;
+    esac
+done
+# Float formats against the float reference, the rest against the PNG; a
+# status of 2 (an unreadable file) shows as that file's missing line below.
+# shellcheck disable=SC2086 # word lists on purpose (no blank in $T's names)
+{
+    "$bin" compare "$T/ref.png" $int_files
+    "$bin" compare "$T/ref_float.png" $float_files
+} >"$T/compare.log" 2>&1
+count=0
+for ext in $rendered; do
+    out="$T/o$ext"
+    result=$(grep -F "$out: " "$T/compare.log" | sed "s|^$out: ||")
     # Float files keep highlights above 1 that the PNG clamps: a closer
     # PSNR bound than the lossy formats', not the snapshot policy.
     floor=
@@ -52,10 +71,13 @@ for ext in $list; do
         if [ -n "$psnr" ] && echo "$psnr" | awk -v f="$floor" '{exit !($1 == "inf" || $1 > f)}'; then
             count=$((count + 1))
         else
-            bad "$ext (lossy): $result"
+            bad "$ext (lossy): ${result:-not read back: $(grep -F "$out" "$T/compare.log")}"
         fi ;;
     *)
-        if [ "$status" -eq 0 ]; then count=$((count + 1)); else bad "$ext: $result"; fi ;;
+        case $result in
+        identical:* | pass:*) count=$((count + 1)) ;;
+        *) bad "$ext: ${result:-not read back: $(grep -F "$out" "$T/compare.log")}" ;;
+        esac ;;
     esac
 done
 [ "$count" -gt 10 ] && ok "$count image extensions written and read back"
