@@ -152,6 +152,12 @@ int scn_render_build_mesh(struct scn_renderer *r, int index, struct scn_error *e
         } else {
             rc = scn_mesh_sphere(&gm->cpu, s->quality.sphere_slices, s->quality.sphere_stacks,
                                  o->radius, attrs, err);
+            /* The sphere's per-vertex frames are built with its seam
+             * welded (both copies of the seam average over both sides):
+             * the generic pass below would build them a second time, and
+             * without the weld. */
+            if (s->quality.tangents == SCN_TANGENTS_PER_VERTEX)
+                attrs &= ~(uint32_t)SCN_MESH_TANGENTS;
         }
         scn_mat4_translate_scale(o->center, o->scale, gm->model);
         break;
