@@ -9,15 +9,31 @@
 [ -x "$bin" ] || { echo "early_depth: no $bin (run make)"; exit 1; }
 T=$(mktemp -d "${TMPDIR:-/tmp}/early_depth.XXXXXX") || exit 1
 trap 'rm -rf "$T"' EXIT INT TERM
-for scene in scenes/pool.json tests/scenes/fresnel_water.json tests/scenes/impostor_mixed.json; do
-    [ -f "$scene" ] || { bad "$scene is missing"; continue; }
-    name=$(basename "$scene" .json)
-    "$bin" render "$scene" --size 400x300 -o "$T/$name.png" 2>"$T/log" || { bad "$scene: $(cat "$T/log")"; continue; }
-    for knob in early_depth=true depth_format=depth24_stencil8 depth_format=depth32f; do
-        out="$T/$name.$knob.png"
-        if ! "$bin" render "$scene" --size 400x300 -o "$out" --set "quality.$knob" 2>"$T/log"; then
-            bad "$scene --set quality.$knob: $(cat "$T/log")"
-        elif cmp -s "$T/$name.png" "$out"; then
+scenes="scenes/pool.json tests/scenes/fresnel_water.json tests/scenes/impostor_mixed.json"
+for scene in $scenes; do
+    [ -f "$scene" ] || { bad "$scene is missing"; exit 1; }
+done
+# One batch per setting (the default, then each knob): DIR/<scene name>.png
+# for every scene, in one process instead of one per scene. A batch renders
+# each scene as a render of its own would (tests/cli/render_batch.sh), and
+# every knob is compared with the default rendered the same way.
+# batch DIR [OPTIONS]: the scenes into DIR/.
+batch() {
+    dir=$1
+    shift
+    mkdir -p "$dir"
+    # shellcheck disable=SC2086 # the scene list is split on purpose
+    "$bin" render $scenes --size 400x300 -q -o "$dir/" "$@" 2>"$T/log" ||
+        bad "render ${*:-(the default)}: $(cat "$T/log")"
+}
+batch "$T/default"
+for knob in early_depth=true depth_format=depth24_stencil8 depth_format=depth32f; do
+    batch "$T/$knob" --set "quality.$knob"
+    for scene in $scenes; do
+        name=$(basename "$scene" .json)
+        if [ ! -f "$T/default/$name.png" ] || [ ! -f "$T/$knob/$name.png" ]; then
+            bad "$name: no image for the default or quality.$knob"
+        elif cmp -s "$T/default/$name.png" "$T/$knob/$name.png"; then
             ok "$name: quality.$knob renders the same bytes as the default"
         else
             bad "$name: quality.$knob changes the image"
