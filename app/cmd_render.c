@@ -57,7 +57,8 @@ static const struct scn_option render_options[] = {
      "rgb24 -video_size WxH)", 0},
     {OPT_FORMAT, "format", "EXT",
      "with -o DIR/: the images' extension (default png); each\nscene writes DIR/<scene file "
-     "name without extension>.EXT", 0},
+     "name without extension>.EXT;\na list EXT,EXT... writes each from one render (float\n"
+     "target if one format is float)", 0},
     {OPT_NO_SHARE, "no-share", NULL,
      "in a batch, decode each scene's image files anew instead\nof sharing those an earlier "
      "scene decoded (for measuring)", 0},
@@ -150,13 +151,22 @@ struct render_request {
     struct render_output_options ro;
 };
 
-/* The file name of frame f of one scene's output; -1 when it does not fit. */
+/* The files one frame of a scene is written to: one, or in a folder one per
+ * --format extension. */
+static int formats_of(const struct render_request *rq)
+{
+    return rq->out.kind == OUTPUT_FOLDER ? rq->ro.folder_ext_count : 1;
+}
+
+/* The file name of frame f of one scene's output (in a folder, of format
+ * `format`); -1 when it does not fit. */
 static int output_path(const struct render_request *rq, const char *scene_path, long f,
-                       char *path, size_t size)
+                       int format, char *path, size_t size)
 {
     int n;
     if (rq->out.kind == OUTPUT_FOLDER)
-        return render_output_batch_name(rq->output, scene_path, rq->ro.folder_ext, path, size);
+        return render_output_batch_name(rq->output, scene_path, rq->ro.folder_ext[format], path,
+                                        size);
     if (rq->out.kind == OUTPUT_STDOUT)
         n = snprintf(path, size, "standard output");
     else if (rq->out.kind == OUTPUT_IMAGE && rq->sequence)
@@ -175,15 +185,16 @@ static int check_outputs(const struct render_request *rq, const char *scene_path
     if (rq->out.kind == OUTPUT_STDOUT)
         return 0;
     bool per_frame = rq->out.kind == OUTPUT_IMAGE && rq->sequence;
-    for (long f = per_frame ? rq->first : 0; f <= (per_frame ? rq->last : 0); f++) {
-        char path[4096];
-        if (output_path(rq, scene_path, f, path, sizeof path) != 0)
-            return scn_fail(err, "-o %s: the name of frame %ld is too long", rq->output, f);
-        int rc = sc ? scn_output_not_scene_input(path, sc, err)
-                    : scn_output_not(path, scene_path, "the scene file", err);
-        if (rc != 0)
-            return -1;
-    }
+    for (long f = per_frame ? rq->first : 0; f <= (per_frame ? rq->last : 0); f++)
+        for (int k = 0; k < formats_of(rq); k++) {
+            char path[4096];
+            if (output_path(rq, scene_path, f, k, path, sizeof path) != 0)
+                return scn_fail(err, "-o %s: the name of frame %ld is too long", rq->output, f);
+            int rc = sc ? scn_output_not_scene_input(path, sc, err)
+                        : scn_output_not(path, scene_path, "the scene file", err);
+            if (rc != 0)
+                return -1;
+        }
     return 0;
 }
 
@@ -199,7 +210,31 @@ static long count_non_finite(const struct scn_image *img)
     return bad;
 }
 
-/* Draw and read back frame f at time t and hand it to the pipeline. */
+/* The frame of another --format: the same number, time and pixels. */
+static struct frame *copy_frame(const struct frame *fr, struct scn_error *err)
+{
+    struct frame *copy = calloc(1, sizeof *copy);
+    if (!copy) {
+        scn_fail(err, "out of memory for frame %ld", fr->number);
+        return NULL;
+    }
+    const struct scn_image *im = &fr->image;
+    if (scn_image_alloc(&copy->image, im->width, im->height, im->is_float, err) < 0) {
+        free(copy);
+        return NULL;
+    }
+    size_t n = 4 * (size_t)im->width * (size_t)im->height;
+    if (im->is_float)
+        memcpy(copy->image.pixelsf, im->pixelsf, n * sizeof *im->pixelsf);
+    else
+        memcpy(copy->image.pixels8, im->pixels8, n);
+    copy->number = fr->number;
+    copy->started = fr->started;
+    return copy;
+}
+
+/* Draw and read back frame f at time t and hand it to the pipeline, once
+ * per file it goes to (each --format of a folder). */
 static int render_frame(struct scn_session *s, const struct render_request *rq, long f, double t,
                         struct frame_pipeline *pipe, struct scn_error *err)
 {
@@ -209,7 +244,7 @@ static int render_frame(struct scn_session *s, const struct render_request *rq, 
     fr->number = f;
     fr->started = frame_clock();
     /* check_outputs() has made every frame's name already. */
-    output_path(rq, s->scene->path, f, fr->path, sizeof fr->path);
+    output_path(rq, s->scene->path, f, 0, fr->path, sizeof fr->path);
     if (scn_renderer_draw(s->renderer, t, NULL, err) < 0 ||
         scn_renderer_read(s->renderer, &fr->image, err) < 0) {
         free(fr);
@@ -222,6 +257,17 @@ static int render_frame(struct scn_session *s, const struct render_request *rq, 
             free(fr);
             return scn_fail(err, "%s: %ld non-finite (NaN or Inf) pixels at time %g; no image "
                             "written", s->scene->path, bad, t);
+        }
+    }
+    /* The copies go first: the pipeline owns a frame once pushed. */
+    for (int k = 1; k < formats_of(rq); k++) {
+        struct frame *copy = copy_frame(fr, err);
+        if (copy)
+            output_path(rq, s->scene->path, f, k, copy->path, sizeof copy->path);
+        if (!copy || frame_pipeline_push(pipe, copy, err) < 0) {
+            scn_image_free(&fr->image);
+            free(fr);
+            return -1;
         }
     }
     return frame_pipeline_push(pipe, fr, err);
@@ -292,7 +338,7 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
     struct scn_encode_options encode = {rq->ro.compression};
     struct video_pipe video;
     bool ordered = rq->out.kind == OUTPUT_STDOUT || rq->out.kind == OUTPUT_VIDEO;
-    int total = (int)(rq->sequence ? rq->last - rq->first + 1 : 1) * scene_count;
+    int total = (int)(rq->sequence ? rq->last - rq->first + 1 : 1) * scene_count * formats_of(rq);
     struct progress progress;
     /* A single image keeps quiet unless asked (-v says what it wrote). */
     progress_begin(&progress, stderr, total, rq->ro.quiet || total == 1);
@@ -378,10 +424,19 @@ static int check_request(const char *const *scenes, int scene_count, const char 
     char modules[PATH_MAX + 16];
     snprintf(modules, sizeof modules, "%s/modules", scn_libdir());
     scn_image_set_module_dir(modules);
-    if (render_output_classify(rq->output, rq->ro.folder_ext, &rq->out, &err) < 0) {
-        scn_app_error(&err);
-        return SCN_EXIT_USAGE;
+    /* A folder's formats each checked; one float format makes the target
+     * float for all (as --float does for a PNG). */
+    bool any_float = false;
+    for (int k = 0; k < rq->ro.folder_ext_count; k++) {
+        if (render_output_classify(rq->output, rq->ro.folder_ext[k], &rq->out, &err) < 0) {
+            scn_app_error(&err);
+            return SCN_EXIT_USAGE;
+        }
+        any_float |= rq->out.is_float;
+        if (rq->out.kind != OUTPUT_FOLDER)
+            break;
     }
+    rq->out.is_float = any_float;
     if (rq->out.is_float)
         o->float_target = true;
     if (rq->ro.raw && rq->out.kind != OUTPUT_STDOUT) {
@@ -425,9 +480,9 @@ static int check_request(const char *const *scenes, int scene_count, const char 
     for (int i = 0; rq->out.kind == OUTPUT_FOLDER && i < scene_count; i++)
         for (int j = 0; j < i; j++) {
             char a[4096], b[4096];
-            if (render_output_batch_name(rq->output, scenes[i], rq->ro.folder_ext, a,
+            if (render_output_batch_name(rq->output, scenes[i], rq->ro.folder_ext[0], a,
                                          sizeof a) != 0 ||
-                render_output_batch_name(rq->output, scenes[j], rq->ro.folder_ext, b,
+                render_output_batch_name(rq->output, scenes[j], rq->ro.folder_ext[0], b,
                                          sizeof b) != 0) {
                 scn_app_message("-o %s: a file name is too long", rq->output);
                 return SCN_EXIT_USAGE;

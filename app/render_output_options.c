@@ -17,7 +17,8 @@ void render_output_options_default(struct render_output_options *o)
     long cpus = sysconf(_SC_NPROCESSORS_ONLN);
     o->encoders = cpus < 1 ? 1 : cpus > FRAME_PIPELINE_MAX_WORKERS ? FRAME_PIPELINE_MAX_WORKERS
                                                                    : (int)cpus;
-    snprintf(o->folder_ext, sizeof o->folder_ext, ".png");
+    snprintf(o->folder_ext[0], sizeof o->folder_ext[0], ".png");
+    o->folder_ext_count = 1;
 }
 
 static int parse_int(const char *option, const char *text, int lo, int hi, int *out)
@@ -44,11 +45,38 @@ int render_parse_encoders(const char *text, struct render_output_options *o)
 
 int render_parse_format(const char *text, struct render_output_options *o)
 {
-    const char *ext = *text == '.' ? text + 1 : text;
-    if (!*ext || strchr(ext, '/') || strlen(ext) + 2 > sizeof o->folder_ext) {
-        scn_app_message("--format %s: expected an extension such as png", text);
-        return -1;
+    char exts[RENDER_MAX_FORMATS][RENDER_EXT_SIZE];
+    int count = 0;
+    const char *p = text;
+    for (;;) {
+        const char *comma = strchr(p, ',');
+        size_t len = comma ? (size_t)(comma - p) : strlen(p);
+        if (len > 0 && *p == '.') {
+            p++;
+            len--;
+        }
+        if (len == 0 || memchr(p, '/', len) || len + 2 > RENDER_EXT_SIZE) {
+            scn_app_message("--format %s: expected an extension such as png, or a comma "
+                            "list such as png,exr", text);
+            return -1;
+        }
+        if (count == RENDER_MAX_FORMATS) {
+            scn_app_message("--format %s: at most %d extensions", text, RENDER_MAX_FORMATS);
+            return -1;
+        }
+        snprintf(exts[count], sizeof exts[count], ".%.*s", (int)len, p);
+        /* Two equal extensions would write one file twice. */
+        for (int k = 0; k < count; k++)
+            if (strcmp(exts[k], exts[count]) == 0) {
+                scn_app_message("--format %s: %s is listed twice", text, exts[count]);
+                return -1;
+            }
+        count++;
+        if (!comma)
+            break;
+        p = comma + 1;
     }
-    snprintf(o->folder_ext, sizeof o->folder_ext, ".%s", ext);
+    memcpy(o->folder_ext, exts, sizeof exts);
+    o->folder_ext_count = count;
     return 0;
 }

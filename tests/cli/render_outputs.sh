@@ -5,7 +5,9 @@
 # 30 dB); -o - gives the same bytes as a file render (PNG) or the frames'
 # raw RGB (--raw), frames one after another; a video goes through ffmpeg
 # (frame count by ffprobe, nothing but the video left in its folder); with
-# no ffmpeg on PATH, one clear message and no file.
+# no ffmpeg on PATH, one clear message and no file. The formats are written
+# through --format's list (one render each for the 8-bit and the float
+# ones) and two through -o FILE; a list's PNG equals a single render's.
 . "$(dirname "$0")/prelude.sh"
 [ -x "$bin" ] || { echo "render_outputs: no $bin (run make)"; exit 1; }
 T=$(mktemp -d "${TMPDIR:-/tmp}/render_outputs.XXXXXX") || exit 1
@@ -28,35 +30,52 @@ case $msg in
 esac
 [ -e "$T/x.nosuchformat" ] && bad "an unknown extension left a file"
 list=$(echo "$msg" | sed 's/.*supported: images \(.*\); videos.*/\1/')
-# Each format's render, then every file read back by one `scene compare`
-# per reference (several ACTUALs against one EXPECTED): each process that
-# reads a non-PNG file loads OpenImageIO once, so two comparisons instead of
-# one per format.
-rendered=
-int_files=
-float_files=
+# Every format written by two renders, one per kind of target (--format
+# with a list writes each extension from one render: 8-bit formats from an
+# 8-bit target, float ones from a float target, as a render to one file of
+# that extension would), and two files written by -o FILE for the file form
+# (an 8-bit and a float format). Each file is then read back by one
+# `scene compare` per reference (several ACTUALs against one EXPECTED).
+# Every process that writes or reads a non-PNG file loads OpenImageIO once:
+# 4 renders and 2 comparisons instead of one render and one comparison per
+# format.
+int_exts=
+float_exts=
 for ext in $list; do
-    out="$T/o$ext"
-    if ! "$bin" render "$scene" --size $size -o "$out" 2>"$T/fmt.log"; then
-        bad "$ext: render failed: $(cat "$T/fmt.log")"
-        continue
-    fi
-    rendered="$rendered $ext"
     case $ext in
-    .exr | .sxr | .mxr | .hdr | .rgbe) float_files="$float_files $out" ;;
-    *) int_files="$int_files $out" ;;
+    .exr | .sxr | .mxr | .hdr | .rgbe) float_exts="$float_exts,${ext#.}" ;;
+    *) int_exts="$int_exts,${ext#.}" ;;
     esac
 done
+mkdir "$T/int" "$T/float"
+"$bin" render "$scene" --size $size -q --format "${int_exts#,}" -o "$T/int/" 2>"$T/fmt.log" ||
+    bad "the 8-bit formats: render failed: $(cat "$T/fmt.log")"
+"$bin" render "$scene" --size $size -q --format "${float_exts#,}" -o "$T/float/" 2>"$T/fmt.log" ||
+    bad "the float formats: render failed: $(cat "$T/fmt.log")"
+"$bin" render "$scene" --size $size -o "$T/file.tif" 2>"$T/fmt.log" ||
+    bad "-o file.tif: render failed: $(cat "$T/fmt.log")"
+"$bin" render "$scene" --size $size -o "$T/file.hdr" 2>"$T/fmt.log" ||
+    bad "-o file.hdr: render failed: $(cat "$T/fmt.log")"
+# "EXT FILE" for each file to check.
+{
+    for ext in $list; do
+        case $ext in
+        .exr | .sxr | .mxr | .hdr | .rgbe) echo "$ext $T/float/pool$ext" ;;
+        *) echo "$ext $T/int/pool$ext" ;;
+        esac
+    done
+    echo ".tif $T/file.tif"
+    echo ".hdr $T/file.hdr"
+} >"$T/files"
 # Float formats against the float reference, the rest against the PNG; a
 # status of 2 (an unreadable file) shows as that file's missing line below.
-# shellcheck disable=SC2086 # word lists on purpose (no blank in $T's names)
+# shellcheck disable=SC2046 # word lists on purpose (no blank in $T's names)
 {
-    "$bin" compare "$T/ref.png" $int_files
-    "$bin" compare "$T/ref_float.png" $float_files
+    "$bin" compare "$T/ref.png" $(awk '$2 !~ /\/float\/|\.hdr$/ { print $2 }' "$T/files")
+    "$bin" compare "$T/ref_float.png" $(awk '$2 ~ /\/float\/|\.hdr$/ { print $2 }' "$T/files")
 } >"$T/compare.log" 2>&1
 count=0
-for ext in $rendered; do
-    out="$T/o$ext"
+while read -r ext out; do
     result=$(grep -F "$out: " "$T/compare.log" | sed "s|^$out: ||")
     # Float files keep highlights above 1 that the PNG clamps: a closer
     # PSNR bound than the lossy formats', not the snapshot policy.
@@ -79,8 +98,24 @@ for ext in $rendered; do
         *) bad "$ext: ${result:-not read back: $(grep -F "$out" "$T/compare.log")}" ;;
         esac ;;
     esac
-done
-[ "$count" -gt 10 ] && ok "$count image extensions written and read back"
+done <"$T/files"
+# The list's PNG is the one render's, byte for byte; a list that names an
+# extension twice, or an empty one, is a usage error that writes nothing.
+cmp -s "$T/ref.png" "$T/int/pool.png" && ok "--format LIST: its .png is a single render's, byte for byte" ||
+    bad "--format LIST: its .png differs from a single render's"
+mkdir "$T/twice"
+"$bin" render "$scene" --size $size --format png,tif,png -o "$T/twice/" 2>"$T/twice.log"
+rc=$?
+[ "$rc" -eq 2 ] && [ "$(cat "$T/twice.log")" = "scene render: --format png,tif,png: .png is listed twice" ] &&
+    [ -z "$(ls -A "$T/twice")" ] && ok "--format with an extension twice: one message, exit 2, no file" ||
+    bad "--format png,tif,png (exit $rc): $(cat "$T/twice.log")"
+if "$bin" render "$scene" --size $size --format png, -o "$T/twice/" 2>"$T/empty.log"; then
+    bad "--format png, was accepted"
+else
+    grep -q "^scene render: --format png,: expected an extension such as png" "$T/empty.log" &&
+        ok "--format with an empty extension: refused" || bad "--format png,: $(cat "$T/empty.log")"
+fi
+[ "$count" -gt 10 ] && ok "$count image files (every extension, and -o FILE twice) written and read back"
 
 # Standard output: PNG byte for byte as the file; raw RGB as the frames.
 if "$bin" render "$scene" --size $size -o - >"$T/stdout.png" && cmp -s "$T/ref.png" "$T/stdout.png"; then
