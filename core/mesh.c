@@ -597,6 +597,22 @@ int scn_mesh_sphere(struct scn_mesh *mesh, int slices, int stacks, double radius
     struct scn_mesh m;
     if (alloc_mesh(&m, cols * rows, 3 * triangles, want_n, want_uv, 0, "sphere", err) != 0)
         return -1;
+    /* Every row has the same longitudes: their sines and cosines computed
+     * once (the same calls on the same arguments, so the same bits), not
+     * once per vertex. The seam column i = slices is computed as column 0,
+     * so its positions and normals equal column 0's bit for bit. */
+    double *sin_theta = alloc_array(2 * cols, sizeof *sin_theta);
+    if (!sin_theta) {
+        scn_mesh_free(&m);
+        return scn_fail(err, "sphere: out of memory for %d slices", slices);
+    }
+    double *cos_theta = sin_theta + cols;
+    for (size_t i = 0; i < cols; i++) {
+        size_t ii = i == (size_t)slices ? 0 : i;
+        double theta = 2.0 * MESH_PI * (double)ii / (double)slices;
+        sin_theta[i] = sin(theta);
+        cos_theta[i] = cos(theta);
+    }
 
     for (size_t j = 0; j < rows; j++) {
         double phi = MESH_PI * (double)j / (double)stacks;
@@ -611,11 +627,7 @@ int scn_mesh_sphere(struct scn_mesh *mesh, int slices, int stacks, double radius
             cp = -1.0;
         }
         for (size_t i = 0; i < cols; i++) {
-            /* The seam column i = slices is computed as column 0, so its
-             * positions and normals equal column 0's bit for bit. */
-            size_t ii = i == (size_t)slices ? 0 : i;
-            double theta = 2.0 * MESH_PI * (double)ii / (double)slices;
-            double st = sin(theta), ct = cos(theta);
+            double st = sin_theta[i], ct = cos_theta[i];
             double n[3] = {sp * ct, -cp, sp * st};
             if (pole)
                 n[0] = n[2] = 0.0;
@@ -638,6 +650,7 @@ int scn_mesh_sphere(struct scn_mesh *mesh, int slices, int stacks, double radius
             }
         }
     }
+    free(sin_theta);
 
     /* Counter-clockwise seen from outside: from (i, j) first towards +phi
      * (j+1), then towards +theta (i+1), since cross(dP/dphi, dP/dtheta)
