@@ -47,6 +47,30 @@ render() {
     fi
 }
 
+# batch OPTIONS NAME=SCENE...: the scenes rendered with OPTIONS by one
+# process (a batch, whose images are byte for byte those of renders alone:
+# tests/cli/render_batch.sh), each image then moved to $T/NAME.png; quietly,
+# as render(): any message is a failure (a scene's names its file).
+batch_n=0
+batch() {
+    opts=$1
+    shift
+    batch_n=$((batch_n + 1))
+    dir=$T/batch$batch_n
+    mkdir "$dir"
+    scenes=
+    for pair in "$@"; do scenes="$scenes ${pair#*=}"; done
+    # shellcheck disable=SC2086 # word lists on purpose
+    "$bin" render $scenes -q -o "$dir/" $opts 2>"$dir.log"
+    [ -s "$dir.log" ] && bad "render of$scenes ($opts): $(cat "$dir.log")"
+    for pair in "$@"; do
+        name=${pair%%=*} scene=${pair#*=}
+        file=$dir/$(basename "$scene" .json).png
+        if [ -f "$file" ]; then mv "$file" "$T/$name.png"; else bad "render $name ($scene $opts): no image"; fi
+    done
+    return 0
+}
+
 # same WHAT EXPECTED ACTUAL [compare options]: pass the snapshot policy (or
 # the stated tolerance), print the numbers.
 same() {
@@ -91,9 +115,28 @@ else
     ok "-v says nothing of impostors when the knob is off"
 fi
 
+# --- the renders that share their options, one batch each ---------------
+batch "$FINE" earth_fine=scenes/earth.json mixed_imp=tests/scenes/impostor_mixed.json \
+    extreme_inside_sphere_fine=tests/scenes/extreme_inside_sphere.json \
+    extreme_tiny_sphere_fine=tests/scenes/extreme_tiny_sphere.json \
+    extreme_huge_sphere_fine=tests/scenes/extreme_huge_sphere.json
+batch "$IMP" earth_imp=scenes/earth.json \
+    extreme_inside_sphere_imp=tests/scenes/extreme_inside_sphere.json \
+    extreme_tiny_sphere_imp=tests/scenes/extreme_tiny_sphere.json \
+    extreme_huge_sphere_imp=tests/scenes/extreme_huge_sphere.json
+batch "" depth_imp=tests/scenes/impostor_depth.json seam_imp=tests/scenes/impostor_seam.json \
+    near_imp=tests/scenes/impostor_near_clip.json earth_mesh=scenes/earth.json
+batch "$MESH $FINE" depth_fine=tests/scenes/impostor_depth.json \
+    seam_fine=tests/scenes/impostor_seam.json near_fine=tests/scenes/impostor_near_clip.json \
+    mixed_fine=tests/scenes/impostor_mixed.json
+batch "--float --check-finite $IMP" \
+    extreme_inside_sphere.float=tests/scenes/extreme_inside_sphere.json \
+    extreme_tiny_sphere.float=tests/scenes/extreme_tiny_sphere.json \
+    extreme_huge_sphere.float=tests/scenes/extreme_huge_sphere.json \
+    impostor_near_clip.float=tests/scenes/impostor_near_clip.json
+finite_log=$T/batch$batch_n.log
+
 # --- the earth: impostor against a 2048 x 1024 mesh -----------------------
-render earth_fine scenes/earth.json $FINE
-render earth_imp scenes/earth.json $IMP
 render earth_16 scenes/earth.json --set quality.sphere_slices=16 --set quality.sphere_stacks=8
 same "earth: impostor against the 2048x1024 mesh (snapshot policy)" earth_fine earth_imp
 differ "earth: a 16x8 mesh against the 2048x1024 one" earth_fine earth_16
@@ -119,8 +162,6 @@ else
 fi
 
 # --- depth: spheres cut by a tilted plane and by each other ---------------
-render depth_imp tests/scenes/impostor_depth.json
-render depth_fine tests/scenes/impostor_depth.json $MESH $FINE
 same "depth: sphere/plane and sphere/sphere intersections against the mesh" depth_fine depth_imp
 
 # --- the seam faces the camera --------------------------------------------
@@ -128,8 +169,6 @@ same "depth: sphere/plane and sphere/sphere intersections against the mesh" dept
 # little between analytic and finite-difference texture gradients (measured:
 # max 8/255, 0.32% of pixels over 3/255, 60 dB), so up to 1% may exceed
 # 3/255; none may exceed 32/255 (a blurred seam line does) and PSNR >= 55 dB.
-render seam_imp tests/scenes/impostor_seam.json
-render seam_fine tests/scenes/impostor_seam.json $MESH $FINE
 same "seam: impostor against the mesh (1% over 3/255 allowed)" seam_fine seam_imp --fraction 0.01
 # The PSNR from that same comparison's report ($T/cmp.txt): it is computed
 # over the two pictures whatever the thresholds, so a second compare of the
@@ -138,29 +177,24 @@ p=$(psnr_of "$T/cmp.txt")
 if [ -n "$p" ] && at_least "$p" 55; then ok "seam: PSNR $p dB >= 55 dB"; else bad "seam: PSNR '$p' dB < 55 dB"; fi
 
 # --- the near plane cuts a sphere open (the far root shows) --------------
-render near_imp tests/scenes/impostor_near_clip.json
-render near_fine tests/scenes/impostor_near_clip.json $MESH $FINE
 same "near plane cutting the sphere: impostor against the mesh" near_fine near_imp
 
 # --- an impostor beside a mesh sphere of another effect -------------------
 # Both renders tessellate finely, so the bump sphere (always a mesh) is the
 # same in both and only the phong sphere changes path.
-render mixed_imp tests/scenes/impostor_mixed.json $FINE
-render mixed_fine tests/scenes/impostor_mixed.json $MESH $FINE
 same "impostor intersecting a mesh sphere of an effect without the flag" mixed_fine mixed_imp
 
 # --- extremes: inside a sphere, radii 1e-4 and 1e6; every pixel finite ----
 for s in extreme_inside_sphere extreme_tiny_sphere extreme_huge_sphere impostor_near_clip; do
     f=tests/scenes/$s.json
-    if "$bin" render "$f" -o "$T/$s.float.png" --float --check-finite $IMP 2>"$T/$s.log" &&
-       [ ! -s "$T/$s.log" ]; then
+    # Rendered in the batch above: --check-finite names a scene whose
+    # pixels are not all finite, and writes no image of it.
+    if [ -f "$T/$s.float.png" ] && ! grep -qF "$f" "$finite_log"; then
         ok "$s: impostor, float target, every pixel finite"
     else
-        bad "$s: --check-finite: $(cat "$T/$s.log")"
+        bad "$s: --check-finite: $(cat "$finite_log")"
     fi
     case $s in extreme_*)
-        render "${s}_imp" "$f" $IMP
-        render "${s}_fine" "$f" $FINE
         same "$s: impostor against the mesh" "${s}_fine" "${s}_imp" ;;
     esac
 done
@@ -251,7 +285,6 @@ for e in old new; do
     "$bin" render "$T/abi_$e.json" -o "$T/abi_$e.png" --effects "$T/fx_abi" $IMP \
         -v >"$T/abi_$e.log" 2>&1 || bad "render with the $e plugin: $(tail -3 "$T/abi_$e.log")"
 done
-render earth_mesh scenes/earth.json
 if grep -qF "object 0: drawn as a mesh: effect old does not declare FX_FLAG_SPHERE_IMPOSTOR" "$T/abi_old.log" &&
    grep -qF "object 0: ray-cast impostor" "$T/abi_new.log"; then
     ok "ABI 1.0 plugin (flags beyond its size) draws a mesh; the same built as 1.1 ray-casts"
