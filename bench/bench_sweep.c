@@ -792,9 +792,19 @@ int scn_bench_sweep(const struct scn_session_options *base, const char *dir, int
                    "own\n",
                    base->quality);
 
+    /* Every row's sessions share the scene's decoded image files (as a
+     * batch's scenes do): they are read before a row's frames are timed,
+     * so the timings are those of fresh sessions, without decoding the
+     * same files once a session. */
+    struct scn_session_options shared = *base;
+    shared.texshare = scn_texshare_new();
+    if (!shared.texshare) {
+        scn_report(reporter, SCN_REPORT_PROGRESS, "scene bench --sweep: out of memory\n");
+        return SCN_SWEEP_FAILED;
+    }
     struct sweep sw;
     memset(&sw, 0, sizeof sw);
-    sw.base = base;
+    sw.base = &shared;
     sw.reporter = reporter;
     sw.frames = frames;
     sw.warmup = warmup;
@@ -802,6 +812,7 @@ int scn_bench_sweep(const struct scn_session_options *base, const char *dir, int
     sw.report.load_min = sw.report.load_max = NAN;
     struct scn_sweep_row *rows = calloc((size_t)scene_count * MAX_SETTINGS, sizeof *rows);
     if (!rows) {
+        scn_texshare_free(shared.texshare);
         scn_report(reporter, SCN_REPORT_PROGRESS, "scene bench --sweep: out of memory\n");
         return SCN_SWEEP_FAILED;
     }
@@ -811,6 +822,7 @@ int scn_bench_sweep(const struct scn_session_options *base, const char *dir, int
         if (sweep_scene(&sw, paths[i], i, rows, &row_count) < 0)
             failed_scenes++;
     }
+    scn_texshare_free(shared.texshare);
     struct scn_sweep_report *rep = &sw.report;
     snprintf(rep->machine, sizeof rep->machine, "%s", scn_machine_description());
     snprintf(rep->backend, sizeof rep->backend, "%s", sw.gl.known ? sw.gl.backend : "unknown");
