@@ -125,7 +125,7 @@ else
     bad "the background of a generated sky: $(cat "$tmp/eye.log")"
 fi
 if "$bin" render "$tmp/eye.json" --set quality.environment=spheremap --float --check-finite \
-       -o "$tmp/eye_spheremap.exr" >"$tmp/eye_finite.log" 2>&1 &&
+       -o "$tmp/eye_spheremap_float.png" >"$tmp/eye_finite.log" 2>&1 &&
    render "$tmp/eye_spheremap.png" "$tmp/eye.json" --set quality.environment=spheremap; then
     e=$(mean_error "$tmp/sun_analytic.png" "$tmp/eye_spheremap.png")
     ok "sun view on the sphere map baked for the camera: every pixel finite (mean error $e/255 against the analytic sky, at the singular rim)"
@@ -134,9 +134,13 @@ else
 fi
 
 # --- no NaN or Inf, the sphere map's singularity included ---------------
+# --check-finite tests the float target's pixels before anything is written,
+# whatever the file's format: these files (and eye_spheremap_float.png
+# above) are PNG, read by nothing, so that no process loads OpenImageIO for
+# an EXR writer (~0.5 s of CPU each).
 for kind in spheremap cubemap analytic; do
     if "$bin" render "$tmp/nadir.json" --set quality.environment=$kind --float --check-finite \
-           -o "$tmp/nadir_$kind.exr" >"$tmp/finite.log" 2>&1; then
+           -o "$tmp/nadir_${kind}_float.png" >"$tmp/finite.log" 2>&1; then
         ok "straight down with the $kind: every pixel finite"
     else
         bad "straight down with the $kind: $(cat "$tmp/finite.log")"
