@@ -49,42 +49,6 @@ scene() {
 EOF
 }
 
-# render_dark SCENE [render options]: SCENE (the unlit one) into
-# $T/dark.png. Several checks share one unlit picture (the three lights of
-# each plane below, with the same camera and options), so each distinct
-# scene and option list is rendered once and copied after: a render is
-# deterministic (the snapshot goldens rest on it), so the copy is the
-# picture a second render would give, and every check still compares its
-# own lit render against it.
-render_dark() {
-    dark_scene=$1
-    shift
-    key=$({ cat "$dark_scene"; echo "$*"; } | cksum | cut -d' ' -f1)
-    if [ ! -f "$T/dark.$key.png" ]; then
-        "$bin" render "$dark_scene" -o "$T/dark.$key.tmp.png" "$@" &&
-            mv "$T/dark.$key.tmp.png" "$T/dark.$key.png" || return 1
-    fi
-    cp "$T/dark.$key.png" "$T/dark.png"
-}
-
-# ambient_only WHAT SCENE_WITH_LIGHT SCENE_WITHOUT [render options]
-ambient_only() {
-    what=$1 lit=$2 dark=$3
-    shift 3
-    # shellcheck disable=SC2068 # options are split on purpose
-    if ! "$bin" render "$lit" -o "$T/lit.png" $@ 2>"$T/log" ||
-        ! render_dark "$dark" $@ 2>>"$T/log"; then
-        bad "$what: render failed: $(cat "$T/log")"
-        return
-    fi
-    if "$bin" compare "$T/dark.png" "$T/lit.png" --warn 1/255 --fraction 0 --fail 1/255 \
-        >"$T/cmp" 2>&1; then
-        ok "$what: ambient only ($(head -c 120 "$T/cmp"))"
-    else
-        bad "$what: lit where N.L <= 0: $(cat "$T/cmp")"
-    fi
-}
-
 PLANE='[ { "type": "quad", "corner": [-10, 0, -10], "edge_u": [20, 0, 0],
            "edge_v": [0, 0, 20], "normal": [0, 1, 0], "material": "MAT" } ]'
 TILTED='[ { "type": "quad", "corner": [-10, -10, 10], "edge_u": [20, 0, 0],
@@ -92,63 +56,116 @@ TILTED='[ { "type": "quad", "corner": [-10, -10, 10], "edge_u": [20, 0, 0],
 SPHERE='[ { "type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "MAT" } ]'
 objects() { echo "$1" | sed "s/MAT/$2/"; }
 
+# Every scene is written first into $T/s/, then rendered in one batch per
+# option list (per pixel, per vertex, impostor) into $T/<mode>/<name>.png:
+# three processes instead of one per picture, the generated normal map made
+# once a batch. A batch renders each scene as a render of its own would
+# (tests/cli/render_batch.sh). The lights of one plane share one unlit
+# picture (the same camera, objects and options), compared with each.
+mkdir "$T/s" "$T/pixel" "$T/vertex" "$T/impostor"
 # (1) the light in a horizontal plane: far behind it, and on it in view.
+n=0
 for light in '[0, 0, -30]' '[3, 0, -1]' '[-40, 0, 25]'; do
-    scene "$T/lit.json" '[0, 3, 8]' '[0, 0, 0]' "[ { \"position\": $light } ]" \
+    n=$((n + 1))
+    scene "$T/s/plane$n.json" '[0, 3, 8]' '[0, 0, 0]' "[ { \"position\": $light } ]" \
         "$(objects "$PLANE" m)"
-    scene "$T/dark.json" '[0, 3, 8]' '[0, 0, 0]' '[]' "$(objects "$PLANE" m)"
-    ambient_only "plane, light at $light, per pixel" "$T/lit.json" "$T/dark.json"
-    ambient_only "plane, light at $light, per vertex" "$T/lit.json" "$T/dark.json" \
-        --set quality.lighting=per_vertex
 done
-
+scene "$T/s/plane_dark.json" '[0, 3, 8]' '[0, 0, 0]' '[]' "$(objects "$PLANE" m)"
 # (2) a tilted plane through the origin, normal (0, 1, 1)/sqrt 2; the
 # lights satisfy y + z = 0.
+n=0
 for light in '[0, 20, -20]' '[7, -3, 3]'; do
-    scene "$T/lit.json" '[0, 4, 8]' '[0, 0, 0]' "[ { \"position\": $light } ]" \
+    n=$((n + 1))
+    scene "$T/s/tilted$n.json" '[0, 4, 8]' '[0, 0, 0]' "[ { \"position\": $light } ]" \
         "$(objects "$TILTED" m)"
-    scene "$T/dark.json" '[0, 4, 8]' '[0, 0, 0]' '[]' "$(objects "$TILTED" m)"
-    ambient_only "tilted plane, light at $light, per pixel" "$T/lit.json" "$T/dark.json"
-    ambient_only "tilted plane, light at $light, per vertex" "$T/lit.json" "$T/dark.json" \
-        --set quality.lighting=per_vertex
 done
-
+scene "$T/s/tilted_dark.json" '[0, 4, 8]' '[0, 0, 0]' '[]' "$(objects "$TILTED" m)"
 # (3) the sphere's terminator: the light far along +x, the camera on -x.
 # Every visible point has N.L < -0.09 (the camera at distance 10 sees
 # n_x < -0.1; the light at distance 100 lights n_x > 0.01), and at the rim
 # R = -L points at the camera: an open gate would draw a bright ring.
-scene "$T/lit.json" '[-10, 0, 0]' '[0, 0, 0]' '[ { "position": [100, 0, 0] } ]' \
+scene "$T/s/back.json" '[-10, 0, 0]' '[0, 0, 0]' '[ { "position": [100, 0, 0] } ]' \
     "$(objects "$SPHERE" m)"
-scene "$T/dark.json" '[-10, 0, 0]' '[0, 0, 0]' '[]' "$(objects "$SPHERE" m)"
-ambient_only "sphere lit from behind, mesh" "$T/lit.json" "$T/dark.json"
-ambient_only "sphere lit from behind, impostor" "$T/lit.json" "$T/dark.json" \
-    --set quality.sphere_impostor=true
-ambient_only "sphere lit from behind, per vertex" "$T/lit.json" "$T/dark.json" \
-    --set quality.lighting=per_vertex
+scene "$T/s/back_dark.json" '[-10, 0, 0]' '[0, 0, 0]' '[]' "$(objects "$SPHERE" m)"
 # The same light seen from the front-right: the lit side keeps its
 # highlight (white, shininess 10: close to 255/255 where it peaks).
-for mode in "" "--set quality.sphere_impostor=true" "--set quality.lighting=per_vertex"; do
-    scene "$T/lit.json" '[0, 0, 10]' '[0, 0, 0]' '[ { "position": [100, 0, 0] } ]' \
-        "$(objects "$SPHERE" m)"
-    scene "$T/dark.json" '[0, 0, 10]' '[0, 0, 0]' '[]' "$(objects "$SPHERE" m)"
-    # shellcheck disable=SC2086
-    "$bin" render "$T/lit.json" -o "$T/lit.png" $mode 2>"$T/log" &&
-        "$bin" render "$T/dark.json" -o "$T/dark.png" $mode 2>>"$T/log"
-    "$bin" compare "$T/dark.png" "$T/lit.png" --fail 150/255 >"$T/cmp" 2>&1
+scene "$T/s/side.json" '[0, 0, 10]' '[0, 0, 0]' '[ { "position": [100, 0, 0] } ]' \
+    "$(objects "$SPHERE" m)"
+scene "$T/s/side_dark.json" '[0, 0, 10]' '[0, 0, 0]' '[]' "$(objects "$SPHERE" m)"
+# (4) bump, a flat normal map, the light in the plane.
+n=0
+for light in '[0, 0, -30]' '[3, 0, -1]'; do
+    n=$((n + 1))
+    scene "$T/s/bump$n.json" '[0, 3, 8]' '[0, 0, 0]' "[ { \"position\": $light } ]" \
+        "$(objects "$PLANE" b)"
+done
+scene "$T/s/bump_dark.json" '[0, 3, 8]' '[0, 0, 0]' '[]' "$(objects "$PLANE" b)"
+
+# batch MODE NAME... [-- OPTIONS...]: $T/s/NAME.json for each NAME into $T/MODE/.
+batch() {
+    mode=$1
+    shift
+    list=
+    while [ $# -gt 0 ] && [ "$1" != -- ]; do list="$list $T/s/$1.json"; shift; done
+    [ $# -gt 0 ] && shift
+    # shellcheck disable=SC2086 # the scene list is split on purpose
+    "$bin" render $list -q -o "$T/$mode/" "$@" 2>"$T/$mode.log" ||
+        bad "the $mode batch: $(cat "$T/$mode.log")"
+}
+batch pixel plane1 plane2 plane3 plane_dark tilted1 tilted2 tilted_dark back back_dark \
+    side side_dark bump1 bump2 bump_dark
+batch vertex plane1 plane2 plane3 plane_dark tilted1 tilted2 tilted_dark back back_dark \
+    side side_dark -- --set quality.lighting=per_vertex
+batch impostor back back_dark side side_dark -- --set quality.sphere_impostor=true
+
+# ambient_only WHAT MODE LIT DARK: the two pictures agree to 1/255 on every pixel.
+ambient_only() {
+    what=$1 lit=$T/$2/$3.png dark=$T/$2/$4.png
+    if [ ! -f "$lit" ] || [ ! -f "$dark" ]; then
+        bad "$what: render failed: $(cat "$T/$2.log")"
+        return
+    fi
+    if "$bin" compare "$dark" "$lit" --warn 1/255 --fraction 0 --fail 1/255 \
+        >"$T/cmp" 2>&1; then
+        ok "$what: ambient only ($(head -c 120 "$T/cmp"))"
+    else
+        bad "$what: lit where N.L <= 0: $(cat "$T/cmp")"
+    fi
+}
+
+n=0
+for light in '[0, 0, -30]' '[3, 0, -1]' '[-40, 0, 25]'; do
+    n=$((n + 1))
+    ambient_only "plane, light at $light, per pixel" pixel plane$n plane_dark
+    ambient_only "plane, light at $light, per vertex" vertex plane$n plane_dark
+done
+n=0
+for light in '[0, 20, -20]' '[7, -3, 3]'; do
+    n=$((n + 1))
+    ambient_only "tilted plane, light at $light, per pixel" pixel tilted$n tilted_dark
+    ambient_only "tilted plane, light at $light, per vertex" vertex tilted$n tilted_dark
+done
+ambient_only "sphere lit from behind, mesh" pixel back back_dark
+ambient_only "sphere lit from behind, impostor" impostor back back_dark
+ambient_only "sphere lit from behind, per vertex" vertex back back_dark
+for mode in pixel impostor vertex; do
+    case $mode in
+    pixel) label="(mesh)" ;;
+    impostor) label="--set quality.sphere_impostor=true" ;;
+    vertex) label="--set quality.lighting=per_vertex" ;;
+    esac
+    "$bin" compare "$T/$mode/side_dark.png" "$T/$mode/side.png" --fail 150/255 >"$T/cmp" 2>&1
     rc=$?
     if [ "$rc" -eq 1 ]; then
-        ok "sphere lit from the side ${mode:-(mesh)}: the highlight is there ($(sed 's/^FAIL: //' "$T/cmp" | head -c 60))"
+        ok "sphere lit from the side $label: the highlight is there ($(sed 's/^FAIL: //' "$T/cmp" | head -c 60))"
     else
-        bad "sphere lit from the side ${mode:-(mesh)}: no highlight of 150/255: $(cat "$T/cmp" "$T/log")"
+        bad "sphere lit from the side $label: no highlight of 150/255: $(cat "$T/cmp" "$T/$mode.log")"
     fi
 done
-
-# (4) bump, a flat normal map, the light in the plane.
+n=0
 for light in '[0, 0, -30]' '[3, 0, -1]'; do
-    scene "$T/lit.json" '[0, 3, 8]' '[0, 0, 0]' "[ { \"position\": $light } ]" \
-        "$(objects "$PLANE" b)"
-    scene "$T/dark.json" '[0, 3, 8]' '[0, 0, 0]' '[]' "$(objects "$PLANE" b)"
-    ambient_only "bump plane, light at $light" "$T/lit.json" "$T/dark.json"
+    n=$((n + 1))
+    ambient_only "bump plane, light at $light" pixel bump$n bump_dark
 done
 
 if [ "$failures" -ne 0 ]; then
