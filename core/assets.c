@@ -5,6 +5,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "build_id.h"
 #include "camera.h"
 #include "envframe.h"
 #include "envmap.h"
@@ -76,6 +77,56 @@ static int read_file(const char *path, struct scn_image *img, struct scn_mips *m
     return 0;
 }
 
+/* What a generated image is made from: a texgen.h generator at a size (0x0
+ * its default), or with frame set, the sky baked as a sphere map in that
+ * frame. */
+struct generation {
+    const char *generator;
+    int width, height;
+    const double *frame; /* 9 doubles, for the baked sphere map only */
+};
+
+static int make_generated(const void *context, struct scn_image *img, struct scn_error *err)
+{
+    const struct generation *g = context;
+    if (!g->frame)
+        return scn_texgen(g->generator, g->width, g->height, img, err);
+    struct scn_image baked;
+    memset(&baked, 0, sizeof baked);
+    if (scn_image_alloc(&baked, g->width, g->height, false, err) != 0)
+        return -1;
+    scn_texgen_sky_spheremap_rows(&baked, g->frame, 0, g->height);
+    *img = baked;
+    return 0;
+}
+
+/* A generated image and its levels through the texture cache, keyed by
+ * what it is made from and by the build-id of the object holding the
+ * generators (texcache.h), counted in a (NULL: not counted). */
+static int generate(const struct generation *g, struct scn_image *img, struct scn_mips *mips,
+                    struct scn_assets *a, struct scn_error *err)
+{
+    unsigned char code_id[SCN_BUILD_ID_MAX];
+    struct scn_texcache_gen_key key = {
+        .generator = g->generator,
+        .width = g->width,
+        .height = g->height,
+        .params = g->frame,
+        .param_count = g->frame ? 9 : 0,
+        .code_id = code_id,
+        /* scn_texgen and the sky it bakes live in the same object. */
+        .code_id_size = scn_build_id_of((const void *)scn_texgen, code_id),
+    };
+    enum scn_texcache_outcome outcome;
+    if (scn_texcache_generated(&key, make_generated, g, img, mips, &outcome, err) < 0)
+        return -1;
+    if (a)
+        (*(outcome == SCN_TEXCACHE_HIT       ? &a->generated_cache_hits
+           : outcome == SCN_TEXCACHE_UNKEYED ? &a->generated_unkeyed
+                                             : &a->generated_cache_misses))++;
+    return 0;
+}
+
 static int load_texture(const struct scene *scene, const struct scn_texture *tex,
                         struct scn_image *img, struct scn_mips *mips, struct scn_assets *a,
                         struct scn_error *err)
@@ -97,12 +148,17 @@ static int load_texture(const struct scene *scene, const struct scn_texture *tex
         if (found != 0)
             return found < 0 ? -1 : 0;
     }
-    if (scn_texgen(tex->generator, tex->gen_width, tex->gen_height, img, err) < 0)
+    struct generation g = {tex->generator, tex->gen_width, tex->gen_height, NULL};
+    struct scn_mips none;
+    if (generate(&g, img, mips ? mips : &none, a, err) < 0)
         return scn_fail_prefix(err, "%s: textures.%s",
                                scn_scene_where(scene, tex->pos, where, sizeof where),
                                tex->name);
+    if (!mips)
+        scn_mips_free(&none);
     if (shared && scn_texshare_add(a->share, &key, img, mips, err) < 0) {
         scn_image_free(img);
+        scn_mips_free(mips);
         return -1;
     }
     return 0;
@@ -184,9 +240,11 @@ static const char *const cube_generators[6] = {"sky_px", "sky_nx", "sky_py",
 
 /* A generated sphere map: the analytic sky baked in the frame the map has
  * for the scene's camera (envframe.h): that camera's rotation, or the
- * scene's "spheremap_axes". size 0: the generator's default. */
+ * scene's "spheremap_axes"; through the texture cache, keyed by that frame.
+ * size 0: the generator's default. */
 static int bake_spheremap(const struct scene *scene, const struct scn_environment *env,
-                          int size, struct scn_image *out, struct scn_error *err)
+                          int size, struct scn_image *out, struct scn_mips *mips,
+                          struct scn_assets *a, struct scn_error *err)
 {
     int w = size ? size : SCN_TEXGEN_SKY_SPHEREMAP_SIZE, h = w;
     if (scn_texgen_check("sky_spheremap", w, h, err) < 0)
@@ -196,13 +254,9 @@ static int bake_spheremap(const struct scene *scene, const struct scn_environmen
     scn_camera_matrices(&scene->camera, 1.0, &view);
     scn_view_eye_to_world3(&view, eye_to_world);
     scn_env_spheremap_frame(env, eye_to_world, frame);
-    struct scn_image img;
-    memset(&img, 0, sizeof img);
-    if (scn_image_alloc(&img, w, h, false, err) != 0)
-        return -1;
-    scn_texgen_sky_spheremap_rows(&img, frame, 0, h);
-    *out = img;
-    return 0;
+    /* Not texgen's "sky_spheremap" (the zenith frame): its own name. */
+    struct generation g = {"sky_spheremap_baked", w, h, frame};
+    return generate(&g, out, mips, a, err);
 }
 
 /* files_only: skip what a generator would make (for scn_assets_check_files). */
@@ -216,7 +270,8 @@ static int load_environment(const struct scene *scene, const struct scn_environm
         int rc = env->spheremap_path
                      ? read_file(env->spheremap_path, &out->spheremap,
                                  files_only ? NULL : &out->spheremap_mips, a, err)
-                     : bake_spheremap(scene, env, size, &out->spheremap, err);
+                     : bake_spheremap(scene, env, size, &out->spheremap,
+                                      &out->spheremap_mips, a, err);
         if (rc < 0)
             return scn_fail_prefix(err, "%s: environments.%s.spheremap",
                                    scn_scene_where(scene, env->pos, where, sizeof where),
@@ -234,8 +289,9 @@ static int load_environment(const struct scene *scene, const struct scn_environm
             int rc = env->cube_paths[0]
                          ? read_file(env->cube_paths[f], &out->faces[f],
                                      files_only ? NULL : &out->face_mips[f], a, err)
-                         : scn_texgen(cube_generators[f], face_size, face_size, &out->faces[f],
-                                      err);
+                         : generate(&(struct generation){cube_generators[f], face_size,
+                                                         face_size, NULL},
+                                    &out->faces[f], &out->face_mips[f], a, err);
             if (rc < 0)
                 return scn_fail_prefix(err, "%s: environments.%s.cubemap[%d]",
                                        scn_scene_where(scene, env->pos, where, sizeof where),

@@ -16,8 +16,8 @@
 struct scn_env_assets {
     struct scn_image spheremap; /* width 0 when not loaded */
     struct scn_image faces[6];  /* +x -x +y -y +z -z; width 0 when not loaded */
-    /* Their levels below level 0 where made on the CPU (mipmap.h: files
-     * only, with sides that halve evenly); count 0 otherwise. */
+    /* Their levels below level 0 where made on the CPU (mipmap.h: sides
+     * that halve evenly); count 0 otherwise. */
     struct scn_mips spheremap_mips, face_mips[6];
 };
 
@@ -39,6 +39,9 @@ struct scn_assets {
     struct scn_env_assets *environments; /* per scene environment */
     double load_seconds;            /* wall time spent reading/generating */
     int cache_hits, cache_misses;   /* image files from / not from texcache.h */
+    /* generated textures and environments from / not from texcache.h, and
+     * those not cached for want of a build-id */
+    int generated_cache_hits, generated_cache_misses, generated_unkeyed;
     struct scn_asset_source *sources; /* every image file read, in order */
     int source_count;
     /* With a share (a batch): the image files read and the textures

@@ -251,13 +251,21 @@ int scn_session_start(struct scn_session *s, const struct scn_session_options *o
                     s->assets.sources[i].decoder);
         scn_assets_describe_models(&s->assets, s->scene, o->log);
     }
-    if (o->verbose && o->log && s->assets.cache_hits + s->assets.cache_misses > 0) {
+    int generated = s->assets.generated_cache_hits + s->assets.generated_cache_misses +
+                    s->assets.generated_unkeyed;
+    if (o->verbose && o->log && s->assets.cache_hits + s->assets.cache_misses + generated > 0) {
         char dir[PATH_MAX];
-        if (scn_texcache_dir(dir, sizeof dir))
+        bool on = scn_texcache_dir(dir, sizeof dir);
+        if (!on)
+            fprintf(o->log, "texture cache: off\n");
+        if (on && s->assets.cache_hits + s->assets.cache_misses > 0)
             fprintf(o->log, "texture cache: %d of %d image files from %s\n", s->assets.cache_hits,
                     s->assets.cache_hits + s->assets.cache_misses, dir);
-        else
-            fprintf(o->log, "texture cache: off\n");
+        /* Generated images (texcache.h), and those it could not key. */
+        if (on && generated > 0)
+            fprintf(o->log, "texture cache: %d of %d generated images from %s%s\n",
+                    s->assets.generated_cache_hits, generated, dir,
+                    s->assets.generated_unkeyed ? " (no build-id: not cached)" : "");
     }
     double t1 = now_seconds();
     if (open_context(s, o, s->width, s->height, err) < 0)

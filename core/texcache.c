@@ -12,21 +12,37 @@
 
 #include "file_read.h"
 #include "file_write.h"
+#include "build_id.h"
 #include "hash64.h"
 
 /* Bump when the layout or the levels' filter changes: old entries miss. */
-#define CACHE_VERSION 1u
+#define CACHE_VERSION 2u /* 2: generated entries, with their key after the header */
 #define CACHE_ORDER 0x01020304u /* read back otherwise on another byte order */
 static const char cache_magic[8] = {'S', 'C', 'N', 'T', 'E', 'X', '\r', '\n'};
+/* The first bytes of a generated image's key (SCN_TEXCACHE_GEN_KEY_MAX
+ * counts 16 for it, 65 for the name and its zero, 16 for the four numbers). */
+static const char gen_key_tag[16] = "scene generated";
 
-/* The entry's first bytes; the pixels follow: level 0, then each smaller
- * level, RGBA8, rows top first. */
+/* The entry's first bytes; then, for a generated image, its key's bytes
+ * (key_size of them: what gen_key_bytes makes, compared byte for byte, so
+ * not even a hash collision serves another key's pixels); then the pixels:
+ * level 0, then each smaller level, RGBA8, rows top first. A file's entry
+ * has key_size 0 and is keyed by source_size and source_hash (the file's);
+ * a generated one's source_size and source_hash are its key's. */
 struct cache_header {
     char magic[8];
     uint32_t version, order;
     uint64_t source_size, source_hash;
-    int32_t width, height, levels, reserved;
+    int32_t width, height, levels, key_size;
     uint64_t payload_size, payload_hash;
+};
+
+/* What an entry must match: the source's (or key's) size and hash, and for
+ * a generated image the key's bytes. */
+struct entry_key {
+    uint64_t size, hash;
+    const unsigned char *bytes; /* NULL for a file */
+    size_t byte_count;
 };
 
 bool scn_texcache_dir(char *dir, size_t size)
@@ -102,8 +118,8 @@ static int alloc_levels(const struct cache_header *hd, struct scn_image *img,
     return 0;
 }
 
-static bool read_entry(const char *entry, uint64_t source_size, uint64_t source_hash,
-                       int max_side, struct scn_image *img, struct scn_mips *mips)
+static bool read_entry(const char *entry, const struct entry_key *key, int max_side,
+                       struct scn_image *img, struct scn_mips *mips)
 {
     struct scn_error ignored;
     FILE *f = scn_file_open_regular(entry, &ignored);
@@ -114,9 +130,16 @@ static bool read_entry(const char *entry, uint64_t source_size, uint64_t source_
     bool ok = fread(&hd, sizeof hd, 1, f) == 1 && fstat(fileno(f), &st) == 0 &&
               memcmp(hd.magic, cache_magic, sizeof cache_magic) == 0 &&
               hd.version == CACHE_VERSION && hd.order == CACHE_ORDER &&
-              hd.source_size == source_size && hd.source_hash == source_hash &&
+              hd.source_size == key->size && hd.source_hash == key->hash &&
               hd.width >= 1 && hd.width <= max_side && hd.height >= 1 &&
-              hd.height <= max_side && hd.levels == entry_levels(hd.width, hd.height);
+              hd.height <= max_side && hd.levels == entry_levels(hd.width, hd.height) &&
+              hd.key_size == (int32_t)key->byte_count;
+    if (ok && key->byte_count > 0) {
+        unsigned char stored[SCN_TEXCACHE_GEN_KEY_MAX];
+        ok = key->byte_count <= sizeof stored &&
+             fread(stored, 1, key->byte_count, f) == key->byte_count &&
+             memcmp(stored, key->bytes, key->byte_count) == 0;
+    }
     if (ok) {
         /* The payload's size follows from the header; the file must hold
          * exactly that much. */
@@ -127,7 +150,8 @@ static bool read_entry(const char *entry, uint64_t source_size, uint64_t source_
             h = h > 1 ? h / 2 : 1;
             want += w * h * 4;
         }
-        ok = hd.payload_size == want && (uint64_t)st.st_size == sizeof hd + want;
+        ok = hd.payload_size == want &&
+             (uint64_t)st.st_size == sizeof hd + key->byte_count + want;
     }
     memset(mips, 0, sizeof *mips);
     if (ok)
@@ -174,9 +198,8 @@ static bool make_folder(const char *dir)
     return true;
 }
 
-static bool write_entry(const char *dir, const char *entry, uint64_t source_size,
-                        uint64_t source_hash, const struct scn_image *img,
-                        const struct scn_mips *mips)
+static bool write_entry(const char *dir, const char *entry, const struct entry_key *key,
+                        const struct scn_image *img, const struct scn_mips *mips)
 {
     if (!make_folder(dir))
         return false;
@@ -185,26 +208,29 @@ static bool write_entry(const char *dir, const char *entry, uint64_t source_size
     memcpy(hd.magic, cache_magic, sizeof cache_magic);
     hd.version = CACHE_VERSION;
     hd.order = CACHE_ORDER;
-    hd.source_size = source_size;
-    hd.source_hash = source_hash;
+    hd.source_size = key->size;
+    hd.source_hash = key->hash;
     hd.width = img->width;
     hd.height = img->height;
     hd.levels = mips->count;
-    const void *parts[SCN_MIPS_MAX + 2] = {&hd, img->pixels8};
-    size_t sizes[SCN_MIPS_MAX + 2] = {sizeof hd, (size_t)level_bytes(img)};
+    hd.key_size = (int32_t)key->byte_count;
+    /* The header, the key (an empty part for a file), then the pixels. */
+    const void *parts[SCN_MIPS_MAX + 3] = {&hd, key->bytes ? (const void *)key->bytes : (const void *)"",
+                                           img->pixels8};
+    size_t sizes[SCN_MIPS_MAX + 3] = {sizeof hd, key->byte_count, (size_t)level_bytes(img)};
     struct scn_hash64 h;
     scn_hash64_begin(&h);
-    scn_hash64_add(&h, img->pixels8, sizes[1]);
-    hd.payload_size = sizes[1];
+    scn_hash64_add(&h, img->pixels8, sizes[2]);
+    hd.payload_size = sizes[2];
     for (int i = 0; i < mips->count; i++) {
-        parts[i + 2] = mips->level[i].pixels8;
-        sizes[i + 2] = (size_t)level_bytes(&mips->level[i]);
-        scn_hash64_add(&h, parts[i + 2], sizes[i + 2]);
-        hd.payload_size += sizes[i + 2];
+        parts[i + 3] = mips->level[i].pixels8;
+        sizes[i + 3] = (size_t)level_bytes(&mips->level[i]);
+        scn_hash64_add(&h, parts[i + 3], sizes[i + 3]);
+        hd.payload_size += sizes[i + 3];
     }
     hd.payload_hash = scn_hash64_end(&h);
     struct scn_error ignored;
-    return scn_file_replace_parts_unsynced(entry, parts, sizes, mips->count + 2, &ignored) == 0;
+    return scn_file_replace_parts_unsynced(entry, parts, sizes, mips->count + 3, &ignored) == 0;
 }
 
 int scn_texcache_read(const char *path, int max_side, struct scn_image *img,
@@ -223,7 +249,8 @@ int scn_texcache_read(const char *path, int max_side, struct scn_image *img,
     bool cached = scn_texcache_dir(dir, sizeof dir) && hash_source(path, &size, &hash);
     if (cached) {
         snprintf(entry, sizeof entry, "%s/%016" PRIx64 "-%" PRIu64 ".tex", dir, hash, size);
-        if (read_entry(entry, size, hash, max_side, img, mips)) {
+        struct entry_key key = {size, hash, NULL, 0};
+        if (read_entry(entry, &key, max_side, img, mips)) {
             *outcome = SCN_TEXCACHE_HIT;
             return 0;
         }
@@ -240,8 +267,89 @@ int scn_texcache_read(const char *path, int max_side, struct scn_image *img,
     uint64_t size_after = 0, hash_after = 0;
     if (cached)
         *outcome = hash_source(path, &size_after, &hash_after) && size_after == size &&
-                           hash_after == hash && write_entry(dir, entry, size, hash, img, mips)
+                           hash_after == hash &&
+                           write_entry(dir, entry, &(struct entry_key){size, hash, NULL, 0}, img,
+                                       mips)
                        ? SCN_TEXCACHE_STORED
                        : SCN_TEXCACHE_UNSAVED;
+    return 0;
+}
+
+/* A generated image's key as bytes, in a fixed layout: the tag, the
+ * generator's name and its terminating zero, width, height, the parameter
+ * count and the parameters' bytes (bit for bit: -0.0 is not 0.0), the
+ * build-id's size and bytes. 0 when the key cannot be kept (no build-id, a
+ * name too long, too many parameters). */
+size_t scn_texcache_generated_key(const struct scn_texcache_gen_key *key,
+                                  unsigned char out[SCN_TEXCACHE_GEN_KEY_MAX])
+{
+    size_t name_size = key->generator ? strlen(key->generator) + 1 : 0;
+    if (name_size == 0 || name_size > 65 || key->param_count < 0 ||
+        key->param_count > SCN_TEXCACHE_MAX_PARAMS || key->code_id_size == 0 ||
+        key->code_id_size > SCN_BUILD_ID_MAX)
+        return 0;
+    size_t at = 0;
+    memcpy(out + at, gen_key_tag, sizeof gen_key_tag);
+    at += sizeof gen_key_tag;
+    memcpy(out + at, key->generator, name_size);
+    at += name_size;
+    int32_t numbers[4] = {key->width, key->height, key->param_count,
+                          (int32_t)key->code_id_size};
+    memcpy(out + at, numbers, sizeof numbers);
+    at += sizeof numbers;
+    if (key->param_count > 0) {
+        memcpy(out + at, key->params, (size_t)key->param_count * sizeof(double));
+        at += (size_t)key->param_count * sizeof(double);
+    }
+    memcpy(out + at, key->code_id, key->code_id_size);
+    return at + key->code_id_size;
+}
+
+/* The image made, its levels built: what a miss (or no cache) gives. */
+static int generate_with_levels(scn_texcache_generate_fn generate, const void *context,
+                                struct scn_image *img, struct scn_mips *mips,
+                                struct scn_error *err)
+{
+    if (generate(context, img, err) < 0)
+        return -1;
+    if (scn_mips_build(img, mips, err) < 0) {
+        scn_image_free(img);
+        return -1;
+    }
+    return 0;
+}
+
+int scn_texcache_generated(const struct scn_texcache_gen_key *key,
+                           scn_texcache_generate_fn generate, const void *context,
+                           struct scn_image *img, struct scn_mips *mips,
+                           enum scn_texcache_outcome *outcome, struct scn_error *err)
+{
+    enum scn_texcache_outcome dummy;
+    if (!outcome)
+        outcome = &dummy;
+    *outcome = SCN_TEXCACHE_OFF;
+    memset(mips, 0, sizeof *mips);
+    char dir[PATH_MAX], entry[PATH_MAX + 64];
+    if (!scn_texcache_dir(dir, sizeof dir))
+        return generate_with_levels(generate, context, img, mips, err);
+    unsigned char bytes[SCN_TEXCACHE_GEN_KEY_MAX];
+    size_t size = scn_texcache_generated_key(key, bytes);
+    if (size == 0) {
+        *outcome = SCN_TEXCACHE_UNKEYED;
+        return generate_with_levels(generate, context, img, mips, err);
+    }
+    struct scn_hash64 h;
+    scn_hash64_begin(&h);
+    scn_hash64_add(&h, bytes, size);
+    struct entry_key ek = {size, scn_hash64_end(&h), bytes, size};
+    snprintf(entry, sizeof entry, "%s/%016" PRIx64 "-%s.gen", dir, ek.hash, key->generator);
+    if (read_entry(entry, &ek, SCN_IMAGE_MAX_SIDE, img, mips)) {
+        *outcome = SCN_TEXCACHE_HIT;
+        return 0;
+    }
+    if (generate_with_levels(generate, context, img, mips, err) < 0)
+        return -1;
+    *outcome = write_entry(dir, entry, &ek, img, mips) ? SCN_TEXCACHE_STORED
+                                                       : SCN_TEXCACHE_UNSAVED;
     return 0;
 }

@@ -1,4 +1,5 @@
-/* texcache.h -- decoded texture files and their mip levels, kept on disk.
+/* texcache.h -- decoded texture files, generated textures and baked
+ * environments, with their mip levels, kept on disk.
  *
  * Decoding a file takes time (a 2048x1024 PNG: about 60 ms through
  * libpng, png_decode.h; other formats also need OpenImageIO, whose ~260
@@ -24,6 +25,21 @@
  *   part, which the check refuses); a failed write (read-only or full
  *   disk) costs nothing but the next read's decode.
  * Only 8-bit reads are kept (what textures and environments read).
+ *
+ * Generated images (texgen.h's generators named by scenes, the generated
+ * sky baked as a sphere map for a camera, its cube faces) cost up to a
+ * second of CPU each and are kept the same way, under the same folder,
+ * checks and atomic writes, with their levels:
+ * - Key: everything the pixels follow from: the generator's name, the
+ *   width and height, its parameters (a baked sphere map's frame, 9
+ *   doubles, bit for bit), and the identity of the code that generates
+ *   them: the GNU build-id (build_id.h) of the object that holds the
+ *   generator. The key's bytes are stored in the entry and compared whole,
+ *   so an entry made by another build (any change to the code gives
+ *   another build-id), size or camera is never used.
+ * - No build-id (an object linked with --build-id=none), no caching: the
+ *   image is generated every time (outcome SCN_TEXCACHE_UNKEYED), since
+ *   nothing would then tell this build's pixels from an older one's.
  */
 #ifndef SCN_TEXCACHE_H
 #define SCN_TEXCACHE_H
@@ -31,6 +47,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "build_id.h"
 #include "error.h"
 #include "image.h"
 #include "mipmap.h"
@@ -43,6 +60,7 @@ enum scn_texcache_outcome {
     SCN_TEXCACHE_HIT,     /* from the cache: nothing decoded */
     SCN_TEXCACHE_STORED,  /* decoded, then kept */
     SCN_TEXCACHE_UNSAVED, /* decoded; the entry could not be written */
+    SCN_TEXCACHE_UNKEYED, /* generated, not cached: no build-id to key it */
 };
 
 /* scn_image_read(path, false, max_side, img) with the image's levels in
@@ -52,5 +70,33 @@ enum scn_texcache_outcome {
 int scn_texcache_read(const char *path, int max_side, struct scn_image *img,
                       struct scn_mips *mips, enum scn_texcache_outcome *outcome,
                       struct scn_error *err);
+
+/* A generated image's key (see the rule above). */
+#define SCN_TEXCACHE_MAX_PARAMS 16
+struct scn_texcache_gen_key {
+    const char *generator;         /* texgen.h's name, or a baker's: up to 64 bytes */
+    int width, height;             /* the sizes made (no 0 for "default") */
+    const double *params;          /* param_count of them, compared bit for bit */
+    int param_count;
+    const unsigned char *code_id;  /* the generator's build-id (build_id.h) */
+    size_t code_id_size;           /* 0: none, and the image is not cached */
+};
+/* The key's bytes as stored in an entry; 0 when it cannot be cached. */
+#define SCN_TEXCACHE_GEN_KEY_MAX (16 + 65 + 16 + 8 * SCN_TEXCACHE_MAX_PARAMS + SCN_BUILD_ID_MAX)
+size_t scn_texcache_generated_key(const struct scn_texcache_gen_key *key,
+                                  unsigned char out[SCN_TEXCACHE_GEN_KEY_MAX]);
+
+/* Makes a generated image into img (allocating it); -1 with err set. */
+typedef int (*scn_texcache_generate_fn)(const void *context, struct scn_image *img,
+                                        struct scn_error *err);
+
+/* The image key names, with its levels in *mips (as for files): from the
+ * cache when an entry for exactly that key checks out, else made by
+ * generate(context, ...) and stored. Failures are generate's. outcome may
+ * be NULL. */
+int scn_texcache_generated(const struct scn_texcache_gen_key *key,
+                           scn_texcache_generate_fn generate, const void *context,
+                           struct scn_image *img, struct scn_mips *mips,
+                           enum scn_texcache_outcome *outcome, struct scn_error *err);
 
 #endif /* SCN_TEXCACHE_H */
