@@ -3,6 +3,7 @@
 #include "envmap.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stddef.h>
 
 #include "optics.h"
@@ -109,22 +110,35 @@ static const struct block *block_at(double az_deg, double el_deg)
     return NULL;
 }
 
+/* The unit sun direction, normalised once per process (the bakes ask for
+ * it millions of times); pthread_once, as the sky may be sampled from
+ * several threads. */
+static double sun_unit[3];
+static pthread_once_t sun_once = PTHREAD_ONCE_INIT;
+static void normalize_sun(void)
+{
+    scn_normalize3(SUN_DIR_RAW, sun_unit);
+}
+
 static void sky_above(const double d[3], double rgb[3])
 {
-    double az = atan2(d[0], d[2]) / DEG;
     double el = asin(fmin(d[1], 1.0)) / DEG;
-    const struct block *b = block_at(az, el);
-    if (b) {
-        block_colour(b, az, el, rgb);
-        return;
+    /* The azimuth only places the blocks, none of which reaches above
+     * BLOCKS_TOP: higher up its atan2 is not needed. */
+    if (el <= BLOCKS_TOP) {
+        double az = atan2(d[0], d[2]) / DEG;
+        const struct block *b = block_at(az, el);
+        if (b) {
+            block_colour(b, az, el, rgb);
+            return;
+        }
     }
     double t = 1.0 - (1.0 - d[1]) * (1.0 - d[1]);
     double sky[3];
     mix3(HAZE, ZENITH, t, sky);
 
-    double sun[3];
-    scn_normalize3(SUN_DIR_RAW, sun);
-    double a = angle_between(d, sun);
+    pthread_once(&sun_once, normalize_sun);
+    double a = angle_between(d, sun_unit);
     /* A convex blend of sky and sun colour: nothing can be brighter than
      * the disc itself, which keeps "the sun is the brightest point" true. */
     double disc = 1.0 - smoothstep(SUN_RADIUS - SUN_EDGE, SUN_RADIUS + SUN_EDGE, a);

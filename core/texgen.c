@@ -71,19 +71,24 @@ static void mix3(const double a[3], const double b[3], double t, double out[3])
 
 /* ------------------------------------------------------------------- noise */
 
-/* A lattice hash: a linear combination of the coordinates, then one round
- * of multiply-xorshift mixing (enough for value noise, and cheap: the
- * planet evaluates it ~100 million times). */
-static uint32_t hash3(int32_t x, int32_t y, int32_t z, uint32_t seed)
+/* hash3's mixing rounds after its linear combination h. */
+static uint32_t hash_mix(uint32_t h)
 {
-    uint32_t h = seed * 0x9e3779b9u + (uint32_t)x * 0x8da6b343u + (uint32_t)y * 0xd8163841u +
-                 (uint32_t)z * 0xcb1ab31fu;
     h ^= h >> 16;
     h *= 0x7feb352du;
     h ^= h >> 15;
     h *= 0x846ca68bu;
     h ^= h >> 16;
     return h;
+}
+
+/* A lattice hash: a linear combination of the coordinates, then one round
+ * of multiply-xorshift mixing (enough for value noise, and cheap: the
+ * planet evaluates it ~100 million times). */
+static uint32_t hash3(int32_t x, int32_t y, int32_t z, uint32_t seed)
+{
+    return hash_mix(seed * 0x9e3779b9u + (uint32_t)x * 0x8da6b343u + (uint32_t)y * 0xd8163841u +
+                    (uint32_t)z * 0xcb1ab31fu);
 }
 
 static double hash01(int32_t x, int32_t y, int32_t z, uint32_t seed)
@@ -138,11 +143,18 @@ static double noise3(double x, double y, double z, uint32_t seed)
     double xf = floor(x), yf = floor(y), zf = floor(z);
     double tx = fade(x - xf), ty = fade(y - yf), tz = fade(z - zf);
     int32_t x0 = (int32_t)xf, y0 = (int32_t)yf, z0 = (int32_t)zf;
+    /* hash01 of the cell's eight corners: hash3's linear combination is
+     * taken once at (x0, y0, z0) and stepped to the others by its
+     * coefficients (the same sums modulo 2^32, so the same bits). */
+    uint32_t base = seed * 0x9e3779b9u + (uint32_t)x0 * 0x8da6b343u +
+                    (uint32_t)y0 * 0xd8163841u + (uint32_t)z0 * 0xcb1ab31fu;
     double c[2][2][2];
     for (int k = 0; k < 2; k++)
         for (int j = 0; j < 2; j++)
             for (int i = 0; i < 2; i++)
-                c[k][j][i] = hash01(x0 + i, y0 + j, z0 + k, seed);
+                c[k][j][i] = hash_mix(base + (uint32_t)i * 0x8da6b343u +
+                                      (uint32_t)j * 0xd8163841u + (uint32_t)k * 0xcb1ab31fu) /
+                             4294967296.0;
     double r[2];
     for (int k = 0; k < 2; k++) {
         double a = c[k][0][0] + (c[k][0][1] - c[k][0][0]) * tx;
