@@ -40,9 +40,6 @@ esac
 export SCENE_BIN="$B/bin/scene"
 export SCENE_BUILD="$B"
 export SCENE_MODULE_DIR="$B/lib/scene/modules"
-# No test may depend on, or fill, the user's texture cache (core/texcache.h):
-# off, except where tests/cli/texture_cache.sh points it at its own folder.
-export SCENE_TEXTURE_CACHE=off
 # For the sanitizer build (make test SANITIZE=1): Mesa's own leaks are
 # suppressed (tests/lsan.supp), suppression statistics would break the
 # one-line message checks, and GCC 12's LSan crashes at exit in its TLS
@@ -62,6 +59,18 @@ state=$(mktemp -d "${TMPDIR:-/tmp}/run-all.XXXXXX") || exit 1
 # After an interrupt a test still ending (its own trap cleaning up) may write
 # in its scratch folder while it is removed: try again a moment later.
 trap 'rm -rf "$state" 2>/dev/null || { sleep 1; rm -rf "$state"; }' EXIT
+# The texture cache (core/texcache.h) is this run's own, in its scratch
+# state (removed with it): no test reads or fills the user's cache, and each
+# texture file, generated texture and baked sky the tests use is decoded or
+# generated once per run and taken from the cache afterwards, instead of in
+# every one of hundreds of processes. This weakens no test: the miss path
+# still runs (the first use of each image in a run, and every test that
+# needs it sets SCENE_TEXTURE_CACHE=off itself, with a comment: decoder
+# names and errors, what is loaded, memory), tests/cli/texture_cache.sh
+# checks hits against cache-off renders, and a hit is used only after its
+# key and the hash of its pixels check out, so it gives the very pixels a
+# miss gives (docs/tradeoffs.md, "The test suite").
+export SCENE_TEXTURE_CACHE="$state/texture-cache"
 # The workers run in the background, where a shell without job control
 # ignores SIGINT, so an interrupt would leave them and their tests running:
 # end the whole process group instead (the tests and the workers; this

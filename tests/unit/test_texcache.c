@@ -1,6 +1,8 @@
 /* test_texcache.c -- mip levels made on the CPU (core/mipmap.h), the
  * content hash (core/hash64.h) and the decoded-texture cache
- * (core/texcache.h): its key, its checks, its opt-out.
+ * (core/texcache.h): its key, its checks, its opt-out, for files and for
+ * generated images (keyed by name, size, parameters and build-id,
+ * core/build_id.h).
  *
  * Needs image_oiio.so for the decodes of a miss: from SCENE_MODULE_DIR,
  * else build/lib/scene/modules (tests run from the repository root).
@@ -19,6 +21,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "build_id.h"
 #include "hash64.h"
 #include "image.h"
 #include "mipmap.h"
@@ -216,6 +219,133 @@ static void test_cache_keeps_the_decoders_messages(void **state)
     setenv("SCENE_TEXTURE_CACHE", "off", 1);
 }
 
+/* A stand-in generator: a 16x8 image from a seed, counting its calls so a
+ * test can tell a hit (not called) from a miss. */
+static int generated_calls;
+static int make_seeded(const void *context, struct scn_image *img, struct scn_error *err)
+{
+    (void)err;
+    generated_calls++;
+    make_image(img, 16, 8, *(const unsigned *)context);
+    return 0;
+}
+
+static enum scn_texcache_outcome generate_expect(const struct scn_texcache_gen_key *key,
+                                                 unsigned seed, int calls)
+{
+    struct scn_image img = { 0 }, want;
+    struct scn_mips mips;
+    struct scn_error err = { { 0 } };
+    enum scn_texcache_outcome got;
+    generated_calls = 0;
+    assert_int_equal(scn_texcache_generated(key, make_seeded, &seed, &img, &mips, &got, &err), 0);
+    assert_int_equal(generated_calls, calls);
+    make_image(&want, 16, 8, seed);
+    assert_memory_equal(img.pixels8, want.pixels8, (size_t)16 * 8 * 4);
+    assert_int_equal(mips.count, scn_mips_count(16, 8)); /* levels, as for files */
+    scn_mips_free(&mips);
+    scn_image_free(&img);
+    scn_image_free(&want);
+    return got;
+}
+
+static void copy_file(const char *from, const char *to)
+{
+    FILE *in = fopen(from, "rb"), *out = fopen(to, "wb");
+    assert_non_null(in);
+    assert_non_null(out);
+    for (int c; (c = fgetc(in)) != EOF;)
+        assert_int_not_equal(fputc(c, out), EOF);
+    fclose(in);
+    assert_int_equal(fclose(out), 0);
+}
+
+static void test_generated_keyed_by_everything_it_depends_on(void **state)
+{
+    (void)state;
+    char cache[300], entry_a[600], entry_b[600], unkeyed_dir[700];
+    snprintf(cache, sizeof cache, "%s/gen", tmpdir);
+    setenv("SCENE_TEXTURE_CACHE", cache, 1);
+    /* This test's own build-id: the runner is linked with one. */
+    unsigned char id_a[SCN_BUILD_ID_MAX], id_b[SCN_BUILD_ID_MAX];
+    size_t id_size = scn_build_id_of((const void *)copy_file, id_a);
+    assert_true(id_size >= 8);
+    memcpy(id_b, id_a, id_size);
+    id_b[id_size - 1] ^= 1; /* another build */
+    double frame[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    struct scn_texcache_gen_key a = {"stand_in", 16, 8, frame, 9, id_a, id_size};
+
+    assert_int_equal(generate_expect(&a, 1, 1), SCN_TEXCACHE_STORED);
+    assert_int_equal(generate_expect(&a, 1, 0), SCN_TEXCACHE_HIT);
+    only_entry(cache, entry_a, sizeof entry_a);
+
+    /* Another build-id: its own entry, never the first build's pixels. */
+    struct scn_texcache_gen_key b = a;
+    b.code_id = id_b;
+    assert_int_equal(generate_expect(&b, 2, 1), SCN_TEXCACHE_STORED);
+    assert_int_equal(generate_expect(&b, 2, 0), SCN_TEXCACHE_HIT);
+    assert_int_equal(generate_expect(&a, 1, 0), SCN_TEXCACHE_HIT);
+    /* The entry of build a put under build b's name: its stored key (the
+     * build-id in it) is a's, so it is not used, and b's is made again. */
+    unsigned char bytes_b[SCN_TEXCACHE_GEN_KEY_MAX];
+    assert_true(scn_texcache_generated_key(&b, bytes_b) > 0);
+    DIR *d = opendir(cache);
+    assert_non_null(d);
+    entry_b[0] = '\0';
+    for (struct dirent *e; (e = readdir(d));)
+        if (e->d_name[0] != '.' && strcmp(strrchr(entry_a, '/') + 1, e->d_name) != 0)
+            snprintf(entry_b, sizeof entry_b, "%s/%s", cache, e->d_name);
+    closedir(d);
+    assert_true(entry_b[0] != '\0');
+    copy_file(entry_a, entry_b);
+    assert_int_equal(generate_expect(&b, 2, 1), SCN_TEXCACHE_STORED);
+    assert_int_equal(generate_expect(&b, 2, 0), SCN_TEXCACHE_HIT);
+
+    /* Every part of the key counts: the name, each side, a parameter's
+     * bits (-0.0 is not 0.0), the parameter count. */
+    struct scn_texcache_gen_key k = a;
+    k.generator = "stand_in2";
+    assert_int_equal(generate_expect(&k, 3, 1), SCN_TEXCACHE_STORED);
+    k = a;
+    k.width = 17;
+    assert_int_equal(generate_expect(&k, 3, 1), SCN_TEXCACHE_STORED);
+    k = a;
+    k.height = 9;
+    assert_int_equal(generate_expect(&k, 3, 1), SCN_TEXCACHE_STORED);
+    double flipped[9] = {1, -0.0, 0, 0, 1, 0, 0, 0, 1};
+    k = a;
+    k.params = flipped;
+    assert_int_equal(generate_expect(&k, 3, 1), SCN_TEXCACHE_STORED);
+    k = a;
+    k.param_count = 8;
+    assert_int_equal(generate_expect(&k, 3, 1), SCN_TEXCACHE_STORED);
+    assert_int_equal(generate_expect(&a, 1, 0), SCN_TEXCACHE_HIT);
+
+    /* A damaged entry is made again and rewritten. */
+    FILE *f = fopen(entry_a, "r+b");
+    assert_non_null(f);
+    assert_int_equal(fseek(f, -1, SEEK_END), 0);
+    int last = fgetc(f);
+    assert_int_equal(fseek(f, -1, SEEK_END), 0);
+    assert_int_not_equal(fputc(last ^ 0xff, f), EOF);
+    assert_int_equal(fclose(f), 0);
+    assert_int_equal(generate_expect(&a, 1, 1), SCN_TEXCACHE_STORED);
+    assert_int_equal(generate_expect(&a, 1, 0), SCN_TEXCACHE_HIT);
+
+    /* No build-id: made every time, nothing written. */
+    snprintf(unkeyed_dir, sizeof unkeyed_dir, "%s/unkeyed", tmpdir);
+    setenv("SCENE_TEXTURE_CACHE", unkeyed_dir, 1);
+    k = a;
+    k.code_id_size = 0;
+    assert_int_equal(generate_expect(&k, 4, 1), SCN_TEXCACHE_UNKEYED);
+    assert_int_equal(generate_expect(&k, 4, 1), SCN_TEXCACHE_UNKEYED);
+    struct stat st;
+    assert_int_not_equal(stat(unkeyed_dir, &st), 0);
+    /* Off: made, nothing kept. */
+    setenv("SCENE_TEXTURE_CACHE", "off", 1);
+    assert_int_equal(generate_expect(&a, 1, 1), SCN_TEXCACHE_OFF);
+}
+
 static int setup(void **state)
 {
     (void)state;
@@ -239,6 +369,7 @@ int main(void)
         cmocka_unit_test(test_hash_ignores_how_bytes_are_split),
         cmocka_unit_test(test_cache_hits_only_the_same_content),
         cmocka_unit_test(test_cache_keeps_the_decoders_messages),
+        cmocka_unit_test(test_generated_keyed_by_everything_it_depends_on),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
