@@ -4,7 +4,11 @@
 # takes every image file from it without loading OpenImageIO, and both give
 # the image the cache-off render gives (and the golden-equivalent pixels,
 # which the snapshot suite checks with the cache off). A damaged entry is
-# ignored and rewritten; SCENE_TEXTURE_CACHE=off writes nothing.
+# ignored and rewritten; SCENE_TEXTURE_CACHE=off writes nothing. Generated
+# textures and the generated sky (baked for the camera, and its cube faces)
+# are kept too: stored on first use, hit on the second, identical to the
+# cache-off render; another camera misses the baked map; a damaged entry,
+# or one whose stored build-id is not this build's, is made again.
 . "$(dirname "$0")/prelude.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -46,6 +50,75 @@ SCENE_TEXTURE_CACHE=$cache "$bin" render -v scenes/earth.json -o "$tmp/earth-aga
     2>"$tmp/again.log"
 grep -q "^scene render: texture cache: 1 of 1 image files" "$tmp/again.log" &&
     ok "the damaged entry was rewritten" || bad "not rewritten: $(grep 'texture cache' "$tmp/again.log")"
+# Generated images: the planet texture, and the sky baked as the water's
+# sphere map for the camera plus its six cube faces.
+gen="$tmp/gen"
+for s in tests/scenes/earth_generated tests/scenes/fresnel_water; do
+    n=${s##*/}
+    SCENE_TEXTURE_CACHE=off "$bin" render $s.json -o "$tmp/$n-off.png" || bad "$n: render, cache off"
+    for run in cold warm; do
+        SCENE_TEXTURE_CACHE=$gen "$bin" render -v $s.json -o "$tmp/$n-$run.png" \
+            2>"$tmp/$n-$run.log" || bad "$n: $run render failed: $(tail -3 "$tmp/$n-$run.log")"
+    done
+    if grep -q "^scene render: texture cache: 0 of [1-9][0-9]* generated images from $gen$" "$tmp/$n-cold.log" &&
+       grep -q "^scene render: texture cache: \([1-9][0-9]*\) of \1 generated images from $gen$" "$tmp/$n-warm.log"; then
+        ok "$n: generated images stored on first use, all taken from the cache on the second"
+    else
+        bad "$n: generated cache lines: $(grep 'texture cache' "$tmp/$n-cold.log" "$tmp/$n-warm.log")"
+    fi
+    if identical "$tmp/$n-off.png" "$tmp/$n-cold.png" && identical "$tmp/$n-off.png" "$tmp/$n-warm.png"; then
+        ok "$n: cold and warm renders identical to the cache-off render"
+    else
+        bad "$n: the cache changes the generated images"
+    fi
+done
+# fresnel_water: one baked sphere map and six cube faces.
+grep -q "^scene render: texture cache: 7 of 7 generated images" "$tmp/fresnel_water-warm.log" ||
+    bad "fresnel_water: not the 7 generated images expected: $(grep 'texture cache' "$tmp/fresnel_water-warm.log")"
+# Another camera, another frame: the baked sphere map misses, the cube faces
+# (in the world's frame) hit.
+moved="--set camera.position=[1.5,2.5,6]"
+SCENE_TEXTURE_CACHE=off "$bin" render tests/scenes/fresnel_water.json $moved -o "$tmp/moved-off.png" ||
+    bad "moved camera: render, cache off"
+# shellcheck disable=SC2086 # $moved is two words on purpose
+SCENE_TEXTURE_CACHE=$gen "$bin" render -v tests/scenes/fresnel_water.json $moved \
+    -o "$tmp/moved.png" 2>"$tmp/moved.log" || bad "moved camera: render failed"
+if grep -q "^scene render: texture cache: 6 of 7 generated images from $gen$" "$tmp/moved.log" &&
+   identical "$tmp/moved-off.png" "$tmp/moved.png" && ! identical "$tmp/moved.png" "$tmp/fresnel_water-warm.png"; then
+    ok "another camera: its own sphere map baked (6 of 7 from the cache), as without the cache"
+else
+    bad "moved camera: $(grep 'texture cache' "$tmp/moved.log")"
+fi
+# A damaged generated entry (its last byte) is made again and rewritten.
+for e in "$gen"/*planet.gen; do
+    printf 'X' | dd of="$e" bs=1 seek=$(($(wc -c <"$e") - 1)) conv=notrunc 2>/dev/null
+done
+for run in damaged again; do
+    SCENE_TEXTURE_CACHE=$gen "$bin" render -v tests/scenes/earth_generated.json \
+        -o "$tmp/gen-$run.png" 2>"$tmp/gen-$run.log" || bad "generated, $run: render failed"
+done
+if grep -q "^scene render: texture cache: 0 of 1 generated images" "$tmp/gen-damaged.log" &&
+   grep -q "^scene render: texture cache: 1 of 1 generated images" "$tmp/gen-again.log" &&
+   identical "$tmp/earth_generated-off.png" "$tmp/gen-damaged.png"; then
+    ok "a damaged generated entry is made again, same image, and rewritten"
+else
+    bad "damaged generated entry: $(grep 'texture cache' "$tmp/gen-damaged.log" "$tmp/gen-again.log")"
+fi
+# An entry whose stored build-id is another build's: the key follows the
+# 64-byte header (its size the int32 at byte 44) and ends with the build-id;
+# its last byte changed, the entry is another build's and is not used.
+for e in "$gen"/*planet.gen; do
+    key_size=$(od -An -t d4 -j 44 -N 4 "$e" | tr -d ' ')
+    printf 'Y' | dd of="$e" bs=1 seek=$((64 + key_size - 1)) conv=notrunc 2>/dev/null
+done
+SCENE_TEXTURE_CACHE=$gen "$bin" render -v tests/scenes/earth_generated.json \
+    -o "$tmp/gen-other-build.png" 2>"$tmp/gen-other-build.log" || bad "other build-id: render failed"
+if grep -q "^scene render: texture cache: 0 of 1 generated images" "$tmp/gen-other-build.log" &&
+   identical "$tmp/earth_generated-off.png" "$tmp/gen-other-build.png"; then
+    ok "an entry with another build's id is not used: the texture is made again"
+else
+    bad "other build-id: $(grep 'texture cache' "$tmp/gen-other-build.log")"
+fi
 # Off: nothing written anywhere, a line says so.
 HOME="$tmp/home" XDG_CACHE_HOME= SCENE_TEXTURE_CACHE=off "$bin" render -v scenes/earth.json \
     -o "$tmp/earth-off2.png" 2>"$tmp/off.log"
