@@ -16,7 +16,8 @@
 # Environment: JOBS, T (patterns, as from `make test T=...`), LP_NUM_THREADS
 # (llvmpipe's rasterizer threads per process, passed on).
 # Logs stay in BUILD_DIR/test-logs/; each test's time is kept in
-# BUILD_DIR/test-logs/times so the next run starts the slowest first.
+# BUILD_DIR/test-logs/times ("WALL NAME CPU", seconds) so the next run
+# starts the slowest first.
 set -u
 B=${1:-build}
 [ $# -gt 0 ] && shift
@@ -205,8 +206,12 @@ wall_ms=$(($(now_ms) - start_ms))
 cat "$state"/result.* 2>/dev/null >"$state/results"
 # Times for the next run's order; tests not run this time keep theirs.
 {
-    awk '{ print $2 / 1000, $5 }' "$state/results"
-    [ -f "$times" ] && awk 'NR == FNR { seen[$5] = 1; next } !($2 in seen)' "$state/results" "$times"
+    awk '{ print $2 / 1000, $5, $6 / 1000 }' "$state/results"
+    # An if, not [ ] &&: with no times file yet (the first run) the block
+    # must still succeed, or the times would never be kept.
+    if [ -f "$times" ]; then
+        awk 'NR == FNR { seen[$5] = 1; next } !($2 in seen)' "$state/results" "$times"
+    fi
 } >"$state/times" && mv "$state/times" "$times"
 pass=$(grep -c '^passed ' "$state/results")
 fail=$(grep -c '^FAILED ' "$state/results")

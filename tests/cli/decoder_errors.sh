@@ -8,6 +8,9 @@
 # Needs python3 (the PNG and TIFF are written byte by byte). Run from the
 # repository root (tests/run-all.sh sets SCENE_BIN).
 . "$(dirname "$0")/prelude.sh"
+# The decoders are under test, originals included: every read decodes, none
+# is taken from the run's texture cache.
+export SCENE_TEXTURE_CACHE=off
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT INT TERM
 if ! command -v python3 >/dev/null 2>&1; then

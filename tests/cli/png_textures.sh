@@ -10,6 +10,9 @@
 # is allocated. Needs python3 (the files are written byte by byte). Run
 # from the repository root (tests/run-all.sh sets SCENE_BIN).
 . "$(dirname "$0")/prelude.sh"
+# The decoder itself is under test ("read by libpng"): with the run's
+# texture cache a second use of good.png would be "read by texture cache".
+export SCENE_TEXTURE_CACHE=off
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT INT TERM
 if ! command -v python3 >/dev/null 2>&1; then
