@@ -75,7 +75,8 @@ int scn_texcache_read(const char *path, int max_side, struct scn_image *img,
 #define SCN_TEXCACHE_MAX_PARAMS 16
 struct scn_texcache_gen_key {
     const char *generator;         /* texgen.h's name, or a baker's: up to 64 bytes */
-    int width, height;             /* the sizes made (no 0 for "default") */
+    int width, height;             /* as asked (0x0: the generator's default,
+                                    * which the build-id covers) */
     const double *params;          /* param_count of them, compared bit for bit */
     int param_count;
     const unsigned char *code_id;  /* the generator's build-id (build_id.h) */
