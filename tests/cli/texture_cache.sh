@@ -3,7 +3,7 @@
 # command line: a first render fills a cache folder of its own, a second
 # takes every image file from it without loading OpenImageIO, and both give
 # the image the cache-off render gives (and the golden-equivalent pixels,
-# which the snapshot suite checks with the cache off). A damaged entry is
+# which the snapshot suite checks, with the run's own cache). A damaged entry is
 # ignored and rewritten; SCENE_TEXTURE_CACHE=off writes nothing. Generated
 # textures and the generated sky (baked for the camera, and its cube faces)
 # are kept too: stored on first use, hit on the second, identical to the
