@@ -11,6 +11,7 @@
 #include <cmocka.h>
 
 #include "error.h"
+#include "hash64.h"
 #include "image.h"
 #include "texgen.h"
 
@@ -175,6 +176,54 @@ static void test_deterministic(void **state)
             fail_msg("%s differs between two runs", DEFAULTS[k].name);
         scn_image_free(&again);
     }
+}
+
+/* The bytes of the costliest generators, pinned: hash64 of small images
+ * (and a sky baked in a rotated frame), as commit 0eba033 made them. A
+ * change meant to keep every byte (making the sky or the noise faster)
+ * must keep these; one that changes the pictures on purpose updates them. */
+static uint64_t image_hash(const struct scn_image *img)
+{
+    struct scn_hash64 h;
+    scn_hash64_begin(&h);
+    scn_hash64_add(&h, img->pixels8, 4 * (size_t)img->width * img->height);
+    return scn_hash64_end(&h);
+}
+
+static void test_bytes_pinned(void **state)
+{
+    static const struct {
+        const char *name;
+        int width, height;
+        uint64_t hash;
+    } PINNED[] = {
+        {"planet", 128, 64, 0x43c1d80d9a2702cfull},
+        {"sky_spheremap", 64, 64, 0x5fd9e6e1961510d6ull},
+        {"sky_px", 32, 32, 0x05ef4593142b910eull},
+        {"sky_nx", 32, 32, 0x9e52f576b1ad5763ull},
+        {"sky_py", 32, 32, 0x0bd11454ae442481ull},
+        {"sky_ny", 32, 32, 0xf5f19a17d842568eull},
+        {"sky_pz", 32, 32, 0xb346495b04d8a228ull},
+        {"sky_nz", 32, 32, 0x71b49a6e624a45edull},
+    };
+    for (size_t k = 0; k < sizeof PINNED / sizeof PINNED[0]; k++) {
+        struct scn_image img = make(PINNED[k].name, PINNED[k].width, PINNED[k].height);
+        uint64_t got = image_hash(&img);
+        if (got != PINNED[k].hash)
+            fail_msg("%s %dx%d: hash %016llx, pinned %016llx", PINNED[k].name, PINNED[k].width,
+                     PINNED[k].height, (unsigned long long)got,
+                     (unsigned long long)PINNED[k].hash);
+        scn_image_free(&img);
+    }
+    /* Rotated 0.7 rad about y, then -0.4 about x: every octant's sky. */
+    double a = 0.7, b = -0.4, ca = cos(a), sa = sin(a), cb = cos(b), sb = sin(b);
+    const double frame[9] = {ca, sa * sb, sa * cb, 0, cb, -sb, -sa, ca * sb, ca * cb};
+    struct scn_image baked;
+    struct scn_error err;
+    assert_int_equal(scn_image_alloc(&baked, 64, 64, false, &err), 0);
+    scn_texgen_sky_spheremap_rows(&baked, frame, 0, 64);
+    assert_true(image_hash(&baked) == 0x717bb8ad64527a95ull);
+    scn_image_free(&baked);
 }
 
 static void test_custom_sizes(void **state)
@@ -405,6 +454,7 @@ int main(void)
         cmocka_unit_test(test_names_and_sizes),
         cmocka_unit_test(test_deterministic),
         cmocka_unit_test(test_spheremap_probe_orientation),
+        cmocka_unit_test(test_bytes_pinned),
         cmocka_unit_test(test_custom_sizes),
         cmocka_unit_test(test_bad_requests),
         cmocka_unit_test(test_uvgrid_orientation),
