@@ -350,7 +350,9 @@ static int setup(void **state)
 {
     (void)state;
     setenv("SCENE_MODULE_DIR", "build/lib/scene/modules", 0);
-    snprintf(tmpdir, sizeof tmpdir, "/tmp/scn_test_texcache_XXXXXX");
+    /* Under the runner's scratch folder when it gives one (run-all.sh). */
+    const char *tmp = getenv("TMPDIR");
+    snprintf(tmpdir, sizeof tmpdir, "%s/scn_test_texcache_XXXXXX", tmp && *tmp ? tmp : "/tmp");
     return mkdtemp(tmpdir) ? 0 : -1;
 }
 
