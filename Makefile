@@ -95,7 +95,7 @@ ORACLE_BIN := $(B)/tests/ffp_oracle $(B)/tests/png_psnr
 ORACLE_PKGS := libfyaml osmesa libpng
 
 .PHONY: all deps run test unit snapshots goldens bench install clean help fuzz valgrind textures models \
-        check-deps prune-links oracle farm-test
+        check-deps prune-links oracle farm-test fuzz-replay
 # The ./scene convenience link points at the normal build only.
 ifeq ($(SANITIZE),1)
 SCENE_LINK :=
@@ -261,6 +261,44 @@ $(B)/tests/png_psnr: $(addprefix $(B)/obj/oracle/,png_psnr.o oracle_png.o)
 	@echo "  LINK    $@"
 	$(Q)$(CC) $(LDFLAGS_ALL) -o $@ $^ $(call pc_libs,libpng) -lm
 
+# --- the fuzz targets built without libFuzzer (tests/fuzz/replay_main.c),
+# which tests/cli/fuzz_regressions.sh replays the saved inputs through: with
+# AddressSanitizer and UBSan when the compiler has them (probed once into
+# $(FUZZ_REPLAY)/sanitizers, empty without), the flags of tools/fuzz.sh but
+# libFuzzer's. Targets and sources are tests/fuzz/sources.sh's, the list
+# tools/fuzz.sh reads too. Built for `make test` only, not `make all`: about
+# thirty sanitizer compiles a user's build does not need.
+FUZZ_REPLAY := $(B)/fuzz-replay
+FUZZ_SOURCES = . ./tests/fuzz/sources.sh &&
+FUZZ_TARGETS := $(shell $(FUZZ_SOURCES) echo $$fuzz_targets)
+FUZZ_LIBS := $(shell $(FUZZ_SOURCES) echo $$fuzz_libs)
+FUZZ_REPLAY_BIN := $(FUZZ_TARGETS:%=$(FUZZ_REPLAY)/%)
+FUZZ_REPLAY_CFLAGS := -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 -Wall -Wextra \
+                      -Wno-unused-parameter -Icore $(CORE_CFLAGS) -MMD -MP
+FUZZ_REPLAY_SAN := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+$(FUZZ_REPLAY)/sanitizers:
+	@mkdir -p $(dir $@)
+	$(Q)echo 'int main(void) { return 0; }' > $@.probe.c; \
+	if $(CC) $(FUZZ_REPLAY_SAN) -o $@.probe $@.probe.c 2>/dev/null && $@.probe; then \
+	    echo '$(FUZZ_REPLAY_SAN)' > $@.tmp; \
+	else echo "note: $(CC) has no working ASan/UBSan here; the fuzz replay is built without them"; \
+	    : > $@.tmp; fi; \
+	rm -f $@.probe $@.probe.c; mv $@.tmp $@
+# Each source is compiled once for every target that links it.
+$(B)/obj/fuzz-replay/%.o: %.c $(FUZZ_REPLAY)/sanitizers
+	@mkdir -p $(dir $@)
+	@echo "  CC      $< (fuzz replay)"
+	$(Q)$(CC) $(FUZZ_REPLAY_CFLAGS) $$(cat $(FUZZ_REPLAY)/sanitizers) -c $< -o $@
+define fuzz_replay_target
+$(FUZZ_REPLAY)/$(1): $(addprefix $(B)/obj/fuzz-replay/,$(patsubst %.c,%.o,tests/fuzz/$(1).c tests/fuzz/replay_main.c \
+                     $(shell $(FUZZ_SOURCES) fuzz_target_src $(1)))) $(FUZZ_REPLAY)/sanitizers
+endef
+$(foreach t,$(FUZZ_TARGETS),$(eval $(call fuzz_replay_target,$(t))))
+$(FUZZ_REPLAY_BIN):
+	@echo "  LINK    $@"
+	$(Q)$(CC) $$(cat $(FUZZ_REPLAY)/sanitizers) -o $@ $(filter %.o,$^) $(FUZZ_LIBS)
+fuzz-replay: $(FUZZ_REPLAY_BIN)
+
 unit: $(TEST_BIN) all
 	$(Q)fail=0; for t in $(TEST_BIN); do SCENE_TEST_BIN=$(abspath $(BIN)) $$t || fail=1; done; exit $$fail
 
@@ -272,7 +310,7 @@ oracle: $(ORACLE_BIN)
 T ?=
 JOBS ?=
 SCENE ?=
-test: all $(TEST_BIN) $(ORACLE_BIN)
+test: all $(TEST_BIN) $(ORACLE_BIN) $(FUZZ_REPLAY_BIN)
 	$(Q)T='$(T)' JOBS='$(JOBS)' tests/run-all.sh $(B)
 
 # make goldens SCENE=NAME refreshes one golden (a scene's path or its name:

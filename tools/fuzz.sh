@@ -15,7 +15,6 @@ case $seconds in '' | *[!0-9]*) echo "usage: tools/fuzz.sh [SECONDS]" >&2; exit 
 cc=${FUZZ_CC:-clang}
 jobs=${FUZZ_JOBS:-1}
 B=build/fuzz
-targets="fuzz_scene fuzz_set fuzz_descriptor fuzz_image fuzz_png fuzz_model"
 share=$((seconds / 5))
 [ "$share" -ge 1 ] || share=1
 
@@ -29,7 +28,7 @@ cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 -fno-omit-fr
         -Wall -Wextra -Wno-unused-parameter -Icore $(pkg-config --cflags libfyaml libpng)"
 . tests/fuzz/sources.sh
 libs=$fuzz_libs
-scene_src=$fuzz_scene_src
+targets=$fuzz_targets
 # fuzz_image reads through the image module, dlopen()ed as in `scene`:
 # one built here with the same sanitizers, found through SCENE_MODULE_DIR.
 # UBSan's C++ checks in the module need its C++ runtime, so fuzz_image is
@@ -49,12 +48,7 @@ $cc -std=c11 -g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,un
     -fPIC -shared -Icore $(pkg-config --cflags assimp) -o "$B/modules/model_assimp.so" \
     core/model_assimp.c $(pkg-config --libs assimp)
 for t in $targets; do
-    case $t in
-    fuzz_descriptor) src="$scene_src $fuzz_plugin_src" ;;
-    fuzz_image | fuzz_png) src=$fuzz_image_src ;;
-    fuzz_model) src=$fuzz_model_src ;;
-    *) src=$scene_src ;;
-    esac
+    src=$(fuzz_target_src "$t")
     echo "  CC      $B/$t"
     if [ "$t" = fuzz_image ] || [ "$t" = fuzz_model ]; then
         objs=""

@@ -1,7 +1,8 @@
-# sources.sh -- the core files and libraries the fuzz targets link, sourced
-# by tools/fuzz.sh (the fuzzing build) and tests/cli/fuzz_regressions.sh
-# (the replay build), so that a new dependency of a core file is added once
-# and both builds see it.
+# sources.sh -- the fuzz targets, the core files each links and their
+# libraries, sourced by tools/fuzz.sh (the fuzzing build) and read by the
+# Makefile (the replay build, $(B)/fuzz-replay/, that
+# tests/cli/fuzz_regressions.sh runs), so that a new target or a new
+# dependency of a core file is added once and both builds see it.
 # scene_schema.c's tables name texgen's generators (texgen.c, with image.c,
 # which reads and writes PNG through png_decode.c and png_encode.c, compares
 # through image_compare.c, and file_write.c; the model texture form's roles are model_roles.c's).
@@ -21,3 +22,14 @@ fuzz_model_src="core/model.c core/model_ply.c core/module_open.c core/mesh.c cor
            core/file_read.c"
 # image.c and file_write.c lock (several encoder threads): -pthread.
 fuzz_libs="$(pkg-config --libs libfyaml libpng) -lz -ldl -lm -pthread"
+# Every target, tests/fuzz/<target>.c each.
+fuzz_targets="fuzz_scene fuzz_set fuzz_descriptor fuzz_image fuzz_png fuzz_model"
+# fuzz_target_src TARGET: the core files TARGET links (besides its own .c).
+fuzz_target_src() {
+    case $1 in
+    fuzz_descriptor) echo "$fuzz_scene_src $fuzz_plugin_src" ;;
+    fuzz_image | fuzz_png) echo "$fuzz_image_src" ;; # fuzz_image: the module, SCENE_MODULE_DIR
+    fuzz_model) echo "$fuzz_model_src" ;; # the module: SCENE_MODULE_DIR
+    *) echo "$fuzz_scene_src" ;;
+    esac
+}
