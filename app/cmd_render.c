@@ -598,32 +598,48 @@ int scn_cmd_render(int argc, char **argv)
 }
 
 static const struct scn_command_spec check_spec = {
-    "check", "SCENE [options]",
+    "check", "SCENE... [options]",
     "Parse and validate SCENE, load the effects it names and validate their\n"
     "parameters, read every image file it uses as render would, compile and link\n"
     "every program render would build (in a small headless context) and check\n"
     "each against its effect's parameters; render nothing. Exits 0 when valid,\n"
-    "1 with the message render would give otherwise.\n",
+    "1 with the message render would give otherwise. Several scenes are checked\n"
+    "one after another, each as if alone, past any that fails; the exit is 1 if\n"
+    "any failed.\n",
     NULL, SCN_COMMON_ALL, NULL,
 };
 
-int scn_cmd_check(int argc, char **argv)
-{
+/* The scenes a check names, in order. */
+struct check_args {
     struct scn_session_options o;
-    scn_session_options_init(&o);
-    enum scn_parse_result parsed =
-        scn_options_parse(&check_spec, argc, argv, &o, scn_scene_operand, &o);
-    if (parsed != SCN_PARSE_GO_ON)
-        return scn_parse_exit_status(parsed);
-    if (!o.scene_path) {
-        scn_app_message("needs SCENE (see scene check --help)");
-        return SCN_EXIT_USAGE;
+    const char *scenes[MAX_SCENES];
+    int scene_count;
+};
+
+static int check_operand(void *ctx, int id, const char *value)
+{
+    struct check_args *c = ctx;
+    if (id != SCN_OPT_ARGUMENT)
+        return -1;
+    if (c->scene_count == MAX_SCENES) {
+        scn_app_message("more than %d scenes", MAX_SCENES);
+        return -1;
     }
+    c->scenes[c->scene_count++] = value;
+    return 0;
+}
+
+/* One scene, with its own session: what `scene check SCENE` alone does.
+ * Prints the ok line or the error; 0 when valid. */
+static int check_scene(const char *scene_path, const struct scn_session_options *options)
+{
+    struct scn_session_options o = *options;
+    o.scene_path = scene_path;
     struct scn_session s;
     struct scn_error err;
     if (scn_session_prepare(&s, &o, &err) < 0) {
         scn_app_error(&err);
-        return SCN_EXIT_FAILURE;
+        return -1;
     }
     int rc = scn_assets_check_files(s.scene, &s.plan, &err);
     if (rc == 0)
@@ -634,5 +650,30 @@ int scn_cmd_check(int argc, char **argv)
         printf("%s: ok (%d objects, %d effects)\n", s.scene->path, s.scene->object_count,
                s.plan.effect_count);
     scn_session_close(&s);
-    return rc < 0 ? SCN_EXIT_FAILURE : SCN_EXIT_OK;
+    return rc;
+}
+
+int scn_cmd_check(int argc, char **argv)
+{
+    /* Static: a thousand scene names are too many for the stack's taste. */
+    static struct check_args c;
+    memset(&c, 0, sizeof c);
+    scn_session_options_init(&c.o);
+    enum scn_parse_result parsed =
+        scn_options_parse(&check_spec, argc, argv, &c.o, check_operand, &c);
+    if (parsed != SCN_PARSE_GO_ON)
+        return scn_parse_exit_status(parsed);
+    if (c.scene_count == 0) {
+        scn_app_message("needs SCENE (see scene check --help)");
+        return SCN_EXIT_USAGE;
+    }
+    /* Each scene's result is on its own line (the ok line or the error), so
+     * the check goes on past a failure, as a batch render does. */
+    int failed = 0;
+    for (int i = 0; i < c.scene_count; i++)
+        if (check_scene(c.scenes[i], &c.o) < 0)
+            failed++;
+    if (failed && c.scene_count > 1)
+        scn_app_message("%d of %d scenes failed", failed, c.scene_count);
+    return failed ? SCN_EXIT_FAILURE : SCN_EXIT_OK;
 }

@@ -5,8 +5,9 @@
 # are refused by `scene render` and by `scene check` with the same one line;
 # a declared but unused uniform is a note (render -v, check), never an
 # error; a mismatch only in the sphere impostor variant is found by check
-# exactly when the scene draws impostors. Every in-tree scene checks clean,
-# without a note (no false alarms). Run from the repository root
+# exactly when the scene draws impostors. Several scenes in one check are
+# each checked as if alone, past a failure. Every in-tree scene checks
+# clean, without a note (no false alarms). Run from the repository root
 # (tests/run-all.sh sets SCENE_BIN).
 . "$(dirname "$0")/prelude.sh"
 unset SCENE_EFFECT_PATH
@@ -216,6 +217,22 @@ else
     bad "bool parameter, int uniform: $(cat "$tmp/c.log" "$tmp/r.log")"
 fi
 
+# --- several scenes in one check: each checked as if alone, past the one
+# that fails (its line as alone), then the count, exit 1
+"$bin" check "$tmp/boolint.json" "$tmp/intfloat.json" "$tmp/unused.json" --effects "$fx" \
+    >"$tmp/c.log" 2>"$tmp/c.err"
+crc=$?
+LINES="scene check: effect 'intfloat': parameter 'bands' is declared int but its uniform is float (expected int)
+scene check: $NOTE
+scene check: 1 of 3 scenes failed"
+OKS="$tmp/boolint.json: ok (1 objects, 1 effects)
+$tmp/unused.json: ok (1 objects, 1 effects)"
+if [ $crc -eq 1 ] && [ "$(cat "$tmp/c.err")" = "$LINES" ] && [ "$(cat "$tmp/c.log")" = "$OKS" ]; then
+    ok "check of three scenes, the second refused: exit 1, the others ok, the refusal and the count"
+else
+    bad "check of three scenes: exit $crc: $(cat "$tmp/c.log" "$tmp/c.err") (expected: $OKS $LINES)"
+fi
+
 # --- the impostor variant alone has the mismatch: check builds the
 # variants the scene draws, so it refuses exactly when impostors are on.
 make_effect variant '{ .name = "gain", .type = FX_PARAM_FLOAT, .def = {1}, .min = 0, .max = 2,
@@ -238,14 +255,20 @@ refused variant "effect 'variant' (sphere impostor program): parameter 'gain' is
 
 # --- no false alarms: every in-tree scene checks with no message at all,
 # and the pool's other variants (per-vertex lighting, each preset) too.
-for s in scenes/*.json tests/scenes/*.json; do
-    if "$bin" check "$s" >"$tmp/c.log" 2>"$tmp/c.err" && [ ! -s "$tmp/c.err" ]; then
-        :
-    else
-        bad "in-tree scene $s: $(cat "$tmp/c.log" "$tmp/c.err")"
-    fi
-done
-ok "every in-tree scene checks clean (the last: $(cat "$tmp/c.log"))"
+# One `scene check` of them all (each scene checked as if alone, one
+# process instead of one a scene): it must pass with one ok line a scene and
+# no message. If not, each is checked alone to name the culprit.
+set -- scenes/*.json tests/scenes/*.json
+if "$bin" check "$@" >"$tmp/c.log" 2>"$tmp/c.err" && [ ! -s "$tmp/c.err" ] &&
+   [ "$(grep -c ': ok (' "$tmp/c.log")" -eq $# ] && [ "$(wc -l < "$tmp/c.log")" -eq $# ]; then
+    ok "every in-tree scene checks clean ($# scenes; the last: $(tail -n 1 "$tmp/c.log"))"
+else
+    bad "the in-tree scenes' check: $(cat "$tmp/c.err")"
+    for s in "$@"; do
+        "$bin" check "$s" >"$tmp/c.log" 2>"$tmp/c.err" && [ ! -s "$tmp/c.err" ] ||
+            bad "in-tree scene $s: $(cat "$tmp/c.log" "$tmp/c.err")"
+    done
+fi
 for q in "--set quality.lighting=per_vertex" "--quality draft" "--quality high"; do
     # shellcheck disable=SC2086
     if "$bin" check scenes/pool_sky.json $q >"$tmp/c.log" 2>"$tmp/c.err" && [ ! -s "$tmp/c.err" ]; then
