@@ -114,6 +114,7 @@ help:
 	@echo "                SCENE=NAME one scene's golden (SCENE=earth, SCENE=tests/scenes/x.json)"
 	@echo "make bench      the speed/accuracy sweep into docs/"
 	@echo "make fuzz       fuzz the scene parser, --set, descriptors, image decoders, models (FUZZ_SECONDS=60)"
+	@echo "make fuzz-replay  the fuzz targets without libFuzzer, for the saved inputs (make test builds them)"
 	@echo "make valgrind   the unit tests under valgrind (suppressions: tests/valgrind.supp)"
 	@echo "make farm-test  a job array on a single-node Slurm started here (root; tools/farm/)"
 	@echo "make install    PREFIX=$(PREFIX) DESTDIR=..."

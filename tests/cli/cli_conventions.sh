@@ -137,7 +137,9 @@ expect_usage render "--verbose=1" "scene render: option '--verbose' takes no val
 expect_usage render "an ambiguous abbreviation" "scene render: option '--eff' is ambiguous (see scene render --help)" render --eff x
 run render --effects-f --help
 [ "$rc" -eq 0 ] && ok "render --effects-f: an unambiguous abbreviation is accepted" || bad "render --effects-f: exit $rc"
-expect_usage check "a second SCENE" "scene check: unexpected argument 'b.json'" check a.json b.json
+# check takes several scenes (effect_contract.sh); a command of one SCENE
+# refuses a second.
+expect_usage bench "a second SCENE" "scene bench: unexpected argument 'b.json'" bench a.json b.json
 expect_usage scene "no command" "scene: no command given (see scene --help)"
 expect_usage scene "an unknown command" "scene: unknown command 'rendr' (see scene --help)" rendr
 [ -f "$tmp/x.png" ] && bad "a usage error wrote $tmp/x.png"
