@@ -255,7 +255,10 @@ static int measure(const struct scn_session_options *o, int frames, int warmup,
      * drawing; the water is built once, not per frame. */
     if (rc == 0)
         rc = scn_bench_frames(&s, warmup > 2 ? warmup - 2 : 0, frames, 0.0, &r, err);
-    scn_session_close(&s);
+    if (o->context)
+        scn_session_close_keeping_context(&s, o->context);
+    else
+        scn_session_close(&s);
     if (rc < 0) {
         if (frame)
             scn_image_free(frame);
@@ -297,6 +300,13 @@ struct sweep {
     int frames, warmup;
     struct scn_sweep_gl gl;
     struct scn_sweep_report report;
+    /* The scene's rows draw one after another in one GL context, sharing
+     * the programs they have in common, as a batch's scenes do: each row
+     * is still a session of its own (its renderer, textures and frame
+     * buffers made anew), and its timed frames come after its warm-up, so
+     * what a row measures is its drawing, not the compiler's. Closed after
+     * each scene, before the next scene's reference makes a context. */
+    struct scn_session_context context;
     int failures;
     double start;
 };
@@ -393,6 +403,7 @@ static int first_pass(struct sweep *sw, const char *path, const struct scn_sweep
     const char *name = sw->report.scenes[row->scene].name;
     if (setting_options(sw->base, path, st, info, &p->ro, &err) < 0)
         goto fail;
+    p->ro.context = &sw->context;
     /* Settings that resolve to the default's are the default row itself:
      * its figures, not a second noisy measurement. */
     struct scn_quality q;
@@ -712,7 +723,11 @@ static int sweep_scene(struct sweep *sw, const char *path, int scene_index,
     dump_image(sw->reporter, sc->name, "reference", sc->reference, &reference);
 
     struct pending *pend = calloc(MAX_SETTINGS, sizeof *pend);
+    memset(&sw->context, 0, sizeof sw->context);
+    /* NULL (out of memory) shares no programs: still right, only slower. */
+    sw->context.programs = scn_program_share_new();
     if (!pend) {
+        scn_session_context_close(&sw->context);
         scn_image_free(&reference);
         scn_report(sw->reporter, SCN_REPORT_PROGRESS, "sweep: out of memory\n");
         return -1;
@@ -737,6 +752,7 @@ static int sweep_scene(struct sweep *sw, const char *path, int scene_index,
         rc = -1;
     }
     free(pend);
+    scn_session_context_close(&sw->context);
     scn_image_free(&default_frame);
     scn_image_free(&reference);
     return rc;
@@ -798,7 +814,11 @@ int scn_bench_sweep(const struct scn_session_options *base, const char *dir, int
      * same files once a session. */
     struct scn_session_options shared = *base;
     shared.texshare = scn_texshare_new();
-    if (!shared.texshare) {
+    /* And the effect libraries, loaded once rather than once a row. */
+    shared.plugin_share = scn_plugin_share_new();
+    if (!shared.texshare || !shared.plugin_share) {
+        scn_plugin_share_free(shared.plugin_share);
+        scn_texshare_free(shared.texshare);
         scn_report(reporter, SCN_REPORT_PROGRESS, "scene bench --sweep: out of memory\n");
         return SCN_SWEEP_FAILED;
     }
@@ -812,6 +832,7 @@ int scn_bench_sweep(const struct scn_session_options *base, const char *dir, int
     sw.report.load_min = sw.report.load_max = NAN;
     struct scn_sweep_row *rows = calloc((size_t)scene_count * MAX_SETTINGS, sizeof *rows);
     if (!rows) {
+        scn_plugin_share_free(shared.plugin_share);
         scn_texshare_free(shared.texshare);
         scn_report(reporter, SCN_REPORT_PROGRESS, "scene bench --sweep: out of memory\n");
         return SCN_SWEEP_FAILED;
@@ -822,6 +843,7 @@ int scn_bench_sweep(const struct scn_session_options *base, const char *dir, int
         if (sweep_scene(&sw, paths[i], i, rows, &row_count) < 0)
             failed_scenes++;
     }
+    scn_plugin_share_free(shared.plugin_share);
     scn_texshare_free(shared.texshare);
     struct scn_sweep_report *rep = &sw.report;
     snprintf(rep->machine, sizeof rep->machine, "%s", scn_machine_description());
