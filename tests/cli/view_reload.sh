@@ -38,7 +38,9 @@ shot "$tmp/shot.png"
 # A valid edit: the sphere turns red.
 scene_with 0.9 0.1 0.1
 wait_for 1 "^scene view: reloaded scene $tmp/scene.json\$"
-sleep 0.3
+# No pause: the reload is printed in the loop's turn that adopts the new
+# scene, and the screenshot asked for after it is taken in a later turn,
+# so it draws the new scene.
 shot "$tmp/shot-2.png"
 if "$bin" compare "$tmp/shot.png" "$tmp/shot-2.png" >/dev/null; then
     fail "the picture did not change after the scene edit"
@@ -74,8 +76,12 @@ ok "an unchanged save prints nothing again"
 # A valid edit after the invalid one: reloaded, the error leaves the title.
 scene_with 0.1 0.1 0.9
 wait_for 2 "^scene view: reloaded scene "
-sleep 0.8
-title=$(DISPLAY=$display xdotool getwindowname "$wid")
+# The title is set as the reload is printed; the X server may show it a
+# moment later: look until it has no error (at most 5 s), then judge it.
+for _ in $(seq 1 50); do
+    title=$(DISPLAY=$display xdotool getwindowname "$wid")
+    case $title in *error*) sleep 0.1 ;; *) break ;; esac
+done
 case $title in
 *error*) fail "the title still shows an error: $title" ;;
 *" ms") ok "fixed: the title is '$title' again" ;;
@@ -89,11 +95,11 @@ printf 'this is not glsl;\n' >> "$tmp/fx/phong/phong.frag"
 wait_for 1 "phong.frag:[0-9]*:[0-9]*: error"
 scene_with 0.1 0.9 0.1
 wait_for 2 "phong.frag:[0-9]*:[0-9]*: error"
-sleep 0.5
+# The screenshot is a frame drawn after the refusal: the window lived on.
+shot "$tmp/shot-5.png" || fail "no frame after a scene whose GLSL does not compile"
 kill -0 "$pid" || fail "the window exited on a scene whose GLSL does not compile"
 [ "$(grep -c "^scene view: reloaded scene " "$tmp/view.log")" -eq 2 ] ||
     fail "a scene whose GLSL does not compile was reported as reloaded"
-shot "$tmp/shot-5.png"
 "$bin" compare "$tmp/shot-4.png" "$tmp/shot-5.png" >/dev/null ||
     fail "the picture changed though the new scene's programs did not compile"
 ok "a new scene whose GLSL does not compile is refused, the old one draws on"
