@@ -87,6 +87,12 @@
 
 static char tmpdir[256];
 static const char *scene_bin;
+/* Sections 1 and 2's pictures (render_pictures): the probe as written to
+ * probe.png, and the identity, sky_fresnel and sky_cubemap renders. */
+static struct scn_image probe_image;
+static struct scn_image batch_pictures[3];
+static bool batch_rendered;
+static void render_pictures(void);
 
 /* ------------------------------------------------------------- helpers */
 
@@ -116,36 +122,34 @@ static void render_with(const char *command, const char *tag, const char *text,
         fail_msg("%s: reading %s: %s", tag, out_path, err.message);
 }
 
-static void render(const char *tag, const char *text, struct scn_image *img)
-{
-    render_with("render", tag, text, img);
-}
-
-/* Two scenes (saved as tagN.json) rendered by one batch, `scene render
- * a.json b.json --float --format exr -o DIR/` (one process loading the image
+/* Scenes (saved as TAG.json) rendered by one batch, `scene render a.json
+ * b.json ... --float --format exr -o DIR/` (one process loading the image
  * module once, each scene drawn as a render of its own would be), into
  * float pictures. */
-static void render_pair(const char *const tags[2], const char *const texts[2],
-                        struct scn_image imgs[2])
+#define BATCH_MAX 3
+static void render_batch(int n, const char *const tags[], const char *const texts[],
+                         struct scn_image imgs[])
 {
-    char scene_paths[2][320], out_dir[320], log_path[320], cmd[1600];
+    char scene_paths[BATCH_MAX][320], out_dir[320], log_path[320], cmd[2400];
     snprintf(out_dir, sizeof out_dir, "%s/%s_batch", tmpdir, tags[0]);
     snprintf(log_path, sizeof log_path, "%s/%s_batch.log", tmpdir, tags[0]);
-    if (mkdir(out_dir, 0700) != 0)
+    if (n > BATCH_MAX || mkdir(out_dir, 0700) != 0)
         fail_msg("cannot make %s", out_dir);
-    for (int k = 0; k < 2; k++) {
+    int len = snprintf(cmd, sizeof cmd, "'%s' render", scene_bin);
+    for (int k = 0; k < n; k++) {
         snprintf(scene_paths[k], sizeof scene_paths[k], "%s/%s.json", tmpdir, tags[k]);
         scratch_write_text(scene_paths[k], texts[k]);
+        len += snprintf(cmd + len, sizeof cmd - (size_t)len, " '%s'", scene_paths[k]);
     }
-    snprintf(cmd, sizeof cmd, "'%s' render '%s' '%s' --float --format exr -q -o '%s/' >'%s' 2>&1",
-             scene_bin, scene_paths[0], scene_paths[1], out_dir, log_path);
+    snprintf(cmd + len, sizeof cmd - (size_t)len, " --float --format exr -q -o '%s/' >'%s' 2>&1",
+             out_dir, log_path);
     int status = system(cmd);
     if (status != 0) {
         print_message("`%s` failed (status %d):\n", cmd, status);
         scratch_print_file(log_path);
-        fail_msg("%s, %s: render failed", tags[0], tags[1]);
+        fail_msg("%s ...: render failed", tags[0]);
     }
-    for (int k = 0; k < 2; k++) {
+    for (int k = 0; k < n; k++) {
         char out_path[700];
         struct scn_error err;
         snprintf(out_path, sizeof out_path, "%s/%s.exr", out_dir, tags[k]);
@@ -201,6 +205,9 @@ static int setup(void **state)
 static int teardown(void **state)
 {
     (void)state;
+    scn_image_free(&probe_image);
+    for (int k = 0; k < 3; k++)
+        scn_image_free(&batch_pictures[k]);
     scratch_remove_tree(tmpdir);
     return 0;
 }
@@ -263,21 +270,11 @@ static long identity_psnr(const struct scn_image *img, const struct scn_image *p
     return samples / 3;
 }
 
-static void test_mirror_ball_identity(void **state)
+/* The identity scene's text. */
+static void identity_scene(char *text, size_t size)
 {
-    (void)state;
-    struct scn_error err;
-    struct scn_image probe;
-    if (scn_texgen("spheremap_probe", 0, 0, &probe, &err) != 0)
-        fail_msg("texgen: %s", err.message);
-    char probe_path[320];
-    snprintf(probe_path, sizeof probe_path, "%s/probe.png", tmpdir);
-    if (scn_image_write(probe_path, &probe, &err) != 0)
-        fail_msg("writing the probe: %s", err.message);
-
     double fov = 2.0 * atan(ID_HALF_HEIGHT / ID_DISTANCE) * 180.0 / PI;
-    char text[2048];
-    snprintf(text, sizeof text,
+    snprintf(text, size,
              "{\n"
              "  \"camera\": { \"position\": [0, 0, %.17g], \"look_at\": [0, 0, 0],\n"
              "              \"up\": [0, 1, 0], \"fov\": %.17g, \"near\": %.17g,"
@@ -292,13 +289,20 @@ static void test_mirror_ball_identity(void **state)
              "               \"filter\": \"trilinear\" }\n"
              "}\n",
              ID_DISTANCE, fov, ID_DISTANCE - 2.0, ID_DISTANCE + 2.0, ID_SIZE, ID_SIZE);
-    struct scn_image img;
-    render("identity", text, &img);
+}
+
+static void test_mirror_ball_identity(void **state)
+{
+    (void)state;
+    render_pictures();
+    char text[2048];
+    identity_scene(text, sizeof text);
+    const struct scn_image img = batch_pictures[0];
     assert_int_equal(img.width, ID_SIZE);
     assert_int_equal(img.height, ID_SIZE);
 
     double db[3];
-    long samples = identity_psnr(&img, &probe, db);
+    long samples = identity_psnr(&img, &probe_image, db);
     double as_is = db[AS_IS], mirrored = db[MIRRORED], turned = db[TURNED];
     print_message("mirror-ball identity (%ld pixels): %.2f dB; mirrored %.2f dB, turned %.2f dB"
                   " (need >= %.0f dB, orientation gap >= %.0f dB)\n",
@@ -307,20 +311,18 @@ static void test_mirror_ball_identity(void **state)
     assert_true(as_is >= IDENTITY_MIN_DB);
     assert_true(mirrored <= as_is - ORIENTATION_GAP_DB);
     assert_true(turned <= as_is - ORIENTATION_GAP_DB);
-    scn_image_free(&img);
 
     /* The CPU reference (scene reference) reads the map the same way. */
     struct scn_image ref;
     render_with("reference", "identity_reference", text, &ref);
     double ref_db[3];
-    long ref_samples = identity_psnr(&ref, &probe, ref_db);
+    long ref_samples = identity_psnr(&ref, &probe_image, ref_db);
     print_message("the CPU reference: %.2f dB; mirrored %.2f dB, turned %.2f dB\n",
                   ref_db[AS_IS], ref_db[MIRRORED], ref_db[TURNED]);
     assert_true(ref_samples > 40000);
     assert_true(ref_db[AS_IS] >= IDENTITY_MIN_DB);
     assert_true(ref_db[MIRRORED] <= ref_db[AS_IS] - ORIENTATION_GAP_DB);
     scn_image_free(&ref);
-    scn_image_free(&probe);
 }
 
 /* ------------------------------- 2. a generated sky: sphere map vs cube map */
@@ -344,6 +346,30 @@ static void sky_scene(const char *effect, int env_size, char *out, size_t size)
              "  \"quality\": { \"sphere_slices\": 256, \"sphere_stacks\": 128, \"msaa\": 0 }\n"
              "}\n",
              SKY_SIZE, SKY_SIZE, env_size, effect);
+}
+
+/* The pictures of sections 1 and 2 drawn by one batch render, at the first
+ * test's call: one process loading the image module once instead of two,
+ * each scene drawn as a render of its own would draw it. The probe is
+ * written first, as the identity scene reads it from probe.png. */
+static void render_pictures(void)
+{
+    if (batch_rendered)
+        return;
+    struct scn_error err;
+    if (scn_texgen("spheremap_probe", 0, 0, &probe_image, &err) != 0)
+        fail_msg("texgen: %s", err.message);
+    char probe_path[320];
+    snprintf(probe_path, sizeof probe_path, "%s/probe.png", tmpdir);
+    if (scn_image_write(probe_path, &probe_image, &err) != 0)
+        fail_msg("writing the probe: %s", err.message);
+    char identity_text[2048], sphere_text[2048], cube_text[2048];
+    identity_scene(identity_text, sizeof identity_text);
+    sky_scene("fresnel", 1024, sphere_text, sizeof sphere_text);
+    sky_scene("cubemap", 1024, cube_text, sizeof cube_text);
+    render_batch(3, (const char *const[]){"identity", "sky_fresnel", "sky_cubemap"},
+                 (const char *const[]){identity_text, sphere_text, cube_text}, batch_pictures);
+    batch_rendered = true;
 }
 
 /* PSNR of a against b over the ball's pixels whose reflection lies within
@@ -398,13 +424,10 @@ static double ball_psnr(const struct scn_image *a, const struct scn_image *b,
 static void test_generated_sky_matches_cubemap(void **state)
 {
     (void)state;
-    char sphere_text[2048], text[2048];
-    struct scn_image pictures[2];
-    sky_scene("fresnel", 1024, sphere_text, sizeof sphere_text);
+    render_pictures();
+    char text[2048];
     sky_scene("cubemap", 1024, text, sizeof text);
-    render_pair((const char *const[]){"sky_fresnel", "sky_cubemap"},
-                (const char *const[]){sphere_text, text}, pictures);
-    struct scn_image sphere = pictures[0], cube = pictures[1];
+    const struct scn_image sphere = batch_pictures[1], cube = batch_pictures[2];
     struct scene *scene = NULL;
     struct scn_error err;
     if (scn_scene_parse(text, strlen(text), "sky", tmpdir, NULL, 0, &scene, &err) != 0)
@@ -418,8 +441,6 @@ static void test_generated_sky_matches_cubemap(void **state)
     assert_true(well > 20000);
     assert_true(db_well >= SKY_MIN_DB);
     scn_scene_free(scene);
-    scn_image_free(&sphere);
-    scn_image_free(&cube);
 }
 
 /* ------------------------------------------ 3. the re-bake for a new camera */
