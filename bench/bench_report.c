@@ -302,7 +302,8 @@ int scn_sweep_markdown(const struct scn_sweep_report *report, char **out,
     else
         text_add(&t, "Every row at the scene's own size");
     text_add(&t, ": two passes over the rows (the second in reverse order), each a fresh "
-             "session with %d warm-up frames, then %d frames (fewer for slow rows, as noted) "
+             "session (in one GL context per scene, sharing its linked programs) with %d "
+             "warm-up frames, then %d frames (fewer for slow rows, as noted) "
              "timed by the wall clock (draw + glFinish) and by GL timer queries, all at the "
              "scene's time (the water built once), then `scene bench`'s throughput and "
              "read-back loops (not tabled); in the first pass one 8-bit frame is read back "
