@@ -52,12 +52,21 @@ grep -q "^scene render: texture cache: 1 of 1 image files" "$tmp/again.log" &&
     ok "the damaged entry was rewritten" || bad "not rewritten: $(grep 'texture cache' "$tmp/again.log")"
 # Generated images: the planet texture, and the sky baked as the water's
 # sphere map for the camera plus its six cube faces.
+# Generated at a fraction of their default sizes (the planet 256x128, the
+# sky 64 texels a side): what is under test -- the key, the store, the hit,
+# the checks -- is the same at any size, and at the defaults these renders
+# spent most of this test's time generating (about 1 s a process).
 gen="$tmp/gen"
+small_planet="--set textures.earth.width=256 --set textures.earth.height=128"
+small_sky="--set quality.environment_size=64"
 for s in tests/scenes/earth_generated tests/scenes/fresnel_water; do
     n=${s##*/}
-    SCENE_TEXTURE_CACHE=off "$bin" render $s.json -o "$tmp/$n-off.png" || bad "$n: render, cache off"
+    case $n in earth_generated) small=$small_planet ;; *) small=$small_sky ;; esac
+    # shellcheck disable=SC2086 # $small is several words on purpose
+    SCENE_TEXTURE_CACHE=off "$bin" render $s.json $small -o "$tmp/$n-off.png" || bad "$n: render, cache off"
     for run in cold warm; do
-        SCENE_TEXTURE_CACHE=$gen "$bin" render -v $s.json -o "$tmp/$n-$run.png" \
+        # shellcheck disable=SC2086
+        SCENE_TEXTURE_CACHE=$gen "$bin" render -v $s.json $small -o "$tmp/$n-$run.png" \
             2>"$tmp/$n-$run.log" || bad "$n: $run render failed: $(tail -3 "$tmp/$n-$run.log")"
     done
     if grep -q "^scene render: texture cache: 0 of [1-9][0-9]* generated images from $gen$" "$tmp/$n-cold.log" &&
@@ -78,10 +87,11 @@ grep -q "^scene render: texture cache: 7 of 7 generated images" "$tmp/fresnel_wa
 # Another camera, another frame: the baked sphere map misses, the cube faces
 # (in the world's frame) hit.
 moved="--set camera.position=[1.5,2.5,6]"
-SCENE_TEXTURE_CACHE=off "$bin" render tests/scenes/fresnel_water.json $moved -o "$tmp/moved-off.png" ||
+# shellcheck disable=SC2086
+SCENE_TEXTURE_CACHE=off "$bin" render tests/scenes/fresnel_water.json $small_sky $moved -o "$tmp/moved-off.png" ||
     bad "moved camera: render, cache off"
 # shellcheck disable=SC2086 # $moved is two words on purpose
-SCENE_TEXTURE_CACHE=$gen "$bin" render -v tests/scenes/fresnel_water.json $moved \
+SCENE_TEXTURE_CACHE=$gen "$bin" render -v tests/scenes/fresnel_water.json $small_sky $moved \
     -o "$tmp/moved.png" 2>"$tmp/moved.log" || bad "moved camera: render failed"
 if grep -q "^scene render: texture cache: 6 of 7 generated images from $gen$" "$tmp/moved.log" &&
    identical "$tmp/moved-off.png" "$tmp/moved.png" && ! identical "$tmp/moved.png" "$tmp/fresnel_water-warm.png"; then
@@ -94,7 +104,7 @@ for e in "$gen"/*planet.gen; do
     printf 'X' | dd of="$e" bs=1 seek=$(($(wc -c <"$e") - 1)) conv=notrunc 2>/dev/null
 done
 for run in damaged again; do
-    SCENE_TEXTURE_CACHE=$gen "$bin" render -v tests/scenes/earth_generated.json \
+    SCENE_TEXTURE_CACHE=$gen "$bin" render -v tests/scenes/earth_generated.json $small_planet \
         -o "$tmp/gen-$run.png" 2>"$tmp/gen-$run.log" || bad "generated, $run: render failed"
 done
 if grep -q "^scene render: texture cache: 0 of 1 generated images" "$tmp/gen-damaged.log" &&
@@ -111,7 +121,7 @@ for e in "$gen"/*planet.gen; do
     key_size=$(od -An -t d4 -j 44 -N 4 "$e" | tr -d ' ')
     printf 'Y' | dd of="$e" bs=1 seek=$((64 + key_size - 1)) conv=notrunc 2>/dev/null
 done
-SCENE_TEXTURE_CACHE=$gen "$bin" render -v tests/scenes/earth_generated.json \
+SCENE_TEXTURE_CACHE=$gen "$bin" render -v tests/scenes/earth_generated.json $small_planet \
     -o "$tmp/gen-other-build.png" 2>"$tmp/gen-other-build.log" || bad "other build-id: render failed"
 if grep -q "^scene render: texture cache: 0 of 1 generated images" "$tmp/gen-other-build.log" &&
    identical "$tmp/earth_generated-off.png" "$tmp/gen-other-build.png"; then
