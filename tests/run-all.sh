@@ -12,7 +12,7 @@
 #             snapshots, bad_input) or kind/name (unit/test_scene,
 #             cli/bad_input), as a shell glob, a prefix being enough
 #             (`T=cli/` is every command-line test). No match is an error.
-#   -j JOBS   tests at once (default: $JOBS, else the machine's cores).
+#   -j JOBS   tests at once (default: $JOBS, else the machine's cores + 1).
 # Environment: JOBS, T (patterns, as from `make test T=...`), LP_NUM_THREADS
 # (llvmpipe's rasterizer threads per process, passed on).
 # Logs stay in BUILD_DIR/test-logs/; each test's time is kept in
@@ -31,8 +31,14 @@ while [ $# -gt 0 ]; do
     *) patterns="$patterns $1"; shift ;;
     esac
 done
+# One test more than there are cores: a quarter of the tests' wall time is
+# spent waiting (windows under Xvfb, child processes, polled conditions),
+# which another test's CPU work can fill. On the 2-core machine, fresh
+# clone, one run after the other: 3 jobs 85.0 s wall (164.7 s CPU), 2 jobs
+# 91.0 s (171.0 s CPU) (docs/tradeoffs.md, "The test suite").
 if [ -z "$jobs" ]; then
-    jobs=$(nproc 2>/dev/null || getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
+    cores=$(nproc 2>/dev/null || getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
+    jobs=$((cores + 1))
 fi
 case $jobs in '' | *[!0-9]* | 0)
     echo "run-all.sh: the job count must be a positive number, not '$jobs'" >&2; exit 2 ;;
