@@ -19,9 +19,11 @@ CC=${CC:-cc}
 unset SCENE_EFFECT_PATH
 [ -x "$bin" ] || { echo "impostor: no $bin (run make)"; exit 1; }
 T=$(mktemp -d "${TMPDIR:-/tmp}/impostor.XXXXXX") || exit 1
-pid=""
-xpid=""
-trap 'kill $pid $xpid 2>/dev/null; rm -rf "$T"' EXIT INT TERM
+# The window tests' helpers (start_xvfb, start_view, shot; pid, xpid, tmp),
+# for the hot-reload check; its exit trap is replaced by one that also
+# removes this test's folder.
+. "$(dirname "$0")/support/window.sh"
+trap 'kill $pid $xpid 2>/dev/null; rm -rf "$T" "$tmp"' EXIT INT TERM
 
 IMP="--set quality.sphere_impostor=true"
 MESH="--set quality.sphere_impostor=false"
@@ -307,55 +309,34 @@ if command -v Xvfb >/dev/null 2>&1; then
     # impostor.glsl found in the effect's folder first, so editing this copy
     # changes only the impostor program's files.
     cp -L "$(dirname "$bin")/../lib/scene/glsl/impostor.glsl" "$T/fx_reload/phong/"
-    display=""
-    for n in $(seq 141 190); do
-        [ -e "/tmp/.X$n-lock" ] && continue
-        Xvfb ":$n" -screen 0 1024x768x24 -nolisten tcp >"$T/xvfb.log" 2>&1 &
-        xpid=$!
-        sleep 0.5
-        if kill -0 "$xpid" 2>/dev/null; then display=":$n"; break; fi
-    done
-    if [ -z "$display" ]; then
-        bad "hot reload: could not start Xvfb"
+    start_xvfb 141 190
+    start_view scenes/earth.json $IMP --size 320x240 --effects "$T/fx_reload" \
+        --screenshot "$T/shot.png"
+    shot "$T/shot.png" || bad "hot reload: no first screenshot: $(cat "$tmp/view.log")"
+    # A broken save of the impostor snippet alone: reported, old programs kept.
+    printf 'this is not glsl;\n' >>"$T/fx_reload/phong/impostor.glsl"
+    line=$(wc -l <"$T/fx_reload/phong/impostor.glsl")
+    for _ in $(seq 1 50); do grep -qs "error" "$tmp/view.log" && break; sleep 0.2; done
+    if grep -q "impostor.glsl:$line:" "$tmp/view.log"; then
+        ok "hot reload: a broken impostor.glsl is reported as impostor.glsl:$line"
     else
-        DISPLAY=$display SCENE_NO_VSYNC=1 "$bin" view scenes/earth.json $IMP --size 320x240 \
-            --effects "$T/fx_reload" --screenshot "$T/shot.png" 2>"$T/view.log" &
-        pid=$!
-        for _ in $(seq 1 100); do grep -qs "scene view:" "$T/view.log" && break; sleep 0.1; done
-        shot() {
-            kill -USR1 "$pid"
-            for _ in $(seq 1 100); do
-                sleep 0.1
-                [ -f "$1" ] && sleep 0.1 && return 0
-            done
-            return 1
-        }
-        shot "$T/shot.png" || bad "hot reload: no first screenshot: $(cat "$T/view.log")"
-        # A broken save of the impostor snippet alone: reported, old programs kept.
-        printf 'this is not glsl;\n' >>"$T/fx_reload/phong/impostor.glsl"
-        line=$(wc -l <"$T/fx_reload/phong/impostor.glsl")
-        for _ in $(seq 1 50); do grep -qs "error" "$T/view.log" && break; sleep 0.2; done
-        if grep -q "impostor.glsl:$line:" "$T/view.log"; then
-            ok "hot reload: a broken impostor.glsl is reported as impostor.glsl:$line"
-        else
-            bad "hot reload: no impostor.glsl error: $(cat "$T/view.log")"
-        fi
-        # Then a good edit of the snippet alone: the sphere's radius halved.
-        cp -L "$(dirname "$bin")/../lib/scene/glsl/impostor.glsl" "$T/fx_reload/phong/"
-        sed -i 's/float disc = (radius - fl) \* (radius + fl);/radius *= 0.5;\n    float disc = (radius - fl) * (radius + fl);/' \
-            "$T/fx_reload/phong/impostor.glsl"
-        for _ in $(seq 1 50); do grep -qs "reloaded" "$T/view.log" && break; sleep 0.2; done
-        if grep -q "reloaded 2 programs" "$T/view.log" && shot "$T/shot-2.png" &&
-           ! "$bin" compare "$T/shot.png" "$T/shot-2.png" >/dev/null 2>&1; then
-            ok "hot reload: editing impostor.glsl rebuilt both programs and changed the picture"
-        else
-            bad "hot reload: $(cat "$T/view.log")"
-        fi
-        kill "$pid" 2>/dev/null
-        wait "$pid" 2>/dev/null
-        kill "$xpid" 2>/dev/null
-        pid="" xpid=""
+        bad "hot reload: no impostor.glsl error: $(cat "$tmp/view.log")"
     fi
+    # Then a good edit of the snippet alone: the sphere's radius halved.
+    cp -L "$(dirname "$bin")/../lib/scene/glsl/impostor.glsl" "$T/fx_reload/phong/"
+    sed -i 's/float disc = (radius - fl) \* (radius + fl);/radius *= 0.5;\n    float disc = (radius - fl) * (radius + fl);/' \
+        "$T/fx_reload/phong/impostor.glsl"
+    for _ in $(seq 1 50); do grep -qs "reloaded" "$tmp/view.log" && break; sleep 0.2; done
+    if grep -q "reloaded 2 programs" "$tmp/view.log" && shot "$T/shot-2.png" &&
+       ! "$bin" compare "$T/shot.png" "$T/shot-2.png" >/dev/null 2>&1; then
+        ok "hot reload: editing impostor.glsl rebuilt both programs and changed the picture"
+    else
+        bad "hot reload: $(cat "$tmp/view.log")"
+    fi
+    kill "$pid" 2>/dev/null
+    wait "$pid" 2>/dev/null
+    kill "$xpid" 2>/dev/null
+    pid="" xpid=""
 else
     echo "SKIP: hot reload (no Xvfb)"
 fi
