@@ -14,19 +14,27 @@
  * Assimp's log is process-wide: one stream is attached on first use whose
  * callback keeps the last error or warning line, so nothing reaches stderr
  * and a failure can say what Assimp said.
+ *
+ * Assimp's internal checks (ai_assert) are replaced too; see
+ * assimp_check_failed() below.
  */
 #include "model_module.h"
 
+#include <assimp/cfileio.h>
 #include <assimp/cimport.h>
 #include <assimp/config.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <fcntl.h>
+#include <limits.h>
 #include <stdarg.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 /* Deeper node trees are refused rather than walked (a crafted file could
  * nest thousands of nodes; our walk is recursive). */
@@ -34,11 +42,68 @@
 
 static char last_log[512];
 
+/* --- which reader reads the file -----------------------------------------
+ *
+ * Assimp picks the reader by extension, but when more than one claims it
+ * (.gltf and .glb: the glTF 1.0 and 2.0 readers) and both refuse the file,
+ * it offers the file to each of its ~40 readers in turn by signature: a
+ * ".gltf" holding a PLY text went to the PLY reader, which looped forever
+ * on its broken header (found by fuzz_model: the PLY header check in
+ * model_ply.c runs for .ply files only). We read only OBJ, PLY and glTF
+ * 2.0, so that fallback is shut: the import reads through the aiFileIO
+ * below, which stops opening anything once Assimp's log has announced the
+ * fallback (its Info line SIGNATURE_FALLBACK_LINE; the lines "Found a
+ * possible importer: ...; trying signature-based detection" before it are
+ * the extension's own readers, still allowed); every reader then
+ * sees no file and the import fails with "No suitable reader found". The
+ * same aiFileIO opens regular files only, so a glTF whose buffer or image
+ * URI names a FIFO or a device is refused rather than read forever. */
+#define SIGNATURE_FALLBACK_LINE "File extension not known, trying signature-based detection"
+static _Thread_local bool signature_fallback;
+
+/* --- Assimp's internal checks ------------------------------------------
+ *
+ * Debian builds Assimp without NDEBUG, so its ai_assert() checks are live
+ * (assimp/defs.h defines ASSIMP_BUILD_DEBUG then) and the default handler
+ * prints to stderr and calls abort(). A malformed file can trip one: a PLY
+ * whose face list is cut short (found by fuzz_model, kept in
+ * tests/fuzz/regressions/fuzz_model/ply_short_face_list_assert) fails
+ * TriangulateProcess's "numOut != pMesh->mNumFaces", and scene died of
+ * SIGABRT. Assimp::setAiAssertHandler() exists to replace the handler, but
+ * Debian's libassimp does not export it (its version script); the function
+ * every check calls, Assimp::aiAssertViolation(), is exported and called
+ * through the PLT. So this module defines that symbol: model.c dlopen()s the
+ * module, whose own definitions come before libassimp's in the lookup scope
+ * that dlopen() makes, and libassimp's calls bind here (so the symbol is
+ * exported despite the module's -fvisibility=hidden)
+ * (tests/bad_input/table checks it end to end).
+ *
+ * The replacement records the first failed check and returns, which is
+ * what a release (NDEBUG) build of Assimp, the common build, does at that
+ * point; import() then refuses the file with the check named, whatever the
+ * importer made of it. The state is per thread: each import runs on one. */
+static _Thread_local char failed_check[256];
+
+__attribute__((visibility("default"))) void
+assimp_check_failed(const char *expression, const char *file, int line)
+    __asm__("_ZN6Assimp17aiAssertViolationEPKcS1_i");
+
+void assimp_check_failed(const char *expression, const char *file, int line)
+{
+    if (failed_check[0])
+        return;
+    const char *base = file ? strrchr(file, '/') : NULL;
+    snprintf(failed_check, sizeof failed_check, "%s (%s:%d)", expression ? expression : "?",
+             base ? base + 1 : file ? file : "?", line);
+}
+
 /* Assimp's lines look like "Error, T0: message\n". Keep the last error (or,
  * lacking one, warning) with its newline removed. */
 static void log_line(const char *message, char *user)
 {
     (void)user;
+    if (strstr(message, SIGNATURE_FALLBACK_LINE))
+        signature_fallback = true;
     bool is_error = strncmp(message, "Error", 5) == 0;
     bool is_warning = strncmp(message, "Warn", 4) == 0;
     if (!is_error && !(is_warning && strncmp(last_log, "Error", 5) != 0))
@@ -101,22 +166,110 @@ static int check_raw(const struct aiScene *scene, char *message, size_t size)
     return 0;
 }
 
+static size_t io_read(struct aiFile *file, char *buffer, size_t size, size_t count)
+{
+    return size && count ? fread(buffer, size, count, (FILE *)file->UserData) : 0;
+}
+
+static size_t io_write(struct aiFile *file, const char *buffer, size_t size, size_t count)
+{
+    (void)file, (void)buffer, (void)size, (void)count;
+    return 0; /* opened for reading only */
+}
+
+static size_t io_tell(struct aiFile *file)
+{
+    long at = ftell((FILE *)file->UserData);
+    return at < 0 ? 0 : (size_t)at;
+}
+
+static size_t io_size(struct aiFile *file)
+{
+    struct stat st;
+    return fstat(fileno((FILE *)file->UserData), &st) == 0 ? (size_t)st.st_size : 0;
+}
+
+static enum aiReturn io_seek(struct aiFile *file, size_t offset, enum aiOrigin origin)
+{
+    int whence = origin == aiOrigin_CUR ? SEEK_CUR : origin == aiOrigin_END ? SEEK_END : SEEK_SET;
+    if (offset > (size_t)LONG_MAX)
+        return aiReturn_FAILURE;
+    return fseek((FILE *)file->UserData, (long)offset, whence) == 0 ? aiReturn_SUCCESS
+                                                                   : aiReturn_FAILURE;
+}
+
+static void io_flush(struct aiFile *file)
+{
+    (void)file;
+}
+
+static struct aiFile *io_open(struct aiFileIO *io, const char *path, const char *mode)
+{
+    (void)io;
+    if (signature_fallback || !path || !mode || strchr(mode, 'w') || strchr(mode, 'a') ||
+        strchr(mode, '+'))
+        return NULL;
+    /* O_NONBLOCK: opening a FIFO with no writer would otherwise wait in
+     * open() itself; a regular file reads the same either way, and the
+     * flag is cleared before reading. */
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0)
+        return NULL;
+    struct stat st;
+    FILE *f = NULL;
+    if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode) &&
+        fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK) == 0)
+        f = fdopen(fd, "rb");
+    struct aiFile *file = f ? calloc(1, sizeof *file) : NULL;
+    if (!file) {
+        if (f)
+            fclose(f);
+        else
+            close(fd);
+        return NULL;
+    }
+    file->ReadProc = io_read;
+    file->WriteProc = io_write;
+    file->TellProc = io_tell;
+    file->FileSizeProc = io_size;
+    file->SeekProc = io_seek;
+    file->FlushProc = io_flush;
+    file->UserData = (aiUserData)f;
+    return file;
+}
+
+static void io_close(struct aiFileIO *io, struct aiFile *file)
+{
+    (void)io;
+    if (!file)
+        return;
+    fclose((FILE *)file->UserData);
+    free(file);
+}
+
 static const struct aiScene *import(const char *path, char *message, size_t size)
 {
     route_log();
     last_log[0] = '\0';
+    failed_check[0] = '\0';
+    signature_fallback = false;
     struct aiPropertyStore *props = aiCreatePropertyStore();
     if (!props) {
         failf(message, size, "out of memory");
         return NULL;
     }
+    struct aiFileIO io = {io_open, io_close, NULL};
     aiSetImportPropertyInteger(props, AI_CONFIG_PP_SBP_REMOVE,
                                aiPrimitiveType_POINT | aiPrimitiveType_LINE);
     /* Read and validated first, post-processed after check_raw;
      * the importer keeps the properties for aiApplyPostProcessing. */
     const struct aiScene *scene =
-        aiImportFileExWithProperties(path, aiProcess_ValidateDataStructure, NULL, props);
+        aiImportFileExWithProperties(path, aiProcess_ValidateDataStructure, &io, props);
     aiReleasePropertyStore(props);
+    if (scene && failed_check[0]) {
+        aiReleaseImport(scene);
+        scene = NULL;
+    }
     if (scene && check_raw(scene, message, size) != 0) {
         aiReleaseImport(scene);
         return NULL;
@@ -124,6 +277,12 @@ static const struct aiScene *import(const char *path, char *message, size_t size
     if (scene)
         scene = aiApplyPostProcessing(scene, aiProcess_Triangulate | aiProcess_SortByPType |
                                                  aiProcess_JoinIdenticalVertices);
+    if (failed_check[0]) {
+        if (scene)
+            aiReleaseImport(scene);
+        failf(message, size, "malformed file: Assimp's check %s failed", failed_check);
+        return NULL;
+    }
     if (!scene) {
         /* Assimp's error string, else the last error its log gave. */
         const char *why = aiGetErrorString();

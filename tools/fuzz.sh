@@ -28,7 +28,9 @@ cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 -fno-omit-fr
         -Wall -Wextra -Wno-unused-parameter -Icore $(pkg-config --cflags libfyaml libpng)"
 . tests/fuzz/sources.sh
 libs=$fuzz_libs
-targets=$fuzz_targets
+# FUZZ_TARGETS: a subset of the targets, e.g. FUZZ_TARGETS=fuzz_model (then
+# each named target gets SECONDS / 5 all the same).
+targets=${FUZZ_TARGETS:-$fuzz_targets}
 # fuzz_image reads through the image module, dlopen()ed as in `scene`:
 # one built here with the same sanitizers, found through SCENE_MODULE_DIR.
 # UBSan's C++ checks in the module need its C++ runtime, so fuzz_image is
@@ -73,9 +75,12 @@ seed() { # target file
     sum=$(cksum < "$2" | awk '{print $1 "_" $2}')
     cp "$2" "$B/corpus/$1/seed_$sum"
 }
+for t in $fuzz_targets; do
+    mkdir -p "$B/corpus/$t"
+done
 for t in $targets; do
     rm -rf "$B/artifacts/$t"
-    mkdir -p "$B/corpus/$t" "$B/artifacts/$t"
+    mkdir -p "$B/artifacts/$t"
 done
 for f in scenes/*.json tests/scenes/*.json tests/bad_input/*; do
     [ -f "$f" ] && [ "$(wc -c < "$f")" -le 16384 ] && seed fuzz_scene "$f"
@@ -122,10 +127,12 @@ if [ -x "$bin" ]; then
 else
     echo "fuzz: $bin not built; fuzz_image starts from an empty corpus" >&2
 fi
-# fuzz_png also starts from its saved regressions: damaged and hostile
+# fuzz_png and fuzz_model also start from their saved regressions: damaged and hostile
 # PNGs of every kind tests/cli/fuzz_regressions.sh replays.
-for f in tests/fuzz/regressions/fuzz_png/*; do
-    [ -f "$f" ] && seed fuzz_png "$f"
+for t in fuzz_png fuzz_model; do
+    for f in tests/fuzz/regressions/$t/*; do
+        [ -f "$f" ] && seed "$t" "$f"
+    done
 done
 # Models: the tests' own (tools/modelgen.c), small enough for -max_len,
 # the first byte the extension's index with every attribute asked for.
@@ -141,7 +148,7 @@ if [ -x "$gen" ]; then
         "$gen" "$m-gltf" "$B/seed_model.gltf" && seed_model 2 "$B/seed_model.gltf"
     done
     for f in tests/bad_input/mesh_*.obj; do seed_model 0 "$f"; done
-    seed_model 1 tests/bad_input/mesh_index.ply
+    for f in tests/bad_input/mesh_*.ply; do seed_model 1 "$f"; done
     rm -f "$B/seed_model.obj" "$B/seed_model.gltf"
 else
     echo "fuzz: $gen not built; fuzz_model starts from an empty corpus" >&2

@@ -56,6 +56,16 @@ gen=$build/bin/modelgen
 head -c 3000 "$W/knot.gltf" > "$W/mesh_truncated.gltf"
 printf 'glTF\002\000\000\000\377\377\377\177JSON' > "$W/mesh_corrupt.glb"
 mkfifo "$W/mesh_fifo.obj"
+# A glTF whose buffer is a FIFO (read, it would wait for a writer forever),
+# and a .gltf holding a PLY text with a broken header (Assimp offered it to
+# its PLY reader, which looped forever: model_assimp.c shuts that fallback).
+sed 's|"uri":"data:application/octet-stream;base64,[^"]*"|"uri":"mesh_fifo.bin"|' \
+    "$W/knot.gltf" > "$W/mesh_buffer_fifo.gltf"
+grep -q '"uri":"mesh_fifo.bin"' "$W/mesh_buffer_fifo.gltf" ||
+    { echo "bad_input: the knot's buffer URI was not replaced"; exit 1; }
+mkfifo "$W/mesh_fifo.bin"
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float0 0\n1 0 0\n3 0 1 5\n' \
+    > "$W/mesh_ply.gltf"
 cp "$W/base.json" "$W/scene.png"
 mkdir "$W/fifofx"
 cp -R "$build/lib/scene/effects/phong" "$W/fifofx/phong"
