@@ -1,8 +1,8 @@
 #!/bin/sh
 # impostor.sh -- quality.sphere_impostor: spheres ray-cast in the fragment
 # shader (their bounding cube drawn, the exact sphere intersected, its depth
-# written) must look like a very finely tessellated mesh (2048 x 1024) of
-# the same sphere: on the earth, where a sphere cuts a plane and another
+# written) must look like a very finely tessellated mesh (1024 x 512, and
+# 2048 x 1024 where two meshes intersect) of the same sphere: on the earth, where a sphere cuts a plane and another
 # sphere (the curve where they meet is drawn by the depth test, so it is
 # where gl_FragDepth puts it), facing the texture seam, with the near plane
 # cutting a sphere open, with the camera inside a sphere, for radii 1e-4
@@ -27,7 +27,17 @@ trap 'kill $pid $xpid 2>/dev/null; rm -rf "$T" "$tmp"' EXIT INT TERM
 
 IMP="--set quality.sphere_impostor=true"
 MESH="--set quality.sphere_impostor=false"
-FINE="--set quality.sphere_slices=2048 --set quality.sphere_stacks=1024"
+# The mesh the impostor must look like: 1024 x 512, whose chords lie within
+# 0.003 px of the sphere at these image sizes (a sphere 300 px across:
+# 150 * (1 - cos(pi / 1024))), so the mesh's own error is far below one
+# 8-bit level; measured against 2048 x 1024, every PSNR below moved by
+# 0.6 dB or less. FINEST, 2048 x 1024, where the depth test between two
+# meshes decides pixels: in the depth scene, at 1024 x 512 one pixel on
+# the sphere/sphere curve flips (150/255). 1024 x 512 is 4 times cheaper to
+# build and draw (the bump sphere's tangents dominate: 2 s a render at
+# 2048 x 1024).
+FINE="--set quality.sphere_slices=1024 --set quality.sphere_stacks=512"
+FINEST="--set quality.sphere_slices=2048 --set quality.sphere_stacks=1024"
 
 # PSNR in dB from `scene compare`'s report line ("inf" when identical).
 psnr_of() {
@@ -128,9 +138,9 @@ batch "$IMP" earth_imp=scenes/earth.json \
     extreme_huge_sphere_imp=tests/scenes/extreme_huge_sphere.json
 batch "" depth_imp=tests/scenes/impostor_depth.json seam_imp=tests/scenes/impostor_seam.json \
     near_imp=tests/scenes/impostor_near_clip.json earth_mesh=scenes/earth.json
-batch "$MESH $FINE" depth_fine=tests/scenes/impostor_depth.json \
-    seam_fine=tests/scenes/impostor_seam.json near_fine=tests/scenes/impostor_near_clip.json \
-    mixed_fine=tests/scenes/impostor_mixed.json
+batch "$MESH $FINEST" depth_fine=tests/scenes/impostor_depth.json
+batch "$MESH $FINE" seam_fine=tests/scenes/impostor_seam.json \
+    near_fine=tests/scenes/impostor_near_clip.json mixed_fine=tests/scenes/impostor_mixed.json
 batch "--float --check-finite $IMP" \
     extreme_inside_sphere.float=tests/scenes/extreme_inside_sphere.json \
     extreme_tiny_sphere.float=tests/scenes/extreme_tiny_sphere.json \
@@ -138,10 +148,10 @@ batch "--float --check-finite $IMP" \
     impostor_near_clip.float=tests/scenes/impostor_near_clip.json
 finite_log=$T/batch$batch_n.log
 
-# --- the earth: impostor against a 2048 x 1024 mesh -----------------------
+# --- the earth: impostor against a 1024 x 512 mesh ------------------------
 render earth_16 scenes/earth.json --set quality.sphere_slices=16 --set quality.sphere_stacks=8
-same "earth: impostor against the 2048x1024 mesh (snapshot policy)" earth_fine earth_imp
-differ "earth: a 16x8 mesh against the 2048x1024 one" earth_fine earth_16
+same "earth: impostor against the 1024x512 mesh (snapshot policy)" earth_fine earth_imp
+differ "earth: a 16x8 mesh against the 1024x512 one" earth_fine earth_16
 
 # --- the CPU reference, where `scene reference` exists --------------------
 if "$bin" reference --help >/dev/null 2>&1; then
@@ -155,7 +165,7 @@ if "$bin" reference --help >/dev/null 2>&1; then
     # mesh by more than 1 dB (measured with llvmpipe: 49.8 dB each).
     if [ -n "$pi" ] && [ -n "$pf" ] && at_least "$pi" 45 &&
        at_least "$pi" "$(awk -v f="$pf" 'BEGIN { print f - 1 }')"; then
-        ok "earth against the CPU reference (16 samples/pixel): impostor $pi dB, 2048x1024 mesh $pf dB"
+        ok "earth against the CPU reference (16 samples/pixel): impostor $pi dB, 1024x512 mesh $pf dB"
     else
         bad "earth against the CPU reference: impostor '$pi' dB, mesh '$pf' dB: $(cat "$T/ri.txt")"
     fi
@@ -226,7 +236,7 @@ fi
 # so where it cuts the plane the curve differs from a 4x mesh's (measured:
 # 45.6 dB; one decision per pixel, as with the alpha forced to 1 below:
 # 39 dB). Asserted: >= 44 dB, and >= 3 dB better than without coverage.
-render depth_msaa_fine tests/scenes/impostor_depth.json $MESH $FINE --set quality.msaa=4
+render depth_msaa_fine tests/scenes/impostor_depth.json $MESH $FINEST --set quality.msaa=4
 render depth_msaa_imp tests/scenes/impostor_depth.json --set quality.msaa=4
 mkdir -p "$T/fx_alpha"
 cp -rL "$built" "$T/fx_alpha/phong"
