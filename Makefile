@@ -209,7 +209,7 @@ MODELS := scenes/models/knot.gltf
 $(MODELGEN): $(B)/obj/tools/modelgen.o
 	@mkdir -p $(dir $@) $(B)/obj
 	@echo "  LINK    $@"
-	$(Q)$(CC) $(LDFLAGS_ALL) -o $@ $< -lm
+	$(Q)$(CC) $(LDFLAGS_ALL) -o $@ $< -lz -lm
 models: $(MODELS)
 ifeq ($(SANITIZE),1)
 scenes/models/%.gltf: | $(MODELGEN)

@@ -23,6 +23,9 @@
  *   tilt-ppm NX NY             a 4x4 normal map of the one tangent-space
  *                              normal (NX, NY, sqrt(1 - NX^2 - NY^2)), as
  *                              binary PPM (no image library needed)
+ *   tilt-png NX NY             the same as PNG (zlib only): a scene reads
+ *                              it without loading OpenImageIO, which a
+ *                              PPM needs (about 0.5 s of dynamic linking)
  *
  * glTF's uv origin is the image's top-left (v down); ours is the bottom-left
  * (docs/spec.md §2), so v is written as 1 - v. Assimp flips it back.
@@ -33,6 +36,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <zlib.h>
 
 
 #ifndef M_PI
@@ -346,6 +350,52 @@ static int write_tilt_ppm(double nx, double ny, const char *path)
     return fclose(f) == 0 ? 0 : -1;
 }
 
+/* One PNG chunk: length, type, data, CRC-32 of type and data (PNG
+ * specification, 5.3). */
+static void put_chunk(FILE *f, const char type[4], const unsigned char *data, uint32_t len)
+{
+    unsigned char be[4] = {len >> 24, len >> 16 & 255, len >> 8 & 255, len & 255};
+    fwrite(be, 1, 4, f);
+    fwrite(type, 1, 4, f);
+    if (len)
+        fwrite(data, 1, len, f);
+    uLong crc = crc32(0, (const Bytef *)type, 4);
+    if (len) /* crc32(crc, NULL, 0) would return the initial value, not crc */
+        crc = crc32(crc, data, len);
+    unsigned char c[4] = {crc >> 24 & 255, crc >> 16 & 255, crc >> 8 & 255, crc & 255};
+    fwrite(c, 1, 4, f);
+}
+
+/* The tilt map as an 8-bit RGB PNG: 4 rows of filter type 0 (none) and
+ * 12 bytes, zlib-compressed into one IDAT. */
+static int write_tilt_png(double nx, double ny, const char *path)
+{
+    double n[3] = {nx, ny, sqrt(fmax(0, 1 - nx * nx - ny * ny))};
+    unsigned char rows[4 * 13];
+    for (int y = 0; y < 4; y++) {
+        rows[13 * y] = 0;
+        for (int x = 0; x < 4; x++)
+            for (int c = 0; c < 3; c++)
+                rows[13 * y + 1 + 3 * x + c] = (unsigned char)lround(255 * (0.5 + 0.5 * n[c]));
+    }
+    unsigned char idat[128];
+    uLongf idat_len = sizeof idat;
+    if (compress(idat, &idat_len, rows, sizeof rows) != Z_OK)
+        return -1;
+    /* width 4, height 4, bit depth 8, colour type 2 (RGB), deflate,
+     * adaptive filtering, no interlace */
+    static const unsigned char ihdr[13] = {0, 0, 0, 4, 0, 0, 0, 4, 8, 2, 0, 0, 0};
+    FILE *f = fopen(path, "wb");
+    if (!f)
+        return -1;
+    fwrite("\211PNG\r\n\032\n", 1, 8, f);
+    put_chunk(f, "IHDR", ihdr, sizeof ihdr);
+    put_chunk(f, "IDAT", idat, (uint32_t)idat_len);
+    put_chunk(f, "IEND", NULL, 0);
+    bool ok = !ferror(f);
+    return fclose(f) == 0 && ok ? 0 : -1;
+}
+
 static int usage(void)
 {
     fprintf(stderr, "usage: modelgen NAME OUT [ARGS] (see tools/modelgen.c); modelgen --list\n");
@@ -355,7 +405,7 @@ static int usage(void)
 int main(int argc, char **argv)
 {
     if (argc == 2 && strcmp(argv[1], "--list") == 0) {
-        puts("sphere-obj\nknot-gltf\ntangent-gltf\nmirror-gltf\nnan-gltf\nindex-gltf\ntilt-ppm");
+        puts("sphere-obj\nknot-gltf\ntangent-gltf\nmirror-gltf\nnan-gltf\nindex-gltf\ntilt-ppm\ntilt-png");
         return 0;
     }
     if (argc < 3)
@@ -410,8 +460,10 @@ int main(int argc, char **argv)
         else
             m.idx[2] = 7;
         rc = write_gltf(&m, out, NULL, NULL);
-    } else if (strcmp(name, "tilt-ppm") == 0 && argc == 5) {
-        if (write_tilt_ppm(atof(argv[3]), atof(argv[4]), out) != 0) {
+    } else if ((strcmp(name, "tilt-ppm") == 0 || strcmp(name, "tilt-png") == 0) && argc == 5) {
+        bool png = strcmp(name, "tilt-png") == 0;
+        double nx = atof(argv[3]), ny = atof(argv[4]);
+        if ((png ? write_tilt_png(nx, ny, out) : write_tilt_ppm(nx, ny, out)) != 0) {
             fprintf(stderr, "modelgen: cannot write %s\n", out);
             return 1;
         }

@@ -106,8 +106,8 @@ verbose_has flat.json flat.png "normals computed, uvs supplied"
 verbose_has sphere.json builtin.png "model module not loaded"
 
 # --- (2) supplied tangents are drawn, not computed ones
-"$gen" tangent-gltf "$tmp/tangent.gltf" && "$gen" tilt-ppm "$tmp/tilt_t.ppm" 0.6 0 &&
-    "$gen" tilt-ppm "$tmp/tilt_tb.ppm" 0.48 0.6 || die "modelgen failed"
+"$gen" tangent-gltf "$tmp/tangent.gltf" && "$gen" tilt-png "$tmp/tilt_t.png" 0.6 0 &&
+    "$gen" tilt-png "$tmp/tilt_tb.png" 0.48 0.6 || die "modelgen failed"
 sed 's/,"TANGENT":3//' "$tmp/tangent.gltf" >"$tmp/computed.gltf"
 cat >"$tmp/tangent.json" <<'JSON'
 {
@@ -115,7 +115,7 @@ cat >"$tmp/tangent.json" <<'JSON'
   "image": { "width": 64, "height": 64 },
   "ambient": [0.1, 0.1, 0.1],
   "lights": [ { "position": [0, 300, 200] } ],
-  "textures": { "tilt": { "file": "tilt_t.ppm", "filter": "nearest" } },
+  "textures": { "tilt": { "file": "tilt_t.png", "filter": "nearest" } },
   "materials": { "m": { "ambient": [1, 1, 1], "diffuse": [0.9, 0.9, 0.9],
                         "effect": { "name": "bump", "normal_map": "tilt" } } },
   "objects": [ { "type": "mesh", "file": "tangent.gltf", "material": "m" } ]
@@ -150,7 +150,7 @@ for v in ok notangents badw; do
     [ "$v" = ok ] && arg=""
     # shellcheck disable=SC2086 # no argument for the correct file
     "$gen" mirror-gltf "$tmp/mirror_$v.gltf" $arg || die "modelgen mirror-gltf failed"
-    sed -e "s#tangent.gltf#mirror_$v.gltf#" -e 's#tilt_t.ppm#tilt_tb.ppm#' \
+    sed -e "s#tangent.gltf#mirror_$v.gltf#" -e 's#tilt_t.png#tilt_tb.png#' \
         -e 's#"position": \[0, 0, 3\], "look_at": \[0, 0, 0\]#"position": [-1, 0, 3], "look_at": [-1, 0, 0]#' \
         -e 's#"fov": 40#"fov": 30#' "$tmp/tangent.json" >"$tmp/left_$v.json"
     sed 's#"position": \[-1, 0, 3\], "look_at": \[-1, 0, 0\]#"position": [1, 0, 3], "look_at": [1, 0, 0]#' \
