@@ -17,7 +17,7 @@ B ?= build
 SANITIZE ?= 0
 Q := $(if $(V),,@)
 
-DEPS := osmesa egl glfw3 OpenImageIO cmocka libfyaml libpng assimp
+DEPS := osmesa egl glfw3 OpenImageIO cmocka libfyaml libpng OpenEXR assimp
 
 WARN := -Wall -Wextra -Wshadow -Wpointer-arith -Wcast-qual -Wstrict-prototypes \
         -Wmissing-prototypes -Wno-unused-parameter -Werror=implicit-function-declaration
@@ -37,8 +37,13 @@ pc_cflags = $(shell $(PKG_CONFIG) --cflags $(1) 2>/dev/null)
 pc_libs = $(shell $(PKG_CONFIG) --libs $(1) 2>/dev/null)
 
 # libpng: PNG output without loading OpenImageIO (core/png_encode.h).
-CORE_CFLAGS := $(call pc_cflags,libfyaml libpng)
-CORE_LIBS := $(call pc_libs,libfyaml libpng) -ldl -lm
+# OpenEXRCore: EXR likewise (core/exr_encode.h, core/exr_decode.h). The
+# OpenEXR .pc lists the whole C++ library too; the core links only
+# OpenEXRCore (libz and libc beneath it), with its -L.
+EXR_CFLAGS := $(call pc_cflags,OpenEXR)
+EXR_LIBS := $(filter -L% -lOpenEXRCore%,$(call pc_libs,OpenEXR))
+CORE_CFLAGS := $(call pc_cflags,libfyaml libpng) $(EXR_CFLAGS)
+CORE_LIBS := $(call pc_libs,libfyaml libpng) $(EXR_LIBS) -ldl -lm
 
 # --- three layers, one way: app/ -> bench/ -> core/. Each folder's objects
 # see only their own headers and those of the layers below (LAYER_INC), so an

@@ -1,9 +1,11 @@
 /* image.c -- images in memory, and the lazy door to image_oiio.so.
  *
  * Allocation is plain C. PNG files are read (png_decode.h) and written
- * (png_encode.h) through libpng; everything else that touches a file, and
- * every comparison, goes through the OpenImageIO module (image_module.h),
- * loaded the first time it is needed; this file validates the arguments first, owns all
+ * (png_encode.h) through libpng, OpenEXR files (exr_decode.h,
+ * exr_encode.h) through OpenEXRCore, and images are compared in the core
+ * (image_compare.h); every other format goes through the OpenImageIO
+ * module (image_module.h), loaded the first time it is needed; this file
+ * validates the arguments first, owns all
  * file-system work (the temporary file and rename of an atomic write), and
  * turns OpenImageIO's comparison numbers into the snapshot policy.
  */
@@ -11,6 +13,8 @@
 
 #include "file_read.h"
 #include "file_write.h"
+#include "exr_decode.h"
+#include "exr_encode.h"
 #include "image_compare.h"
 #include "image_module.h"
 #include "png_decode.h"
@@ -373,16 +377,47 @@ static int read_png(const char *path, bool as_float, int max_side, struct scn_im
     return rc;
 }
 
+/* An OpenEXR file through OpenEXRCore (exr_decode.h), for the same
+ * reason; 1 (nothing in err) for a kind of EXR it leaves to the module. */
+static int read_exr(const char *path, bool as_float, int max_side, struct scn_image *img,
+                    struct scn_error *err)
+{
+    FILE *f = scn_file_open_regular(path, err);
+    if (!f)
+        return -1;
+    int rc = scn_exr_decode(f, path, as_float, max_side, img, err);
+    fclose(f);
+    return rc;
+}
+
+/* Whether the file at path starts with OpenEXR's magic number. */
+static bool starts_as_exr(const char *path)
+{
+    unsigned char head[4];
+    struct scn_error ignored;
+    FILE *f = path ? scn_file_open_regular(path, &ignored) : NULL;
+    bool exr = f && fread(head, 1, sizeof head, f) == sizeof head &&
+               scn_exr_has_signature(head, sizeof head);
+    if (f)
+        fclose(f);
+    return exr;
+}
+
 const char *scn_image_decoder_name(const char *path)
 {
     unsigned char head[8];
     struct scn_error ignored;
     FILE *f = path ? scn_file_open_regular(path, &ignored) : NULL;
-    bool png = f && fread(head, 1, sizeof head, f) == sizeof head &&
-               scn_png_has_signature(head, sizeof head);
+    size_t n = f ? fread(head, 1, sizeof head, f) : 0;
     if (f)
         fclose(f);
-    return png ? "libpng" : "OpenImageIO";
+    if (scn_png_has_signature(head, n))
+        return "libpng";
+    /* An EXR of a kind exr_decode.c leaves to the module still says
+     * OpenEXRCore here: telling would mean parsing its header. */
+    if (scn_exr_has_signature(head, n))
+        return "OpenEXRCore";
+    return "OpenImageIO";
 }
 
 int scn_image_read(const char *path, bool as_float, int max_side, struct scn_image *img,
@@ -416,6 +451,12 @@ int scn_image_read(const char *path, bool as_float, int max_side, struct scn_ima
         return -1;
     if (is_png)
         return read_png(path, as_float, max_side, img, err);
+    if (starts_as_exr(path)) {
+        int exr = read_exr(path, as_float, max_side, img, err);
+        if (exr <= 0)
+            return exr;
+        /* A tiled, multi-part, deep ... EXR: OpenImageIO reads it. */
+    }
 
     const struct scn_image_module *m = load_module(err);
     if (!m)
@@ -487,6 +528,19 @@ int scn_image_probe(const char *path, int *width, int *height, struct scn_error 
         *height = h;
         return 0;
     }
+    /* An EXR's the same way, through OpenEXRCore. */
+    if (starts_as_exr(path)) {
+        FILE *f = scn_file_open_regular(path, err);
+        if (!f)
+            return -1;
+        int rc = scn_exr_header_size(f, path, &w, &h, err);
+        fclose(f);
+        if (rc != 0)
+            return -1;
+        *width = w;
+        *height = h;
+        return 0;
+    }
     const struct scn_image_module *m = load_module(err);
     if (!m)
         return scn_fail_prefix(err, "%s", path);
@@ -502,16 +556,27 @@ int scn_image_probe(const char *path, int *width, int *height, struct scn_error 
     return 0;
 }
 
-/* The checks every encode makes: an image, a name with an extension. */
-/* Whether name ends in .png (any case): the one format written without
- * the image module. */
-static bool is_png(const char *name)
+/* Whether name ends in extension (".png", any case). */
+static bool has_extension(const char *name, const char *extension)
 {
     const char *slash = name ? strrchr(name, '/') : NULL;
     const char *base = slash ? slash + 1 : name;
     const char *dot = base ? strrchr(base, '.') : NULL;
-    return dot && dot != base && strcasecmp(dot, ".png") == 0;
+    return dot && dot != base && strcasecmp(dot, extension) == 0;
 }
+
+/* The formats written without the image module. */
+static bool is_png(const char *name)
+{
+    return has_extension(name, ".png");
+}
+
+static bool is_exr(const char *name)
+{
+    return has_extension(name, ".exr");
+}
+
+/* The checks every encode makes: an image, a name with an extension. */
 
 static const struct scn_image_module *encoder_for(const char *name, const struct scn_image *img,
                                                   struct scn_error *err)
@@ -551,6 +616,14 @@ int scn_image_encode(const char *format_name, const struct scn_image *img,
             return scn_fail_prefix(err, "%s", format_name);
         return 0;
     }
+    /* EXR likewise, through OpenEXRCore (exr_encode.h). */
+    if (is_exr(format_name)) {
+        if (img && check_image(img, format_name, err) != 0)
+            return -1;
+        if (scn_exr_encode(img, level, bytes, size, err) != 0)
+            return scn_fail_prefix(err, "%s", format_name);
+        return 0;
+    }
     const struct scn_image_module *m = encoder_for(format_name, img, err);
     if (!m)
         return -1;
@@ -584,8 +657,8 @@ int scn_image_write(const char *path, const struct scn_image *img, struct scn_er
 
 int scn_image_format_info(const char *format_name, bool *is_float, struct scn_error *err)
 {
-    if (is_png(format_name)) {
-        *is_float = false;
+    if (is_png(format_name) || is_exr(format_name)) {
+        *is_float = is_exr(format_name);
         return 0;
     }
     const struct scn_image_module *m = encoder_for(format_name, NULL, err);

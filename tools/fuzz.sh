@@ -25,7 +25,7 @@ fi
 mkdir -p "$B"
 cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 -fno-omit-frame-pointer
         -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-        -Wall -Wextra -Wno-unused-parameter -Icore $(pkg-config --cflags libfyaml libpng)"
+        -Wall -Wextra -Wno-unused-parameter -Icore $(pkg-config --cflags libfyaml libpng OpenEXR)"
 . tests/fuzz/sources.sh
 libs=$fuzz_libs
 # FUZZ_TARGETS: a subset of the targets, e.g. FUZZ_TARGETS=fuzz_model (then

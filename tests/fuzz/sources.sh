@@ -4,14 +4,16 @@
 # tests/cli/fuzz_regressions.sh runs), so that a new target or a new
 # dependency of a core file is added once and both builds see it.
 # scene_schema.c's tables name texgen's generators (texgen.c, with image.c,
-# which reads and writes PNG through png_decode.c and png_encode.c, compares
+# which reads and writes PNG through png_decode.c and png_encode.c, EXR
+# through exr_decode.c and exr_encode.c, compares
 # through image_compare.c, and file_write.c; the model texture form's roles are model_roles.c's).
-# fuzz_png fuzzes that decoder through image.c, no module.
+# fuzz_png and fuzz_exr fuzz those decoders, no module.
 fuzz_scene_src="core/scene.c core/scene_check.c core/scene_doc.c core/scene_materials.c
            core/scene_objects.c core/quality.c core/error.c core/envmap.c core/optics.c core/file_read.c
            core/scene_schema.c core/suggest.c core/texgen.c core/image.c core/png_decode.c core/png_encode.c
-           core/image_compare.c core/file_write.c core/model_roles.c"
-fuzz_image_src="core/image.c core/png_decode.c core/png_encode.c core/image_compare.c core/error.c core/file_read.c core/file_write.c"
+           core/exr_decode.c core/exr_encode.c core/image_compare.c core/file_write.c core/model_roles.c"
+fuzz_image_src="core/image.c core/png_decode.c core/png_encode.c core/exr_decode.c core/exr_encode.c
+           core/image_compare.c core/error.c core/file_read.c core/file_write.c"
 # fuzz_descriptor checks descriptors through plugin.c, which keeps a batch's
 # libraries loaded through plugin_share.c.
 fuzz_plugin_src="core/plugin.c core/plugin_share.c"
@@ -20,15 +22,20 @@ fuzz_plugin_src="core/plugin.c core/plugin_share.c"
 fuzz_model_src="core/model.c core/model_ply.c core/module_open.c core/mesh.c core/mesh_normals.c
            core/mesh_copy.c core/mesh_seams.c core/optics.c core/model_roles.c core/error.c
            core/file_read.c"
-# image.c and file_write.c lock (several encoder threads): -pthread.
-fuzz_libs="$(pkg-config --libs libfyaml libpng) -lz -ldl -lm -pthread"
+# image.c and file_write.c lock (several encoder threads): -pthread. Of
+# OpenEXR's libraries only OpenEXRCore (with its -L), as the Makefile's
+# EXR_LIBS.
+fuzz_exr_libs=$(for w in $(pkg-config --libs OpenEXR); do
+    case $w in -L* | -lOpenEXRCore*) printf '%s ' "$w" ;; esac
+done)
+fuzz_libs="$(pkg-config --libs libfyaml libpng) $fuzz_exr_libs -lz -ldl -lm -pthread"
 # Every target, tests/fuzz/<target>.c each.
-fuzz_targets="fuzz_scene fuzz_set fuzz_descriptor fuzz_image fuzz_png fuzz_model"
+fuzz_targets="fuzz_scene fuzz_set fuzz_descriptor fuzz_image fuzz_png fuzz_exr fuzz_model"
 # fuzz_target_src TARGET: the core files TARGET links (besides its own .c).
 fuzz_target_src() {
     case $1 in
     fuzz_descriptor) echo "$fuzz_scene_src $fuzz_plugin_src" ;;
-    fuzz_image | fuzz_png) echo "$fuzz_image_src" ;; # fuzz_image: the module, SCENE_MODULE_DIR
+    fuzz_image | fuzz_png | fuzz_exr) echo "$fuzz_image_src" ;; # fuzz_image: the module, SCENE_MODULE_DIR
     fuzz_model) echo "$fuzz_model_src" ;; # the module: SCENE_MODULE_DIR
     *) echo "$fuzz_scene_src" ;;
     esac
