@@ -91,9 +91,8 @@ static exr_result_t start_read(exr_context_t *ctx, struct exr_source *source, FI
 struct channel_map {
     int count;
     int rgba[4];      /* per channel of the file, in its (alphabetical) order: 0..3,
-                         or 4 for grey, replicated to R, G and B */
-    bool grey;        /* one of them is grey */
-    bool opaque;      /* no alpha channel: A is 1 */
+                         or 4 for grey, replicated to R, G and B; without
+                         an alpha channel A is 1 */
 };
 
 #define GREY 4
@@ -106,13 +105,12 @@ static bool map_channels(const exr_attr_chlist_t *list, struct channel_map *map)
         int count;
         const char *names[4];
         int rgba[4];
-        bool opaque;
     } sets[] = {
-        { 1, { "Y" }, { GREY }, true },
-        { 2, { "A", "Y" }, { 3, GREY }, false },
-        { 2, { "A", "R" }, { 3, GREY }, false },
-        { 3, { "B", "G", "R" }, { 2, 1, 0 }, true },
-        { 4, { "A", "B", "G", "R" }, { 3, 2, 1, 0 }, false },
+        { 1, { "Y" }, { GREY } },
+        { 2, { "A", "Y" }, { 3, GREY } },
+        { 2, { "A", "R" }, { 3, GREY } },
+        { 3, { "B", "G", "R" }, { 2, 1, 0 } },
+        { 4, { "A", "B", "G", "R" }, { 3, 2, 1, 0 } },
     };
     if (!list)
         return false;
@@ -130,24 +128,26 @@ static bool map_channels(const exr_attr_chlist_t *list, struct channel_map *map)
             continue;
         map->count = sets[s].count;
         memcpy(map->rgba, sets[s].rgba, sizeof map->rgba);
-        map->opaque = sets[s].opaque;
-        map->grey = false;
-        for (int c = 0; c < map->count; c++)
-            map->grey = map->grey || map->rgba[c] == GREY;
         return true;
     }
     return false;
 }
 
-/* A kind of file this reads (exr_decode.h), from its header. */
+/* A kind of file this reads (exr_decode.h), from its header. DWAA and
+ * DWAB are left to the module too: OpenEXRCore 3.1 has no decoder for
+ * them ("DWA/A decompression not yet implemented in C"; OpenEXR's C++
+ * library, under OpenImageIO, has). */
 static bool decodable(exr_context_t ctx, struct channel_map *map)
 {
     int parts = 0;
     exr_storage_t storage = EXR_STORAGE_LAST_TYPE;
+    exr_compression_t compression = EXR_COMPRESSION_LAST_TYPE;
     const exr_attr_chlist_t *list = NULL;
     return exr_get_count(ctx, &parts) == EXR_ERR_SUCCESS && parts == 1 &&
            exr_get_storage(ctx, 0, &storage) == EXR_ERR_SUCCESS &&
            storage == EXR_STORAGE_SCANLINE &&
+           exr_get_compression(ctx, 0, &compression) == EXR_ERR_SUCCESS &&
+           compression != EXR_COMPRESSION_DWAA && compression != EXR_COMPRESSION_DWAB &&
            exr_get_channels(ctx, 0, &list) == EXR_ERR_SUCCESS && map_channels(list, map);
 }
 
@@ -161,11 +161,16 @@ static bool window_size(exr_context_t ctx, exr_attr_box2i_t *box, int64_t *w, in
     return *w >= 1 && *h >= 1;
 }
 
-/* Every chunk into img: each is decoded as float into `rows` (lines rows
- * of RGBA), then widened (grey replicated, alpha 1 where there is none)
- * and stored as float or 8-bit. */
+/* Every chunk into img: each channel is decoded as float into its own
+ * plane of `planes` (map->count planes of lines rows), then the planes are
+ * interleaved into RGBA (grey replicated, alpha 1 where there is none) and
+ * stored as float or 8-bit. Planes, not OpenEXRCore decoding straight into
+ * RGBA with a pixel stride: OpenEXRCore 3.1.5 put the four channels of an
+ * RGBA file into such a pixel in reverse order (R where A belongs; seen in
+ * tests/unit/test_exr.c's first version), while one channel a plane is its
+ * plainest path. */
 static exr_result_t read_chunks(exr_context_t ctx, const exr_attr_box2i_t *box,
-                                const struct channel_map *map, float *rows, int lines,
+                                const struct channel_map *map, float *planes, int lines,
                                 struct scn_image *img)
 {
     exr_decode_pipeline_t decoder;
@@ -193,14 +198,14 @@ static exr_result_t read_chunks(exr_context_t ctx, const exr_attr_box2i_t *box,
             rc = EXR_ERR_CORRUPT_CHUNK;
             break;
         }
+        size_t plane = (size_t)lines * (size_t)img->width;
         for (int c = 0; c < decoder.channel_count; c++) {
             exr_coding_channel_info_t *ch = &decoder.channels[c];
-            int at = map->rgba[c] == GREY ? 0 : map->rgba[c];
-            ch->decode_to_ptr = (uint8_t *)(rows + at);
+            ch->decode_to_ptr = (uint8_t *)(planes + (size_t)c * plane);
             ch->user_data_type = EXR_PIXEL_FLOAT;
             ch->user_bytes_per_element = sizeof(float);
-            ch->user_pixel_stride = 4 * sizeof(float);
-            ch->user_line_stride = (int32_t)(row_floats * sizeof(float));
+            ch->user_pixel_stride = sizeof(float);
+            ch->user_line_stride = (int32_t)((size_t)img->width * sizeof(float));
         }
         /* The channel table and the routines are set for every chunk,
          * not the first only: the last chunk may have fewer rows, and
@@ -211,19 +216,22 @@ static exr_result_t read_chunks(exr_context_t ctx, const exr_attr_box2i_t *box,
         if (rc != EXR_ERR_SUCCESS)
             break;
         size_t n = (size_t)chunk.height * (size_t)img->width;
-        float *p = rows;
-        for (size_t i = 0; i < n; i++, p += 4) {
-            if (map->grey)
-                p[1] = p[2] = p[0];
-            if (map->opaque)
-                p[3] = 1.0f;
-        }
         size_t at = (size_t)first * row_floats;
-        if (img->is_float)
-            memcpy(img->pixelsf + at, rows, n * 4 * sizeof(float));
-        else
-            for (size_t i = 0; i < 4 * n; i++)
-                img->pixels8[at + i] = scn_float_to_u8(rows[i]);
+        for (size_t i = 0; i < n; i++) {
+            float p[4] = { 0.0f, 0.0f, 0.0f, 1.0f };
+            for (int c = 0; c < map->count; c++) {
+                float v = planes[(size_t)c * plane + i];
+                if (map->rgba[c] == GREY)
+                    p[0] = p[1] = p[2] = v;
+                else
+                    p[map->rgba[c]] = v;
+            }
+            if (img->is_float)
+                memcpy(img->pixelsf + at + 4 * i, p, sizeof p);
+            else
+                for (int c = 0; c < 4; c++)
+                    img->pixels8[at + 4 * i + c] = scn_float_to_u8(p[c]);
+        }
     }
     if (started)
         exr_decoding_destroy(ctx, &decoder);
@@ -256,7 +264,7 @@ int scn_exr_decode(FILE *f, const char *name, bool as_float, int max_side,
     int64_t w, h;
     int result = -1;
     struct scn_image img = { 0 };
-    float *rows = NULL;
+    float *planes = NULL;
     int lines = 0;
     if (!window_size(ctx, &box, &w, &h)) {
         scn_fail(err, "%s: corrupt EXR (an empty or inverted data window)", name);
@@ -269,14 +277,15 @@ int scn_exr_decode(FILE *f, const char *name, bool as_float, int max_side,
                  rc != EXR_ERR_SUCCESS ? why(&source, rc) : "bad scanlines per chunk");
     } else if (scn_image_alloc(&img, (int)w, (int)h, as_float, err) != 0) {
         scn_fail_prefix(err, "%s", name);
-    } else if (!(rows = malloc((size_t)lines * 4 * (size_t)w * sizeof *rows))) {
+    } else if (!(planes = malloc((size_t)lines * (size_t)map.count * (size_t)w *
+                                 sizeof *planes))) {
         scn_fail(err, "%s: out of memory for %d rows", name, lines);
-    } else if ((rc = read_chunks(ctx, &box, &map, rows, lines, &img)) != EXR_ERR_SUCCESS) {
+    } else if ((rc = read_chunks(ctx, &box, &map, planes, lines, &img)) != EXR_ERR_SUCCESS) {
         scn_fail(err, "%s: cannot read the pixels: %s", name, why(&source, rc));
     } else {
         result = 0;
     }
-    free(rows);
+    free(planes);
     exr_finish(&ctx);
     if (result != 0) {
         scn_image_free(&img);
