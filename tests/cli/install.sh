@@ -94,10 +94,11 @@ else
     bad "installed render failed: $(grep -v 'file=\|calling\|symbol\|binding\|^ *[0-9]*:	*$' "$tmp/render.log" | tail -5)"
 fi
 # Neither a PNG-only render nor a comparison of PNGs loads the image module
-# (core/png_decode.c, core/image_compare.c): writing compare's difference
-# as EXR, which needs OpenImageIO, shows where the installed binary finds it.
+# (core/png_decode.c, core/image_compare.c), nor does EXR (core/exr_encode.c):
+# writing compare's difference as TIFF, which needs OpenImageIO, shows where
+# the installed binary finds it.
 LD_DEBUG=files "$prefix/bin/scene" compare "$tmp/elsewhere/earth.png" "$tmp/elsewhere/earth.png" \
-    --diff "$tmp/elsewhere/diff.exr" >>"$tmp/render.log" 2>&1 || bad "installed compare failed"
+    --diff "$tmp/elsewhere/diff.tif" >>"$tmp/render.log" 2>&1 || bad "installed compare failed"
 cd "$repo" || exit 1
 if grep -q "effect phong (.*) from $prefix/lib/scene/effects/phong/phong.so \[built-in\]" "$tmp/render.log"; then
     ok "-v: phong came from the prefix's built-in effects"

@@ -223,25 +223,29 @@ static void test_module_missing(void **state)
     struct scn_image img;
     char p[512];
     make_pattern8(&img, 4, 4);
-    pathf(p, sizeof p, "never.exr");
+    pathf(p, sizeof p, "never.tif");
     int before = count_entries(NULL);
 
     scn_image_set_module_dir("/nonexistent-scene-modules");
     assert_int_equal(scn_image_write(p, &img, &err), -1);
     assert_non_null(strstr(err.message, "/nonexistent-scene-modules/image_oiio.so"));
-    assert_non_null(strstr(err.message, "never.exr"));
+    assert_non_null(strstr(err.message, "never.tif"));
     assert_false(scn_image_module_loaded());
     assert_int_equal(count_entries(NULL), before);
-    /* PNG is written through libpng alone (core/png_encode.h), and its size
-     * read from its header: neither needs the module. */
-    int w = 0, h = 0;
-    pathf(p, sizeof p, "without_module.png");
-    assert_int_equal(scn_image_write(p, &img, &err), 0);
-    assert_int_equal(scn_image_probe(p, &w, &h, &err), 0);
-    assert_int_equal(w, 4);
-    assert_int_equal(h, 4);
-    assert_false(scn_image_module_loaded());
-    assert_int_equal(unlink(p), 0);
+    /* PNG is written through libpng alone (core/png_encode.h), EXR through
+     * OpenEXRCore (core/exr_encode.h), and their sizes read from their
+     * headers: none of it needs the module. */
+    static const char *const without[] = { "without_module.png", "without_module.exr" };
+    for (int i = 0; i < 2; i++) {
+        int w = 0, h = 0;
+        pathf(p, sizeof p, without[i]);
+        assert_int_equal(scn_image_write(p, &img, &err), 0);
+        assert_int_equal(scn_image_probe(p, &w, &h, &err), 0);
+        assert_int_equal(w, 4);
+        assert_int_equal(h, 4);
+        assert_false(scn_image_module_loaded());
+        assert_int_equal(unlink(p), 0);
+    }
     scn_image_set_module_dir(NULL); /* back to SCENE_MODULE_DIR */
     scn_image_free(&img);
 }
