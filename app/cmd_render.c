@@ -68,12 +68,12 @@ static const struct scn_option render_options[] = {
 static const struct scn_command_spec render_spec = {
     "render", "SCENE -o OUTPUT [options]\n       scene render SCENE... -o DIR/ [options]",
     "Render SCENE headless. OUTPUT is chosen by its extension: .png (8-bit, written\n"
-    "through libpng), any other image format OpenImageIO writes (.jpg, .tif ...\n"
-    "8-bit; .exr, .hdr float; an unknown extension lists them), a video through\n"
-    "the ffmpeg program (.mp4 .mkv .webm .mov .avi .gif), or - for standard output\n"
-    "(PNG, or --raw). Several scenes render one after another in one GL context,\n"
-    "each into DIR/. Files are written atomically: they appear complete or not at\n"
-    "all.\n",
+    "through libpng), .exr (float as half, through OpenEXRCore), any other image\n"
+    "format OpenImageIO writes (.jpg, .tif ... 8-bit; .hdr float; an unknown\n"
+    "extension lists them), a video through the ffmpeg program (.mp4 .mkv .webm\n"
+    ".mov .avi .gif), or - for standard output (PNG, or --raw). Several scenes\n"
+    "render one after another in one GL context, each into DIR/. Files are written\n"
+    "atomically: they appear complete or not at all.\n",
     render_options, SCN_COMMON_ALL, NULL,
 };
 

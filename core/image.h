@@ -1,11 +1,14 @@
-/* image.h -- pixels in memory, and image files through libpng or
- * OpenImageIO.
+/* image.h -- pixels in memory, and image files through libpng,
+ * OpenEXRCore or OpenImageIO.
  *
  * PNG files are read and written through libpng in the core (png_decode.h,
- * png_encode.h), and images are compared in the core (image_compare.h);
- * every other format by a separate module (image_oiio.so,
+ * png_encode.h), OpenEXR files through OpenEXRCore (exr_decode.h,
+ * exr_encode.h; the kinds exr_decode.h does not decode go to the module),
+ * and images are compared in the core (image_compare.h); every other
+ * format by a separate module (image_oiio.so,
  * the only C++ in the project) that the core dlopen()s the first time such
- * a file is touched: a scene whose textures are all PNG or generated never
+ * a file is touched: a scene whose textures are all PNG, EXR or generated,
+ * and any render to .png or .exr, never
  * loads OpenImageIO and its ~260 libraries (docs/tradeoffs.md, "Start-up";
  * it is also what lets `scene bench` run on a GPU machine that has only
  * the driver).
@@ -47,8 +50,9 @@ int scn_image_read(const char *path, bool as_float, int max_side, struct scn_ima
                    struct scn_error *err);
 
 /* The decoder scn_image_read uses for `path`, for -v: "libpng" for a file
- * that starts with PNG's signature (whatever its name), else
- * "OpenImageIO". */
+ * that starts with PNG's signature (whatever its name), "OpenEXRCore" for
+ * one that starts with OpenEXR's (even of a kind exr_decode.h leaves to
+ * OpenImageIO), else "OpenImageIO". */
 const char *scn_image_decoder_name(const char *path);
 
 /* The width and height of the image in `path`, from its header (the pixels

@@ -4,7 +4,7 @@
 set -eu
 packages="build-essential pkg-config libosmesa6-dev libegl-dev libegl1 libegl-mesa0
 libgl1-mesa-dri libglfw3-dev libopenimageio-dev libcmocka-dev libfyaml-dev
-libpng-dev libassimp-dev mesa-common-dev ffmpeg xvfb xauth xdotool gnuplot-nox parallel valgrind clang
+libpng-dev libopenexr-dev libassimp-dev mesa-common-dev ffmpeg xvfb xauth xdotool gnuplot-nox parallel valgrind clang
 libclang-rt-14-dev slurm-wlm munge"
 missing=""
 for p in $packages; do

@@ -136,8 +136,7 @@ fi
 # --- no NaN or Inf, the sphere map's singularity included ---------------
 # --check-finite tests the float target's pixels before anything is written,
 # whatever the file's format: these files (and eye_spheremap_float.png
-# above) are PNG, read by nothing, so that no process loads OpenImageIO for
-# an EXR writer (~0.5 s of CPU each).
+# above) are PNG, read by nothing: any format would do.
 for kind in spheremap cubemap analytic; do
     if "$bin" render "$tmp/nadir.json" --set quality.environment=$kind --float --check-finite \
            -o "$tmp/nadir_${kind}_float.png" >"$tmp/finite.log" 2>&1; then

@@ -122,7 +122,7 @@ expect fail "strength 1 = phong" "$tmp/phong.png" "$tmp/bumps.png" "$flat_tol"
 
 # (5) texels that are no unit normals stay finite. --check-finite looks at
 # the float target itself, before any file is encoded, so the picture is
-# written as PNG: an EXR would only load the image module (0.35 s a render).
+# written as PNG: any format would do.
 for map in bumps_height checker; do
     for strength in 0 1 4; do
         if "$bin" render "$scene" -o "$tmp/finite.png" --check-finite \
