@@ -46,7 +46,8 @@ $cxx -std=c++17 -g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address
 # fuzz_model reads through the model module the same way.
 echo "  CC      $B/modules/model_assimp.so"
 # shellcheck disable=SC2046
-$cc -std=c11 -g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined \
+$cc -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 -fno-omit-frame-pointer \
+    -fsanitize=fuzzer-no-link,address,undefined \
     -fPIC -shared -Icore $(pkg-config --cflags assimp) -o "$B/modules/model_assimp.so" \
     core/model_assimp.c $(pkg-config --libs assimp)
 for t in $targets; do
@@ -113,23 +114,34 @@ if [ -x "$bin" ]; then
                 # shellcheck disable=SC2059 # the octal escape is the point
                 { printf "\\$(printf '%03o' $((i * 2 + f)))"; cat "$B/seed_image.$ext"; } > "$B/seed.tmp"
                 seed fuzz_image "$B/seed.tmp"
-                # fuzz_png's first byte: bit 0, float or 8-bit.
-                if [ "$ext" = png ]; then
+                # fuzz_png's and fuzz_exr's first byte: bit 0, float or 8-bit.
+                if [ "$ext" = png ] || [ "$ext" = exr ]; then
                     { printf "\\$(printf '%03o' "$f")"; cat "$B/seed_image.$ext"; } > "$B/seed.tmp"
-                    seed fuzz_png "$B/seed.tmp"
+                    seed "fuzz_$ext" "$B/seed.tmp"
                 fi
             done
         fi
         rm -f "$B/seed_image.$ext"
         i=$((i + 1))
     done
-    rm -f "$B/seed.png"
+    # fuzz_exr: the render as EXR at each kind of --compression (none, RLE,
+    # ZIP), and a single-scanline-block one (5 rows: ZIP's blocks are 16).
+    for c in 0 1 9; do
+        for size in 12x8 3x5; do
+            if "$bin" render tests/bad_input/base.json --size "$size" --compression "$c" \
+                   -o "$B/seed_image.exr" >/dev/null 2>&1; then
+                { printf '\001'; cat "$B/seed_image.exr"; } > "$B/seed.tmp"
+                seed fuzz_exr "$B/seed.tmp"
+            fi
+        done
+    done
+    rm -f "$B/seed.png" "$B/seed_image.exr"
 else
     echo "fuzz: $bin not built; fuzz_image starts from an empty corpus" >&2
 fi
-# fuzz_png and fuzz_model also start from their saved regressions: damaged and hostile
-# PNGs of every kind tests/cli/fuzz_regressions.sh replays.
-for t in fuzz_png fuzz_model; do
+# fuzz_png, fuzz_exr and fuzz_model also start from their saved regressions: damaged and
+# hostile files of every kind tests/cli/fuzz_regressions.sh replays.
+for t in fuzz_png fuzz_exr fuzz_model; do
     for f in tests/fuzz/regressions/$t/*; do
         [ -f "$f" ] && seed "$t" "$f"
     done
