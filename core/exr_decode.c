@@ -295,6 +295,19 @@ int scn_exr_decode(FILE *f, const char *name, bool as_float, int max_side,
     return 0;
 }
 
+bool scn_exr_decodes(FILE *f, const char *name)
+{
+    if (!f)
+        return true;
+    struct exr_source source;
+    exr_context_t ctx;
+    struct channel_map map;
+    bool here = start_read(&ctx, &source, f, name ? name : "EXR") != EXR_ERR_SUCCESS ||
+                decodable(ctx, &map);
+    exr_finish(&ctx);
+    return here;
+}
+
 int scn_exr_header_size(FILE *f, const char *name, int *width, int *height,
                         struct scn_error *err)
 {

@@ -45,6 +45,12 @@ bool scn_exr_has_signature(const unsigned char *bytes, size_t n);
 int scn_exr_decode(FILE *f, const char *name, bool as_float, int max_side,
                    struct scn_image *out, struct scn_error *err);
 
+/* False when the EXR in f is of a kind scn_exr_decode leaves to the
+ * module (its return 1), from the header only; true otherwise, a damaged
+ * file included (scn_exr_decode refuses that itself). For -v's decoder
+ * name. */
+bool scn_exr_decodes(FILE *f, const char *name);
+
 /* The width and height of the data window of the EXR in f (of its first
  * part), from the header only. 0, or -1 with one line "NAME: ...". */
 int scn_exr_header_size(FILE *f, const char *name, int *width, int *height,

@@ -409,15 +409,18 @@ const char *scn_image_decoder_name(const char *path)
     struct scn_error ignored;
     FILE *f = path ? scn_file_open_regular(path, &ignored) : NULL;
     size_t n = f ? fread(head, 1, sizeof head, f) : 0;
+    /* An EXR of a kind exr_decode.c leaves to the module is OpenImageIO's
+     * (its header tells, parsed in well under a millisecond). */
+    bool exr = false;
+    if (scn_exr_has_signature(head, n)) {
+        rewind(f);
+        exr = scn_exr_decodes(f, path);
+    }
     if (f)
         fclose(f);
     if (scn_png_has_signature(head, n))
         return "libpng";
-    /* An EXR of a kind exr_decode.c leaves to the module still says
-     * OpenEXRCore here: telling would mean parsing its header. */
-    if (scn_exr_has_signature(head, n))
-        return "OpenEXRCore";
-    return "OpenImageIO";
+    return exr ? "OpenEXRCore" : "OpenImageIO";
 }
 
 int scn_image_read(const char *path, bool as_float, int max_side, struct scn_image *img,
@@ -577,7 +580,6 @@ static bool is_exr(const char *name)
 }
 
 /* The checks every encode makes: an image, a name with an extension. */
-
 static const struct scn_image_module *encoder_for(const char *name, const struct scn_image *img,
                                                   struct scn_error *err)
 {

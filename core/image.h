@@ -51,8 +51,8 @@ int scn_image_read(const char *path, bool as_float, int max_side, struct scn_ima
 
 /* The decoder scn_image_read uses for `path`, for -v: "libpng" for a file
  * that starts with PNG's signature (whatever its name), "OpenEXRCore" for
- * one that starts with OpenEXR's (even of a kind exr_decode.h leaves to
- * OpenImageIO), else "OpenImageIO". */
+ * one that starts with OpenEXR's, unless it is of a kind exr_decode.h
+ * leaves to OpenImageIO, else "OpenImageIO". */
 const char *scn_image_decoder_name(const char *path);
 
 /* The width and height of the image in `path`, from its header (the pixels

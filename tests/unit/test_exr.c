@@ -488,6 +488,8 @@ static void test_channel_sets_and_kinds(void **state)
                 assert_string_equal(err.message, "");
             }
         }
+        assert_string_equal(scn_image_decoder_name(path),
+                            cases[i].native == 0 ? "OpenEXRCore" : "OpenImageIO");
         assert_reads_as_openimageio(path);
     }
 }
