@@ -8,7 +8,8 @@
  * with an image of a size within the bound, 1 (a kind left to the module)
  * with the image untouched, or -1 with the image untouched and a
  * non-empty one-line message that names the file. The header-only size
- * query runs on the same bytes and must agree with a decoded image.
+ * query and the header-only "decoded here?" answer run on the same bytes
+ * and must agree with the decode.
  */
 #include <stdint.h>
 #include <stdio.h>
@@ -68,7 +69,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memset(&size_err, 0, sizeof size_err);
     rewind(f);
     int size_rc = scn_exr_header_size(f, FUZZ_NAME, &w, &h, &size_err);
+    rewind(f);
+    bool here = scn_exr_decodes(f, FUZZ_NAME);
     fclose(f);
+    require(here == (rc != 1), "scn_exr_decodes disagrees with scn_exr_decode", NULL);
     free(copy);
     if (size_rc != 0) {
         require(size_rc == -1, "size query neither 0 nor -1", NULL);
