@@ -32,8 +32,8 @@ MESH="--set quality.sphere_impostor=false"
 # 150 * (1 - cos(pi / 1024))), so the mesh's own error is far below one
 # 8-bit level; measured against 2048 x 1024, every PSNR below moved by
 # 0.6 dB or less. FINEST, 2048 x 1024, where the depth test between two
-# meshes decides pixels: in the depth scene, at 1024 x 512 one pixel on
-# the sphere/sphere curve flips (150/255). 1024 x 512 is 4 times cheaper to
+# meshes decides pixels under the snapshot policy: in the depth scene, at
+# 1024 x 512 one pixel on the sphere/sphere curve flips (150/255). 1024 x 512 is 4 times cheaper to
 # build and draw (the bump sphere's tangents dominate: 2 s a render at
 # 2048 x 1024).
 FINE="--set quality.sphere_slices=1024 --set quality.sphere_stacks=512"
@@ -236,7 +236,10 @@ fi
 # so where it cuts the plane the curve differs from a 4x mesh's (measured:
 # 45.6 dB; one decision per pixel, as with the alpha forced to 1 below:
 # 39 dB). Asserted: >= 44 dB, and >= 3 dB better than without coverage.
-render depth_msaa_fine tests/scenes/impostor_depth.json $MESH $FINEST --set quality.msaa=4
+# The 4x mesh at 1024 x 512: this check bounds PSNR, not single pixels, and
+# against 2048 x 1024 the PSNR moved by 0.03 dB (46.01 against 45.98;
+# 3.97 s of CPU against 1.16 for the render).
+render depth_msaa_fine tests/scenes/impostor_depth.json $MESH $FINE --set quality.msaa=4
 render depth_msaa_imp tests/scenes/impostor_depth.json --set quality.msaa=4
 mkdir -p "$T/fx_alpha"
 cp -rL "$built" "$T/fx_alpha/phong"
