@@ -46,12 +46,16 @@ for scene in $scenes; do
         fail=$((fail + 1))
         continue
     fi
-    if result=$("$bin" compare "$golden" "$actual" --diff "$out/$name.diff.png" \
-                --sheet "$out/$name.sheet.png"); then
+    # The difference and the sheet are written only for a failure (a second
+    # compare, with the same result): encoding the two PNGs took twice
+    # the comparison's own time (0.13 of 0.2 s CPU a scene).
+    rm -f "$out/$name.diff.png" "$out/$name.sheet.png"
+    if result=$("$bin" compare "$golden" "$actual"); then
         echo "snapshot $scene: $result"
-        rm -f "$out/$name.diff.png" "$out/$name.sheet.png"
         pass=$((pass + 1))
     else
+        result=$("$bin" compare "$golden" "$actual" --diff "$out/$name.diff.png" \
+                 --sheet "$out/$name.sheet.png")
         cp "$golden" "$out/$name.expected.png"
         echo "snapshot $scene: $result"
         echo "  expected:   $out/$name.expected.png"
