@@ -7,6 +7,12 @@
 #   build/bin/scene  build/lib/scene/{modules,effects,glsl}  build/include/scene
 .DEFAULT_GOAL := all
 
+# Build on every core unless the command line says otherwise (`make -j1`
+# wins over this): a fresh clone's `make test` builds ~50 test runners and
+# the sanitized fuzz-replay binaries before it runs a test, about 35 s
+# serial on the 2-core machine (docs/tradeoffs.md, "The test suite").
+MAKEFLAGS += -j$(shell nproc 2>/dev/null || echo 1)
+
 PKG_CONFIG ?= pkg-config
 CC ?= cc
 CXX ?= c++
