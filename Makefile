@@ -245,12 +245,13 @@ endif
 
 # --- tests
 # A unit test sees the core and the measurement, never the app.
-# tests/unit/scratch.c: the scratch-folder helpers several runners share.
-TEST_SUPPORT_OBJ := $(B)/obj/tests/scratch.o
-$(TEST_SUPPORT_OBJ): tests/unit/scratch.c tests/unit/scratch.h
+# tests/unit/scratch.c: the scratch-folder helpers several runners share;
+# tests/unit/oiio_oracle.c: the image module opened as an oracle.
+TEST_SUPPORT_OBJ := $(B)/obj/tests/scratch.o $(B)/obj/tests/oiio_oracle.o
+$(B)/obj/tests/%.o: tests/unit/%.c tests/unit/%.h core/image_module.h
 	@mkdir -p $(dir $@)
 	@echo "  CC      $<"
-	$(Q)$(CC) $(CFLAGS_ALL) $(call pc_cflags,cmocka) -c -o $@ $<
+	$(Q)$(CC) $(CFLAGS_ALL) $(call pc_cflags,cmocka) -Icore -c -o $@ $<
 
 $(B)/tests/%: tests/unit/%.c $(TEST_SUPPORT_OBJ) $(BENCH_LIB) $(CORE_LIB)
 	@mkdir -p $(dir $@) $(B)/obj

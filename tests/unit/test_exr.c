@@ -21,7 +21,6 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
-#include <dlfcn.h>
 #include <math.h>
 #include <openexr.h>
 #include <pthread.h>
@@ -34,32 +33,13 @@
 #include "exr_encode.h"
 #include "image.h"
 #include "image_module.h"
+#include "oiio_oracle.h"
 #include "scratch.h"
 
 static char tmpdir[256];
 
 /* --- the OpenImageIO side ------------------------------------------------ */
 
-static const struct scn_image_module *oiio(void)
-{
-    static const struct scn_image_module *table;
-    if (table)
-        return table;
-    const char *dir = getenv("SCENE_MODULE_DIR");
-    char path[1024];
-    snprintf(path, sizeof path, "%s/%s", dir, SCN_IMAGE_MODULE_FILE);
-    void *handle = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-    if (!handle)
-        fail_msg("cannot load %s: %s", path, dlerror());
-    void *sym = dlsym(handle, SCN_IMAGE_MODULE_SYMBOL);
-    assert_non_null(sym);
-    scn_image_module_entry entry;
-    memcpy(&entry, &sym, sizeof entry);
-    table = entry();
-    assert_non_null(table);
-    assert_int_equal(table->abi, SCN_IMAGE_MODULE_ABI);
-    return table;
-}
 
 static const struct scn_image_host host = { scn_image_alloc, scn_image_free };
 
@@ -149,7 +129,7 @@ static void assert_reads_as_openimageio(const char *path)
         struct scn_image mine = { 0 }, theirs = { 0 };
         if (scn_image_read(path, as_float, 0, &mine, &err) != 0)
             fail_msg("native read refused %s: %s", path, err.message);
-        if (oiio()->read(path, as_float, SCN_IMAGE_MAX_SIDE, &host, &theirs, &err) != 0)
+        if (oiio_oracle()->read(path, as_float, SCN_IMAGE_MAX_SIDE, &host, &theirs, &err) != 0)
             fail_msg("OpenImageIO refused %s: %s", path, err.message);
         char what[600];
         snprintf(what, sizeof what, "%s (%s)", path, as_float ? "float" : "8-bit");
@@ -403,7 +383,7 @@ static void test_as_openimageio(void **state)
                 struct scn_error err = { { 0 } };
                 void *bytes = NULL;
                 size_t n = 0;
-                if (oiio()->encode("x.exr", &img, level, &bytes, &n, &err) != 0)
+                if (oiio_oracle()->encode("x.exr", &img, level, &bytes, &n, &err) != 0)
                     fail_msg("OpenImageIO cannot encode: %s", err.message);
                 write_bytes(theirs_path, bytes, n);
                 free(bytes);

@@ -17,7 +17,6 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
-#include <dlfcn.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -27,28 +26,8 @@
 #include "image.h"
 #include "image_compare.h"
 #include "image_module.h"
+#include "oiio_oracle.h"
 
-static const struct scn_image_module *oiio(void)
-{
-    static const struct scn_image_module *table;
-    if (table)
-        return table;
-    const char *dir = getenv("SCENE_MODULE_DIR");
-    char path[1024];
-    snprintf(path, sizeof path, "%s/%s", dir ? dir : "build/lib/scene/modules",
-             SCN_IMAGE_MODULE_FILE);
-    void *handle = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-    if (!handle)
-        fail_msg("cannot load %s: %s", path, dlerror());
-    void *sym = dlsym(handle, SCN_IMAGE_MODULE_SYMBOL);
-    assert_non_null(sym);
-    scn_image_module_entry entry;
-    memcpy(&entry, &sym, sizeof entry);
-    table = entry();
-    assert_non_null(table);
-    assert_int_equal(table->abi, SCN_IMAGE_MODULE_ABI);
-    return table;
-}
 
 /* --- generated images ---------------------------------------------------- */
 
@@ -144,7 +123,7 @@ static void check_compare(const struct scn_image *a, const struct scn_image *b, 
     struct scn_image_module_compare mine, theirs;
     struct scn_error err = {{0}};
     memset(&theirs, 0, sizeof theirs);
-    if (oiio()->compare(a, b, fail_t, warn_t, &theirs, &err) != 0)
+    if (oiio_oracle()->compare(a, b, fail_t, warn_t, &theirs, &err) != 0)
         fail_msg("%s: OpenImageIO compare: %s", what, err.message);
     scn_compare_pixels(a, b, fail_t, warn_t, &mine);
     if (!same_double(mine.max_error, theirs.max_error) || mine.max_x != theirs.max_x ||
@@ -168,7 +147,7 @@ static void check_difference(const struct scn_image *a, const struct scn_image *
     struct scn_image mine = make(a->width, a->height, is_float);
     struct scn_image theirs = make(a->width, a->height, is_float);
     struct scn_error err = {{0}};
-    if (oiio()->difference(a, b, gain, &theirs, &err) != 0)
+    if (oiio_oracle()->difference(a, b, gain, &theirs, &err) != 0)
         fail_msg("%s: OpenImageIO difference: %s", what, err.message);
     scn_difference_pixels(a, b, gain, &mine);
     size_t bytes = values(a) * (is_float ? sizeof(float) : 1);
@@ -430,7 +409,7 @@ static void test_side_by_side(void **state)
             struct scn_image mine = make((int)width, height, any_float);
             struct scn_image theirs = make((int)width, height, any_float);
             struct scn_error err = {{0}};
-            if (oiio()->side_by_side(in, 4, &theirs, &err) != 0)
+            if (oiio_oracle()->side_by_side(in, 4, &theirs, &err) != 0)
                 fail_msg("OpenImageIO side by side: %s", err.message);
             scn_side_by_side_pixels(in, 4, &mine);
             size_t bytes = values(&mine) * (any_float ? sizeof(float) : 1);

@@ -16,7 +16,6 @@
 #include <cmocka.h>
 
 #include <dirent.h>
-#include <dlfcn.h>
 #include <png.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -26,6 +25,7 @@
 
 #include "image.h"
 #include "image_module.h"
+#include "oiio_oracle.h"
 #include "png_decode.h"
 #include "scratch.h"
 
@@ -33,26 +33,6 @@ static char tmpdir[256];
 
 /* --- the OpenImageIO side ------------------------------------------------ */
 
-static const struct scn_image_module *oiio(void)
-{
-    static const struct scn_image_module *table;
-    if (table)
-        return table;
-    const char *dir = getenv("SCENE_MODULE_DIR");
-    char path[1024];
-    snprintf(path, sizeof path, "%s/%s", dir, SCN_IMAGE_MODULE_FILE);
-    void *handle = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-    if (!handle)
-        fail_msg("cannot load %s: %s", path, dlerror());
-    void *sym = dlsym(handle, SCN_IMAGE_MODULE_SYMBOL);
-    assert_non_null(sym);
-    scn_image_module_entry entry;
-    memcpy(&entry, &sym, sizeof entry);
-    table = entry();
-    assert_non_null(table);
-    assert_int_equal(table->abi, SCN_IMAGE_MODULE_ABI);
-    return table;
-}
 
 /* path decoded by both, as_float both ways; their images must be equal
  * to the last byte. */
@@ -64,7 +44,7 @@ static void assert_same_both_ways(const char *path)
         struct scn_image mine = {0}, theirs = {0};
         if (scn_image_read(path, as_float, 0, &mine, &err_new) != 0)
             fail_msg("libpng path refused %s: %s", path, err_new.message);
-        if (oiio()->read(path, as_float, SCN_IMAGE_MAX_SIDE, &host, &theirs, &err_old) != 0)
+        if (oiio_oracle()->read(path, as_float, SCN_IMAGE_MAX_SIDE, &host, &theirs, &err_old) != 0)
             fail_msg("OpenImageIO refused %s: %s", path, err_old.message);
         assert_int_equal(mine.width, theirs.width);
         assert_int_equal(mine.height, theirs.height);
