@@ -248,7 +248,7 @@ endif
 # tests/unit/scratch.c: the scratch-folder helpers several runners share;
 # tests/unit/oiio_oracle.c: the image module opened as an oracle.
 TEST_SUPPORT_OBJ := $(B)/obj/tests/scratch.o $(B)/obj/tests/oiio_oracle.o
-$(B)/obj/tests/%.o: tests/unit/%.c tests/unit/%.h core/image_module.h
+$(TEST_SUPPORT_OBJ): $(B)/obj/tests/%.o: tests/unit/%.c tests/unit/%.h core/image_module.h
 	@mkdir -p $(dir $@)
 	@echo "  CC      $<"
 	$(Q)$(CC) $(CFLAGS_ALL) $(call pc_cflags,cmocka) -Icore -c -o $@ $<
