@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "exr_decode.h"
+#include "fuzz_memory.h"
 
 /* Small enough that a header claiming a huge image costs little time. */
 #define FUZZ_MAX_SIDE 1024
@@ -49,17 +50,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (size < 2)
         return 0;
     bool as_float = data[0] & 1;
-    /* fmemopen takes a writable pointer even for "rb"; the copy keeps
-     * libFuzzer's buffer const. */
-    unsigned char *copy = malloc(size - 1);
-    if (!copy)
+    unsigned char *copy;
+    FILE *f = fuzz_memory_open(data + 1, size - 1, &copy);
+    if (!f)
         return 0;
-    memcpy(copy, data + 1, size - 1);
-    FILE *f = fmemopen(copy, size - 1, "rb");
-    if (!f) {
-        free(copy);
-        return 0;
-    }
     struct scn_image img = {.width = -7};
     struct scn_error err;
     memset(&err, 0, sizeof err);
@@ -71,9 +65,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     int size_rc = scn_exr_header_size(f, FUZZ_NAME, &w, &h, &size_err);
     rewind(f);
     bool here = scn_exr_decodes(f, FUZZ_NAME);
-    fclose(f);
+    fuzz_memory_close(f, copy);
     require(here == (rc != 1), "scn_exr_decodes disagrees with scn_exr_decode", NULL);
-    free(copy);
     if (size_rc != 0) {
         require(size_rc == -1, "size query neither 0 nor -1", NULL);
         require(w == -1 && h == -1, "size changed on failure", size_err.message);

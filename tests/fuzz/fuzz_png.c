@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fuzz_memory.h"
 #include "png_decode.h"
 
 /* Small enough that a header claiming a huge image costs little time. */
@@ -34,23 +35,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (size < 2)
         return 0;
     bool as_float = data[0] & 1;
-    /* fmemopen takes a writable pointer even for "rb"; the copy keeps
-     * libFuzzer's buffer const. */
-    unsigned char *copy = malloc(size - 1);
-    if (!copy)
+    unsigned char *copy;
+    FILE *f = fuzz_memory_open(data + 1, size - 1, &copy);
+    if (!f)
         return 0;
-    memcpy(copy, data + 1, size - 1);
-    FILE *f = fmemopen(copy, size - 1, "rb");
-    if (!f) {
-        free(copy);
-        return 0;
-    }
     struct scn_image img = {.width = -7};
     struct scn_error err;
     memset(&err, 0, sizeof err);
     int rc = scn_png_decode(f, FUZZ_NAME, as_float, FUZZ_MAX_SIDE, &img, &err);
-    fclose(f);
-    free(copy);
+    fuzz_memory_close(f, copy);
     if (rc == 0) {
         require(img.width >= 1 && img.width <= FUZZ_MAX_SIDE && img.height >= 1 &&
                     img.height <= FUZZ_MAX_SIDE,
