@@ -104,6 +104,13 @@ TEST_BIN := $(TEST_SRC:tests/unit/%.c=$(B)/tests/%)
 # built from tests/oracle/ alone, with no header or object of core/.
 ORACLE_BIN := $(B)/tests/ffp_oracle $(B)/tests/png_psnr
 ORACLE_PKGS := libfyaml osmesa libpng
+# make valgrind's host probe and the library that forces its
+# foreign-instruction path (tests/valgrind/): built for make test and make
+# valgrind, never installed. The library is stripped and has no debug
+# information, as a system library has: valgrind then names its object,
+# not a source line, which is how tools/valgrind-unit.sh tells a foreign
+# frame.
+VALGRIND_AID := $(B)/tests/valgrind/dlopen_probe $(B)/tests/valgrind/libforeign_init.so
 
 .PHONY: all deps run test unit snapshots goldens bench install clean help fuzz valgrind textures models \
         check-deps prune-links oracle farm-test fuzz-replay
@@ -261,6 +268,15 @@ $(B)/tests/%: tests/unit/%.c $(TEST_SUPPORT_OBJ) $(BENCH_LIB) $(CORE_LIB)
 # test_png_decode writes its damaged PNGs' chunks with zlib's crc32 and compress.
 $(B)/tests/test_png_decode: TEST_EXTRA_LIBS := $(call pc_libs,zlib)
 
+$(B)/tests/valgrind/dlopen_probe: tests/valgrind/dlopen_probe.c
+	@mkdir -p $(dir $@)
+	@echo "  CC      $<"
+	$(Q)$(CC) $(CFLAGS_ALL) -MF $(B)/obj/dep-dlopen_probe.d $(LDFLAGS_ALL) -o $@ $< -ldl
+$(B)/tests/valgrind/libforeign_init.so: tests/valgrind/foreign_init.c
+	@mkdir -p $(dir $@)
+	@echo "  CC      $<"
+	$(Q)$(CC) $(CFLAGS_ALL) -g0 -MF $(B)/obj/dep-foreign_init.d $(LDFLAGS_ALL) -shared -s -o $@ $<
+
 $(B)/obj/oracle/%.o: tests/oracle/%.c
 	@mkdir -p $(dir $@)
 	@echo "  CC      $<"
@@ -323,7 +339,7 @@ oracle: $(ORACLE_BIN)
 T ?=
 JOBS ?=
 SCENE ?=
-test: all $(TEST_BIN) $(ORACLE_BIN) $(FUZZ_REPLAY_BIN)
+test: all $(TEST_BIN) $(ORACLE_BIN) $(FUZZ_REPLAY_BIN) $(VALGRIND_AID)
 	$(Q)T='$(T)' JOBS='$(JOBS)' tests/run-all.sh $(B)
 
 # make goldens SCENE=NAME refreshes one golden (a scene's path or its name:
@@ -352,7 +368,7 @@ FUZZ_SECONDS ?= 60
 fuzz: all
 	$(Q)tools/fuzz.sh $(FUZZ_SECONDS)
 
-valgrind: all $(TEST_BIN)
+valgrind: all $(TEST_BIN) $(VALGRIND_AID)
 	$(Q)tools/valgrind-unit.sh $(B)
 
 # A single-node Slurm on this machine runs tools/farm/slurm-array.sh

@@ -13,4 +13,10 @@
  * build/lib/scene/modules) on the first call and kept. */
 const struct scn_image_module *oiio_oracle(void);
 
+/* Called first in every case that uses the oracle: skips the case (cmocka's
+ * skip, before it allocates anything) when SCENE_TEST_IMAGE_MODULE_SKIP
+ * gives a reason the module cannot be used here (tools/valgrind-unit.sh).
+ * oiio_oracle() fails a case that did not call this. */
+void oiio_oracle_required(void);
+
 #endif

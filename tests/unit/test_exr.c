@@ -360,6 +360,7 @@ static void test_round_trips(void **state)
 /* The oracle: OpenImageIO's EXR writer and reader against ours. */
 static void test_as_openimageio(void **state)
 {
+    oiio_oracle_required();
     (void)state;
     static const int sizes[][2] = { { 1, 1 }, { 5, 3 }, { 37, 21 } };
     for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; s++) {
@@ -414,6 +415,7 @@ static void test_as_openimageio(void **state)
  * scn_image_read gives what the module gives. */
 static void test_channel_sets_and_kinds(void **state)
 {
+    oiio_oracle_required();
     (void)state;
     const exr_pixel_type_t H = EXR_PIXEL_HALF, F = EXR_PIXEL_FLOAT, U = EXR_PIXEL_UINT;
     const exr_compression_t Z = EXR_COMPRESSION_ZIP;

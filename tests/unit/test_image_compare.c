@@ -223,6 +223,7 @@ static const int sizes[][2] = { { 1, 1 }, { 3, 2 }, { 64, 64 }, { 97, 61 }, { 12
 
 static void test_random_8bit(void **state)
 {
+    oiio_oracle_required();
     (void)state;
     for (int s = 0; s < NSIZES; s++)
         for (int round = 0; round < 3; round++) {
@@ -242,6 +243,7 @@ static void test_random_8bit(void **state)
 
 static void test_random_float(void **state)
 {
+    oiio_oracle_required();
     (void)state;
     static const float range[][2] = { { 0, 1 }, { -0.5f, 4 }, { 0, 1000 } };
     for (int s = 0; s < NSIZES; s++)
@@ -262,6 +264,7 @@ static void test_random_float(void **state)
 
 static void test_mixed_8bit_and_float(void **state)
 {
+    oiio_oracle_required();
     (void)state;
     for (int s = 0; s < NSIZES; s++) {
         struct scn_image a = make(sizes[s][0], sizes[s][1], false);
@@ -281,6 +284,7 @@ static void test_mixed_8bit_and_float(void **state)
 
 static void test_nan_and_inf(void **state)
 {
+    oiio_oracle_required();
     (void)state;
     for (int s = 0; s < NSIZES; s++)
         for (unsigned density = 1; density <= 64; density *= 4) {
@@ -327,6 +331,7 @@ static void test_nan_and_inf(void **state)
 
 static void test_identical_and_one_pixel(void **state)
 {
+    oiio_oracle_required();
     (void)state;
     for (int s = 0; s < NSIZES; s++)
         for (int is_float = 0; is_float < 2; is_float++) {
@@ -370,6 +375,7 @@ static void test_identical_and_one_pixel(void **state)
  * differences sit exactly on whole levels. */
 static void test_policy_thresholds(void **state)
 {
+    oiio_oracle_required();
     (void)state;
     for (int k = 0; k <= 40; k++) {
         struct scn_image a = make(16, 16, false);
@@ -389,6 +395,7 @@ static void test_policy_thresholds(void **state)
 
 static void test_side_by_side(void **state)
 {
+    oiio_oracle_required();
     (void)state;
     static const int dims[][2] = { { 5, 3 }, { 7, 9 }, { 1, 1 }, { 40, 12 } };
     for (int mask = 0; mask < 16; mask++) {

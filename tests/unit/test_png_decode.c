@@ -340,6 +340,7 @@ static void test_rgba8_is_the_bytes_written(void **state)
 
 static void test_every_kind_as_openimageio(void **state)
 {
+    oiio_oracle_required();
     char path[512];
     for (size_t i = 0; i < KIND_COUNT; i++) {
         kind_path(path, sizeof path, &kinds[i]);
@@ -349,6 +350,7 @@ static void test_every_kind_as_openimageio(void **state)
 
 static void test_scene_textures_as_openimageio(void **state)
 {
+    oiio_oracle_required();
     DIR *d = opendir("scenes/textures");
     assert_non_null(d);
     int count = 0;
@@ -449,6 +451,7 @@ static void assert_refused(const char *path, const char *why)
 
 static void test_hostile_pngs(void **state)
 {
+    oiio_oracle_required();
     static unsigned char good[1 << 16], bad[1 << 17];
     const struct png_kind k = {"hostile_base", RGB, 8, false, false, 0, 40, 30};
     char base[512], p[512];
