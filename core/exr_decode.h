@@ -29,7 +29,7 @@
 #include <stdio.h>
 
 #include "error.h"
-#include "image.h"
+#include "image_buffer.h"
 
 /* True when the n bytes (n >= 4 to be true) start with OpenEXR's magic
  * number, 76 2f 31 01. */

@@ -17,7 +17,7 @@
 #include <stddef.h>
 
 #include "error.h"
-#include "image.h"
+#include "image_buffer.h"
 
 /* *bytes (malloc'd, the caller frees) holds *size bytes of a complete EXR
  * file. level as scn_encode_options says: -1 ZIP at OpenEXR's default zlib

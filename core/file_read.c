@@ -4,6 +4,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -86,4 +87,37 @@ int scn_file_check_regular(const char *path, struct scn_error *err)
         return -1;
     close(fd);
     return 0;
+}
+
+char *scn_read_text_file(const char *path, size_t *length, struct scn_error *err)
+{
+    /* Regular files only: a FIFO #included by an effect would block the
+     * compile forever. */
+    FILE *f = scn_file_open_regular(path, err);
+    if (!f)
+        return NULL;
+    struct stat st;
+    if (fstat(fileno(f), &st) != 0) {
+        scn_fail(err, "%s: cannot read: %s", path, strerror(errno));
+        fclose(f);
+        return NULL;
+    }
+    if (st.st_size > (1 << 20)) {
+        scn_fail(err, "%s: larger than 1 MiB", path);
+        fclose(f);
+        return NULL;
+    }
+    char *text = malloc((size_t)st.st_size + 1);
+    size_t n = text ? fread(text, 1, (size_t)st.st_size, f) : 0;
+    int failed = !text || ferror(f);
+    fclose(f);
+    if (failed) {
+        free(text);
+        scn_fail(err, "%s: read error", path);
+        return NULL;
+    }
+    text[n] = '\0';
+    if (length)
+        *length = n;
+    return text;
 }

@@ -11,6 +11,7 @@
 #ifndef SCN_FILE_READ_H
 #define SCN_FILE_READ_H
 
+#include <stddef.h>
 #include <stdio.h>
 
 #include "error.h"
@@ -23,5 +24,8 @@ FILE *scn_file_open_regular(const char *path, struct scn_error *err);
 /* The same check without keeping the file open (for files that a library
  * opens by name afterwards, such as images through OpenImageIO). */
 int scn_file_check_regular(const char *path, struct scn_error *err);
+
+/* Read a whole text file (bounded to 1 MiB); NUL-terminated. */
+char *scn_read_text_file(const char *path, size_t *length, struct scn_error *err);
 
 #endif /* SCN_FILE_READ_H */

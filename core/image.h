@@ -13,9 +13,7 @@
  * it is also what lets `scene bench` run on a GPU machine that has only
  * the driver).
  *
- * Memory layout: rows top first (as in files), RGBA, either 8-bit or 32-bit
- * float, linear values. Texture coordinate v = 0 is the bottom row, so the
- * row for v is (height - 1) - floor(v * height).
+ * The image type and its allocation are image_buffer.h's.
  */
 #ifndef SCN_IMAGE_H
 #define SCN_IMAGE_H
@@ -25,21 +23,8 @@
 #include <stdint.h>
 
 #include "error.h"
+#include "image_buffer.h"
 
-struct scn_image {
-    int width, height;   /* pixels */
-    bool is_float;       /* float32 RGBA when true, else uint8 RGBA */
-    uint8_t *pixels8;    /* 4 * width * height, or NULL */
-    float *pixelsf;      /* 4 * width * height, or NULL */
-};
-
-/* The largest width or height anything here allocates, reads or makes. */
-#define SCN_IMAGE_MAX_SIDE 16384
-
-/* Zeroed pixels; width and height in [1, SCN_IMAGE_MAX_SIDE]. */
-int scn_image_alloc(struct scn_image *img, int width, int height, bool is_float,
-                    struct scn_error *err);
-void scn_image_free(struct scn_image *img);
 
 /* Read any format OpenImageIO reads, converted to RGBA (grey replicated,
  * missing alpha 1; of more than four channels the first four; colour as

@@ -8,7 +8,7 @@
 #ifndef SCN_IMAGE_COMPARE_H
 #define SCN_IMAGE_COMPARE_H
 
-#include "image.h"
+#include "image_buffer.h"
 #include "image_module.h"
 
 /* ImageBufAlgo::compare(a, b, (float)fail_threshold, (float)warn_threshold)

@@ -22,7 +22,7 @@
 
 #include <stddef.h>
 
-#include "image.h"
+#include "image_buffer.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -28,7 +28,7 @@
 #include <stdio.h>
 
 #include "error.h"
-#include "image.h"
+#include "image_buffer.h"
 
 /* True when the n bytes (n >= 8 to be true) start with PNG's signature. */
 bool scn_png_has_signature(const unsigned char *bytes, size_t n);

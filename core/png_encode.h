@@ -15,7 +15,7 @@
 #include <stddef.h>
 
 #include "error.h"
-#include "image.h"
+#include "image_buffer.h"
 
 /* *bytes (malloc'd, the caller frees) holds *size bytes of a complete PNG
  * file: 8-bit RGBA, non-interlaced. level: -1 the default, 0 (fastest) ..

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "core_uniforms.h"
+#include "file_read.h"
 #include "gl.h"
 #include "plugin.h"
 

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "scene_check.h"
+#include "scene_schema.h"
 
 /* The field is read and written as an int: every enum of scn_quality has
  * int's size (its values are small and non-negative). */
@@ -88,7 +89,7 @@ const struct scn_quality_knob scn_quality_knobs[] = {
      .sweep = {"0", "1", "2", "4"}, .affects = SCN_KNOB_AFFECTS_WATER,
      .matters = per_pixel_water,
      .doc = "per-pixel water: Newton steps along the eye ray onto the true surface"},
-    {.name = "filter", .type = SCN_KNOB_ENUM, FIELD(filter), .names = scn_chk_filter_names,
+    {.name = "filter", .type = SCN_KNOB_ENUM, FIELD(filter), .names = scn_schema_filter_names,
      .enum_base = SCN_FILTER_NEAREST, .dflt = SCN_FILTER_TRILINEAR,
      .preset_is_a_hint = true,
      PRESETS(SCN_FILTER_BILINEAR, SCN_FILTER_ANISOTROPIC, SCN_FILTER_ANISOTROPIC),

@@ -160,11 +160,17 @@ int scn_render_program(struct scn_renderer *r, int e, const struct scn_program_k
                        struct gpu_program **out, struct scn_error *err);
 /* Every cached program, and the defines. */
 void scn_render_destroy_programs(struct scn_renderer *r);
+
+/* render_effect_traits.c: what an object's effect asks of the renderer,
+ * read by the program and the mesh builders alike. */
 /* ABI 1.1 flags of a plugin (0 for a 1.0 plugin). */
 uint32_t scn_render_effect_flags(const struct scn_plugin *plugin);
 /* Its capabilities (FX_CAP_*): the flags, plus FX_CAP_WATER_PER_PIXEL for
  * a plugin built before capabilities were declared, which always had it. */
 uint32_t scn_render_effect_caps(const struct scn_plugin *plugin);
+/* Is object `index` drawn as a ray-cast impostor? A sphere, with
+ * quality.sphere_impostor on, of an effect whose GLSL supports it. */
+bool scn_render_object_is_impostor(const struct scn_renderer *r, int index);
 
 /* render_envbake.c */
 /* Each sphere map's frame at create: the one its assets were baked in. */
@@ -173,9 +179,6 @@ void scn_render_init_env_frames(struct scn_renderer *r);
 void scn_render_free_env_bakes(struct scn_renderer *r);
 
 /* render_meshes.c */
-/* Is object `index` drawn as a ray-cast impostor? A sphere, with
- * quality.sphere_impostor on, of an effect whose GLSL supports it. */
-bool scn_render_object_is_impostor(const struct scn_renderer *r, int index);
 /* Build and upload object `index`'s mesh into r->meshes[index]. */
 int scn_render_build_mesh(struct scn_renderer *r, int index, struct scn_error *err);
 /* Rebuild a water mesh for time t (nothing when it already shows t). */

@@ -95,17 +95,6 @@ static int impostor_cube(struct scn_mesh *m, double radius, struct scn_error *er
     return 0;
 }
 
-/* Is this object drawn as a ray-cast impostor? A sphere, with the quality
- * knob on, of an effect whose GLSL supports it. */
-bool scn_render_object_is_impostor(const struct scn_renderer *r, int index)
-{
-    const struct scn_object *o = &r->scene->objects[index];
-    if (!r->scene->quality.sphere_impostor || o->type != SCN_OBJECT_SPHERE)
-        return false;
-    int e = r->plan->materials[o->material].effect;
-    return e >= 0 && (scn_render_effect_flags(&r->plan->effects[e]) & FX_FLAG_SPHERE_IMPOSTOR);
-}
-
 /* The world-space box around the mesh's vertices under its model matrix. */
 static void world_bounds(struct gpu_mesh *gm)
 {

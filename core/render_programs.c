@@ -117,23 +117,6 @@ static void lookup_uniforms(struct gpu_program *gp, const struct scn_plugin *plu
     glUseProgram(0);
 }
 
-/* ABI 1.1's flags: 0 for a 1.0 plugin, whose copied descriptor is zero
- * past its size (plugin.h). */
-uint32_t scn_render_effect_flags(const struct scn_plugin *plugin)
-{
-    return plugin->fx.flags;
-}
-
-/* Its capabilities: a plugin built before 1.3 could not declare
- * FX_CAP_WATER_PER_PIXEL, yet every effect drawing per-pixel water got
- * SCN_WATER_PER_PIXEL 1 then, so it keeps that program. */
-uint32_t scn_render_effect_caps(const struct scn_plugin *plugin)
-{
-    uint32_t caps = scn_render_effect_flags(plugin);
-    if (plugin->fx.abi_minor < FX_ABI_MINOR_CAPABILITIES)
-        caps |= FX_CAP_WATER_PER_PIXEL;
-    return caps;
-}
 
 /* The features every program of this scene shares: its quality switches. */
 static uint32_t quality_features(const struct scn_renderer *r)

@@ -231,9 +231,6 @@ int scn_chk_enum(const struct scn_check *c, const struct scn_doc_node *n, const 
     return scn_chk_fail(c, n, false, path, "must be one of: %s; got '%s'", list, s);
 }
 
-const char *const scn_chk_filter_names[] = {"nearest", "bilinear", "trilinear",
-                                            "anisotropic", NULL};
-
 char *scn_chk_keep(const struct scn_check *c, const struct scn_doc_node *n, const char *path,
                    const char *s)
 {

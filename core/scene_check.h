@@ -102,8 +102,6 @@ int scn_chk_enum(const struct scn_check *c, const struct scn_doc_node *n, const 
 int scn_chk_ident(const struct scn_check *c, const struct scn_doc_node *n, const char *path,
                   const char *what, const char **out);
 bool scn_chk_is_ident(const char *s, size_t len);
-/* "nearest", "bilinear", "trilinear", "anisotropic": SCN_FILTER_NEAREST + i. */
-extern const char *const scn_chk_filter_names[];
 
 /* A malloc'd copy of s for the scene; NULL (message written) when out of
  * memory. */

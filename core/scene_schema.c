@@ -9,6 +9,9 @@
 #include "scene_check.h"
 #include "texgen.h"
 
+const char *const scn_schema_filter_names[] = {"nearest", "bilinear", "trilinear",
+                                               "anisotropic", NULL};
+
 #define COUNT(a) ((int)(sizeof(a) / sizeof((a)[0])))
 #define SECTION_KEYS(k) .keys = (k), .key_count = COUNT(k)
 #define DFLT(...) .has_default = true, .dflt = {__VA_ARGS__}
@@ -139,7 +142,7 @@ static const struct scn_key texture_keys[] = {
     {.name = "height", .type = SCN_KEY_INT, .min = 1, .max = SCN_MAX_IMAGE_SIDE,
      .default_text = "the generator's",
      .doc = "with generate: the generated height"},
-    {.name = "filter", .type = SCN_KEY_ENUM, .names = scn_chk_filter_names,
+    {.name = "filter", .type = SCN_KEY_ENUM, .names = scn_schema_filter_names,
      .default_text = "quality.filter", .doc = "this texture's filtering"},
     {.name = "model", .type = SCN_KEY_STRING,
      .doc = "a model file (OBJ, PLY, glTF): the texture is the image its material names "

@@ -75,6 +75,11 @@ struct scn_section {
     int key_count;
 };
 
+/* A texture filter's names, "nearest", "bilinear", "trilinear",
+ * "anisotropic": SCN_FILTER_NEAREST + i (the quality knob's and the
+ * scene key's enum alike). */
+extern const char *const scn_schema_filter_names[];
+
 extern const struct scn_section scn_schema_top;
 extern const struct scn_section scn_schema_camera;
 extern const struct scn_section scn_schema_image;

@@ -17,38 +17,6 @@
 #include "shader_source.h"
 #include "uniform_snapshot.h"
 
-char *scn_read_text_file(const char *path, size_t *length, struct scn_error *err)
-{
-    /* Regular files only: a FIFO #included by an effect would block the
-     * compile forever. */
-    FILE *f = scn_file_open_regular(path, err);
-    if (!f)
-        return NULL;
-    struct stat st;
-    if (fstat(fileno(f), &st) != 0) {
-        scn_fail(err, "%s: cannot read: %s", path, strerror(errno));
-        fclose(f);
-        return NULL;
-    }
-    if (st.st_size > (1 << 20)) {
-        scn_fail(err, "%s: larger than 1 MiB", path);
-        fclose(f);
-        return NULL;
-    }
-    char *text = malloc((size_t)st.st_size + 1);
-    size_t n = text ? fread(text, 1, (size_t)st.st_size, f) : 0;
-    int failed = !text || ferror(f);
-    fclose(f);
-    if (failed) {
-        free(text);
-        scn_fail(err, "%s: read error", path);
-        return NULL;
-    }
-    text[n] = '\0';
-    if (length)
-        *length = n;
-    return text;
-}
 static unsigned int compile_stage(GLenum stage, const char *source,
                                   const struct scn_shader_files *files, struct scn_error *err)
 {

@@ -68,7 +68,5 @@ int scn_shader_files_changed(const struct scn_shader_files *files);
 void scn_shader_files_refresh(struct scn_shader_files *files);
 void scn_shader_files_free(struct scn_shader_files *files);
 
-/* Read a whole text file (bounded to 1 MiB); NUL-terminated. */
-char *scn_read_text_file(const char *path, size_t *length, struct scn_error *err);
 
 #endif /* SCN_SHADER_H */

@@ -3,6 +3,8 @@
  * log mapped back to those files. No GL here, so it is unit-tested alone. */
 #include "shader_source.h"
 
+#include "file_read.h"
+
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
