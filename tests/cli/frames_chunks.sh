@@ -87,6 +87,51 @@ else
     echo "skip: GNU parallel is not installed (apt-get install parallel)"
 fi
 
+# tools/farm/chunks.sh, the arithmetic every farm script cuts frames with.
+# chunks_is WHAT EXPECTED ARGS...: its output (lines joined by spaces) and
+# exit status 0.
+chunks_is() {
+    what=$1 want=$2
+    shift 2
+    got=$(tools/farm/chunks.sh "$@" 2>"$T/log" | tr '\n' ' ')
+    st=$?
+    got=${got% }
+    if [ "$got" = "$want" ] && [ ! -s "$T/log" ]; then
+        echo "ok: chunks.sh $*: $what ($got)"
+    else
+        bad "chunks.sh $*: $what: expected '$want', got '$got' $(cat "$T/log")"
+    fi
+}
+# chunks_refuses WHAT ARGS...: exit 2, one line on stderr, nothing on stdout.
+chunks_refuses() {
+    what=$1
+    shift
+    tools/farm/chunks.sh "$@" >"$T/out" 2>"$T/log"
+    st=$?
+    if [ "$st" -eq 2 ] && [ ! -s "$T/out" ] && [ "$(wc -l <"$T/log")" -eq 1 ]; then
+        echo "ok: chunks.sh $* refused: $what ($(cat "$T/log"))"
+    else
+        bad "chunks.sh $*: $what: exit $st, stdout '$(cat "$T/out")', stderr '$(cat "$T/log")'"
+    fi
+}
+chunks_is "four chunks of 0..9, every frame once" "0:1 2:4 5:6 7:9" 0:9 4
+chunks_is "a leading zero is decimal, not octal" "8:8 9:9" 08:09 2
+chunks_is "a leading zero in the index" "6:9" 0:9 3 02
+chunks_is "more chunks than frames leaves the empty ones out" "0:0 1:1 2:2" 0:2 5
+chunks_is "the last frame scene render accepts" "2147483646:2147483646 2147483647:2147483647" \
+    2147483646:2147483647 2
+chunks_is "the longest range scene render accepts" "500000:999999" 0:999999 2 1
+chunks_refuses "2^63 overflows the shell's arithmetic" 0:9223372036854775808 2
+chunks_refuses "2^63 chunks" 0:9 9223372036854775808
+chunks_refuses "past the frame limit (INT_MAX)" 0:2147483648 2
+chunks_refuses "more frames than scene render --frames takes" 0:1000000 2
+chunks_refuses "a hexadecimal number" 0:0x10 2
+chunks_refuses "a negative frame" -1:5 2
+chunks_refuses "last before first" 5:4 1
+chunks_refuses "no chunks" 0:9 0
+chunks_refuses "an index past the last chunk" 0:9 2 2
+chunks_refuses "no colon" 9 2
+
 if [ "$fail" -ne 0 ]; then
     echo "frames_chunks: $fail check(s) failed"
     exit 1
