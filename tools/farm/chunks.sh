@@ -31,7 +31,7 @@ max_chunks=1000000
 range=$1 n=$2 only=${3-}
 case $range in *:*) ;; *) usage ;; esac
 first=${range%%:*} last=${range#*:}
-# decimal NAME VALUE: VALUE without its leading zeros, checked to be
+# decimal NAME VALUE MAX: VALUE without its leading zeros, checked to be
 # digits only and at most 10 of them before the shell does any arithmetic
 # with it (11 digits could not be a frame, and 20 would overflow).
 decimal() {
@@ -40,13 +40,13 @@ decimal() {
     while :; do
         case $v in 0?*) v=${v#0} ;; *) break ;; esac
     done
-    [ ${#v} -le 10 ] || refuse "$1 $2 is too large"
+    [ ${#v} -le 10 ] || refuse "$1 $2 is too large (at most $3)"
     echo "$v"
 }
-first=$(decimal "the first frame" "$first")
-last=$(decimal "the last frame" "$last")
-n=$(decimal "the chunk count" "$n")
-[ -z "$only" ] || only=$(decimal "the chunk index" "$only")
+first=$(decimal "the first frame" "$first" $max_frame)
+last=$(decimal "the last frame" "$last" $max_frame)
+n=$(decimal "the chunk count" "$n" $max_chunks)
+[ -z "$only" ] || only=$(decimal "the chunk index" "$only" $((max_chunks - 1)))
 [ "$first" -le "$max_frame" ] && [ "$last" -le "$max_frame" ] ||
     refuse "$range: frames go up to $max_frame (scene render --frames)"
 [ "$last" -ge "$first" ] || refuse "$range: the last frame is before the first"
