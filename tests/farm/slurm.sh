@@ -10,7 +10,8 @@
 # a planted tools/farm/chunks.sh and binary, which must never run. The
 # daemons are stopped by their pid files and the folder removed on every
 # exit, failure included; every wait has a time limit. Needs root (slurmd
-# starts jobs as their user). Run from the repository root after make (`make farm-test`; .ci/run runs it).
+# starts jobs as their user). Run from the repository root after make
+# (`make farm-test`; .ci/run runs it).
 # Usage: tests/farm/slurm.sh [BUILD_DIR]
 set -u
 build=${1:-build}
