@@ -30,6 +30,11 @@ done
 
 T=$(mktemp -d "${TMPDIR:-/tmp}/slurm-test.XXXXXX") || exit 1
 chmod 755 "$T"
+# The texture cache in the temporary folder, not ~/.cache (make farm-test
+# does not go through tests/run-all.sh, which sets it for make test);
+# exported, so sbatch passes it on to the tasks as well.
+SCENE_TEXTURE_CACHE=${SCENE_TEXTURE_CACHE:-$T/texture-cache}
+export SCENE_TEXTURE_CACHE
 # Stop what was started: the jobs ($job, their tasks with them) while the controller
 # still answers, then the daemons in reverse order by pid file (slurmctld
 # takes a few seconds to save its state), then the folder.
