@@ -17,6 +17,7 @@
 #include "exr_encode.h"
 #include "image_compare.h"
 #include "image_module.h"
+#include "module_open.h"
 #include "png_decode.h"
 #include "png_encode.h"
 
@@ -110,34 +111,15 @@ static const struct scn_image_module *load_module_once(struct scn_error *err)
         return NULL;
     }
     const char *dir = module_dir_set ? module_dir : getenv("SCENE_MODULE_DIR");
-    if (!dir || !*dir) {
-        scn_fail(err, "cannot load the image module " SCN_IMAGE_MODULE_FILE
-                      ": no module folder (set SCENE_MODULE_DIR)");
+    void *handle;
+    void (*entry_fn)(void);
+    if (scn_module_open(dir, SCN_IMAGE_MODULE_FILE, SCN_IMAGE_MODULE_SYMBOL, "image module",
+                        &handle, &entry_fn, err) != 0)
         return NULL;
-    }
-    char path[PATH_MAX];
-    int n = snprintf(path, sizeof path, "%s/%s", dir, SCN_IMAGE_MODULE_FILE);
-    if (n < 0 || (size_t)n >= sizeof path) {
-        scn_fail(err, "cannot load the image module: the path in %s is too long", dir);
-        return NULL;
-    }
-
-    dlerror();
-    void *handle = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-    if (!handle) {
-        const char *why = dlerror();
-        scn_fail(err, "cannot load the image module %s: %s", path, why ? why : "unknown error");
-        return NULL;
-    }
-    void *sym = dlsym(handle, SCN_IMAGE_MODULE_SYMBOL);
-    if (!sym) {
-        const char *why = dlerror();
-        fail_unload(handle, err, "image module %s: %s", path, why ? why : "symbol missing");
-        return NULL;
-    }
-    scn_image_module_entry entry;
-    /* POSIX guarantees a data pointer from dlsym converts to a function. */
-    memcpy(&entry, &sym, sizeof entry);
+    /* for the messages below (scn_module_open checked that it fits PATH_MAX) */
+    char path[PATH_MAX + sizeof SCN_IMAGE_MODULE_FILE + 1];
+    snprintf(path, sizeof path, "%s/%s", dir, SCN_IMAGE_MODULE_FILE);
+    scn_image_module_entry entry = (scn_image_module_entry)entry_fn;
     const struct scn_image_module *table = entry();
     if (!table || table->abi != SCN_IMAGE_MODULE_ABI) {
         char why[64];

@@ -19,21 +19,42 @@ int scn_module_open(const char *dir, const char *file, const char *symbol, const
     int n = snprintf(path, sizeof path, "%s/%s", dir, file);
     if (n < 0 || (size_t)n >= sizeof path)
         return scn_fail(err, "cannot load the %s: the path in %s is too long", what, dir);
-    dlerror();
-    void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-    if (!h) {
-        const char *why = dlerror();
-        return scn_fail(err, "cannot load the %s %s: %s", what, path, why ? why : "unknown error");
-    }
-    void *sym = dlsym(h, symbol);
-    if (!sym) {
-        const char *why = dlerror();
-        scn_fail(err, "%s %s: %s", what, path, why ? why : "symbol missing");
+    const char *why;
+    void *h = scn_dl_open(path, 0, &why);
+    if (!h)
+        return scn_fail(err, "cannot load the %s %s: %s", what, path, why);
+    if (scn_dl_entry(h, symbol, entry, &why) != 0) {
+        scn_fail(err, "%s %s: %s", what, path, why);
         dlclose(h);
+        return -1;
+    }
+    *handle = h;
+    return 0;
+}
+
+void *scn_dl_open(const char *path, int extra_flags, const char **why)
+{
+    dlerror(); /* a stale message must not be taken for this one's */
+    void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL | extra_flags);
+    if (!h) {
+        const char *text = dlerror();
+        *why = text ? text : "unknown error";
+    }
+    return h;
+}
+
+int scn_dl_entry(void *handle, const char *symbol, void (**entry)(void), const char **why)
+{
+    dlerror();
+    void *sym = dlsym(handle, symbol);
+    if (!sym) {
+        if (why) {
+            const char *text = dlerror();
+            *why = text ? text : "symbol missing";
+        }
         return -1;
     }
     /* POSIX guarantees a data pointer from dlsym converts to a function. */
     memcpy(entry, &sym, sizeof *entry);
-    *handle = h;
     return 0;
 }

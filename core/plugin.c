@@ -11,6 +11,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "module_open.h"
 #include "plugin_share.h"
 #include "suggest.h"
 
@@ -272,17 +273,19 @@ static int load_file(const char *so_path, const char *expected_name,
     p.shared = libraries && scn_plugin_share_holds(libraries, so_path);
     /* RTLD_LOCAL: two effects may use the same static names; RTLD_NOW: an
      * unresolved symbol is an error here, not a crash mid-frame. */
-    p.handle = dlopen(so_path, RTLD_NOW | RTLD_LOCAL);
+    const char *why;
+    p.handle = scn_dl_open(so_path, 0, &why);
     if (!p.handle)
-        return scn_fail(err, "effect '%s': cannot load: %s", expected_name, dlerror());
-    void *sym = dlsym(p.handle, FX_ENTRY_SYMBOL);
-    if (!sym) {
+        return scn_fail(err, "effect '%s': cannot load: %s", expected_name, why);
+    void (*entry_fn)(void);
+    if (scn_dl_entry(p.handle, FX_ENTRY_SYMBOL, &entry_fn, NULL) != 0) {
         /* Tell an ABI mismatch from a library that is no effect at all. */
         char other[32];
         int found_major = 0;
         for (int major = 0; major < 10 && !found_major; major++) {
             snprintf(other, sizeof other, "fx_effect_v%d", major);
-            if (major != FX_ABI_MAJOR && dlsym(p.handle, other))
+            void (*other_entry)(void);
+            if (major != FX_ABI_MAJOR && scn_dl_entry(p.handle, other, &other_entry, NULL) == 0)
                 found_major = major ? major : -1;
         }
         if (found_major)
@@ -295,9 +298,7 @@ static int load_file(const char *so_path, const char *expected_name,
         dlclose(p.handle);
         return -1;
     }
-    fx_entry_fn entry;
-    memcpy(&entry, &sym, sizeof sym);
-    const struct fx_effect *fx = entry();
+    const struct fx_effect *fx = ((fx_entry_fn)entry_fn)();
     if (!fx) {
         dlclose(p.handle);
         return scn_fail(err, "effect '%s': %s() returned NULL", expected_name, FX_ENTRY_SYMBOL);

@@ -1,6 +1,8 @@
 /* plugin_share.c -- effect libraries held for a batch (plugin_share.h). */
 #include "plugin_share.h"
 
+#include "module_open.h"
+
 #include <dlfcn.h>
 #include <stdlib.h>
 #include <string.h>
@@ -80,10 +82,11 @@ int scn_plugin_share_keep(struct scn_plugin_share *share, const char *so_path,
     if (!path)
         return scn_fail(err, "out of memory");
     /* Already loaded by the caller: this only counts one more reference. */
-    void *handle = dlopen(so_path, RTLD_NOW | RTLD_LOCAL);
+    const char *why;
+    void *handle = scn_dl_open(so_path, 0, &why);
     if (!handle) {
         free(path);
-        return scn_fail(err, "%s: cannot keep loaded: %s", so_path, dlerror());
+        return scn_fail(err, "%s: cannot keep loaded: %s", so_path, why);
     }
     share->items[share->count++] = (struct library){
         path, handle, st.st_dev, st.st_ino, st.st_size, st.st_mtim};

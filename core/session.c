@@ -12,6 +12,7 @@
 #include "gl.h"
 #include "image.h"
 #include "quality.h"
+#include "module_open.h"
 #include "shader.h"
 #include "texcache.h"
 
@@ -73,17 +74,16 @@ int scn_backend_load(const char *name, const struct scn_backend_api **api, void 
         return scn_fail(err, "unknown backend '%s' (expected osmesa, egl or glfw)", name);
     char path[PATH_MAX + 128];
     snprintf(path, sizeof path, "%s/modules/backend_%s.so", scn_libdir(), name);
-    void *h = dlopen(path, RTLD_NOW | RTLD_LOCAL | SCN_DLOPEN_KEEP);
+    const char *why;
+    void *h = scn_dl_open(path, SCN_DLOPEN_KEEP, &why);
     if (!h)
-        return scn_fail(err, "backend %s: cannot load %s: %s", name, path, dlerror());
-    void *sym = dlsym(h, SCN_BACKEND_SYMBOL);
-    if (!sym) {
+        return scn_fail(err, "backend %s: cannot load %s: %s", name, path, why);
+    void (*entry)(void);
+    if (scn_dl_entry(h, SCN_BACKEND_SYMBOL, &entry, NULL) != 0) {
         dlclose(h);
         return scn_fail(err, "backend %s: %s exports no %s", name, path, SCN_BACKEND_SYMBOL);
     }
-    scn_backend_entry_fn entry;
-    memcpy(&entry, &sym, sizeof sym);
-    *api = entry();
+    *api = ((scn_backend_entry_fn)entry)();
     *handle = h;
     return 0;
 }

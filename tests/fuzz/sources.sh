@@ -11,9 +11,10 @@
 fuzz_scene_src="core/scene.c core/scene_check.c core/scene_doc.c core/scene_materials.c
            core/scene_objects.c core/quality.c core/error.c core/envmap.c core/optics.c core/file_read.c
            core/scene_schema.c core/suggest.c core/texgen.c core/image.c core/image_buffer.c core/png_decode.c core/png_encode.c
-           core/exr_decode.c core/exr_encode.c core/image_compare.c core/file_write.c core/model_roles.c"
+           core/exr_decode.c core/exr_encode.c core/image_compare.c core/file_write.c core/model_roles.c
+           core/module_open.c"
 fuzz_image_src="core/image.c core/image_buffer.c core/png_decode.c core/png_encode.c core/exr_decode.c core/exr_encode.c
-           core/image_compare.c core/error.c core/file_read.c core/file_write.c"
+           core/image_compare.c core/error.c core/file_read.c core/file_write.c core/module_open.c"
 # fuzz_descriptor checks descriptors through plugin.c, which keeps a batch's
 # libraries loaded through plugin_share.c.
 fuzz_plugin_src="core/plugin.c core/plugin_share.c"
