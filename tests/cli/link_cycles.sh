@@ -16,18 +16,27 @@ trap 'rm -rf "$tmp"' EXIT
 # edges OBJ...: "USER DEFINER" for every symbol an object uses that another
 # of the list defines (names as folder/file, without .o).
 edges() {
-    for o in "$@"; do
-        n=${o#"$build"/obj/}; n=${n%.o}
-        nm "$o" | awk -v n="$n" '$2 ~ /^[TDBR]$/ { print "D", n, $3 } $1 == "U" { print "U", n, $2 }'
-    done | awk '$1 == "D" { def[$3] = $2; next } { use[++k] = $2 " " $3 }
+    nm -A "$@" | awk -v b="$build/obj/" '
+        { obj = $1; sub(/:.*/, "", obj); sub("^" b, "", obj); sub(/\.o$/, "", obj) }
+        # "OBJ:ADDRESS T NAME" (defined) or "OBJ: U NAME" (used)
+        $2 ~ /^[TDBR]$/ { def[$3] = obj; next }
+        $2 == "U" { use[++k] = obj " " $3 }
         END { for (i = 1; i <= k; i++) { split(use[i], p, " ");
               if ((p[2] in def) && def[p[2]] != p[1]) print p[1], def[p[2]] } }' | sort -u
 }
 
 for layer in core bench app; do
-    set -- "$build"/obj/"$layer"/*.o
-    [ -f "$1" ] || { bad "no objects in $build/obj/$layer (make builds them)"; continue; }
+    # The objects of the sources there now (a stale object of a moved or
+    # deleted file must not count); modules built as their own shared
+    # objects have none and are not part of the layer's graph.
+    set --
+    for src in $(find "$layer" -name '*.c' | sort); do
+        [ -f "$build/obj/${src%.c}.o" ] && set -- "$@" "$build/obj/${src%.c}.o"
+    done
+    [ $# -gt 0 ] || { bad "no objects for $layer in $build/obj (make builds them)"; continue; }
     edges "$@" > "$tmp/$layer.edges"
+    # A graph with no edge means the reading broke, not that all is well.
+    [ -s "$tmp/$layer.edges" ] || { bad "$layer: no call edges read from nm"; continue; }
     if tsort "$tmp/$layer.edges" > /dev/null 2> "$tmp/$layer.loops"; then
         ok "$layer: no file calls round a loop ($# objects, $(wc -l < "$tmp/$layer.edges") call edges)"
     else
