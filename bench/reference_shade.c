@@ -11,11 +11,7 @@
 #include <string.h>
 
 #include "libscene.h"
-
-static double clamp01(double x)
-{
-    return fmin(fmax(x, 0.0), 1.0);
-}
+#include "vec3.h"
 
 /* --- textures and environments ------------------------------------------- */
 
@@ -26,7 +22,7 @@ static void texel_pair(double coord, int n, bool repeat, int idx[2], double *fra
     if (!isfinite(coord))
         coord = 0.0;
     if (!repeat)
-        coord = clamp01(coord);
+        coord = scn_clamp01(coord);
     double x = coord * n - 0.5;
     /* Fold far-away coordinates into one period first, so floor() and the
      * int conversion below stay in range. */

@@ -7,6 +7,7 @@
 #include <stddef.h>
 
 #include "optics.h"
+#include "vec3.h"
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
@@ -54,18 +55,6 @@ static const struct block BLOCKS[] = {
     {-160.0, 2.5, 14.0, {0.30, 0.30, 0.33}},
 };
 
-static double smoothstep(double e0, double e1, double x)
-{
-    double t = (x - e0) / (e1 - e0);
-    t = fmin(fmax(t, 0.0), 1.0);
-    return t * t * (3.0 - 2.0 * t);
-}
-
-static void mix3(const double a[3], const double b[3], double t, double out[3])
-{
-    for (int c = 0; c < 3; c++)
-        out[c] = a[c] + (b[c] - a[c]) * t;
-}
 
 /* Angle between unit vectors, accurate near 0 (unlike acos). */
 static double angle_between(const double a[3], const double b[3])
@@ -135,23 +124,23 @@ static void sky_above(const double d[3], double rgb[3])
     }
     double t = 1.0 - (1.0 - d[1]) * (1.0 - d[1]);
     double sky[3];
-    mix3(HAZE, ZENITH, t, sky);
+    scn_mix3(HAZE, ZENITH, t, sky);
 
     pthread_once(&sun_once, normalize_sun);
     double a = angle_between(d, sun_unit);
     /* A convex blend of sky and sun colour: nothing can be brighter than
      * the disc itself, which keeps "the sun is the brightest point" true. */
-    double disc = 1.0 - smoothstep(SUN_RADIUS - SUN_EDGE, SUN_RADIUS + SUN_EDGE, a);
+    double disc = 1.0 - scn_smoothstep(SUN_RADIUS - SUN_EDGE, SUN_RADIUS + SUN_EDGE, a);
     double beyond = fmax(a - SUN_RADIUS, 0.0);
     double halo = 0.45 * exp(-beyond / (3.5 * DEG)) + 0.2 * exp(-beyond / (20.0 * DEG));
     double w = disc + (1.0 - disc) * halo;
-    mix3(sky, SUN_COLOUR, w, rgb);
+    scn_mix3(sky, SUN_COLOUR, w, rgb);
 }
 
 /* Line weight for a distance from a line's centre (degrees). */
 static double line_weight(double dist_deg, double half_width_deg)
 {
-    return 1.0 - smoothstep(half_width_deg, half_width_deg + 0.25, dist_deg);
+    return 1.0 - scn_smoothstep(half_width_deg, half_width_deg + 0.25, dist_deg);
 }
 
 static void sky_below(const double d[3], double rgb[3])
@@ -164,14 +153,14 @@ static void sky_below(const double d[3], double rgb[3])
 
     /* Slow tint, faded out near the nadir where azimuth is meaningless. */
     double log_d = log2(fmax(dist, 0.25));
-    double tint = 0.5 + 0.5 * sin(3.0 * az * DEG) * cos(2.5 * log_d) * smoothstep(0.1, 0.5, dist);
+    double tint = 0.5 + 0.5 * sin(3.0 * az * DEG) * cos(2.5 * log_d) * scn_smoothstep(0.1, 0.5, dist);
     double ground[3];
-    mix3(GROUND_GREEN, GROUND_BROWN, tint, ground);
+    scn_mix3(GROUND_GREEN, GROUND_BROWN, tint, ground);
 
     /* Radial lines every 10 degrees of azimuth, gone near the nadir (where
      * they would crowd into a blob) and near the horizon (aliasing). */
     double daz = fabs(az - 10.0 * round(az / 10.0));
-    double lines = line_weight(daz, 0.35) * smoothstep(0.15, 0.3, dist);
+    double lines = line_weight(daz, 0.35) * scn_smoothstep(0.15, 0.3, dist);
     /* Rings at ground distances 2^k, k = -2..5, of constant angular width:
      * test the two rings either side. */
     double l = log2(fmax(dist, 1e-300));
@@ -183,12 +172,12 @@ static void sky_below(const double d[3], double rgb[3])
         double dk = atan(exp2(-k));
         ring = fmax(ring, line_weight(fabs(depression - dk) / DEG, 0.3));
     }
-    lines = fmax(lines, ring) * smoothstep(0.01, 0.05, down);
-    mix3(ground, GROUND_LINE, lines, rgb);
+    lines = fmax(lines, ring) * scn_smoothstep(0.01, 0.05, down);
+    scn_mix3(ground, GROUND_LINE, lines, rgb);
 
     /* Aerial perspective toward the horizon. */
     double haze = exp(-down / 0.06);
-    mix3(rgb, GROUND_HAZE, haze, rgb);
+    scn_mix3(rgb, GROUND_HAZE, haze, rgb);
 }
 
 void scn_sky_radiance(const double dir_world[3], double rgb[3])

@@ -50,40 +50,6 @@
 
 /* ---------------------------------------------------------------- vectors */
 
-static int finite3(const double v[3])
-{
-    return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
-}
-
-static double max_abs3(const double v[3])
-{
-    double m = fabs(v[0]);
-    if (fabs(v[1]) > m)
-        m = fabs(v[1]);
-    if (fabs(v[2]) > m)
-        m = fabs(v[2]);
-    return m;
-}
-
-/* Any unit vector perpendicular to the unit vector n: the cross product with
- * the coordinate axis least aligned with n (never close to parallel). */
-static void perpendicular3(const double n[3], double out[3])
-{
-    double axis[3] = {0.0, 0.0, 0.0};
-    int k = 0;
-    if (fabs(n[1]) < fabs(n[k]))
-        k = 1;
-    if (fabs(n[2]) < fabs(n[k]))
-        k = 2;
-    axis[k] = 1.0;
-    scn_cross3(n, axis, out);
-    if (scn_normalize3_in_place(out) != 0) {
-        out[0] = 1.0;
-        out[1] = 0.0;
-        out[2] = 0.0;
-    }
-}
-
 static void load3(const float *f, double out[3])
 {
     out[0] = f[0];
@@ -127,7 +93,7 @@ static void store_frame(const double n[3], const double t[3], const double vdir[
         }
     }
     double p[3];
-    perpendicular3(n, p);
+    scn_perpendicular3(n, p);
     out[0] = (float)p[0];
     out[1] = (float)p[1];
     out[2] = (float)p[2];
@@ -155,9 +121,9 @@ static void analyse_triangle(const double p0[3], const double p1[3], const doubl
     memset(ti, 0, sizeof *ti);
     double e01[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
     double e02[3] = {p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
-    if (!finite3(e01) || !finite3(e02))
+    if (!scn_finite3(e01) || !scn_finite3(e02))
         return;
-    double s = fmax(max_abs3(e01), max_abs3(e02));
+    double s = fmax(scn_max_abs3(e01), scn_max_abs3(e02));
     if (s == 0.0)
         return;
     for (int k = 0; k < 3; k++) {
@@ -263,7 +229,7 @@ int scn_triangle_tangent(const double p1[3], const double p2[3], const double p3
         t[k] = (-c13v * v12[k] + c12v * v13[k]) / det;
         bt[k] = (-c13u * v12[k] + c12u * v13[k]) / det;
     }
-    if (!finite3(t) || !finite3(bt))
+    if (!scn_finite3(t) || !scn_finite3(bt))
         return -1;
     memcpy(tangent, t, sizeof t);
     memcpy(bitangent, bt, sizeof bt);

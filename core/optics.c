@@ -4,15 +4,11 @@
 
 #include <math.h>
 
+#include "vec3.h"
+
 static int valid_index(double n)
 {
     return isfinite(n) && n > 0.0;
-}
-
-/* fmin/fmax return the non-NaN argument, so a NaN cosine becomes 0. */
-static double clamp01(double x)
-{
-    return fmin(fmax(x, 0.0), 1.0);
 }
 
 double scn_fresnel_r0(double n1, double n2)
@@ -25,8 +21,8 @@ double scn_fresnel_r0(double n1, double n2)
 
 double scn_schlick(double r0, double cos_theta)
 {
-    r0 = isnan(r0) ? 1.0 : clamp01(r0);
-    double m = 1.0 - clamp01(cos_theta);
+    r0 = isnan(r0) ? 1.0 : scn_clamp01(r0);
+    double m = 1.0 - scn_clamp01(cos_theta);
     double m2 = m * m;
     return r0 + (1.0 - r0) * m2 * m2 * m;
 }
@@ -37,7 +33,7 @@ double scn_fresnel_exact(double n1, double n2, double cos_theta)
         return 1.0;
     if (n1 == n2)
         return 0.0;
-    double cos_i = clamp01(cos_theta);
+    double cos_i = scn_clamp01(cos_theta);
     /* 1 - cos^2 loses nothing that matters here: near normal incidence the
      * reflectance depends on sin^2 only to second order. */
     double sin2_i = fmax(0.0, 1.0 - cos_i * cos_i);
@@ -51,7 +47,7 @@ double scn_fresnel_exact(double n1, double n2, double cos_theta)
     double rs = (n1 * cos_i - n2 * cos_t) / (n1 * cos_i + n2 * cos_t);
     double rp = (n1 * cos_t - n2 * cos_i) / (n1 * cos_t + n2 * cos_i);
     double r = 0.5 * (rs * rs + rp * rp);
-    return clamp01(r);
+    return scn_clamp01(r);
 }
 
 void scn_reflect(const double i[3], const double n[3], double r[3])

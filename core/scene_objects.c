@@ -8,17 +8,12 @@
 #include "scene_check.h"
 #include "vec3.h"
 
-static double length3(const double a[3])
-{
-    return sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-}
-
 /* Normalises n (vec3.h's one normaliser); returns -1 (n unchanged) when it
  * is zero, or tiny next to `scale` (the product of the lengths it was a
  * cross product of). */
 static int normalize_unless_degenerate(double n[3], double scale)
 {
-    double len = length3(n);
+    double len = scn_length3(n);
     if (!(len > 0) || len <= 1e-12 * scale)
         return -1;
     return scn_normalize3_in_place(n);
@@ -112,7 +107,7 @@ static int check_triangle(const struct scn_check *c, const struct scn_doc_node *
         scn_cross3(e1, e2, f);
         /* A degenerate (colinear) triangle covers no pixel; any unit normal
          * keeps the data finite. */
-        if (normalize_unless_degenerate(f, length3(e1) * length3(e2)) != 0) {
+        if (normalize_unless_degenerate(f, scn_length3(e1) * scn_length3(e2)) != 0) {
             f[0] = 0;
             f[1] = 1;
             f[2] = 0;
@@ -170,7 +165,7 @@ static int check_quad(const struct scn_check *c, const struct scn_doc_node *n,
             return scn_chk_fail(c, v, false, sub, "a normal must not be zero");
     } else {
         scn_cross3(b, a, normal);
-        if (normalize_unless_degenerate(normal, length3(a) * length3(b)) != 0) {
+        if (normalize_unless_degenerate(normal, scn_length3(a) * scn_length3(b)) != 0) {
             v = scn_doc_get(n, "edge_v");
             scn_chk_path_key(sub, path, "edge_v");
             return scn_chk_fail(c, v, false, sub,

@@ -10,6 +10,7 @@
 
 #include "envmap.h"
 #include "optics.h"
+#include "vec3.h"
 
 #define PI 3.14159265358979323846
 #define MAX_SIDE SCN_IMAGE_MAX_SIDE
@@ -56,18 +57,6 @@ static double tex_v(int j, int h)
     return (h - j - 0.5) / h;
 }
 
-static double smoothstep(double e0, double e1, double x)
-{
-    double t = (x - e0) / (e1 - e0);
-    t = fmin(fmax(t, 0.0), 1.0);
-    return t * t * (3.0 - 2.0 * t);
-}
-
-static void mix3(const double a[3], const double b[3], double t, double out[3])
-{
-    for (int c = 0; c < 3; c++)
-        out[c] = a[c] + (b[c] - a[c]) * t;
-}
 
 /* ------------------------------------------------------------------- noise */
 
@@ -249,25 +238,25 @@ static void planet_colour(const struct planet *pl, const double n[3], double rgb
     double lat = asin(fmin(fmax(n[1], -1.0), 1.0)) * (180.0 / PI);
 
     double sea[3];
-    mix3(SHALLOW, DEEP, smoothstep(0.0, 0.12, -e), sea);
+    scn_mix3(SHALLOW, DEEP, scn_smoothstep(0.0, 0.12, -e), sea);
     /* The open ocean darkens slowly with depth, so it is not one flat blue. */
-    double abyss = 1.25 - 0.5 * smoothstep(0.12, 0.5, -e);
+    double abyss = 1.25 - 0.5 * scn_smoothstep(0.12, 0.5, -e);
     for (int c = 0; c < 3; c++)
         sea[c] *= abyss;
-    double coast = smoothstep(-0.004, 0.004, e);
+    double coast = scn_smoothstep(-0.004, 0.004, e);
     if (coast > 0.0) {
         /* Deserts toward 25 degrees of latitude, forests elsewhere. */
         double moisture = fbm3(n, 3.1, 3, 23);
         double q = (fabs(lat) - 24.0) / 11.0;
-        double dry = smoothstep(0.42, 0.62, moisture + 0.3 * exp(-q * q) - 0.1);
-        dry *= 1.0 - smoothstep(45.0, 58.0, fabs(lat));
+        double dry = scn_smoothstep(0.42, 0.62, moisture + 0.3 * exp(-q * q) - 0.1);
+        dry *= 1.0 - scn_smoothstep(45.0, 58.0, fabs(lat));
         double land[3];
-        mix3(GREEN, DRY, dry, land);
-        mix3(land, TUNDRA, smoothstep(55.0, 68.0, fabs(lat)), land);
-        mix3(land, ROCK, smoothstep(0.12, 0.28, e), land);
-        mix3(land, SNOW, smoothstep(0.33, 0.37, e + 0.004 * fmax(fabs(lat) - 40.0, 0.0)), land);
+        scn_mix3(GREEN, DRY, dry, land);
+        scn_mix3(land, TUNDRA, scn_smoothstep(55.0, 68.0, fabs(lat)), land);
+        scn_mix3(land, ROCK, scn_smoothstep(0.12, 0.28, e), land);
+        scn_mix3(land, SNOW, scn_smoothstep(0.33, 0.37, e + 0.004 * fmax(fabs(lat) - 40.0, 0.0)), land);
         /* A coast a fraction of a texel wide, so edges are not jagged. */
-        mix3(sea, land, coast, rgb);
+        scn_mix3(sea, land, coast, rgb);
     } else {
         rgb[0] = sea[0];
         rgb[1] = sea[1];
@@ -278,7 +267,7 @@ static void planet_colour(const struct planet *pl, const double n[3], double rgb
      * land), so only high latitudes pay for the noise. */
     if (fabs(lat) > 60.0) {
         double edge = 75.0 + 9.0 * (fbm3(n, 6.0, 2, 37) - 0.5) - (e > 0.0 ? 5.0 : 0.0);
-        mix3(rgb, SNOW, smoothstep(edge - 0.6, edge + 0.6, fabs(lat)), rgb);
+        scn_mix3(rgb, SNOW, scn_smoothstep(edge - 0.6, edge + 0.6, fabs(lat)), rgb);
     }
 }
 
@@ -445,7 +434,7 @@ static struct brick_sample brick_at(double u, double v)
     double ex = fmin(fx, 1.0 - fx) / BRICKS_PER_COURSE;
     double ey = fmin(fy, 1.0 - fy) / BRICK_COURSES;
     struct brick_sample s;
-    s.face = smoothstep(MORTAR_HALF, MORTAR_HALF + BEVEL, fmin(ex, ey));
+    s.face = scn_smoothstep(MORTAR_HALF, MORTAR_HALF + BEVEL, fmin(ex, ey));
     s.id = cy * BRICKS_PER_COURSE + bx;
     return s;
 }
@@ -476,7 +465,7 @@ static void brick_colour(double u, double v, double rgb[3])
         b[c] *= 0.8 + 0.2 * s.face;
     double grit = 0.85 + 0.3 * fbm2p(u, v, 64, 2, 103);
     double m[3] = {MORTAR[0] * grit, MORTAR[1] * grit, MORTAR[2] * grit};
-    mix3(m, b, s.face, rgb);
+    scn_mix3(m, b, s.face, rgb);
 }
 
 static int gen_bricks(struct scn_image *img, struct scn_error *err)
@@ -675,17 +664,17 @@ static void probe_colour(double a, double b, double rgb[3])
     }
     /* Soft edges (3 % of the radius) so a resampled picture has no
      * aliasing to hide a wrong orientation behind. */
-    double right = smoothstep(-0.03, 0.03, a), up = smoothstep(-0.03, 0.03, b);
+    double right = scn_smoothstep(-0.03, 0.03, a), up = scn_smoothstep(-0.03, 0.03, b);
     double top[3], bottom[3];
-    mix3(GREEN, RED, right, top);
-    mix3(BLUE, YELLOW, right, bottom);
-    mix3(bottom, top, up, rgb);
+    scn_mix3(GREEN, RED, right, top);
+    scn_mix3(BLUE, YELLOW, right, bottom);
+    scn_mix3(bottom, top, up, rgb);
     double ring = 0.8 + 0.2 * cos(2.0 * PI * 4.0 * r);
     for (int c = 0; c < 3; c++)
         rgb[c] *= ring;
     static const double WHITE[3] = {1.0, 1.0, 1.0}, BLACK[3] = {0.0, 0.0, 0.0};
-    mix3(rgb, WHITE, 1.0 - smoothstep(0.07, 0.09, hypot(a, b - 0.55)), rgb);
-    mix3(rgb, BLACK, 1.0 - smoothstep(0.05, 0.07, hypot(a - 0.55, b)), rgb);
+    scn_mix3(rgb, WHITE, 1.0 - scn_smoothstep(0.07, 0.09, hypot(a, b - 0.55)), rgb);
+    scn_mix3(rgb, BLACK, 1.0 - scn_smoothstep(0.05, 0.07, hypot(a - 0.55, b)), rgb);
 }
 
 static int gen_spheremap_probe(struct scn_image *img, struct scn_error *err)

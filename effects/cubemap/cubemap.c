@@ -14,7 +14,7 @@
 #include <stddef.h>
 #include <string.h>
 
-#include "effect.h"
+#include "../fresnel/fresnel_mix.h"
 
 /* GL 3.2 core, glcorearb.h; the plugin includes no GL header. */
 #define CUBEMAP_GL_TEXTURE_CUBE_MAP_SEAMLESS 0x884F
@@ -53,61 +53,15 @@ static void cubemap_bind(void *state, const struct fx_host *host, const struct f
         s->enable(CUBEMAP_GL_TEXTURE_CUBE_MAP_SEAMLESS);
 }
 
-/* The parameters' places in the table, which the CPU twin reads them by. */
-enum { CUBEMAP_ENVIRONMENT, CUBEMAP_EXACT, CUBEMAP_R0_OVERRIDE, CUBEMAP_ENVIRONMENT_INTENSITY };
-
+/* The environment row is this effect's; the rest, and the CPU twin, are
+ * the Fresnel mix's (fresnel_mix.h). */
 static const struct fx_param cubemap_params[] = {
-    [CUBEMAP_ENVIRONMENT] = {.name = "environment", .type = FX_PARAM_ENVIRONMENT,
+    [FRESNEL_ENVIRONMENT] = {.name = "environment", .type = FX_PARAM_ENVIRONMENT,
      .env_kinds = FX_ENV_ACCEPTS_CUBEMAP | FX_ENV_ACCEPTS_ANALYTIC, .required = 1,
      .doc = "the environment reflected: its cube map (six faces, GL conventions), or the "
             "analytic sky with quality.environment=analytic"},
-    [CUBEMAP_EXACT] = {.name = "exact", .type = FX_PARAM_BOOL, .def = {0},
-     .doc = "use the exact unpolarised Fresnel equations instead of Schlick's "
-            "approximation (quality.fresnel=exact turns it on for every material)"},
-    [CUBEMAP_R0_OVERRIDE] = {.name = "r0_override", .type = FX_PARAM_FLOAT, .def = {-1}, .min = -1, .max = 1,
-     .doc = "reflectance at normal incidence R0 used instead of the one from the indices "
-            "when >= 0 (always through Schlick; 1: a perfect mirror)"},
-    [CUBEMAP_ENVIRONMENT_INTENSITY] = {.name = "environment_intensity", .type = FX_PARAM_FLOAT, .def = {1}, .min = 0, .max = 1e6f,
-     .doc = "multiplies the environment colour c_e before the mix (1: as stored)"},
+    FRESNEL_MIX_PARAMS,
 };
-
-static double clamp01(double x)
-{
-    return x > 0.0 ? (x < 1.0 ? x : 1.0) : 0.0; /* fmin(fmax(x, 0), 1) without libm: NaN gives 0 */
-}
-
-/* The CPU twin (world space, double precision): the environment (its cube map or the analytic sky)
- * in the mirror direction R = reflect(I, N) mixed with the diffuse colour by
- * Fresnel's reflectance, c = c_e intensity F + c_d (1 - F); lights play no
- * part. The normal is turned to face the viewer, so a surface seen from
- * behind reflects like its front. F is Schlick's with r0_override when that
- * is >= 0, else the exact equations when asked (the parameter or
- * quality.fresnel = exact), else Schlick's with R0 from the two indices. */
-static void cubemap_reference(const struct fx_reference_input *in, double rgb[3])
-{
-    const struct fx_reference_host *host = in->host;
-    const double *I = in->incident;
-    double N[3] = {in->normal[0], in->normal[1], in->normal[2]};
-    double cos_theta = -(N[0] * I[0] + N[1] * I[1] + N[2] * I[2]);
-    if (cos_theta < 0.0) {
-        for (int i = 0; i < 3; i++)
-            N[i] = -N[i];
-        cos_theta = -cos_theta;
-    }
-    cos_theta = clamp01(cos_theta);
-    double R[3], ce[3];
-    host->reflect(I, N, R);
-    host->sample_environment(in, in->values[CUBEMAP_ENVIRONMENT].environment, R, ce);
-    double n1 = in->scene_ior, n2 = in->material_ior;
-    double r0_override = in->values[CUBEMAP_R0_OVERRIDE].v[0];
-    int exact = in->values[CUBEMAP_EXACT].v[0] != 0.0 || in->quality_fresnel_exact;
-    double F = r0_override >= 0.0 ? host->schlick(r0_override, cos_theta)
-               : exact            ? host->fresnel_exact(n1, n2, cos_theta)
-                                  : host->schlick(host->fresnel_r0(n1, n2), cos_theta);
-    double intensity = in->values[CUBEMAP_ENVIRONMENT_INTENSITY].v[0];
-    for (int i = 0; i < 3; i++)
-        rgb[i] = ce[i] * intensity * F + in->material_diffuse[i] * (1.0 - F);
-}
 
 static const struct fx_effect cubemap_effect = FX_EFFECT_DESCRIPTOR(
     .name = "cubemap",
@@ -122,7 +76,7 @@ static const struct fx_effect cubemap_effect = FX_EFFECT_DESCRIPTOR(
     .create = cubemap_create,
     .bind = cubemap_bind,
     .flags = FX_CAP_WATER_PER_PIXEL, /* cubemap.frag calls water.glsl */
-    .reference = cubemap_reference);
+    .reference = fresnel_mix_reference);
 
 FX_EXPORT const struct fx_effect *fx_effect_v1(void)
 {
