@@ -243,9 +243,10 @@ int scn_file_replace(const char *path, const void *bytes, size_t size, struct sc
     return scn_file_replace_parts(path, &bytes, &size, 1, err);
 }
 
-/* durable: fsync the file before the rename and the folder after it. */
+/* durable: fsync the file before the rename and the folder after it;
+ * private: the file made 0600 whatever the umask. */
 static int replace_parts(const char *path, const void *const *parts, const size_t *sizes,
-                         int count, bool durable, struct scn_error *err)
+                         int count, bool durable, bool private_file, struct scn_error *err)
 {
     char dir[PATH_MAX];
     folder_of(path, dir, sizeof dir);
@@ -254,12 +255,21 @@ static int replace_parts(const char *path, const void *const *parts, const size_
         return -1;
     atomic_fetch_add(&creating, 1);
     int fd = atomic_load(&dying) ? (errno = EINTR, -1)
-                                 : open(t.name, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+                                 : open(t.name, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC,
+                                        private_file ? 0600 : 0666);
     atomic_fetch_sub(&creating, 1);
     if (fd < 0) {
         int e = errno;
         release_slot(t.slot);
         return scn_fail(err, "%s: cannot create a file in %s: %s", path, dir, strerror(e));
+    }
+    /* open's mode only loses bits to the umask, so the file was never more
+     * open than 0600; fchmod gives exactly 0600 under a umask such as 0277
+     * too, before any byte is written. */
+    if (private_file && fchmod(fd, 0600) != 0) {
+        int e = errno;
+        close(fd);
+        return fail_removing(&t, "cannot set its mode", e, err);
     }
     for (int i = 0; i < count; i++)
         if (write_all(fd, parts[i], sizes[i]) != 0) {
@@ -284,11 +294,17 @@ static int replace_parts(const char *path, const void *const *parts, const size_
 int scn_file_replace_parts(const char *path, const void *const *parts, const size_t *sizes,
                            int count, struct scn_error *err)
 {
-    return replace_parts(path, parts, sizes, count, true, err);
+    return replace_parts(path, parts, sizes, count, true, false, err);
 }
 
 int scn_file_replace_parts_unsynced(const char *path, const void *const *parts,
                                     const size_t *sizes, int count, struct scn_error *err)
 {
-    return replace_parts(path, parts, sizes, count, false, err);
+    return replace_parts(path, parts, sizes, count, false, false, err);
+}
+
+int scn_file_replace_parts_private(const char *path, const void *const *parts,
+                                   const size_t *sizes, int count, struct scn_error *err)
+{
+    return replace_parts(path, parts, sizes, count, false, true, err);
 }

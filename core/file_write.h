@@ -36,6 +36,11 @@ int scn_file_replace_parts(const char *path, const void *const *parts, const siz
  * may leave under the name (nothing, or a part) fails that check. */
 int scn_file_replace_parts_unsynced(const char *path, const void *const *parts,
                                     const size_t *sizes, int count, struct scn_error *err);
+/* The same (unsynced), the file made 0600 whatever the umask, so that no
+ * other user can change what the next reader trusts (the texture cache's
+ * entries: a umask of 000 would otherwise give 0666). */
+int scn_file_replace_parts_private(const char *path, const void *const *parts,
+                                   const size_t *sizes, int count, struct scn_error *err);
 
 /* A temporary file for a writer that is not scn_file_replace (an ffmpeg
  * child writing a video): begin makes a hidden, unique name in path's
