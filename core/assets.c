@@ -33,6 +33,13 @@ static int take_shared(struct scn_assets *a, const struct scn_texshare_key *key,
     return found;
 }
 
+/* The misses -v has a note for (texcache.h's outcomes). */
+static void count_cache_notes(struct scn_assets *a, enum scn_texcache_outcome outcome)
+{
+    a->cache_distrusted += outcome == SCN_TEXCACHE_DISTRUSTED;
+    a->cache_too_large += outcome == SCN_TEXCACHE_TOO_LARGE;
+}
+
 /* An image file: with its mip levels through the texture cache when mips
  * is given (counted in a), else decoded alone (scene check). */
 static int read_file(const char *path, struct scn_image *img, struct scn_mips *mips,
@@ -57,6 +64,7 @@ static int read_file(const char *path, struct scn_image *img, struct scn_mips *m
         a->cache_hits++;
     else
         a->cache_misses++;
+    count_cache_notes(a, outcome);
     /* Only -v reads the list, so a failed allocation just leaves the file
      * out of it rather than failing the render. */
     struct scn_asset_source *grown =
@@ -120,10 +128,12 @@ static int generate(const struct generation *g, struct scn_image *img, struct sc
     enum scn_texcache_outcome outcome;
     if (scn_texcache_generated(&key, make_generated, g, img, mips, &outcome, err) < 0)
         return -1;
-    if (a)
+    if (a) {
         (*(outcome == SCN_TEXCACHE_HIT       ? &a->generated_cache_hits
            : outcome == SCN_TEXCACHE_UNKEYED ? &a->generated_unkeyed
                                              : &a->generated_cache_misses))++;
+        count_cache_notes(a, outcome);
+    }
     return 0;
 }
 

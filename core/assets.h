@@ -42,6 +42,10 @@ struct scn_assets {
     /* generated textures and environments from / not from texcache.h, and
      * those not cached for want of a build-id */
     int generated_cache_hits, generated_cache_misses, generated_unkeyed;
+    /* of all those misses, files and generated: entries found but not read
+     * (not the user's own, or writable by others) and images too large to
+     * keep (texcache.h's outcomes) */
+    int cache_distrusted, cache_too_large;
     struct scn_asset_source *sources; /* every image file read, in order */
     int source_count;
     /* With a share (a batch): the image files read and the textures

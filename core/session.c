@@ -14,6 +14,7 @@
 #include "quality.h"
 #include "shader.h"
 #include "texcache.h"
+#include "texcache_folder.h"
 
 /* Under AddressSanitizer a backend stays mapped after dlclose(), and the
  * driver under it: LeakSanitizer names the library of each leak when the
@@ -262,10 +263,16 @@ int scn_session_start(struct scn_session *s, const struct scn_session_options *o
     int generated = s->assets.generated_cache_hits + s->assets.generated_cache_misses +
                     s->assets.generated_unkeyed;
     if (o->verbose && o->log && s->assets.cache_hits + s->assets.cache_misses + generated > 0) {
-        char dir[PATH_MAX];
-        bool on = scn_texcache_dir(dir, sizeof dir);
-        if (!on)
+        struct scn_texcache_place place;
+        enum scn_texcache_use use = scn_texcache_place(&place);
+        bool on = use == SCN_TEXCACHE_USE_ON;
+        const char *dir = place.dir;
+        if (use == SCN_TEXCACHE_USE_OFF)
             fprintf(o->log, "texture cache: off\n");
+        /* A folder or limit not to be trusted: one line, then the renders
+         * go on as with the cache off (texcache_folder.h). */
+        if (use == SCN_TEXCACHE_USE_REFUSED)
+            fprintf(o->log, "texture cache: not used: %s\n", place.note);
         if (on && s->assets.cache_hits + s->assets.cache_misses > 0)
             fprintf(o->log, "texture cache: %d of %d image files from %s\n", s->assets.cache_hits,
                     s->assets.cache_hits + s->assets.cache_misses, dir);
@@ -274,6 +281,15 @@ int scn_session_start(struct scn_session *s, const struct scn_session_options *o
             fprintf(o->log, "texture cache: %d of %d generated images from %s%s\n",
                     s->assets.generated_cache_hits, generated, dir,
                     s->assets.generated_unkeyed ? " (no build-id: not cached)" : "");
+        if (on && s->assets.cache_distrusted > 0)
+            fprintf(o->log, "texture cache: %d entries not used: not this user's own, or "
+                    "writable by others (made again)\n", s->assets.cache_distrusted);
+        if (on && s->assets.cache_too_large > 0) {
+            char limit[32];
+            scn_format_bytes(place.entry_max, limit, sizeof limit);
+            fprintf(o->log, "texture cache: %d images not kept: larger than %s, a quarter of "
+                    "SCENE_TEXTURE_CACHE_MAX\n", s->assets.cache_too_large, limit);
+        }
     }
     double t1 = now_seconds();
     if (open_context(s, o, s->width, s->height, err) < 0)

@@ -8,12 +8,16 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include "build_id.h"
 #include "file_read.h"
 #include "file_write.h"
-#include "build_id.h"
 #include "hash64.h"
+#include "texcache_evict.h"
+#include "texcache_folder.h"
 
 /* Bump when the layout or the levels' filter changes: old entries miss. */
 #define CACHE_VERSION 2u /* 2: generated entries, with their key after the header */
@@ -47,21 +51,10 @@ struct entry_key {
 
 bool scn_texcache_dir(char *dir, size_t size)
 {
-    const char *set = getenv("SCENE_TEXTURE_CACHE");
-    int n;
-    if (set && (strcmp(set, "off") == 0 || strcmp(set, "0") == 0))
+    struct scn_texcache_place place;
+    if (scn_texcache_place(&place) != SCN_TEXCACHE_USE_ON)
         return false;
-    if (set && *set) {
-        n = snprintf(dir, size, "%s", set);
-    } else {
-        const char *xdg = getenv("XDG_CACHE_HOME"), *home = getenv("HOME");
-        if (xdg && *xdg)
-            n = snprintf(dir, size, "%s/scene/textures", xdg);
-        else if (home && *home)
-            n = snprintf(dir, size, "%s/.cache/scene/textures", home);
-        else
-            return false;
-    }
+    int n = snprintf(dir, size, "%s", place.dir);
     return n > 0 && (size_t)n < size;
 }
 
@@ -118,16 +111,45 @@ static int alloc_levels(const struct cache_header *hd, struct scn_image *img,
     return 0;
 }
 
-static bool read_entry(const char *entry, const struct entry_key *key, int max_side,
-                       struct scn_image *img, struct scn_mips *mips)
+/* What a look at an entry found. */
+enum found { FOUND_NONE, FOUND_HIT, FOUND_DISTRUSTED };
+
+/* The entry, opened without following a link or waiting on a FIFO, only
+ * when it is the user's and nobody else's to write (texcache_folder.h):
+ * the checks below are hashes, which whoever can write the file can
+ * recompute for pixels of their choosing. */
+static FILE *open_entry(const char *entry, struct stat *st, enum found *found)
 {
-    struct scn_error ignored;
-    FILE *f = scn_file_open_regular(entry, &ignored);
+    *found = FOUND_NONE;
+    int fd = open(entry, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) {
+        if (errno == ELOOP) /* a symbolic link where an entry belongs */
+            *found = FOUND_DISTRUSTED;
+        return NULL;
+    }
+    FILE *f = NULL;
+    if (fstat(fd, st) == 0) { /* else a miss */
+        if (scn_texcache_entry_trusted(st))
+            f = fdopen(fd, "rb"); /* O_NONBLOCK does nothing to a regular file */
+        else
+            *found = FOUND_DISTRUSTED;
+    }
     if (!f)
-        return false;
-    struct cache_header hd;
+        close(fd);
+    return f;
+}
+
+static enum found read_entry(const char *entry, const struct entry_key *key, int max_side,
+                             struct scn_image *img, struct scn_mips *mips)
+{
     struct stat st;
-    bool ok = fread(&hd, sizeof hd, 1, f) == 1 && fstat(fileno(f), &st) == 0 &&
+    enum found found;
+    FILE *f = open_entry(entry, &st, &found);
+    memset(mips, 0, sizeof *mips);
+    if (!f)
+        return found;
+    struct cache_header hd;
+    bool ok = fread(&hd, sizeof hd, 1, f) == 1 &&
               memcmp(hd.magic, cache_magic, sizeof cache_magic) == 0 &&
               hd.version == CACHE_VERSION && hd.order == CACHE_ORDER &&
               hd.source_size == key->size && hd.source_hash == key->hash &&
@@ -153,7 +175,6 @@ static bool read_entry(const char *entry, const struct entry_key *key, int max_s
         ok = hd.payload_size == want &&
              (uint64_t)st.st_size == sizeof hd + key->byte_count + want;
     }
-    memset(mips, 0, sizeof *mips);
     if (ok)
         ok = alloc_levels(&hd, img, mips) == 0;
     if (ok) {
@@ -174,35 +195,27 @@ static bool read_entry(const char *entry, const struct entry_key *key, int max_s
             scn_image_free(img);
         }
     }
+    if (ok)
+        scn_texcache_touch(fileno(f)); /* used now: the last to be evicted */
     fclose(f);
-    return ok;
+    return ok ? FOUND_HIT : FOUND_NONE;
 }
 
-/* mkdir -p, 0700 for what it makes. */
-static bool make_folder(const char *dir)
+/* Keep the entry (STORED), unless it is larger than an entry may be
+ * (TOO_LARGE) or cannot be written (UNSAVED); then bring the folder back
+ * within its bound. */
+static enum scn_texcache_outcome write_entry(const struct scn_texcache_place *place,
+                                             const char *entry, const struct entry_key *key,
+                                             const struct scn_image *img,
+                                             const struct scn_mips *mips)
 {
-    char path[PATH_MAX];
-    if (snprintf(path, sizeof path, "%s", dir) >= (int)sizeof path)
-        return false;
-    for (char *p = path + 1;; p++) {
-        if (*p == '/' || *p == '\0') {
-            char c = *p;
-            *p = '\0';
-            if (mkdir(path, 0700) != 0 && errno != EEXIST)
-                return false;
-            *p = c;
-            if (!c)
-                break;
-        }
-    }
-    return true;
-}
-
-static bool write_entry(const char *dir, const char *entry, const struct entry_key *key,
-                        const struct scn_image *img, const struct scn_mips *mips)
-{
-    if (!make_folder(dir))
-        return false;
+    uint64_t bytes = sizeof(struct cache_header) + key->byte_count + level_bytes(img);
+    for (int i = 0; i < mips->count; i++)
+        bytes += level_bytes(&mips->level[i]);
+    if (bytes > place->entry_max)
+        return SCN_TEXCACHE_TOO_LARGE;
+    if (!scn_texcache_make_folder(place))
+        return SCN_TEXCACHE_UNSAVED;
     struct cache_header hd;
     memset(&hd, 0, sizeof hd);
     memcpy(hd.magic, cache_magic, sizeof cache_magic);
@@ -230,7 +243,18 @@ static bool write_entry(const char *dir, const char *entry, const struct entry_k
     }
     hd.payload_hash = scn_hash64_end(&h);
     struct scn_error ignored;
-    return scn_file_replace_parts_unsynced(entry, parts, sizes, mips->count + 3, &ignored) == 0;
+    if (scn_file_replace_parts_private(entry, parts, sizes, mips->count + 3, &ignored) != 0)
+        return SCN_TEXCACHE_UNSAVED;
+    (void)scn_texcache_evict(place->dir, place->max_bytes);
+    return SCN_TEXCACHE_STORED;
+}
+
+/* What a miss that was written as `stored` reports, the entry found being
+ * `found`. */
+static enum scn_texcache_outcome miss_outcome(enum found found,
+                                              enum scn_texcache_outcome stored)
+{
+    return found == FOUND_DISTRUSTED ? SCN_TEXCACHE_DISTRUSTED : stored;
 }
 
 int scn_texcache_read(const char *path, int max_side, struct scn_image *img,
@@ -244,13 +268,17 @@ int scn_texcache_read(const char *path, int max_side, struct scn_image *img,
     memset(mips, 0, sizeof *mips);
     if (max_side <= 0 || max_side > SCN_IMAGE_MAX_SIDE)
         max_side = SCN_IMAGE_MAX_SIDE;
-    char dir[PATH_MAX], entry[PATH_MAX + 64];
+    struct scn_texcache_place place;
+    char entry[PATH_MAX + 64];
     uint64_t size = 0, hash = 0;
-    bool cached = scn_texcache_dir(dir, sizeof dir) && hash_source(path, &size, &hash);
+    enum found found = FOUND_NONE;
+    bool cached = scn_texcache_place(&place) == SCN_TEXCACHE_USE_ON &&
+                  hash_source(path, &size, &hash);
     if (cached) {
-        snprintf(entry, sizeof entry, "%s/%016" PRIx64 "-%" PRIu64 ".tex", dir, hash, size);
+        snprintf(entry, sizeof entry, "%s/%016" PRIx64 "-%" PRIu64 ".tex", place.dir, hash, size);
         struct entry_key key = {size, hash, NULL, 0};
-        if (read_entry(entry, &key, max_side, img, mips)) {
+        found = read_entry(entry, &key, max_side, img, mips);
+        if (found == FOUND_HIT) {
             *outcome = SCN_TEXCACHE_HIT;
             return 0;
         }
@@ -266,12 +294,12 @@ int scn_texcache_read(const char *path, int max_side, struct scn_image *img,
      * content's key. */
     uint64_t size_after = 0, hash_after = 0;
     if (cached)
-        *outcome = hash_source(path, &size_after, &hash_after) && size_after == size &&
-                           hash_after == hash &&
-                           write_entry(dir, entry, &(struct entry_key){size, hash, NULL, 0}, img,
-                                       mips)
-                       ? SCN_TEXCACHE_STORED
-                       : SCN_TEXCACHE_UNSAVED;
+        *outcome = miss_outcome(
+            found, hash_source(path, &size_after, &hash_after) && size_after == size &&
+                           hash_after == hash
+                       ? write_entry(&place, entry, &(struct entry_key){size, hash, NULL, 0}, img,
+                                     mips)
+                       : SCN_TEXCACHE_UNSAVED);
     return 0;
 }
 
@@ -329,8 +357,9 @@ int scn_texcache_generated(const struct scn_texcache_gen_key *key,
         outcome = &dummy;
     *outcome = SCN_TEXCACHE_OFF;
     memset(mips, 0, sizeof *mips);
-    char dir[PATH_MAX], entry[PATH_MAX + 64];
-    if (!scn_texcache_dir(dir, sizeof dir))
+    struct scn_texcache_place place;
+    char entry[PATH_MAX + 64];
+    if (scn_texcache_place(&place) != SCN_TEXCACHE_USE_ON)
         return generate_with_levels(generate, context, img, mips, err);
     unsigned char bytes[SCN_TEXCACHE_GEN_KEY_MAX];
     size_t size = scn_texcache_generated_key(key, bytes);
@@ -342,14 +371,15 @@ int scn_texcache_generated(const struct scn_texcache_gen_key *key,
     scn_hash64_begin(&h);
     scn_hash64_add(&h, bytes, size);
     struct entry_key ek = {size, scn_hash64_end(&h), bytes, size};
-    snprintf(entry, sizeof entry, "%s/%016" PRIx64 "-%s.gen", dir, ek.hash, key->generator);
-    if (read_entry(entry, &ek, SCN_IMAGE_MAX_SIDE, img, mips)) {
+    snprintf(entry, sizeof entry, "%s/%016" PRIx64 "-%s.gen", place.dir, ek.hash,
+             key->generator);
+    enum found found = read_entry(entry, &ek, SCN_IMAGE_MAX_SIDE, img, mips);
+    if (found == FOUND_HIT) {
         *outcome = SCN_TEXCACHE_HIT;
         return 0;
     }
     if (generate_with_levels(generate, context, img, mips, err) < 0)
         return -1;
-    *outcome = write_entry(dir, entry, &ek, img, mips) ? SCN_TEXCACHE_STORED
-                                                       : SCN_TEXCACHE_UNSAVED;
+    *outcome = miss_outcome(found, write_entry(&place, entry, &ek, img, mips));
     return 0;
 }

@@ -52,7 +52,8 @@
 #include "image.h"
 #include "mipmap.h"
 
-/* The folder in use, written into dir; false when the cache is off. */
+/* The folder in use, written into dir; false when the cache is off or not
+ * to be used (texcache_folder.h's scn_texcache_place says why). */
 bool scn_texcache_dir(char *dir, size_t size);
 
 enum scn_texcache_outcome {
@@ -61,6 +62,11 @@ enum scn_texcache_outcome {
     SCN_TEXCACHE_STORED,  /* decoded, then kept */
     SCN_TEXCACHE_UNSAVED, /* decoded; the entry could not be written */
     SCN_TEXCACHE_UNKEYED, /* generated, not cached: no build-id to key it */
+    SCN_TEXCACHE_TOO_LARGE, /* decoded; larger than an entry may be, not kept */
+    /* decoded: the entry there was not the user's own, or others could
+     * write it (texcache_folder.h), so it was not read; ours replaces it
+     * where the folder allows */
+    SCN_TEXCACHE_DISTRUSTED,
 };
 
 /* scn_image_read(path, false, max_side, img) with the image's levels in
