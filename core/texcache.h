@@ -13,6 +13,12 @@
  *   turns the cache off; unset or empty, $XDG_CACHE_HOME/scene/textures,
  *   else $HOME/.cache/scene/textures (neither set: off). The folder is made
  *   (0700) on the first write. Delete it, or any file in it, at any time.
+ * - Whose: only a folder and entries of the user's own, writable by nobody
+ *   else, are used, and no folder is made in another user's (their HOME);
+ *   entries are written 0600 (texcache_folder.h).
+ * - How much: $SCENE_TEXTURE_CACHE_MAX (default 1 GiB), least recently
+ *   used entries evicted after each write; an image over a quarter of it
+ *   is not kept (texcache_evict.h, texcache_folder.h).
  * - Key: the source file's content (its size and a 64-bit hash of every
  *   byte, hash64.h), never its name or time: each read hashes the source
  *   again, so an edited file misses and a renamed or copied one hits.
