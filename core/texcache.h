@@ -13,6 +13,12 @@
  *   turns the cache off; unset or empty, $XDG_CACHE_HOME/scene/textures,
  *   else $HOME/.cache/scene/textures (neither set: off). The folder is made
  *   (0700) on the first write. Delete it, or any file in it, at any time.
+ * - Whose: only a folder and entries of the user's own, writable by nobody
+ *   else, are used, and no folder is made in another user's (their HOME);
+ *   entries are written 0600 (texcache_folder.h).
+ * - How much: $SCENE_TEXTURE_CACHE_MAX (default 1 GiB), least recently
+ *   used entries evicted after each write; an image over a quarter of it
+ *   is not kept (texcache_evict.h, texcache_folder.h).
  * - Key: the source file's content (its size and a 64-bit hash of every
  *   byte, hash64.h), never its name or time: each read hashes the source
  *   again, so an edited file misses and a renamed or copied one hits.
@@ -52,7 +58,8 @@
 #include "image.h"
 #include "mipmap.h"
 
-/* The folder in use, written into dir; false when the cache is off. */
+/* The folder in use, written into dir; false when the cache is off or not
+ * to be used (texcache_folder.h's scn_texcache_place says why). */
 bool scn_texcache_dir(char *dir, size_t size);
 
 enum scn_texcache_outcome {
@@ -61,6 +68,11 @@ enum scn_texcache_outcome {
     SCN_TEXCACHE_STORED,  /* decoded, then kept */
     SCN_TEXCACHE_UNSAVED, /* decoded; the entry could not be written */
     SCN_TEXCACHE_UNKEYED, /* generated, not cached: no build-id to key it */
+    SCN_TEXCACHE_TOO_LARGE, /* decoded; larger than an entry may be, not kept */
+    /* decoded: the entry there was not the user's own, or others could
+     * write it (texcache_folder.h), so it was not read; ours replaces it
+     * where the folder allows */
+    SCN_TEXCACHE_DISTRUSTED,
 };
 
 /* scn_image_read(path, false, max_side, img) with the image's levels in
