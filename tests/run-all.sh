@@ -78,6 +78,13 @@ trap 'rm -rf "$state" 2>/dev/null || { sleep 1; rm -rf "$state"; }' EXIT
 # key and the hash of its pixels check out, so it gives the very pixels a
 # miss gives (docs/tradeoffs.md, "The test suite").
 export SCENE_TEXTURE_CACHE="$state/texture-cache"
+# Mesa keeps compiled shaders in $XDG_CACHE_HOME/mesa_shader_cache, else
+# ~/.cache of the real user, for every process that compiles one: the
+# run's own as well, and so is XDG_CACHE_HOME, so that no library a test
+# loads writes into the user's ~/.cache (a test of the cache's own default
+# folder sets HOME and XDG_CACHE_HOME itself).
+export MESA_SHADER_CACHE_DIR="$state/mesa-shader-cache"
+export XDG_CACHE_HOME="$state/xdg-cache"
 # The workers run in the background, where a shell without job control
 # ignores SIGINT, so an interrupt would leave them and their tests running:
 # end the whole process group instead (the tests and the workers; this

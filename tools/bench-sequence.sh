@@ -22,6 +22,9 @@ bin="$build/bin/scene"
 scene=scenes/pool.json
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT INT TERM
+# Its own caches unless bench.sh (or the caller) gave some: not ~/.cache.
+export SCENE_TEXTURE_CACHE="${SCENE_TEXTURE_CACHE:-$tmp/texture-cache}"
+export MESA_SHADER_CACHE_DIR="${MESA_SHADER_CACHE_DIR:-$tmp/mesa-shaders}"
 
 now() { date +%s.%N; }
 median() { sort -n | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }

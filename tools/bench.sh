@@ -19,6 +19,13 @@ if [ ! -x "$bin" ]; then
     exit 1
 fi
 mkdir -p "$out"
+# This run's own caches (the texture cache and Mesa's shader cache), never
+# the user's ~/.cache; a caller's SCENE_TEXTURE_CACHE or
+# MESA_SHADER_CACHE_DIR is kept. bench-sequence.sh inherits them.
+caches=$(mktemp -d "${TMPDIR:-/tmp}/scene-bench.XXXXXX")
+trap 'rm -rf "$caches"' EXIT
+export SCENE_TEXTURE_CACHE="${SCENE_TEXTURE_CACHE:-$caches/textures}"
+export MESA_SHADER_CACHE_DIR="${MESA_SHADER_CACHE_DIR:-$caches/mesa-shaders}"
 start=$(date +%s)
 status=0
 SCENE_SWEEP_CACHE="$build/sweep-cache" "$bin" bench --sweep "$out" --frames "$frames" \

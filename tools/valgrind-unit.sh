@@ -56,10 +56,13 @@ mkdir -p "$out"
 SCENE_TEST_BIN="$(pwd)/$B/bin/scene"
 export SCENE_TEST_BIN
 export SCENE_MODULE_DIR="$B/lib/scene/modules"
-# Runners that render or cache textures keep out of ~/.cache.
+# Runners that render or cache textures keep out of ~/.cache (ours and
+# Mesa's shader cache).
 cache=$(mktemp -d "${TMPDIR:-/tmp}/scene-valgrind.XXXXXX") || exit 1
 trap 'rm -rf "$cache"' EXIT
 export SCENE_TEXTURE_CACHE="$cache/textures"
+export MESA_SHADER_CACHE_DIR="$cache/mesa-shaders"
+export XDG_CACHE_HOME="$cache/xdg-cache"
 
 # foreign_frame LOG: prints "OBJECT|FUNCTION|BYTES" when LOG shows valgrind
 # refusing an instruction whose first frame is in a shared object outside

@@ -34,7 +34,8 @@ chmod 755 "$T"
 # does not go through tests/run-all.sh, which sets it for make test);
 # exported, so sbatch passes it on to the tasks as well.
 SCENE_TEXTURE_CACHE=${SCENE_TEXTURE_CACHE:-$T/texture-cache}
-export SCENE_TEXTURE_CACHE
+MESA_SHADER_CACHE_DIR=${MESA_SHADER_CACHE_DIR:-$T/mesa-shaders}
+export SCENE_TEXTURE_CACHE MESA_SHADER_CACHE_DIR
 # Stop what was started: the jobs ($job, their tasks with them) while the controller
 # still answers, then the daemons in reverse order by pid file (slurmctld
 # takes a few seconds to save its state), then the folder.
