@@ -9,8 +9,8 @@
 
 # Build on every core unless the command line says otherwise (`make -j1`
 # wins over this): a fresh clone's `make test` builds ~50 test runners and
-# the sanitized fuzz-replay binaries before it runs a test, about 35 s
-# serial on the 2-core machine (docs/tradeoffs.md, "The test suite").
+# the sanitized fuzz-replay binaries before it runs a test (its time:
+# docs/tradeoffs.md, "The test suite").
 MAKEFLAGS += -j$(shell nproc 2>/dev/null || echo 1)
 
 PKG_CONFIG ?= pkg-config
@@ -128,6 +128,7 @@ help:
 	@echo "make run        install missing packages, build, render the default scenes"
 	@echo "make test       all tests (unit, snapshots, window, bad input, the GL oracle), in parallel"
 	@echo "                T=NAME one test or a glob of them (T=snapshots, T=bad_input); JOBS=N"
+	@echo "make snapshots  the snapshot checks alone (every scene against its golden)"
 	@echo "make goldens    re-render the snapshot goldens (the only way they change)"
 	@echo "                SCENE=NAME one scene's golden (SCENE=earth, SCENE=tests/scenes/x.json)"
 	@echo "make bench      the speed/accuracy sweep into docs/"
@@ -341,6 +342,11 @@ JOBS ?=
 SCENE ?=
 test: all $(TEST_BIN) $(ORACLE_BIN) $(FUZZ_REPLAY_BIN) $(VALGRIND_AID)
 	$(Q)T='$(T)' JOBS='$(JOBS)' tests/run-all.sh $(B)
+
+# The snapshot checks alone: every scene against its golden (make test
+# T=snapshots, spelt as a target).
+snapshots: all
+	$(Q)T=snapshots tests/run-all.sh $(B)
 
 # make goldens SCENE=NAME refreshes one golden (a scene's path or its name:
 # SCENE=earth, SCENE=tests/scenes/extreme_grazing.json; a glob is allowed).

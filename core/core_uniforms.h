@@ -2,7 +2,7 @@
  * named once. SCN_CORE_UNIFORMS(X) calls X(field, glsl_type, meaning) for
  * each; the GLSL name is "u_" followed by the field. It feeds the struct of
  * locations (render_internal.h), their lookup (render_programs.c) and the
- * table in effects/README.md, which tests/unit/test_core_uniforms.c checks
+ * table in effects/README.md, which tests/unit/test_plugin_seam.c checks
  * against it, so a uniform cannot be added, renamed or retyped in one place
  * only. Meanings starting "water.glsl" are declared by that snippet, not by
  * effects, and documented with it (`u_water_*`). */

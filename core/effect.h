@@ -319,7 +319,7 @@ enum fx_flag_bits {
     FX_FLAG_SPHERE_IMPOSTOR = 1u << 0,
 };
 
-/* --- capabilities (ABI 1.2) ----------------------------------------------
+/* --- capabilities (ABI 1.3) ----------------------------------------------
  * Geometry features the core offers an effect, each declared with one bit
  * of fx_effect.flags. The core then compiles, besides the effect's normal
  * program, the variant the feature needs (its #define set to 1), sets the

@@ -16,7 +16,7 @@
 
 #include "error.h"
 
-/* Bounds on what comes from outside (STYLE.md 10). */
+/* Bounds on what comes from outside (docs/conventions.md, "Bounds"). */
 #define SCN_MAX_IMAGE_SIDE 16384
 #define SCN_MAX_OBJECTS 100000
 #define SCN_MAX_SPHERE_SLICES 4096

@@ -18,7 +18,7 @@
 #include "error.h"
 #include "scene.h"
 
-/* Bounds on the input (STYLE.md 10). libfyaml keeps every token of an open
+/* Bounds on the input (docs/conventions.md, "Bounds"). libfyaml keeps every token of an open
  * flow collection, and a JSON file is one: measured, it holds ~110 bytes per
  * input byte, so 16 MiB of JSON costs ~2 GiB while parsing (a block-style
  * YAML file far less). A scene with SCN_MAX_OBJECTS triangles written out in

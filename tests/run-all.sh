@@ -33,9 +33,8 @@ while [ $# -gt 0 ]; do
 done
 # One test more than there are cores: a quarter of the tests' wall time is
 # spent waiting (windows under Xvfb, child processes, polled conditions),
-# which another test's CPU work can fill. On the 2-core machine, fresh
-# clone, one run after the other: 3 jobs 85.0 s wall (164.7 s CPU), 2 jobs
-# 91.0 s (171.0 s CPU) (docs/tradeoffs.md, "The test suite").
+# which another test's CPU work can fill (measured: docs/tradeoffs.md,
+# "The test suite").
 if [ -z "$jobs" ]; then
     cores=$(nproc 2>/dev/null || getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
     jobs=$((cores + 1))

@@ -97,10 +97,10 @@ done
 draw cubemap_mirror
 check "cubemap_mirror: cubemap r0_override 1 vs GL_REFLECTION_MAP" 50 \
     "$tmp/cubemap_mirror.gl.png" "$tmp/cubemap_mirror.oracle.png"
-# The sphere map, looked up in eye space as GL_SPHERE_MAP and the seed's
-# 7.1 do (branch i12-spheremap): 47.3 dB, and the renderer's mirror ball
-# against the map itself 47.7 dB; 20.6 and 10.1 dB while the renderer took
-# the map's centre as the world's zenith (main before issue 12). What is
+# The sphere map, looked up in eye space as GL_SPHERE_MAP and docs/spec.md
+# §5 do: 47.3 dB, and the renderer's mirror ball against the map itself
+# 47.7 dB; 20.6 and 10.1 dB while the renderer took the map's centre as the
+# world's zenith. What is
 # left is the rim, where per-pixel reflection and texgen's interpolation
 # part; the floors sit 7 dB below.
 draw spheremap_mirror

@@ -347,7 +347,7 @@ static void bind_lit(const struct orc_material *m, const struct gpu_textures *t,
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     /* A latitude/longitude texture repeats round the sphere (u) but not
      * across the poles (v): GL_REPEAT in v would filter the north pole's
-     * row with the south pole's (issue 12, item 4). */
+     * row with the south pole's. */
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, sphere ? GL_CLAMP_TO_EDGE : GL_REPEAT);
 }
 

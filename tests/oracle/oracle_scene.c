@@ -545,7 +545,7 @@ static int read_triangle(const struct reader *r, struct fy_node *n, struct orc_o
     return 0;
 }
 
-/* The format's quad (staff-scenes.md's squares): corner c, edge_u = b,
+/* The format's quad (docs/spec.md §1's squares): corner c, edge_u = b,
  * edge_v = a, triangles (c+a+b, c, c+b) and (c, c+a+b, c+a), uv(c) = (0,0),
  * uv(c+b) = (su,0), uv(c+a) = (0,sv); its normal defaults to b x a. */
 static int read_quad(const struct reader *r, struct fy_node *n, struct orc_object *o)
