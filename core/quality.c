@@ -325,22 +325,47 @@ static int check_knob(const struct scn_check *c, const struct scn_doc_node *v, c
     return 0;
 }
 
-int scn_quality_check(const struct scn_check *c, const struct scn_doc_node *n,
-                      struct scn_quality *q)
+/* Which pass a key of the quality mapping belongs to: the file's (-1) or a
+ * --set's; a key inside a mapping a --set wrote whole is that --set's. */
+static int key_origin(const struct scn_doc_node *mapping, const struct scn_doc_node *key)
 {
-    const char *keys[sizeof scn_quality_knobs / sizeof scn_quality_knobs[0] + 1];
-    for (int i = 0; i < scn_quality_knob_count; i++)
-        keys[i] = scn_quality_knobs[i].name;
-    keys[scn_quality_knob_count] = NULL;
-    if (scn_chk_keys(c, n, "quality", keys) != 0)
-        return -1;
+    return key->origin >= 0 ? key->origin : mapping->origin;
+}
+
+static int check_keys_of(const struct scn_check *c, const struct scn_doc_node *n, bool from_set,
+                         struct scn_quality *q)
+{
     for (const struct scn_doc_node *v = n->first; v; v = v->next) {
+        if ((key_origin(n, v) >= 0) != from_set)
+            continue;
         char path[SCN_CHECK_PATH_SIZE];
         scn_chk_path_key(path, "quality", v->key);
         /* scn_chk_keys let only the table's names through. */
         if (check_knob(c, v, path, scn_quality_knob_find(v->key), q) != 0)
             return -1;
     }
+    return 0;
+}
+
+int scn_quality_resolve(const struct scn_check *c, const struct scn_doc_node *n,
+                        const char *preset, struct scn_quality *q)
+{
+    if (n) {
+        const char *keys[sizeof scn_quality_knobs / sizeof scn_quality_knobs[0] + 1];
+        for (int i = 0; i < scn_quality_knob_count; i++)
+            keys[i] = scn_quality_knobs[i].name;
+        keys[scn_quality_knob_count] = NULL;
+        if (scn_chk_keys(c, n, "quality", keys) != 0)
+            return -1;
+        if (check_keys_of(c, n, false, q) != 0)
+            return -1;
+    }
+    if (preset && scn_quality_preset(preset, q) != 0)
+        return scn_fail(c->err, "--quality %s: unknown preset (expected draft, default, high or "
+                        "reference)", preset);
+    if (n && check_keys_of(c, n, true, q) != 0)
+        return -1;
+    scn_quality_defaults(q);
     return 0;
 }
 

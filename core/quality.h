@@ -92,9 +92,17 @@ bool scn_quality_knob_valid(const struct scn_quality_knob *k, int value);
 
 struct scn_check;
 struct scn_doc_node;
-/* Check the "quality" mapping n into q (scene_check.h's messages). */
-int scn_quality_check(const struct scn_check *c, const struct scn_doc_node *n,
-                      struct scn_quality *q);
+/* The scene's quality, in one pass and one order: the scene file's own
+ * "quality" keys, then the preset (`--quality NAME`; NULL: none), then
+ * every `--set quality.*` (whatever their order on the command line), then
+ * each knob still unset at its default (a default_of reads the knobs as
+ * they end up). n is the document's "quality" mapping, NULL when it has
+ * none; a key's origin (scene_doc.h: -1 the file, i >= 0 overrides[i],
+ * inherited from the mapping a --set wrote whole) says which pass it
+ * belongs to. Messages: scene_check.h's; an unknown preset is "--quality
+ * NAME: unknown preset (expected draft, default, high or reference)". */
+int scn_quality_resolve(const struct scn_check *c, const struct scn_doc_node *n,
+                        const char *preset, struct scn_quality *q);
 
 /* -v's line: "quality: sphere_slices=48 sphere_stacks=24 ..." (every knob
  * of q, as --set quality.KEY=VALUE takes it), a newline after. */

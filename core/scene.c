@@ -281,10 +281,7 @@ static int check_scene(const struct scn_check *c, const struct scn_doc_node *roo
     if (rc != 0)
         return -1;
 
-    if ((v = scn_doc_get(root, "quality")) && scn_quality_check(c, v, &s->quality) != 0)
-        return -1;
-    scn_quality_defaults(&s->quality);
-    return 0;
+    return scn_quality_resolve(c, scn_doc_get(root, "quality"), c->quality_preset, &s->quality);
 }
 
 static bool is_json_name(const char *name)
@@ -330,6 +327,15 @@ int scn_scene_parse(const char *text, size_t length, const char *name, const cha
                     const struct scn_override *overrides, int override_count,
                     struct scene **out, struct scn_error *err)
 {
+    return scn_scene_parse_at_quality(text, length, name, dir, NULL, overrides, override_count,
+                                      out, err);
+}
+
+int scn_scene_parse_at_quality(const char *text, size_t length, const char *name,
+                               const char *dir, const char *quality_preset,
+                               const struct scn_override *overrides, int override_count,
+                               struct scene **out, struct scn_error *err)
+{
     if (!name)
         name = "<scene>";
     if (!dir || !*dir)
@@ -347,7 +353,7 @@ int scn_scene_parse(const char *text, size_t length, const char *name, const cha
         }
 
     struct scene *s = calloc(1, sizeof *s);
-    struct scn_check c = {name, dir, overrides, override_count, err};
+    struct scn_check c = {name, dir, overrides, override_count, err, quality_preset};
     int rc = -1;
     if (!s || !(s->path = strdup(name)) || !(s->dir = strdup(dir)) ||
         keep_set_texts(s, overrides, override_count) != 0)
@@ -361,38 +367,6 @@ int scn_scene_parse(const char *text, size_t length, const char *name, const cha
     }
     *out = s;
     return 0;
-}
-
-int scn_scene_apply_quality_overrides(struct scene *scene, const struct scn_override *overrides,
-                                      int override_count, struct scn_error *err)
-{
-    if (!scene || override_count <= 0 || !overrides)
-        return 0;
-    /* Only the quality.* overrides, applied to an empty document: the same
-     * parser and checks (and messages) as when they were applied to the
-     * scene, now on top of the preset. */
-    struct scn_doc *doc;
-    if (scn_doc_parse("{}", 2, scene->path, true, &doc, err) != 0)
-        return -1;
-    bool any = false;
-    for (int i = 0; i < override_count; i++) {
-        const char *key = overrides[i].key_path;
-        if (strcmp(key, "quality") != 0 && strncmp(key, "quality.", 8) != 0)
-            continue;
-        if (scn_doc_override(doc, &overrides[i], i, err) != 0) {
-            scn_doc_free(doc);
-            return -1;
-        }
-        any = true;
-    }
-    int rc = 0;
-    const struct scn_doc_node *v;
-    struct scn_check c = {scene->path, scene->dir, overrides, override_count, err};
-    if (any && (v = scn_doc_get(scn_doc_root(doc), "quality")))
-        rc = scn_quality_check(&c, v, &scene->quality);
-    scn_doc_free(doc);
-    scn_quality_defaults(&scene->quality);
-    return rc;
 }
 
 /* The whole file, bounded; a FIFO or a device is refused at open. */
@@ -450,6 +424,13 @@ static int read_file(const char *path, char **text, size_t *length, struct scn_e
 int scn_scene_load(const char *path, const struct scn_override *overrides,
                    int override_count, struct scene **out, struct scn_error *err)
 {
+    return scn_scene_load_at_quality(path, NULL, overrides, override_count, out, err);
+}
+
+int scn_scene_load_at_quality(const char *path, const char *quality_preset,
+                              const struct scn_override *overrides, int override_count,
+                              struct scene **out, struct scn_error *err)
+{
     if (!path || !*path)
         return scn_fail(err, "no scene file given");
     char *text = NULL;
@@ -475,7 +456,8 @@ int scn_scene_load(const char *path, const struct scn_override *overrides,
         free(text);
         return scn_fail(err, "%s: out of memory", path);
     }
-    int rc = scn_scene_parse(text, length, path, dir, overrides, override_count, out, err);
+    int rc = scn_scene_parse_at_quality(text, length, path, dir, quality_preset, overrides,
+                                        override_count, out, err);
     free(dir);
     free(text);
     return rc;

@@ -297,6 +297,17 @@ int scn_scene_parse(const char *text, size_t length, const char *name, const cha
                     const struct scn_override *overrides, int override_count,
                     struct scene **out, struct scn_error *err);
 
+/* The same two at a quality preset (`--quality NAME`, NULL for none):
+ * the scene's quality is its file's keys, then the preset, then every
+ * `--set quality.*`, then the defaults (scn_quality_resolve, quality.h). */
+int scn_scene_load_at_quality(const char *path, const char *quality_preset,
+                              const struct scn_override *overrides, int override_count,
+                              struct scene **out, struct scn_error *err);
+int scn_scene_parse_at_quality(const char *text, size_t length, const char *name,
+                               const char *dir, const char *quality_preset,
+                               const struct scn_override *overrides, int override_count,
+                               struct scene **out, struct scn_error *err);
+
 void scn_scene_free(struct scene *scene);
 
 /* Fill zero fields of q with the defaults (the "default" preset). */
@@ -304,19 +315,13 @@ void scn_quality_defaults(struct scn_quality *q);
 
 /* Named presets for --quality: "draft", "default", "high", "reference".
  * Returns -1 for an unknown name. A preset replaces the scene file's own
- * quality keys; `--set quality.KEY=VALUE` replaces the preset's (apply
- * them again with scn_scene_apply_quality_overrides after the preset). */
+ * quality keys; `--set quality.KEY=VALUE` replaces the preset's (the order
+ * scn_scene_load_at_quality applies them in). */
 int scn_quality_preset(const char *name, struct scn_quality *q);
 
 /* The mesh cells along x and z of water object o under quality q: the
  * quality's count, or the object's own "resolution" when q says "object". */
 void scn_water_cells(const struct scn_quality *q, const struct scn_object *o, int *cells_x,
                      int *cells_z);
-
-/* Apply the quality.* entries of overrides (the others are ignored) to
- * scene->quality again, after a preset: the command line's most specific
- * choice wins. Returns -1 with err set for a bad value. */
-int scn_scene_apply_quality_overrides(struct scene *scene, const struct scn_override *overrides,
-                                      int override_count, struct scn_error *err);
 
 #endif /* SCN_SCENE_H */

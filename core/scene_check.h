@@ -32,6 +32,7 @@ struct scn_check {
     const struct scn_override *overrides;
     int override_count;
     struct scn_error *err;
+    const char *quality_preset; /* --quality NAME, NULL when none (quality.h) */
 };
 
 /* The position to keep in the scene for n: {0, 0} for a `--set` value. */

@@ -92,22 +92,10 @@ int scn_backend_load(const char *name, const struct scn_backend_api **api, void 
 int scn_session_load_scene(const struct scn_session_options *o, struct scene **out,
                            struct scn_error *err)
 {
-    struct scene *scene;
-    if (scn_scene_load(o->scene_path, o->overrides, o->override_count, &scene, err) < 0)
-        return -1;
-    int rc = 0;
-    if (o->quality && scn_quality_preset(o->quality, &scene->quality) < 0)
-        rc = scn_fail(err, "--quality %s: unknown preset (expected draft, default, high or "
-                      "reference)", o->quality);
-    /* --set quality.* wins over --quality: applied again after the preset. */
-    else if (o->quality)
-        rc = scn_scene_apply_quality_overrides(scene, o->overrides, o->override_count, err);
-    if (rc < 0) {
-        scn_scene_free(scene);
-        return -1;
-    }
-    *out = scene;
-    return 0;
+    /* One pass, one order: the file's quality, --quality, every --set
+     * quality.* (scn_quality_resolve). */
+    return scn_scene_load_at_quality(o->scene_path, o->quality, o->overrides, o->override_count,
+                                     out, err);
 }
 
 int scn_session_prepare(struct scn_session *s, const struct scn_session_options *o,

@@ -107,11 +107,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (rc == 0) {
         require(s != NULL && s != sentinel, "success without a scene", "");
         require_scene(s);
-        if (scn_quality_preset("draft", &s->quality) == 0) {
-            memset(&err, 0, sizeof err);
-            if (scn_scene_apply_quality_overrides(s, ov, ov_count, &err) < 0)
-                require_message(&err);
-            require_scene(s);
+        /* The same overrides at a preset (the file, the preset, then the
+         * --set quality.* keys): a preset adds no error of its own. */
+        struct scene *at_draft = NULL;
+        memset(&err, 0, sizeof err);
+        if (scn_scene_parse_at_quality(base_scene, sizeof base_scene - 1, "fuzz.json",
+                                       "fuzz-set-dir", "draft", ov, ov_count, &at_draft,
+                                       &err) == 0) {
+            require_scene(at_draft);
+            scn_scene_free(at_draft);
+        } else {
+            require(0, "valid overrides refused at the draft preset", err.message);
         }
         scn_scene_free(s);
     } else {

@@ -861,37 +861,76 @@ static void test_dir_and_name_defaults(void **state)
     scn_scene_free(s);
 }
 
-/* `--set quality.KEY` wins over --quality PRESET: applied again after it. */
-static void test_quality_overrides_after_preset(void **state)
+/* The scene's quality in one pass and one order: the file's keys, then
+ * --quality PRESET, then every --set quality.* (wherever it stands among
+ * the overrides), then the defaults. */
+static struct scene *parse_at_quality(const char *text, const char *preset,
+                                      const struct scn_override *ov, int ov_count,
+                                      struct scn_error *err)
+{
+    struct scene *s = NULL;
+    if (scn_scene_parse_at_quality(text, strlen(text), "q.yaml", "scenes", preset, ov, ov_count,
+                                   &s, err) != 0)
+        return NULL;
+    return s;
+}
+
+static void test_quality_order_file_preset_set(void **state)
 {
     (void)state;
+    /* The file asks for per-vertex water, 64 slices and msaa 2; the
+     * reference preset sets all three (per-pixel, 512, msaa 8, say), and
+     * two --set keys, one before and one after a non-quality override, win
+     * over it. */
+    char text[4096];
+    snprintf(text, sizeof text, "%.*s, \"quality\": {\"water_normals\": \"per_vertex\", "
+             "\"sphere_slices\": 64, \"msaa\": 2}}",
+             (int)(strrchr(earth_json, '}') - earth_json), earth_json);
     const struct scn_override ov[] = {
         {"quality.water_normals", "analytic"},
-        {"quality.water_resolution", "object"},
-        {"quality.water_refine", "0"},
         {"camera.fov", "45"},
+        {"quality.water_refine", "0"},
     };
-    struct scene *s = parse_ok_with(earth_json, "earth.json", ov, 4);
-    assert_int_equal(s->quality.water_resolution, SCN_WATER_RESOLUTION_OBJECT);
-    assert_int_equal(scn_quality_preset("reference", &s->quality), 0);
-    assert_int_equal(s->quality.water_normals, SCN_WATER_NORMALS_PER_PIXEL);
-    struct scn_error err = {0};
-    assert_int_equal(scn_scene_apply_quality_overrides(s, ov, 4, &err), 0);
-    assert_int_equal(s->quality.water_normals, SCN_WATER_NORMALS_ANALYTIC);
-    assert_int_equal(s->quality.water_resolution, SCN_WATER_RESOLUTION_OBJECT);
-    assert_int_equal(s->quality.water_refine, 0);
-    assert_int_equal(s->quality.sphere_slices, 512); /* the preset's, not overridden */
-    /* The whole block at once counts as quality keys too. */
-    const struct scn_override block[] = {{"quality", "{\"msaa\": 2, \"water_refine\": 3}"}};
-    assert_int_equal(scn_scene_apply_quality_overrides(s, block, 1, &err), 0);
+    struct scn_error err = {{0}};
+    struct scene *s = parse_at_quality(text, "reference", ov, 3, &err);
+    if (!s)
+        fail_msg("unexpected error: %s", err.message);
+    struct scn_quality ref = {0};
+    assert_int_equal(scn_quality_preset("reference", &ref), 0);
+    assert_int_equal(s->quality.water_normals, SCN_WATER_NORMALS_ANALYTIC); /* --set */
+    assert_int_equal(s->quality.water_refine, 0);                           /* --set */
+    assert_int_equal(s->quality.sphere_slices, ref.sphere_slices);          /* preset over file */
+    assert_int_equal(s->quality.msaa, ref.msaa);
+    assert_true(ref.sphere_slices != 64 && ref.msaa != 2); /* so the two lines above can fail */
+    assert_true(s->camera.fov_degrees > 44.9 && s->camera.fov_degrees < 45.1);
+    scn_scene_free(s);
+
+    /* Without a preset the file's keys stand, and --set still wins. */
+    s = parse_at_quality(text, NULL, ov, 3, &err);
+    assert_non_null(s);
+    assert_int_equal(s->quality.sphere_slices, 64);
     assert_int_equal(s->quality.msaa, 2);
+    assert_int_equal(s->quality.water_normals, SCN_WATER_NORMALS_ANALYTIC);
+    scn_scene_free(s);
+
+    /* A --set that writes the whole block counts as --set keys. */
+    const struct scn_override block[] = {{"quality", "{\"msaa\": 4, \"water_refine\": 3}"}};
+    s = parse_at_quality(earth_json, "reference", block, 1, &err);
+    assert_non_null(s);
+    assert_int_equal(s->quality.msaa, 4);
     assert_int_equal(s->quality.water_refine, 3);
+    assert_int_equal(s->quality.sphere_slices, ref.sphere_slices);
+    scn_scene_free(s);
+
+    /* The messages: a bad --set value, and an unknown preset. */
     const struct scn_override bad[] = {{"quality.water_resolution", "fine"}};
-    assert_int_equal(scn_scene_apply_quality_overrides(s, bad, 1, &err), -1);
+    assert_null(parse_at_quality(earth_json, "draft", bad, 1, &err));
     assert_string_equal(err.message,
                         "--set quality.water_resolution=fine: quality.water_resolution: must be "
                         "an integer in [1, 4096] or \"object\", got fine");
-    scn_scene_free(s);
+    assert_null(parse_at_quality(earth_json, "ultra", NULL, 0, &err));
+    assert_string_equal(err.message, "--quality ultra: unknown preset (expected draft, default, "
+                                     "high or reference)");
 }
 
 static void test_quality_presets(void **state)
@@ -964,7 +1003,7 @@ int main(void)
         cmocka_unit_test(test_files),
         cmocka_unit_test(test_dir_and_name_defaults),
         cmocka_unit_test(test_quality_presets),
-        cmocka_unit_test(test_quality_overrides_after_preset),
+        cmocka_unit_test(test_quality_order_file_preset_set),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
