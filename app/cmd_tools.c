@@ -1,5 +1,6 @@
 /* cmd_tools.c -- `scene effects` (list the effects found, from their
- * descriptors) and `scene compare` (the snapshot comparison for users). */
+ * descriptors, or one effect's parameters as the Markdown table its README
+ * carries) and `scene compare` (the snapshot comparison for users). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,29 +11,38 @@
 
 /* effects takes --effects and --effects-from-scene, but not as the scene
  * options: here the flag names the SCENE operand's folder. */
-enum { OPT_EFFECTS_DIR = SCN_OPT_OWN, OPT_FROM_SCENE };
+enum { OPT_EFFECTS_DIR = SCN_OPT_OWN, OPT_FROM_SCENE, OPT_MARKDOWN };
 
 static const struct scn_option effects_options[] = {
     {OPT_EFFECTS_DIR, "effects", "DIR", "look for effects in DIR first", 0},
     {OPT_FROM_SCENE, "effects-from-scene", NULL,
      "also search the folder of the SCENE operand (runs the\ncode of the effects found there)", 0},
+    {OPT_MARKDOWN, "markdown", "NAME",
+     "print only effect NAME's parameters, as the Markdown\ntable of its README", 0},
     {0, NULL, NULL, NULL, 0},
 };
 
 static const struct scn_command_spec effects_spec = {
-    "effects", "[--effects DIR] [--effects-from-scene SCENE]",
+    "effects", "[--effects DIR] [--effects-from-scene SCENE] [--markdown NAME]",
     "List every effect found along the search path (--effects DIR,\n"
     "SCENE_EFFECT_PATH, the built-in effects), with its parameters, defaults,\n"
     "ranges and docs, read from the descriptors: each effect's shared object is\n"
     "loaded to read them, which runs its code. The folder of SCENE is searched\n"
     "too (after SCENE_EFFECT_PATH) only with --effects-from-scene. Effects that\n"
-    "fail to load are listed with the reason.\n",
+    "fail to load are listed with the reason.\n"
+    "\n"
+    "With --markdown NAME, only the effect NAME is loaded (the first found\n"
+    "along the same path) and its parameter table printed in Markdown: name,\n"
+    "type (with the environment kinds it samples), default, range and doc.\n"
+    "Each effect's README.md holds this table between marker comments\n"
+    "(make effect-docs writes it; tests/cli/effect_docs.sh checks it).\n",
     effects_options, 0, NULL,
 };
 
 struct effects_args {
     const char *dir, *scene_path;
     bool from_scene;
+    const char *markdown; /* --markdown NAME: the one effect whose table to print */
 };
 
 static int effects_option(void *ctx, int id, const char *value)
@@ -41,6 +51,9 @@ static int effects_option(void *ctx, int id, const char *value)
     switch (id) {
     case OPT_EFFECTS_DIR: e->dir = value; return 0;
     case OPT_FROM_SCENE: e->from_scene = true; return 0;
+    /* Only kept here: the effect is looked up after every option is read,
+     * so that --effects DIR, wherever it stands, is searched first. */
+    case OPT_MARKDOWN: e->markdown = value; return 0;
     }
     if (e->scene_path) {
         scn_app_message("unexpected argument '%s'", value);
@@ -50,17 +63,49 @@ static int effects_option(void *ctx, int id, const char *value)
     return 0;
 }
 
-static void print_default(const struct fx_param *p)
+/* A parameter's default as both listings write it (the numbers as the
+ * descriptor holds them, %g: no digits made up or dropped). */
+static void format_default(const struct fx_param *p, char *out, size_t size)
 {
     switch (p->type) {
-    case FX_PARAM_FLOAT: printf("%g", p->def[0]); break;
-    case FX_PARAM_INT: printf("%d", (int)p->def[0]); break;
-    case FX_PARAM_BOOL: printf("%s", p->def[0] != 0 ? "true" : "false"); break;
+    case FX_PARAM_FLOAT: snprintf(out, size, "%g", p->def[0]); return;
+    case FX_PARAM_INT: snprintf(out, size, "%d", (int)p->def[0]); return;
+    case FX_PARAM_BOOL: snprintf(out, size, "%s", p->def[0] != 0 ? "true" : "false"); return;
     case FX_PARAM_VEC3:
-    case FX_PARAM_COLOR: printf("[%g, %g, %g]", p->def[0], p->def[1], p->def[2]); break;
+    case FX_PARAM_COLOR:
+        snprintf(out, size, "[%g, %g, %g]", p->def[0], p->def[1], p->def[2]);
+        return;
     case FX_PARAM_TEXTURE2D:
-    case FX_PARAM_ENVIRONMENT: printf("%s", p->required ? "(required)" : "(none)"); break;
+    case FX_PARAM_ENVIRONMENT: snprintf(out, size, "%s", p->required ? "(required)" : "(none)"); return;
     }
+    snprintf(out, size, "?");
+}
+
+/* Whether the listing shows a range: numbers only (a bool's [0, 1] says
+ * nothing), and only when the descriptor sets one (min > max: none). */
+static bool has_range(const struct fx_param *p)
+{
+    return p->min <= p->max && p->type != FX_PARAM_TEXTURE2D &&
+           p->type != FX_PARAM_ENVIRONMENT && p->type != FX_PARAM_BOOL;
+}
+
+/* The environment kinds a parameter samples, in fx_env_kind's order:
+ * `lead` before the first, `sep` between the others ("spheremap, cubemap"). */
+static void format_env_kinds(uint32_t kinds, const char *lead, const char *sep, char *out,
+                             size_t size)
+{
+    static const struct { uint32_t bit; const char *name; } all[] = {
+        {FX_ENV_ACCEPTS_SPHEREMAP, "spheremap"},
+        {FX_ENV_ACCEPTS_CUBEMAP, "cubemap"},
+        {FX_ENV_ACCEPTS_ANALYTIC, "analytic"},
+    };
+    size_t used = 0;
+    out[0] = '\0';
+    int n = 0;
+    for (size_t i = 0; i < sizeof all / sizeof all[0] && used < size; i++)
+        if (kinds & all[i].bit)
+            used += (size_t)snprintf(out + used, size - used, "%s%s", n++ ? sep : lead,
+                                     all[i].name);
 }
 
 static void print_effect(const struct scn_plugin *plugin, const char *name,
@@ -83,15 +128,16 @@ static void print_effect(const struct scn_plugin *plugin, const char *name,
     printf("  from: %s (%s)\n", plugin->dir, plugin->found_in);
     for (uint32_t i = 0; i < fx->param_count; i++) {
         const struct fx_param *p = &fx->params[i];
-        printf("  %-22s %-11s default ", p->name, scn_param_type_name(p->type));
-        print_default(p);
-        if (p->min <= p->max && p->type != FX_PARAM_TEXTURE2D && p->type != FX_PARAM_ENVIRONMENT &&
-            p->type != FX_PARAM_BOOL)
+        char def[96];
+        format_default(p, def, sizeof def);
+        printf("  %-22s %-11s default %s", p->name, scn_param_type_name(p->type), def);
+        if (has_range(p))
             printf(", range [%g, %g]", p->min, p->max);
-        if (p->type == FX_PARAM_ENVIRONMENT)
-            printf(", kinds:%s%s%s", p->env_kinds & FX_ENV_ACCEPTS_SPHEREMAP ? " spheremap" : "",
-                   p->env_kinds & FX_ENV_ACCEPTS_CUBEMAP ? " cubemap" : "",
-                   p->env_kinds & FX_ENV_ACCEPTS_ANALYTIC ? " analytic" : "");
+        if (p->type == FX_PARAM_ENVIRONMENT) {
+            char kinds[64];
+            format_env_kinds(p->env_kinds, " ", " ", kinds, sizeof kinds);
+            printf(", kinds:%s", kinds);
+        }
         printf("\n  %-22s %s\n", "", p->doc);
     }
     if (fx->param_count == 0)
@@ -99,9 +145,72 @@ static void print_effect(const struct scn_plugin *plugin, const char *name,
     printf("\n");
 }
 
+/* A table cell's text: a '|' would end the cell, so it is escaped. */
+static void print_cell(const char *text)
+{
+    for (const char *c = text; *c; c++) {
+        if (*c == '|')
+            putchar('\\');
+        putchar(*c);
+    }
+}
+
+/* One effect's parameters as a Markdown table, every cell from the loaded
+ * descriptor: what the effect's README carries between its markers
+ * (tools/effect-docs.sh), so the table cannot drift from the code. */
+static void print_markdown(const struct fx_effect *fx)
+{
+    if (fx->param_count == 0) {
+        printf("This effect has no parameters.\n");
+        return;
+    }
+    printf("| name | type | default | range | meaning |\n");
+    printf("|------|------|---------|-------|---------|\n");
+    for (uint32_t i = 0; i < fx->param_count; i++) {
+        const struct fx_param *p = &fx->params[i];
+        char def[96], kinds[64] = "";
+        format_default(p, def, sizeof def);
+        if (p->type == FX_PARAM_ENVIRONMENT)
+            format_env_kinds(p->env_kinds, " (", ", ", kinds, sizeof kinds);
+        printf("| `%s` | %s%s%s | ", p->name, scn_param_type_name(p->type), kinds,
+               kinds[0] ? ")" : "");
+        /* A resource's "(required)" or "(none)" is prose; a value the scene
+         * can write is code. */
+        if (p->type == FX_PARAM_TEXTURE2D || p->type == FX_PARAM_ENVIRONMENT)
+            printf("%s | ", def);
+        else
+            printf("`%s` | ", def);
+        if (has_range(p))
+            printf("[%g, %g]", p->min, p->max);
+        printf(" | ");
+        print_cell(p->doc);
+        printf(" |\n");
+    }
+}
+
+/* --markdown NAME: the one effect, loaded along the path; 0 or 1. */
+static int effect_markdown(const char *name, const struct scn_effect_path *path)
+{
+    struct scn_plugin plugin;
+    struct scn_error err;
+    if (scn_plugin_load(name, path, &plugin, &err) < 0) {
+        scn_app_message("%s", err.message);
+        return SCN_EXIT_FAILURE;
+    }
+    print_markdown(&plugin.fx);
+    scn_plugin_unload(&plugin);
+    /* A table cut short (a full disk, a closed pipe) is a failure: the
+     * README it was meant for would be rewritten with half of it. */
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        scn_app_message("cannot write the table");
+        return SCN_EXIT_FAILURE;
+    }
+    return SCN_EXIT_OK;
+}
+
 int scn_cmd_effects(int argc, char **argv)
 {
-    struct effects_args args = {NULL, NULL, false};
+    struct effects_args args = {NULL, NULL, false, NULL};
     enum scn_parse_result parsed =
         scn_options_parse(&effects_spec, argc, argv, NULL, effects_option, &args);
     if (parsed != SCN_PARSE_GO_ON)
@@ -128,6 +237,11 @@ int scn_cmd_effects(int argc, char **argv)
     if (scn_effect_path_init(&path, dir, scene_path ? scene_dir : NULL, builtin, &err) < 0) {
         scn_app_message("%s", err.message);
         return SCN_EXIT_USAGE;
+    }
+    if (args.markdown) {
+        int status = effect_markdown(args.markdown, &path);
+        scn_effect_path_free(&path);
+        return status;
     }
     int count = 0;
     scn_plugin_foreach(&path, print_effect, &count);
