@@ -113,7 +113,7 @@ ORACLE_PKGS := libfyaml osmesa libpng
 VALGRIND_AID := $(B)/tests/valgrind/dlopen_probe $(B)/tests/valgrind/libforeign_init.so
 
 .PHONY: all deps run test unit snapshots goldens bench install clean help fuzz valgrind textures models \
-        check-deps prune-links oracle farm-test fuzz-replay
+        check-deps prune-links oracle farm-test fuzz-replay effect-docs
 # The ./scene convenience link points at the normal build only.
 ifeq ($(SANITIZE),1)
 SCENE_LINK :=
@@ -131,6 +131,7 @@ help:
 	@echo "make goldens    re-render the snapshot goldens (the only way they change)"
 	@echo "                SCENE=NAME one scene's golden (SCENE=earth, SCENE=tests/scenes/x.json)"
 	@echo "make bench      the speed/accuracy sweep into docs/"
+	@echo "make effect-docs  each effects/*/README.md's parameter table, from its descriptor"
 	@echo "make fuzz       fuzz the scene parser, --set, descriptors, image decoders, models (FUZZ_SECONDS=60)"
 	@echo "make fuzz-replay  the fuzz targets without libFuzzer, for the saved inputs (make test builds them)"
 	@echo "make valgrind   the unit tests under valgrind (suppressions: tests/valgrind.supp)"
@@ -346,6 +347,12 @@ test: all $(TEST_BIN) $(ORACLE_BIN) $(FUZZ_REPLAY_BIN) $(VALGRIND_AID)
 # SCENE=earth, SCENE=tests/scenes/extreme_grazing.json; a glob is allowed).
 goldens: all
 	$(Q)tests/make-goldens.sh $(B) $(SCENE)
+
+# Each effect README's parameter table, rewritten from the built effect's
+# descriptor (tools/effect-docs.sh; tests/cli/effect_docs.sh fails when one
+# is stale). Needs only the binary and the effects it loads.
+effect-docs: $(BIN) $(EFFECT_SOS) $(EFFECT_FILES)
+	$(Q)SCENE_BIN=$(BIN) tools/effect-docs.sh
 
 run: deps
 	$(Q)$(MAKE) --no-print-directory all
