@@ -63,8 +63,9 @@ static int effects_option(void *ctx, int id, const char *value)
     return 0;
 }
 
-/* A parameter's default as both listings write it (the numbers as the
- * descriptor holds them, %g: no digits made up or dropped). */
+/* A parameter's default as both listings write it: %g, six significant
+ * digits, as the text listing always printed them (a README table and the
+ * listing then never disagree on a number). */
 static void format_default(const struct fx_param *p, char *out, size_t size)
 {
     switch (p->type) {
