@@ -87,14 +87,31 @@ int scn_common_option(struct scn_session_options *o, int id, const char *value)
             scn_app_message("--set %s: expected KEY=VALUE", value);
             return -1;
         }
+        /* A key no scene file could hold (files must be UTF-8): a usage
+         * error here, with the check the parser makes of a file. */
+        size_t key_len = (size_t)(eq - value);
+        if (scn_utf8_invalid_at(value, key_len) != key_len) {
+            scn_app_message("--set %s: the key is not valid UTF-8 text", value);
+            return -1;
+        }
         *eq = '\0';
         return add_override(o, value, eq + 1);
     }
     case SCN_OPT_TIME: {
+        /* Checked here as the scene's "time" would be (a finite number
+         * within SCN_MAX_ABS_VALUE, in a form the scene parser reads as a
+         * number: strtod's hexadecimal is a string to it), so that a bad
+         * value is this option's usage error, not a failure blamed on a
+         * --set time=... the user never typed. */
         char *end;
         double t = strtod(value, &end);
-        if (end == value || *end || !isfinite(t)) {
+        if (end == value || *end || !isfinite(t) || strpbrk(value, "xXpP")) {
             scn_app_message("--time %s: expected a number of seconds", value);
+            return -1;
+        }
+        if (fabs(t) > SCN_MAX_ABS_VALUE) {
+            scn_app_message("--time %s: expected a number of seconds in [-%g, %g]", value,
+                            SCN_MAX_ABS_VALUE, SCN_MAX_ABS_VALUE);
             return -1;
         }
         return add_override(o, "time", value);

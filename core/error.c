@@ -4,13 +4,14 @@
 #include <stdio.h>
 #include <string.h>
 
-/* A message is one line whatever it quotes: a newline or other control
- * character from a file name, a scene string or a library becomes '?'. */
+#include "utf8.h"
+
+/* A message is one line of printable text whatever it quotes: a newline
+ * or other control character (C0 or C1) from a file name, a scene string
+ * or a library becomes '?' (utf8.h). */
 static void one_line(char *message)
 {
-    for (unsigned char *p = (unsigned char *)message; *p; p++)
-        if (*p < 0x20 || *p == 0x7f)
-            *p = '?';
+    scn_utf8_printable(message, 0);
 }
 
 int scn_vfail(struct scn_error *err, const char *fmt, va_list ap)

@@ -20,8 +20,9 @@
 #ifndef SCN_LIBSCENE_H
 #define SCN_LIBSCENE_H
 
-/* Errors as values; the version and ABI numbers. */
+/* Errors as values; the version and ABI numbers; UTF-8 and printable text. */
 #include "error.h"
+#include "utf8.h"
 #include "version.h"
 
 /* A scene: parse and validate (no GL), its quality knobs, what it needs. */

@@ -13,6 +13,8 @@
 #include <string.h>
 #include <strings.h>
 
+#include "utf8.h"
+
 /* One arena per document: nodes and strings are never freed one by one, and
  * an override that replaces a subtree simply leaves the old one unreachable,
  * so freeing the document is freeing its chunks. */
@@ -152,49 +154,6 @@ static struct scn_pos end_pos(const char *text, size_t len)
         }
     }
     return pos;
-}
-
-/* The length of the valid UTF-8 sequence at s (at most n bytes), or 0.
- * Overlong forms, surrogates and code points past U+10FFFF are invalid. */
-static size_t utf8_length(const unsigned char *s, size_t n)
-{
-    if (s[0] < 0x80)
-        return 1;
-    size_t len;
-    unsigned int cp, min;
-    if ((s[0] & 0xE0) == 0xC0) {
-        len = 2, cp = s[0] & 0x1F, min = 0x80;
-    } else if ((s[0] & 0xF0) == 0xE0) {
-        len = 3, cp = s[0] & 0x0F, min = 0x800;
-    } else if ((s[0] & 0xF8) == 0xF0) {
-        len = 4, cp = s[0] & 0x07, min = 0x10000;
-    } else {
-        return 0;
-    }
-    if (len > n)
-        return 0;
-    for (size_t i = 1; i < len; i++) {
-        if ((s[i] & 0xC0) != 0x80)
-            return 0;
-        cp = (cp << 6) | (s[i] & 0x3F);
-    }
-    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
-        return 0;
-    return len;
-}
-
-/* Where the text stops being UTF-8, or len if it never does. */
-static size_t utf8_invalid_at(const char *text, size_t len)
-{
-    const unsigned char *s = (const unsigned char *)text;
-    size_t i = 0;
-    while (i < len) {
-        size_t n = utf8_length(s + i, len - i);
-        if (n == 0)
-            return i;
-        i += n;
-    }
-    return len;
 }
 
 static void diag_sink(struct fy_diag *diag, void *user, const char *buf, size_t len)
@@ -448,7 +407,7 @@ static int build_text(struct scn_doc *doc, const char *text, size_t len, bool js
     /* libfyaml 0.7 takes a byte that is not UTF-8 for the end of the input
      * (dropping the rest of the file without a word) or loops forever on
      * it after a '%': so check first. */
-    size_t bad = utf8_invalid_at(text, len);
+    size_t bad = scn_utf8_invalid_at(text, len);
     if (bad < len)
         return fail_at(err, w, end_pos(text, bad), "not valid UTF-8 text");
 
@@ -596,6 +555,11 @@ int scn_doc_override(struct scn_doc *doc, const struct scn_override *ov, int ind
 
     if (!*kp)
         return fail_at(err, &w, nopos, "empty key (expected --set key.path=value)");
+    /* A key is matched against the file's, which were refused unless
+     * UTF-8: the same check, so that no key reaches the tree (or a message)
+     * as bytes no file could hold. */
+    if (scn_utf8_invalid_at(kp, strlen(kp)) != strlen(kp))
+        return fail_at(err, &w, nopos, "the key is not valid UTF-8 text");
     if (strlen(val) > SCN_DOC_MAX_BYTES)
         return fail_at(err, &w, nopos, "value larger than %u MiB", SCN_DOC_MAX_BYTES >> 20);
 

@@ -64,6 +64,13 @@ sed 's|"uri":"data:application/octet-stream;base64,[^"]*"|"uri":"mesh_fifo.bin"|
 grep -q '"uri":"mesh_fifo.bin"' "$W/mesh_buffer_fifo.gltf" ||
     { echo "bad_input: the knot's buffer URI was not replaced"; exit 1; }
 mkfifo "$W/mesh_fifo.bin"
+# A glTF whose normal texture's file name holds C1 and C0 controls (U+009B,
+# the one-character CSI, as UTF-8; ESC as a JSON escape), never echoed raw.
+c1=$(printf 'a\302\2331mb')
+sed "s#\"uri\":\"../textures/bumps_normal.png\"#\"uri\":\"$c1\\\\u001b[2Jc.png\"#" \
+    "$W/knot.gltf" > "$W/mesh_controls.gltf"
+grep -q '"uri":"a.*1mb' "$W/mesh_controls.gltf" ||
+    { echo "bad_input: the knot's image URI was not replaced"; exit 1; }
 printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float0 0\n1 0 0\n3 0 1 5\n' \
     > "$W/mesh_ply.gltf"
 cp "$W/base.json" "$W/scene.png"

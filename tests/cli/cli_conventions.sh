@@ -142,6 +142,16 @@ run render --effects-f --help
 expect_usage bench "a second SCENE" "scene bench: unexpected argument 'b.json'" bench a.json b.json
 expect_usage scene "no command" "scene: no command given (see scene --help)"
 expect_usage scene "an unknown command" "scene: unknown command 'rendr' (see scene --help)" rendr
+# What the user typed is echoed printable: a --set key that is not UTF-8
+# is refused as the parser refuses such a file; C0 and C1 controls (ESC,
+# U+009B, the one-character CSI) come out as '?'.
+expect_usage render "--set with a key not UTF-8" "scene render: --set ??=3: the key is not valid UTF-8 text" \
+    render scenes/earth.json -o "$tmp/x.png" --set "$(printf '\377\376=3')"
+expect_usage render "an unknown option holding C0 and C1 controls" \
+    "scene render: unknown option '--q?1m?[2J' (see scene render --help)" \
+    render scenes/earth.json -o "$tmp/x.png" "$(printf -- '--q\302\2331m\033[2J')"
+expect_usage render "--size holding a C1 control" "scene render: --size 8?0: expected WxH, each 1..16384" \
+    render scenes/earth.json -o "$tmp/x.png" --size "$(printf '8\302\2330')"
 [ -f "$tmp/x.png" ] && bad "a usage error wrote $tmp/x.png"
 
 # --opt=value, -ovalue and "--" ending the options.

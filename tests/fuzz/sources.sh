@@ -7,20 +7,22 @@
 # which reads and writes PNG through png_decode.c and png_encode.c, EXR
 # through exr_decode.c and exr_encode.c, compares
 # through image_compare.c, and file_write.c; the model texture form's roles are model_roles.c's).
+# error.c makes its messages printable through utf8.c, which the parser
+# (scene_doc.c) also checks its input with.
 # fuzz_png and fuzz_exr fuzz those decoders, no module.
 fuzz_scene_src="core/scene.c core/scene_check.c core/scene_doc.c core/scene_materials.c
-           core/scene_objects.c core/quality.c core/error.c core/envmap.c core/optics.c core/file_read.c
+           core/scene_objects.c core/quality.c core/error.c core/utf8.c core/envmap.c core/optics.c core/file_read.c
            core/scene_schema.c core/suggest.c core/texgen.c core/image.c core/png_decode.c core/png_encode.c
            core/exr_decode.c core/exr_encode.c core/image_compare.c core/file_write.c core/model_roles.c"
 fuzz_image_src="core/image.c core/png_decode.c core/png_encode.c core/exr_decode.c core/exr_encode.c
-           core/image_compare.c core/error.c core/file_read.c core/file_write.c"
+           core/image_compare.c core/error.c core/utf8.c core/file_read.c core/file_write.c"
 # fuzz_descriptor checks descriptors through plugin.c, which keeps a batch's
 # libraries loaded through plugin_share.c.
 fuzz_plugin_src="core/plugin.c core/plugin_share.c"
 # fuzz_model reads through the model module (model_assimp.so), as fuzz_image
 # through the image module: SCENE_MODULE_DIR.
 fuzz_model_src="core/model.c core/model_ply.c core/module_open.c core/mesh.c core/mesh_normals.c
-           core/mesh_copy.c core/mesh_seams.c core/optics.c core/model_roles.c core/error.c
+           core/mesh_copy.c core/mesh_seams.c core/optics.c core/model_roles.c core/error.c core/utf8.c
            core/file_read.c"
 # image.c and file_write.c lock (several encoder threads): -pthread. Of
 # OpenEXR's libraries only OpenEXRCore (with its -L), as the Makefile's
