@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "commands.h"
+#include "file_write.h"
 #include "frame_pipeline.h"
 #include "frame_sinks.h"
 #include "libscene.h"
@@ -56,9 +57,9 @@ static const struct scn_option render_options[] = {
      "with -o -: raw 8-bit RGB frames, one after another (for\nffmpeg -f rawvideo -pix_fmt "
      "rgb24 -video_size WxH)", 0},
     {OPT_FORMAT, "format", "EXT",
-     "with -o DIR/: the images' extension (default png); each\nscene writes DIR/<scene file "
-     "name without extension>.EXT;\na list EXT,EXT... writes each from one render (float\n"
-     "target if one format is float)", 0},
+     "only with -o DIR/: the images' extension (default png);\neach scene writes DIR/<scene "
+     "file name without\nextension>.EXT; a list EXT,EXT... writes each from one\nrender "
+     "(float target if one format is float)", 0},
     {OPT_NO_SHARE, "no-share", NULL,
      "in a batch, decode each scene's image files anew instead\nof sharing those an earlier "
      "scene decoded (for measuring)", 0},
@@ -313,16 +314,65 @@ static void frame_written(void *ctx, const struct frame *f)
 }
 
 /* The size a video's frames have: the scene's, or --size. */
-static int video_size(struct scn_session_options *o, const char *scene_path, int *w, int *h,
-                      struct scn_error *err)
+static int video_size(struct scn_session_options *o, const struct render_request *rq,
+                      const char *scene_path, int *w, int *h, struct scn_error *err)
 {
     struct scn_session s;
     o->scene_path = scene_path;
     if (scn_session_prepare(&s, o, err) < 0)
         return -1;
+    /* A .gif is a video here and may be a texture there. */
+    if (check_outputs(rq, scene_path, s.scene, err) < 0) {
+        scn_session_close(&s);
+        return -1;
+    }
     *w = s.width;
     *h = s.height;
     scn_session_close(&s);
+    return 0;
+}
+
+/* A batch, before any scene renders: every file it will write can be
+ * written where it is named (its folder there and a folder, the name not
+ * a folder's), and no output of any scene is an input of any scene -- in
+ * a batch one scene's image may be another's texture (a.json reads
+ * out/b.png, which b.json writes after a is done), which the check of
+ * each scene against its own inputs cannot see. Each scene is parsed and
+ * planned quietly for its inputs (its notes come when it renders); one
+ * that cannot be is left for its turn, which reports it. -1 with err set:
+ * the batch stops, nothing written. */
+static int check_batch(const char *const *scenes, int scene_count,
+                       const struct scn_session_options *options,
+                       const struct render_request *rq, struct scn_error *err)
+{
+    char path[4096];
+    for (int i = 0; i < scene_count; i++)
+        for (int k = 0; k < formats_of(rq); k++)
+            if (output_path(rq, scenes[i], 0, k, path, sizeof path) != 0 ||
+                scn_file_check_target(path, err) != 0)
+                return -1;
+    if (scene_count < 2)
+        return 0; /* render_scene checks a scene against its own inputs */
+    struct scn_session_options o = *options;
+    o.log = NULL;
+    o.verbose = false;
+    o.context = NULL;
+    for (int j = 0; j < scene_count; j++) {
+        struct scn_session s;
+        struct scn_error ignored;
+        o.scene_path = scenes[j];
+        if (scn_session_prepare(&s, &o, &ignored) < 0)
+            continue;
+        int rc = 0;
+        for (int i = 0; i < scene_count && rc == 0; i++)
+            for (int k = 0; k < formats_of(rq) && rc == 0; k++) {
+                output_path(rq, scenes[i], 0, k, path, sizeof path);
+                rc = scn_output_not_batch_input(path, s.scene, err);
+            }
+        scn_session_close(&s);
+        if (rc != 0)
+            return -1;
+    }
     return 0;
 }
 
@@ -334,6 +384,10 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
                       struct render_request *rq)
 {
     struct scn_error err;
+    if (rq->out.kind == OUTPUT_FOLDER && check_batch(scenes, scene_count, o, rq, &err) < 0) {
+        scn_app_error(&err);
+        return SCN_EXIT_FAILURE;
+    }
     struct stream_sink stream = {STDOUT_FILENO, rq->ro.raw, {rq->ro.compression}};
     struct scn_encode_options encode = {rq->ro.compression};
     struct video_pipe video;
@@ -356,7 +410,7 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
     } else if (rq->out.kind == OUTPUT_VIDEO) {
         int w, h;
         if (check_outputs(rq, scenes[0], NULL, &err) < 0 ||
-            video_size(o, scenes[0], &w, &h, &err) < 0 ||
+            video_size(o, rq, scenes[0], &w, &h, &err) < 0 ||
             video_pipe_open(&video, rq->output, w, h, rq->fps, &err) < 0) {
             scn_app_error(&err);
             return SCN_EXIT_FAILURE;
@@ -392,12 +446,15 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
         }
     }
     int failed = 0;
+    bool stopped = false; /* by a file that could not be written */
     for (int i = 0; i < scene_count; i++) {
         if (render_scene(scenes[i], o, rq, pipe, &context, &err) == 0)
             continue;
         /* A frame that failed to write stops everything; finish says why. */
-        if (frame_pipeline_failed(pipe))
+        if (frame_pipeline_failed(pipe)) {
+            stopped = true;
             break;
+        }
         progress_end(&progress);
         scn_app_error(&err);
         failed++;
@@ -409,6 +466,7 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
     if (rc < 0) {
         scn_app_error(&err);
         failed++;
+        stopped = true;
     }
     if (rq->out.kind == OUTPUT_VIDEO && video_pipe_close(&video, failed == 0, &err) < 0 &&
         failed == 0) {
@@ -423,7 +481,10 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
     o->texshare = NULL;
     if (failed == 0 && o->verbose && rq->out.kind != OUTPUT_STDOUT)
         scn_app_message("wrote %s", rq->output);
-    if (failed && scene_count > 1)
+    /* The count tells of scenes skipped past; a batch that a write stopped
+     * has said so in one line, as a sequence does (the scenes after it
+     * never ran, so "N of M failed" would be wrong). */
+    if (failed && scene_count > 1 && !stopped)
         scn_app_message("%d of %d scenes failed", failed, scene_count);
     return failed ? SCN_EXIT_FAILURE : SCN_EXIT_OK;
 }
@@ -449,6 +510,19 @@ static int check_request(const char *const *scenes, int scene_count, const char 
         any_float |= rq->out.is_float;
         if (rq->out.kind != OUTPUT_FOLDER)
             break;
+    }
+    /* --format names a folder's images (as --help says); one file's
+     * format is its extension's, standard output's PNG or --raw, a
+     * video's ffmpeg's: writing another there would be a file whose name
+     * lies about it, so the option is refused rather than ignored. */
+    if (rq->ro.format && rq->out.kind != OUTPUT_FOLDER) {
+        if (rq->out.kind == OUTPUT_STDOUT)
+            scn_app_message("--format %s: only with -o DIR/ (-o - writes PNG, or raw RGB "
+                            "with --raw)", rq->ro.format);
+        else
+            scn_app_message("--format %s: only with -o DIR/ (-o %s takes its format from "
+                            "its extension)", rq->ro.format, rq->output);
+        return SCN_EXIT_USAGE;
     }
     rq->out.is_float = any_float;
     if (rq->out.is_float)

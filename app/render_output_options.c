@@ -78,5 +78,6 @@ int render_parse_format(const char *text, struct render_output_options *o)
     }
     memcpy(o->folder_ext, exts, sizeof exts);
     o->folder_ext_count = count;
+    o->format = text;
     return 0;
 }

@@ -26,6 +26,7 @@ struct render_output_options {
      * each scene writes one file of each, from one render. */
     char folder_ext[RENDER_MAX_FORMATS][RENDER_EXT_SIZE];
     int folder_ext_count;   /* 1..RENDER_MAX_FORMATS */
+    const char *format;     /* --format as given, NULL when not: it applies to -o DIR/ only */
 };
 
 void render_output_options_default(struct render_output_options *o);

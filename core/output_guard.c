@@ -27,32 +27,49 @@ int scn_output_not(const char *output, const char *input, const char *what,
                     output, what, input);
 }
 
-int scn_output_not_scene_input(const char *output, const struct scene *sc,
-                               struct scn_error *err)
+/* Every input of sc against output; `of` follows each input's name (""
+ * or " of SCENE"). */
+static int not_an_input(const char *output, const struct scene *sc, const char *of,
+                        struct scn_error *err)
 {
     struct stat st;
     if (stat(output, &st) != 0)
         return 0; /* not there yet: no input */
-    if (scn_output_not(output, sc->path, "the scene file", err) != 0)
+    char what[4500];
+    snprintf(what, sizeof what, "the scene file%s", of);
+    if (scn_output_not(output, sc->path, what, err) != 0)
         return -1;
-    char what[320];
     for (int i = 0; i < sc->texture_count; i++) {
-        snprintf(what, sizeof what, "texture '%s'", sc->textures[i].name);
+        snprintf(what, sizeof what, "texture '%s'%s", sc->textures[i].name, of);
         if (scn_output_not(output, sc->textures[i].path, what, err) != 0)
             return -1;
     }
     static const char *faces[6] = { "+x", "-x", "+y", "-y", "+z", "-z" };
     for (int i = 0; i < sc->environment_count; i++) {
         const struct scn_environment *env = &sc->environments[i];
-        snprintf(what, sizeof what, "the sphere map of environment '%s'", env->name);
+        snprintf(what, sizeof what, "the sphere map of environment '%s'%s", env->name, of);
         if (scn_output_not(output, env->spheremap_path, what, err) != 0)
             return -1;
         for (int k = 0; k < 6; k++) {
-            snprintf(what, sizeof what, "the %s face of environment '%s'", faces[k],
-                     env->name);
+            snprintf(what, sizeof what, "the %s face of environment '%s'%s", faces[k],
+                     env->name, of);
             if (scn_output_not(output, env->cube_paths[k], what, err) != 0)
                 return -1;
         }
     }
     return 0;
+}
+
+int scn_output_not_scene_input(const char *output, const struct scene *sc,
+                               struct scn_error *err)
+{
+    return not_an_input(output, sc, "", err);
+}
+
+int scn_output_not_batch_input(const char *output, const struct scene *sc,
+                               struct scn_error *err)
+{
+    char of[4200];
+    snprintf(of, sizeof of, " of %s", sc->path);
+    return not_an_input(output, sc, of, err);
 }

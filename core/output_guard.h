@@ -27,4 +27,10 @@ int scn_output_not(const char *output, const char *input, const char *what,
 int scn_output_not_scene_input(const char *output, const struct scene *sc,
                                struct scn_error *err);
 
+/* The same for a batch, where one scene's output may be another's input:
+ * each input named "... of SCENE" (sc->path) so the message says whose
+ * it is ("out/b.png: would overwrite texture 't' of a.json, an input"). */
+int scn_output_not_batch_input(const char *output, const struct scene *sc,
+                               struct scn_error *err);
+
 #endif /* SCN_OUTPUT_GUARD_H */

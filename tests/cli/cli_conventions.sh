@@ -152,6 +152,10 @@ expect_usage render "an unknown option holding C0 and C1 controls" \
     render scenes/earth.json -o "$tmp/x.png" "$(printf -- '--q\302\2331m\033[2J')"
 expect_usage render "--size holding a C1 control" "scene render: --size 8?0: expected WxH, each 1..16384" \
     render scenes/earth.json -o "$tmp/x.png" --size "$(printf '8\302\2330')"
+# --format names a folder's images: elsewhere refused, not ignored (the
+# output would be PNG whatever it said). -o FILE's case is in tests/bad_input.
+expect_usage render "--format with -o -" "scene render: --format exr: only with -o DIR/ (-o - writes PNG, or raw RGB with --raw)" \
+    render scenes/earth.json -o - --format exr
 [ -f "$tmp/x.png" ] && bad "a usage error wrote $tmp/x.png"
 
 # --opt=value, -ovalue and "--" ending the options.
