@@ -335,11 +335,17 @@ if command -v Xvfb >/dev/null 2>&1; then
     else
         bad "hot reload: no impostor.glsl error: $(cat "$tmp/view.log")"
     fi
-    # Then a good edit of the snippet alone: the sphere's radius halved.
-    cp -L "$(dirname "$bin")/../lib/scene/glsl/impostor.glsl" "$T/fx_reload/phong/"
-    sed -i 's/float disc = (radius - fl) \* (radius + fl);/radius *= 0.5;\n    float disc = (radius - fl) * (radius + fl);/' \
-        "$T/fx_reload/phong/impostor.glsl"
-    for _ in $(seq 1 50); do grep -qs "reloaded" "$tmp/view.log" && break; sleep 0.2; done
+    # Then a good edit of the snippet alone: the sphere's radius halved,
+    # saved in one step (save), and the screenshot asked for only after the
+    # reload that follows it.
+    reloads=$(grep -c "reloaded" "$tmp/view.log")
+    sed 's/float disc = (radius - fl) \* (radius + fl);/radius *= 0.5;\n    float disc = (radius - fl) * (radius + fl);/' \
+        "$(dirname "$bin")/../lib/scene/glsl/impostor.glsl" | save "$T/fx_reload/phong/impostor.glsl"
+    grep -q "radius \*= 0.5;" "$T/fx_reload/phong/impostor.glsl" || bad "hot reload: the edit did not apply"
+    for _ in $(seq 1 50); do
+        [ "$(grep -c "reloaded" "$tmp/view.log")" -gt "$reloads" ] && break
+        sleep 0.2
+    done
     if grep -q "reloaded 2 programs" "$tmp/view.log" && shot "$T/shot-2.png" &&
        ! "$bin" compare "$T/shot.png" "$T/shot-2.png" >/dev/null 2>&1; then
         ok "hot reload: editing impostor.glsl rebuilt both programs and changed the picture"

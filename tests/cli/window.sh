@@ -51,7 +51,7 @@ echo "window: a broken save is reported as phong.frag:$line and the previous pro
 # The quality key: Q moves to the next preset ("high": 4x MSAA, finer
 # spheres), which rebuilds the renderer and changes the picture. First put
 # a good shader back (a rebuild compiles every program again).
-cp "$(dirname "$bin")/../lib/scene/effects/phong/phong.frag" "$tmp/fx/phong/phong.frag"
+save "$tmp/fx/phong/phong.frag" <"$(dirname "$bin")/../lib/scene/effects/phong/phong.frag"
 for _ in $(seq 1 50); do [ "$(grep -c "reloaded" "$tmp/view.log")" -ge 2 ] && break; sleep 0.2; done
 shot "$tmp/shot-4.png"
 wid=$(DISPLAY=$display xdotool search --name "scene.json" | head -n 1)

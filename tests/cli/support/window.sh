@@ -10,6 +10,8 @@
 #   start_view ARGS...   `scene view ARGS...` on it in the background, stderr
 #                        into $tmp/view.log: sets pid, waits for its banner
 #   shot FILE            ask the window (SIGUSR1) for a screenshot, wait for FILE
+#   save FILE            standard input becomes FILE in one step, as editors
+#                        save (see below)
 
 tmp=$(mktemp -d)
 pid=""
@@ -49,4 +51,13 @@ shot() {
         [ -f "$1" ] && sleep 0.1 && return 0
     done
     echo "$(basename "$0" .sh): no screenshot $1; log:"; cat "$tmp/view.log"; return 1
+}
+
+# Written beside FILE, then renamed over it: the window's watcher sees one
+# change. A cp over the file then an edit of it are two changes, so two
+# reloads, and a screenshot taken after the first showed the old picture
+# (impostor.sh's hot-reload check failed so under load); a cp alone may be
+# seen half written.
+save() {
+    cat >"${1%/*}/.${1##*/}.new" && mv -f "${1%/*}/.${1##*/}.new" "$1"
 }
