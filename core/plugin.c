@@ -14,6 +14,7 @@
 #include "module_open.h"
 #include "plugin_share.h"
 #include "suggest.h"
+#include "utf8.h"
 
 /* The smallest descriptor loaded is effect.h's FX_EFFECT_MIN_SIZE; it is
  * checked here only (scn_plugin_load_file, scn_descriptor_validate): the
@@ -140,8 +141,9 @@ const char *scn_param_type_name(enum fx_param_type type)
 
 /* A string a plugin hands the core lives in the plugin's memory, and the
  * core prints it (`scene effects`, messages), so it is read through at
- * most max + 1 bytes, must end within them, and must be text: UTF-8 with
- * no control characters, which keeps every line ours prints one line.
+ * most max + 1 bytes, must end within them, and must be text: UTF-8
+ * (utf8.h's rule, the parser's) with no control character, C0, DEL or
+ * C1, which keeps every line ours prints one line and harmless.
  * Returns NULL when it is, else what is wrong with it. */
 static const char *plugin_text_problem(const char *s, size_t max)
 {
@@ -155,16 +157,15 @@ static const char *plugin_text_problem(const char *s, size_t max)
     const unsigned char *p = (const unsigned char *)s, *end = p + n;
     while (p < end) {
         unsigned char c = *p;
-        int extra = c < 0x80 ? 0 : (c & 0xe0) == 0xc0 ? 1 : (c & 0xf0) == 0xe0 ? 2
-                                 : (c & 0xf8) == 0xf0 ? 3 : -1;
         if (c < 0x20 || c == 0x7f)
             return "not one line of text (a control character)";
-        if (extra < 0 || (c & 0xfe) == 0xc0 || end - p <= extra)
+        size_t len = scn_utf8_length(p, (size_t)(end - p));
+        if (len == 0)
             return "not UTF-8";
-        for (int k = 1; k <= extra; k++)
-            if ((p[k] & 0xc0) != 0x80)
-                return "not UTF-8";
-        p += 1 + extra;
+        /* C1 (U+0080..U+009F, C2 80..C2 9F): U+009B is a terminal's CSI. */
+        if (len == 2 && c == 0xc2 && p[1] < 0xa0)
+            return "not one line of text (a control character)";
+        p += len;
     }
     return NULL;
 }

@@ -177,6 +177,15 @@ static const struct fx_effect effect = {
     .vertex_shader = "baddoc.vert", .fragment_shader = "baddoc.frag",
 };
 EOF
+# A C1 control (U+009B, a terminal's CSI, as UTF-8 C2 9B) is a control
+# character too, not text to echo.
+make_effect c1summary <<'EOF'
+static const struct fx_effect effect = {
+    .size = sizeof(struct fx_effect), .abi_minor = FX_ABI_MINOR,
+    .name = "c1summary", .summary = "a\xc2\x9b[2Jb", .kind = FX_KIND_SURFACE,
+    .vertex_shader = "c1summary.vert", .fragment_shader = "c1summary.frag",
+};
+EOF
 refused() { # name status expected-substring command...
     name=$1 want=$2 text=$3
     shift 3
@@ -194,6 +203,8 @@ refused "unterminated 300-byte summary" 1 "summary is too long or not terminated
     "$bin" render "$tmp/longsummary.json" --effects "$tmp/fx" -o "$tmp/out/r.png"
 refused "summary of two lines (check)" 1 "summary is not one line of text (a control character)" \
     "$bin" check "$tmp/twolines.json" --effects "$tmp/fx"
+refused "summary with a C1 control (check)" 1 "summary is not one line of text (a control character)" \
+    "$bin" check "$tmp/c1summary.json" --effects "$tmp/fx"
 refused "parameter doc not UTF-8" 1 "its doc is not UTF-8" \
     "$bin" render "$tmp/baddoc.json" --effects "$tmp/fx" -o "$tmp/out/r.png"
 if "$bin" effects --effects "$tmp/fx" >"$tmp/stdout" 2>"$tmp/err" &&
