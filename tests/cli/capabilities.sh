@@ -36,7 +36,8 @@ build() {
         bad "$1: the edit did not apply"
         return 1
     fi
-    $CC -std=c11 -shared -fPIC -fvisibility=hidden -Icore -o "$dir/fresnel.so" "$dir/fresnel.c" \
+    # -Ieffects/fresnel: the copy still includes fresnel_mix.h from beside the original.
+    $CC -std=c11 -shared -fPIC -fvisibility=hidden -Icore -Ieffects/fresnel -o "$dir/fresnel.so" "$dir/fresnel.c" \
         -Wl,-z,defs 2>"$T/$1.cc.log" || { bad "$1: cc failed: $(cat "$T/$1.cc.log")"; return 1; }
 }
 
