@@ -21,13 +21,23 @@
 #include <limits.h>
 #include <sys/types.h>
 
+/* realpath's buffer. PATH_MAX is POSIX's, unseen by a program that
+ * includes libscene.h as strict ISO C (-std=c11 without _POSIX_C_SOURCE):
+ * Linux's value then, the one the library was built with, so the key has
+ * the same layout on both sides. */
+#ifdef PATH_MAX
+#define SCN_PATH_MAX PATH_MAX
+#else
+#define SCN_PATH_MAX 4096
+#endif
+
 struct scn_texshare;
 
 /* What makes two reads of a file the same file with the same bytes. Taken
  * before the file is read, so a rewrite during the read is not kept under
  * the new identity. */
 struct scn_texshare_key {
-    char path[PATH_MAX]; /* resolved: two spellings of one file match */
+    char path[SCN_PATH_MAX]; /* resolved: two spellings of one file match */
     dev_t dev;
     ino_t ino;
     off_t size;
