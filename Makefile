@@ -57,7 +57,25 @@ CORE_LIBS := $(call pc_libs,libfyaml libpng) $(EXR_LIBS) -ldl -lm
 # The core library: everything in core/ but the backend modules.
 CORE_SRC := $(filter-out core/backend_%.c core/model_assimp.c,$(wildcard core/*.c))
 CORE_OBJ := $(CORE_SRC:%.c=$(B)/obj/%.o)
-CORE_LIB := $(B)/obj/libscene_core.a
+# The core is libscene, built both ways from the same (-fPIC) objects and
+# installed both ways: the archive, which the scene binary, the tests and
+# the tools link (so the binary stays one self-contained file and starts
+# as before), and the shared library for programs of one's own.
+CORE_LIB := $(B)/lib/libscene.a
+# The version is core/version.h's. The soname follows the library's own
+# interface (the scn_* calls and the structs a caller allocates, such as
+# scn_session_options), not the effect or image module ABIs: plugins and
+# modules are matched at run time by the library against the lib/scene it
+# ships with, and a program linking libscene never calls them. While the
+# major is 0 those structs may change in any release, so the soname names
+# the minor too (libscene.so.0.15); from 1.0 on it is the major alone.
+SCN_VERSION := $(shell sed -n 's/^\#define SCN_VERSION "\([0-9.]*\)".*/\1/p' core/version.h)
+SCN_VERSION_MAJOR := $(word 1,$(subst ., ,$(SCN_VERSION)))
+SCN_VERSION_MINOR := $(word 2,$(subst ., ,$(SCN_VERSION)))
+SONAME_VERSION := $(if $(filter 0,$(SCN_VERSION_MAJOR)),0.$(SCN_VERSION_MINOR),$(SCN_VERSION_MAJOR))
+SHARED_LIB := $(B)/lib/libscene.so.$(SCN_VERSION)
+SHARED_LINKS := $(B)/lib/libscene.so.$(SONAME_VERSION) $(B)/lib/libscene.so
+SCENE_PC := $(B)/lib/pkgconfig/scene.pc
 # The measurement: frame timing, the sweep and its scores and reports, the
 # CPU double-precision reference renderer.
 BENCH_SRC := $(wildcard bench/*.c)
@@ -121,7 +139,7 @@ else
 SCENE_LINK := scene
 endif
 all: check-deps prune-links $(BIN) $(SCENE_LINK) $(MODULES) $(EFFECT_SOS) $(EFFECT_FILES) $(GLSL_SNIPPETS) \
-     $(INCLUDE_FILES) textures models $(MODELGEN)
+     $(INCLUDE_FILES) $(SHARED_LIB) $(SHARED_LINKS) $(SCENE_PC) textures models $(MODELGEN)
 
 help:
 	@echo "make            build the scene binary, modules, effects and textures"
@@ -155,8 +173,41 @@ $(B)/obj/%.o: %.c
 	$(Q)$(CC) $(CFLAGS_ALL) $(CORE_CFLAGS) $(LAYER_INC) -c $< -o $@
 
 $(CORE_LIB): $(CORE_OBJ)
+	@mkdir -p $(dir $@)
 	@echo "  AR      $@"
 	$(Q)rm -f $@ && ar rcs $@ $^
+# -z defs: every symbol the core uses comes from CORE_LIBS, so the library
+# loads into any program; the version script exports the scn_* names only.
+$(SHARED_LIB): $(CORE_OBJ) core/libscene.map
+	@mkdir -p $(dir $@)
+	@echo "  LINK    $@"
+	$(Q)$(CC) -shared -Wl,-soname,libscene.so.$(SONAME_VERSION) -Wl,--version-script,core/libscene.map \
+	    -o $@ $(CORE_OBJ) $(LDFLAGS_ALL) $(CORE_LIBS) -pthread -Wl,-z,defs
+# The soname's link (what ldconfig would make) and the one -lscene finds,
+# both relative, as they are installed.
+$(SHARED_LINKS): $(SHARED_LIB)
+	$(Q)ln -sf $(notdir $<) $@
+# The build tree's scene.pc points at the build tree (PKG_CONFIG_PATH=
+# build/lib/pkgconfig works as with an installed one); tools/install.sh
+# rewrites its prefix. Requires.private and Libs.private are what the core
+# links (CORE_LIBS): what --static adds for libscene.a.
+$(SCENE_PC): Makefile core/version.h
+	@mkdir -p $(dir $@)
+	$(Q){ echo '# scene.pc -- build a program against libscene (libscene.h):'; \
+	  echo '# cc $$(pkg-config --cflags scene) -o mine mine.c $$(pkg-config --libs scene)'; \
+	  echo 'prefix=$(abspath $(B))'; \
+	  echo 'libdir=$${prefix}/lib'; \
+	  echo 'includedir=$${prefix}/include'; \
+	  echo 'scenelibdir=$${libdir}/scene'; \
+	  echo; \
+	  echo 'Name: scene'; \
+	  echo 'Description: the scene library: load, check and render a scene to images'; \
+	  echo 'Version: $(SCN_VERSION)'; \
+	  echo 'Requires.private: libfyaml libpng'; \
+	  echo 'Cflags: -I$${includedir}/scene'; \
+	  echo 'Libs: -L$${libdir} -lscene'; \
+	  echo 'Libs.private: $(strip $(EXR_LIBS) -ldl -lm -pthread)'; \
+	} > $@.tmp && mv $@.tmp $@
 $(BENCH_LIB): $(BENCH_OBJ)
 	@echo "  AR      $@"
 	$(Q)rm -f $@ && ar rcs $@ $^
