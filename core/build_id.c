@@ -1,13 +1,17 @@
 /* build_id.c -- the GNU build-id of the object holding a function (see
  * build_id.h): dladdr names the object, dl_iterate_phdr walks its program
- * headers to the PT_NOTE segment with the NT_GNU_BUILD_ID note. */
-#define _GNU_SOURCE /* dladdr, dl_iterate_phdr */
+ * headers to the PT_NOTE segment with the NT_GNU_BUILD_ID note; the
+ * object's link map gives its file name for scn_object_dir. */
+#define _GNU_SOURCE /* dladdr, dladdr1, dl_iterate_phdr */
 #include "build_id.h"
 
 #include <dlfcn.h>
 #include <elf.h>
+#include <limits.h>
 #include <link.h>
 #include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 struct search {
@@ -86,4 +90,25 @@ size_t scn_build_id_of(const void *code, unsigned char id[SCN_BUILD_ID_MAX])
         return 0;
     memcpy(id, s.id, s.size);
     return s.size;
+}
+
+int scn_object_dir(const void *code, char *dir, size_t size)
+{
+    /* The link map, not dli_fname: for the executable glibc gives argv[0]
+     * there, which may be relative to a folder since left or a bare name
+     * found on PATH; the executable's map has the empty name instead. */
+    Dl_info where;
+    struct link_map *map = NULL;
+    if (!code || dladdr1(code, &where, (void **)&map, RTLD_DL_LINKMAP) == 0 || !map ||
+        !map->l_name || !map->l_name[0])
+        return -1;
+    char resolved[PATH_MAX];
+    if (!realpath(map->l_name, resolved))
+        return -1;
+    char *slash = strrchr(resolved, '/');
+    if (!slash)
+        return -1;
+    *slash = '\0';
+    int n = snprintf(dir, size, "%s", slash == resolved ? "/" : resolved);
+    return n < 0 || (size_t)n >= size ? -1 : 0;
 }

@@ -1,4 +1,4 @@
-/* build_id.h -- the identity of the code that made something: the GNU
+/* build_id.h -- the object a function lives in: its identity, the GNU
  * build-id (the linker's NT_GNU_BUILD_ID note, a hash of the linked
  * object's contents) of the executable or shared object holding a given
  * function. Two builds whose code differs in any byte have different ids,
@@ -18,5 +18,13 @@
  * function's address), copied into id; its length, or 0 when the object
  * has no build-id note (linked with --build-id=none) or cannot be found. */
 size_t scn_build_id_of(const void *code, unsigned char id[SCN_BUILD_ID_MAX]);
+
+/* The folder of the shared object whose code holds address code, with
+ * symbolic links resolved (libscene.so.0.15 -> the real file's folder),
+ * into dir; 0, or -1 when the address lies in the executable itself (the
+ * archive linked in) or in no object, or the path does not fit. This is
+ * how libscene.so finds its lib/scene beside itself whatever program has
+ * loaded it (session.c, scn_libdir). */
+int scn_object_dir(const void *code, char *dir, size_t size);
 
 #endif /* SCN_BUILD_ID_H */

@@ -9,6 +9,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "build_id.h"
 #include "gl.h"
 #include "image.h"
 #include "quality.h"
@@ -47,6 +48,16 @@ const char *scn_libdir(void)
     const char *env = getenv("SCENE_LIBDIR");
     if (env && *env) {
         snprintf(dir, sizeof dir, "%s", env);
+        return dir;
+    }
+    /* Linked as libscene.so into a program of any name in any folder: the
+     * library's own folder, <prefix>/lib/libscene.so.* -> <prefix>/lib/scene
+     * (the build tree mirrors it). Linked from the archive (the scene
+     * binary) the code lies in the executable, and the executable's folder
+     * is the one to go by, as below. */
+    char lib[PATH_MAX];
+    if (scn_object_dir((const void *)scn_libdir, lib, sizeof lib) == 0) {
+        snprintf(dir, sizeof dir, "%s/scene", lib);
         return dir;
     }
     char exe[PATH_MAX];

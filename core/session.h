@@ -78,7 +78,9 @@ struct scn_session {
     double parse_seconds, plan_seconds, assets_seconds, context_seconds, setup_seconds;
 };
 
-/* Where the executable's lib/scene folder is ("<exe>/../lib/scene"). */
+/* The lib/scene folder (modules, effects, GLSL): $SCENE_LIBDIR if set;
+ * else, in libscene.so, "<the library's folder>/scene"; else (the archive
+ * linked into a program, such as the scene binary) "<exe>/../lib/scene". */
 const char *scn_libdir(void);
 
 /* Parse o->scene_path with o's overrides and --quality preset: the scene
