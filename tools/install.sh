@@ -7,19 +7,26 @@
 #
 # Installs
 #   DEST/bin/scene                          the binary (a real file)
+#   DEST/lib/libscene.so.<version>          the library (libscene.h's), with its
+#   DEST/lib/libscene.so.<soname version>     soname's link and the link -lscene
+#   DEST/lib/libscene.so                      finds (relative links)
+#   DEST/lib/libscene.a                     the same library as an archive
 #   DEST/lib/scene/modules/*.so             backends, the image and model modules
 #   DEST/lib/scene/effects/<name>/          <name>.so, its GLSL and README.md
 #   DEST/lib/scene/glsl/*.glsl              the core's GLSL snippets
 #   DEST/include/scene/effect.h             the plugin contract
 #   DEST/include/scene/libscene.h           the library's public header (+ what it includes)
 #   DEST/lib/pkgconfig/scene-effect.pc      Cflags: -I${includedir}/scene
+#   DEST/lib/pkgconfig/scene.pc             the same, and Libs: -L${libdir} -lscene
 #   DEST/share/doc/scene/                   README.md, effects/README.md
 # The build tree links GLSL and READMEs to the sources (for hot reload);
 # everything here is a real copy (cp -L), so the installation does not
-# depend on the source tree. The installed binary finds lib/scene relative
-# to itself (<prefix>/bin/scene -> <prefix>/lib/scene), so nothing records
-# the prefix but the pkg-config file, whose prefix is DEST without
-# $DESTDIR (make passes its command-line variables in the environment).
+# depend on the source tree; the library's two links are the only links.
+# The installed binary finds lib/scene relative to itself (<prefix>/bin/scene
+# -> <prefix>/lib/scene), the library relative to itself (<prefix>/lib/
+# libscene.so.* -> <prefix>/lib/scene), so nothing records the prefix but
+# the pkg-config files, whose prefix is DEST without $DESTDIR (make passes
+# its command-line variables in the environment).
 set -eu
 
 die() {
@@ -44,6 +51,19 @@ header=$build/include/scene/effect.h
 [ -f "$header" ] || header=$src/core/effect.h
 [ -f "$header" ] || die "no effect.h in $build/include/scene or $src/core"
 [ -f "$src/effects/README.md" ] || die "$src/effects/README.md: missing"
+[ -f "$build/lib/libscene.a" ] || die "$build/lib/libscene.a: missing (run make first)"
+[ -f "$build/lib/pkgconfig/scene.pc" ] || die "$build/lib/pkgconfig/scene.pc: missing (run make first)"
+# The shared library: the one real file, and the soname it was linked with
+# (libscene.so.<soname version>, a link to it in the build tree).
+set -- "$build"/lib/libscene.so.*.*.*
+[ -f "$1" ] && [ ! -L "$1" ] && [ $# -eq 1 ] ||
+    die "$build/lib: not one libscene.so.<version> (run make first)"
+solib=$1
+soname=""
+for l in "$build"/lib/libscene.so.*; do
+    [ -L "$l" ] && [ "$(readlink "$l")" = "$(basename "$solib")" ] && soname=$(basename "$l")
+done
+[ -n "$soname" ] || die "$build/lib: no soname link to $(basename "$solib") (run make first)"
 set -- "$lib"/modules/*.so
 [ -f "$1" ] || die "$lib/modules: no modules (run make first)"
 set -- "$lib"/effects/*/
@@ -68,6 +88,17 @@ mkdir -p "$dest/bin" "$dest/lib/scene/modules" "$dest/lib/scene/effects" \
 
 copy 755 "$build/bin/scene" "$dest/bin/scene"
 echo "  bin/scene"
+
+copy 755 "$solib" "$dest/lib/$(basename "$solib")"
+# Relative links, so the prefix can move as a whole; written beside their
+# name and renamed, as the files are.
+for l in "$soname" libscene.so; do
+    ln -sf "$(basename "$solib")" "$dest/lib/$l.tmp.$$"
+    mv -f "$dest/lib/$l.tmp.$$" "$dest/lib/$l"
+done
+echo "  lib/$(basename "$solib") (and lib/$soname, lib/libscene.so)"
+copy 644 "$build/lib/libscene.a" "$dest/lib/libscene.a"
+echo "  lib/libscene.a"
 
 for m in "$lib"/modules/*.so; do
     copy 755 "$m" "$dest/lib/scene/modules/$(basename "$m")"
@@ -136,6 +167,13 @@ EOF
 chmod 644 "$pc.tmp.$$"
 mv -f "$pc.tmp.$$" "$pc"
 echo "  lib/pkgconfig/scene-effect.pc (prefix $prefix)"
+# The build's scene.pc (the Makefile writes what the core links) with the
+# installed prefix in place of the build tree's.
+pc=$dest/lib/pkgconfig/scene.pc
+sed "s|^prefix=.*|prefix=$prefix|" "$build/lib/pkgconfig/scene.pc" > "$pc.tmp.$$"
+chmod 644 "$pc.tmp.$$"
+mv -f "$pc.tmp.$$" "$pc"
+echo "  lib/pkgconfig/scene.pc (prefix $prefix)"
 
 for doc in README.md FEATURES.md; do
     if [ -f "$src/$doc" ]; then

@@ -74,12 +74,23 @@ for c in effects/*/*.c; do
     done
 done
 ok "$n installed files are real copies equal to their sources (effects:$effects)"
-links=$(find "$prefix" -type l | wc -l)
+# The only links are the shared library's soname and -lscene links, each
+# a bare name beside it (tests/cli/library_install.sh checks the library).
+links=""
+for l in $(find "$prefix" -type l); do
+    case $l in
+    "$prefix"/lib/libscene.so | "$prefix"/lib/libscene.so.*)
+        case $(readlink "$l") in
+        libscene.so.*.*.*) [ -f "$l" ] && continue ;;
+        esac ;;
+    esac
+    links="$links $l"
+done
 stray=$(find "$prefix" -name '*.d' -o -name '*.o' -o -name '*.tmp.*' | wc -l)
-if [ "$links" -eq 0 ] && [ "$stray" -eq 0 ]; then
-    ok "no symbolic links, build dependency files or temporaries in the prefix"
+if [ -z "$links" ] && [ "$stray" -eq 0 ]; then
+    ok "no symbolic links but the library's own, no build dependency files or temporaries in the prefix"
 else
-    bad "$links link(s), $stray stray file(s): $(find "$prefix" -type l -o -name '*.d' -o -name '*.o')"
+    bad "link(s):$links; $stray stray file(s): $(find "$prefix" -name '*.d' -o -name '*.o' -o -name '*.tmp.*')"
 fi
 
 # --- the installed binary, from another folder, on a copy of the earth ---
@@ -199,8 +210,9 @@ cd "$repo" || exit 1
 # --- DESTDIR: staged files, the pkg-config prefix without the stage -----
 if DESTDIR="$tmp/stage" sh tools/install.sh "$tmp/stage/opt/scene" "$build" >"$tmp/stage.log" 2>&1 &&
    [ -x "$tmp/stage/opt/scene/bin/scene" ] &&
-   grep -qx "prefix=/opt/scene" "$tmp/stage/opt/scene/lib/pkgconfig/scene-effect.pc"; then
-    ok "DESTDIR staging: files under the stage, scene-effect.pc says prefix=/opt/scene"
+   grep -qx "prefix=/opt/scene" "$tmp/stage/opt/scene/lib/pkgconfig/scene-effect.pc" &&
+   grep -qx "prefix=/opt/scene" "$tmp/stage/opt/scene/lib/pkgconfig/scene.pc"; then
+    ok "DESTDIR staging: files under the stage, scene-effect.pc and scene.pc say prefix=/opt/scene"
 else
     bad "DESTDIR staging: $(cat "$tmp/stage.log")"
 fi
