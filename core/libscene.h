@@ -16,6 +16,13 @@
  *     ... scn_renderer_read / scn_image_write ...
  *     scn_session_close(&s);
  *
+ * built against an installed tree with
+ *
+ *     cc $(pkg-config --cflags scene) -o mine mine.c $(pkg-config --libs scene)
+ *
+ * (README.md, "Layout": the static archive, and where the library finds
+ * its modules and effects).
+ *
  * Effects see none of this: their contract is effect.h alone. */
 #ifndef SCN_LIBSCENE_H
 #define SCN_LIBSCENE_H
