@@ -124,7 +124,11 @@ else
     bad "building mine.c: $(cat "$tmp/cc.log")"
 fi
 needed=$(readelf -d "$tmp/elsewhere/bin/mine" | sed -n 's/.*(NEEDED).*\[\(libscene[^]]*\)\].*/\1/p')
-[ "$needed" = "$soname" ] && ok "mine needs $needed" || bad "mine needs '$needed', not $soname"
+if [ "$needed" = "$soname" ]; then
+    ok "mine needs $needed"
+else
+    bad "mine needs '$needed', not $soname"
+fi
 
 "$bin" render "$tmp/copy/earth.json" --size 160x120 -o "$tmp/ref.png" >"$tmp/ref.log" 2>&1 ||
     bad "scene render: $(cat "$tmp/ref.log")"
