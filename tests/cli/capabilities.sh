@@ -56,7 +56,7 @@ same() { "$bin" compare "$T/$1.png" "$T/$2.png" 2>&1 | grep -q "max error 0.0/25
 
 no_flag='/\.flags = FX_CAP_WATER_PER_PIXEL/d'
 build nocap "$no_flag" &&
-build abi11 "$no_flag; s/FX_EFFECT_DESCRIPTOR(/{ .size = sizeof(struct fx_effect), .abi_minor = 1,/; s/\.reference = fresnel_reference);/.reference = fresnel_reference };/" &&
+build abi11 "$no_flag; s/FX_EFFECT_DESCRIPTOR(/{ .size = sizeof(struct fx_effect), .abi_minor = 1,/; s/\.reference = fresnel_mix_reference);/.reference = fresnel_mix_reference };/" &&
 render builtin 0 && render builtin 4 &&
 render nocap 0 --effects "$T/nocap" && render nocap 4 --effects "$T/nocap" &&
 render abi11 4 --effects "$T/abi11" || { echo "capabilities: $failures check(s) failed"; exit 1; }
