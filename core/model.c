@@ -6,12 +6,14 @@
 #include <dlfcn.h>
 #include <limits.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
 #include "file_read.h"
+#include "model_gltf_check.h"
 #include "model_module.h"
 #include "module_open.h"
 
@@ -63,17 +65,77 @@ static bool has_extension(const char *path, const char *ext)
 }
 
 /* Before Assimp sees it: a regular file (Assimp would block on a FIFO) of
- * one of the four formats (Assimp reads dozens more, untested here). */
-static int check_file(const char *path, struct scn_error *err)
+ * one of the four formats (Assimp reads dozens more, untested here), whose
+ * structure our own bounded readers accept: model_ply.c's header grammar,
+ * model_obj_check.c's counts, model_gltf_check.c's JSON, GLB and node
+ * checks (which also give the bytes to hide from Assimp, *gltf). */
+static int check_file(const char *path, struct scn_gltf_facts *gltf, struct scn_error *err)
 {
+    memset(gltf, 0, sizeof *gltf);
     if (scn_file_check_regular(path, err) < 0)
         return -1;
     static const char *const exts[] = {".obj", ".ply", ".gltf", ".glb"};
     for (size_t i = 0; i < sizeof exts / sizeof exts[0]; i++)
         if (has_extension(path, exts[i]))
-            return i == 1 ? scn_model_check_ply_header(path, err) : 0;
+            return i == 0   ? scn_model_check_obj(path, err)
+                   : i == 1 ? scn_model_check_ply_header(path, err)
+                            : scn_gltf_check(path, gltf, err);
     return scn_fail(err, "%s: unsupported model format (expected .obj, .ply, .gltf or .glb)",
                     path);
+}
+
+/* --- the import, on a thread of a known stack --------------------------
+ *
+ * Assimp recurses over what it reads. Our checks bound every recursion we
+ * know of (JSON nesting, node depth) far below what this stack holds, so
+ * the size is a margin we choose rather than whatever the calling thread
+ * has (8 MiB on the main thread, often less on others). A recursion we did
+ * not foresee still ends in SIGSEGV at the guard page: the checks, not
+ * the thread, are the protection. */
+#define IMPORT_STACK_BYTES ((size_t)64 << 20)
+
+struct import_job {
+    const struct scn_model_module *mod;
+    const char *path, *select;
+    const struct scn_gltf_facts *gltf;
+    int role; /* -1: load; else texture() for that role */
+    struct scn_model_data *data;
+    char *name;
+    size_t name_size;
+    char message[600];
+    int rc;
+};
+
+static void *import_thread(void *arg)
+{
+    struct import_job *j = arg;
+    if (j->role < 0)
+        j->rc = j->mod->load(j->path, j->select, j->gltf->patches, j->gltf->patch_count, j->data,
+                             j->message, sizeof j->message);
+    else
+        j->rc = j->mod->texture(j->path, j->select, j->gltf->patches, j->gltf->patch_count,
+                                (enum scn_model_role)j->role, j->name, j->name_size, j->message,
+                                sizeof j->message);
+    return NULL;
+}
+
+static int run_import(struct import_job *j)
+{
+    j->message[0] = '\0';
+    pthread_attr_t attr;
+    pthread_t thread;
+    bool attr_ok = pthread_attr_init(&attr) == 0;
+    if (attr_ok && pthread_attr_setstacksize(&attr, IMPORT_STACK_BYTES) == 0 &&
+        pthread_create(&thread, &attr, import_thread, j) == 0) {
+        pthread_join(thread, NULL);
+    } else {
+        /* No thread to be had (out of memory or threads): the import runs
+         * here, bounded by the same checks. */
+        import_thread(j);
+    }
+    if (attr_ok)
+        pthread_attr_destroy(&attr);
+    return j->rc;
 }
 
 /* --- checks of what the module returned ---------------------------------- */
@@ -322,16 +384,21 @@ int scn_model_load(const char *path, const char *select, uint32_t attributes,
                    enum scn_tangents mode, struct scn_mesh *out, struct scn_model_report *report,
                    struct scn_error *err)
 {
-    if (check_file(path, err) < 0)
+    struct scn_gltf_facts gltf;
+    if (check_file(path, &gltf, err) < 0)
         return -1;
     const struct scn_model_module *mod = load_module(err);
-    if (!mod)
+    if (!mod) {
+        scn_gltf_facts_free(&gltf);
         return -1;
+    }
     struct scn_model_data d = {0};
-    char message[600];
-    message[0] = '\0';
-    if (mod->load(path, select, &d, message, sizeof message) != 0)
-        return scn_fail(err, "%s: cannot read the model: %s", path, message);
+    struct import_job job = {.mod = mod, .path = path, .select = select, .gltf = &gltf,
+                             .role = -1, .data = &d};
+    int loaded = run_import(&job);
+    scn_gltf_facts_free(&gltf);
+    if (loaded != 0)
+        return scn_fail(err, "%s: cannot read the model: %s", path, job.message);
     struct scn_mesh m;
     struct scn_model_report r;
     int rc = build(path, &d, attributes, mode, &m, &r, err);
@@ -354,17 +421,21 @@ int scn_model_texture(const char *path, const char *select, const char *role, ch
         r++;
     if (!scn_model_roles[r])
         return scn_fail(err, "%s: unknown texture role '%s'", path, role);
-    if (check_file(path, err) < 0)
+    struct scn_gltf_facts gltf;
+    if (check_file(path, &gltf, err) < 0)
         return -1;
     const struct scn_model_module *mod = load_module(err);
-    if (!mod)
+    if (!mod) {
+        scn_gltf_facts_free(&gltf);
         return -1;
-    char name[PATH_MAX], message[600];
-    message[0] = '\0';
-    int rc = mod->texture(path, select, (enum scn_model_role)r, name, sizeof name, message,
-                          sizeof message);
+    }
+    char name[PATH_MAX];
+    struct import_job job = {.mod = mod, .path = path, .select = select, .gltf = &gltf,
+                             .role = r, .name = name, .name_size = sizeof name};
+    int rc = run_import(&job);
+    scn_gltf_facts_free(&gltf);
     if (rc < 0)
-        return scn_fail(err, "%s: cannot read the model: %s", path, message);
+        return scn_fail(err, "%s: cannot read the model: %s", path, job.message);
     if (rc > 0)
         return scn_fail(err, "%s: the model's material has no %s texture", path, role);
     /* Relative to the model's folder, as the file means it. */

@@ -67,6 +67,11 @@ int scn_model_texture(const char *path, const char *select, const char *role, ch
  * ones). */
 int scn_model_check_ply_header(const char *path, struct scn_error *err);
 
+/* model_obj_check.c: 0 when path's OBJ stays within the counts that keep
+ * Assimp's OBJ reader fast (SCN_MODEL_MAX_OBJ_GROUPS), else -1 with
+ * "PATH:LINE: ...". */
+int scn_model_check_obj(const char *path, struct scn_error *err);
+
 /* "supplied", "computed", ... for -v. */
 const char *scn_model_source_name(enum scn_model_source s);
 

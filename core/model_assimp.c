@@ -166,9 +166,42 @@ static int check_raw(const struct aiScene *scene, char *message, size_t size)
     return 0;
 }
 
+/* --- the patches (model_module.h) ---------------------------------------
+ *
+ * The bytes model.c asked to hide are served as '_' when the model file
+ * itself (told by device and inode, whatever path Assimp opens it by) is
+ * read; its other files are read as they are. */
+static _Thread_local const struct scn_model_patch *patches;
+static _Thread_local int patch_count;
+static _Thread_local dev_t model_dev;
+static _Thread_local ino_t model_ino;
+
+struct handle {
+    FILE *f;
+    bool patched;
+};
+
+static FILE *stream(struct aiFile *file)
+{
+    return ((struct handle *)(void *)file->UserData)->f;
+}
+
 static size_t io_read(struct aiFile *file, char *buffer, size_t size, size_t count)
 {
-    return size && count ? fread(buffer, size, count, (FILE *)file->UserData) : 0;
+    if (!size || !count)
+        return 0;
+    struct handle *h = (struct handle *)(void *)file->UserData;
+    long start = h->patched ? ftell(h->f) : 0;
+    size_t n = fread(buffer, size, count, h->f);
+    if (h->patched && start >= 0) {
+        uint64_t lo = (uint64_t)start, hi = lo + (uint64_t)n * size;
+        for (int i = 0; i < patch_count; i++) {
+            uint64_t a = patches[i].at, b = a + patches[i].size;
+            for (uint64_t k = a > lo ? a : lo; k < b && k < hi; k++)
+                buffer[k - lo] = '_';
+        }
+    }
+    return n;
 }
 
 static size_t io_write(struct aiFile *file, const char *buffer, size_t size, size_t count)
@@ -179,14 +212,14 @@ static size_t io_write(struct aiFile *file, const char *buffer, size_t size, siz
 
 static size_t io_tell(struct aiFile *file)
 {
-    long at = ftell((FILE *)file->UserData);
+    long at = ftell(stream(file));
     return at < 0 ? 0 : (size_t)at;
 }
 
 static size_t io_size(struct aiFile *file)
 {
     struct stat st;
-    return fstat(fileno((FILE *)file->UserData), &st) == 0 ? (size_t)st.st_size : 0;
+    return fstat(fileno(stream(file)), &st) == 0 ? (size_t)st.st_size : 0;
 }
 
 static enum aiReturn io_seek(struct aiFile *file, size_t offset, enum aiOrigin origin)
@@ -194,8 +227,7 @@ static enum aiReturn io_seek(struct aiFile *file, size_t offset, enum aiOrigin o
     int whence = origin == aiOrigin_CUR ? SEEK_CUR : origin == aiOrigin_END ? SEEK_END : SEEK_SET;
     if (offset > (size_t)LONG_MAX)
         return aiReturn_FAILURE;
-    return fseek((FILE *)file->UserData, (long)offset, whence) == 0 ? aiReturn_SUCCESS
-                                                                   : aiReturn_FAILURE;
+    return fseek(stream(file), (long)offset, whence) == 0 ? aiReturn_SUCCESS : aiReturn_FAILURE;
 }
 
 static void io_flush(struct aiFile *file)
@@ -221,20 +253,24 @@ static struct aiFile *io_open(struct aiFileIO *io, const char *path, const char 
         fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK) == 0)
         f = fdopen(fd, "rb");
     struct aiFile *file = f ? calloc(1, sizeof *file) : NULL;
-    if (!file) {
+    struct handle *h = file ? calloc(1, sizeof *h) : NULL;
+    if (!h) {
+        free(file);
         if (f)
             fclose(f);
         else
             close(fd);
         return NULL;
     }
+    h->f = f;
+    h->patched = patch_count > 0 && st.st_dev == model_dev && st.st_ino == model_ino;
     file->ReadProc = io_read;
     file->WriteProc = io_write;
     file->TellProc = io_tell;
     file->FileSizeProc = io_size;
     file->SeekProc = io_seek;
     file->FlushProc = io_flush;
-    file->UserData = (aiUserData)f;
+    file->UserData = (aiUserData)(void *)h;
     return file;
 }
 
@@ -243,12 +279,23 @@ static void io_close(struct aiFileIO *io, struct aiFile *file)
     (void)io;
     if (!file)
         return;
-    fclose((FILE *)file->UserData);
+    struct handle *h = (struct handle *)(void *)file->UserData;
+    fclose(h->f);
+    free(h);
     free(file);
 }
 
-static const struct aiScene *import(const char *path, char *message, size_t size)
+static const struct aiScene *import(const char *path, const struct scn_model_patch *hide,
+                                    int hide_count, char *message, size_t size)
 {
+    struct stat st;
+    patches = hide;
+    patch_count = 0;
+    if (hide_count > 0 && stat(path, &st) == 0) {
+        model_dev = st.st_dev;
+        model_ino = st.st_ino;
+        patch_count = hide_count;
+    }
     route_log();
     last_log[0] = '\0';
     failed_check[0] = '\0';
@@ -509,10 +556,10 @@ static int select_parts(const struct aiScene *scene, const char *select, struct 
     return 0;
 }
 
-static int load(const char *path, const char *select, struct scn_model_data *out, char *message,
-                size_t size)
+static int load(const char *path, const char *select, const struct scn_model_patch *hide,
+                int hide_count, struct scn_model_data *out, char *message, size_t size)
 {
-    const struct aiScene *scene = import(path, message, size);
+    const struct aiScene *scene = import(path, hide, hide_count, message, size);
     if (!scene)
         return -1;
     struct walk w;
@@ -525,8 +572,9 @@ static int load(const char *path, const char *select, struct scn_model_data *out
     return 0;
 }
 
-static int texture(const char *path, const char *select, enum scn_model_role role, char *out,
-                   size_t out_size, char *message, size_t size)
+static int texture(const char *path, const char *select, const struct scn_model_patch *hide,
+                   int hide_count, enum scn_model_role role, char *out, size_t out_size,
+                   char *message, size_t size)
 {
     /* Where Assimp 5.2 files each glTF 2.0 role (and the classic types
      * OBJ's .mtl and others use), in the order tried. */
@@ -538,7 +586,7 @@ static int texture(const char *path, const char *select, enum scn_model_role rol
     };
     if ((int)role < 0 || role >= SCN_MODEL_ROLE_COUNT)
         return failf(message, size, "unknown texture role");
-    const struct aiScene *scene = import(path, message, size);
+    const struct aiScene *scene = import(path, hide, hide_count, message, size);
     if (!scene)
         return -1;
     struct walk w;

@@ -26,7 +26,7 @@
 extern "C" {
 #endif
 
-#define SCN_MODEL_MODULE_ABI 1
+#define SCN_MODEL_MODULE_ABI 2
 #define SCN_MODEL_MODULE_FILE "model_assimp.so"
 #define SCN_MODEL_MODULE_SYMBOL "scn_model_module_v1"
 
@@ -49,6 +49,15 @@ struct scn_model_part {
     unsigned material;     /* the file's material index */
 };
 
+/* Bytes of the model file that the module serves as '_' whatever the file
+ * holds (model_gltf_check.h: a glTF member name made one Assimp does not
+ * know, the length of the file unchanged). Sorted or not; they apply to
+ * the file named by path only, not to the files it refers to. */
+struct scn_model_patch {
+    uint64_t at;
+    uint32_t size;
+};
+
 struct scn_model_data {
     struct scn_model_part *parts;
     int part_count;
@@ -69,8 +78,9 @@ struct scn_model_module {
     /* Import path; select NULL: every mesh of every node, else the node or
      * mesh of that name (node names first). *out is set only on success;
      * on failure -1 and a one-line message. */
-    int (*load)(const char *path, const char *select, struct scn_model_data *out,
-                char *message, size_t message_size);
+    int (*load)(const char *path, const char *select, const struct scn_model_patch *patches,
+                int patch_count, struct scn_model_data *out, char *message,
+                size_t message_size);
 
     /* Everything load() allocated. */
     void (*release)(struct scn_model_data *data);
@@ -79,8 +89,9 @@ struct scn_model_module {
      * `role` (as written in the file, relative to it), into out. 0 on
      * success, 1 when that material has no such texture, -1 on failure
      * with a message. */
-    int (*texture)(const char *path, const char *select, enum scn_model_role role, char *out,
-                   size_t out_size, char *message, size_t message_size);
+    int (*texture)(const char *path, const char *select, const struct scn_model_patch *patches,
+                   int patch_count, enum scn_model_role role, char *out, size_t out_size,
+                   char *message, size_t message_size);
 };
 
 typedef const struct scn_model_module *(*scn_model_module_entry)(void);

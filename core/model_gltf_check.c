@@ -1,0 +1,848 @@
+/* model_gltf_check.c -- a glTF 2.0 file read by our own bounded means
+ * before Assimp reads it (model_gltf_check.h): the JSON through
+ * json_scan.c, the few members whose values Assimp trusts collected on the
+ * way, then checked as a whole.
+ *
+ * Where a member appears twice in one object, rapidjson (Assimp's JSON
+ * reader) uses the first; so do we, by refusing the second of any member
+ * we read (else a file could show us one node graph and Assimp another).
+ * Indices are read as Assimp reads them: only a plain unsigned integer is
+ * an index (rapidjson's IsUint); anything else is ignored by both.
+ */
+#include "model_gltf_check.h"
+
+#include <fcntl.h>
+#include <limits.h>
+#include <stdarg.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "json_scan.h"
+#include "model.h"
+
+#define NONE UINT64_MAX
+
+/* The extensions a file may require. Assimp 5.2 reads each of these, and
+ * none changes what we draw: they are material models and parameters,
+ * and a mesh object is drawn with the scene's material (the file's
+ * textures are named by role only). Not here, so refused when required:
+ * KHR_texture_transform (Assimp keeps it as a material property, we would
+ * draw the untransformed uvs), KHR_mesh_quantization (Assimp 5.2 copies
+ * quantized attributes as floats), KHR_draco_mesh_compression (Debian's
+ * Assimp links a decoder, but its output is not bounded by this check
+ * and is untested here), KHR_texture_basisu, EXT_meshopt_compression and
+ * every other. */
+static const char *const supported[] = {
+    "KHR_materials_pbrSpecularGlossiness", "KHR_materials_unlit", "KHR_materials_clearcoat",
+    "KHR_materials_sheen", "KHR_materials_transmission", "KHR_materials_volume",
+    "KHR_materials_ior", NULL,
+};
+
+const char *scn_gltf_supported_extensions(void)
+{
+    return "KHR_materials_pbrSpecularGlossiness, KHR_materials_unlit, KHR_materials_clearcoat, "
+           "KHR_materials_sheen, KHR_materials_transmission, KHR_materials_volume, "
+           "KHR_materials_ior";
+}
+
+/* --- what is collected ------------------------------------------------- */
+
+struct node {
+    uint64_t mesh;
+    size_t at;
+    uint64_t parent; /* NONE: a root */
+    uint32_t depth;  /* 0: not known yet */
+};
+struct edge {
+    uint64_t from, to; /* node (or scene) index, child node index */
+    size_t at;
+};
+struct accessor {
+    uint64_t count, component, view, offset, sparse_count;
+    unsigned components; /* 0: unknown type */
+    size_t at;
+};
+struct view {
+    uint64_t buffer, offset, length, stride;
+    size_t at;
+};
+struct buffer {
+    uint64_t length;
+    size_t at, uri_at, uri_size; /* uri_size 0: no uri */
+};
+struct image {
+    uint64_t view;
+    size_t uri_at, uri_size;
+};
+struct primitive {
+    uint64_t mesh, position, indices;
+    size_t at;
+};
+struct ref {
+    uint64_t primitive, accessor; /* an attribute or morph target of a primitive */
+};
+
+/* A growable array of one of the above. */
+struct list {
+    void *items;
+    size_t count, capacity, size;
+};
+
+struct ctx {
+    const char *path;
+    const char *text; /* the JSON */
+    size_t len;
+    size_t base; /* the JSON's offset in the file (GLB: its chunk) */
+    bool binary;
+    struct scn_error *err;
+    bool failed; /* err is filled */
+
+    char version[16], min_version[16];
+    bool has_version;
+    uint64_t scene;
+    struct list nodes, edges, roots, accessors, views, buffers, images, primitives, refs, patches;
+    uint32_t seen[SCN_GLTF_MAX_JSON_DEPTH]; /* members read, per open object */
+};
+
+static void *list_at(struct list *l, uint64_t index, struct ctx *c)
+{
+    if (index >= l->count) {
+        if (index >= (uint64_t)SIZE_MAX / 2 / l->size) {
+            c->failed = true;
+            scn_fail(c->err, "%s: out of memory", c->path);
+            return NULL;
+        }
+        if (index >= l->capacity) {
+            size_t cap = l->capacity ? l->capacity : 16;
+            while (cap <= index)
+                cap *= 2;
+            void *grown = realloc(l->items, cap * l->size);
+            if (!grown) {
+                c->failed = true;
+                scn_fail(c->err, "%s: out of memory", c->path);
+                return NULL;
+            }
+            l->items = grown;
+            l->capacity = cap;
+        }
+        /* Unset fields read as NONE (all bytes 0xff). */
+        memset((char *)l->items + l->count * l->size, 0xff, ((size_t)index + 1 - l->count) * l->size);
+        l->count = (size_t)index + 1;
+    }
+    return (char *)l->items + (size_t)index * l->size;
+}
+
+static void *list_add(struct list *l, struct ctx *c)
+{
+    return list_at(l, l->count, c);
+}
+
+/* "PATH:LINE:COL: " in a .gltf, "PATH: byte N: " in a .glb, then fmt. */
+static int fail_at(struct ctx *c, size_t at, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static int fail_at(struct ctx *c, size_t at, const char *fmt, ...)
+{
+    char what[600];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(what, sizeof what, fmt, ap);
+    va_end(ap);
+    if (c->binary) {
+        scn_fail(c->err, "%s: byte %llu: %s", c->path, (unsigned long long)(c->base + at), what);
+    } else {
+        unsigned long line, col;
+        scn_json_line_col(c->text, c->len, at, &line, &col);
+        scn_fail(c->err, "%s:%lu:%lu: %s", c->path, line, col, what);
+    }
+    c->failed = true;
+    return -1;
+}
+
+/* --- the scan's callback ------------------------------------------------ */
+
+static bool key_is(const struct scn_json_frame *f, const char *name)
+{
+    size_t n = strlen(name);
+    return f->object && !f->key_long && f->key_len == n && memcmp(f->key, name, n) == 0;
+}
+
+/* The members we read (a bit each, for the duplicate check). */
+static const char *const members[] = {
+    "asset", "version", "minVersion", "extensionsRequired", "scene", "scenes", "nodes",
+    "children", "mesh", "skin", "meshes", "primitives", "attributes", "indices", "targets",
+    "accessors", "bufferView", "byteOffset", "count", "componentType", "type", "sparse",
+    "bufferViews", "buffer", "byteLength", "byteStride", "buffers", "uri", "images", NULL,
+};
+
+/* The object holding the value at this depth is one whose members we read:
+ * the root, asset, an element of a top-level array we read, a primitive,
+ * an accessor's sparse. */
+static bool read_object(const struct scn_json_value *v)
+{
+    const struct scn_json_frame *f = v->frames;
+    int d = v->depth;
+    if (d == 1)
+        return true;
+    if (d == 2)
+        return key_is(&f[0], "asset");
+    if (d == 3)
+        return !f[1].object &&
+               (key_is(&f[0], "nodes") || key_is(&f[0], "scenes") || key_is(&f[0], "meshes") ||
+                key_is(&f[0], "accessors") || key_is(&f[0], "bufferViews") ||
+                key_is(&f[0], "buffers") || key_is(&f[0], "images"));
+    if (d == 4)
+        return key_is(&f[0], "accessors") && key_is(&f[2], "sparse");
+    if (d == 5)
+        return key_is(&f[0], "meshes") && key_is(&f[2], "primitives") && !f[3].object;
+    return false;
+}
+
+static int check_duplicate(struct ctx *c, const struct scn_json_value *v)
+{
+    const struct scn_json_frame *top = &v->frames[v->depth - 1];
+    if (!top->object || !read_object(v))
+        return 0;
+    for (int b = 0; members[b]; b++)
+        if (key_is(top, members[b])) {
+            if (c->seen[v->depth - 1] & (1u << b))
+                return fail_at(c, top->key_at, "a second '%s' in the same object (readers "
+                               "disagree on which one counts)", members[b]);
+            c->seen[v->depth - 1] |= 1u << b;
+        }
+    return 0;
+}
+
+/* The value as an index, or NONE (not a plain unsigned integer). */
+static uint64_t as_index(struct ctx *c, const struct scn_json_value *v)
+{
+    uint64_t n;
+    return v->token == SCN_JSON_NUMBER && scn_json_uint(c->text, v->at, v->size, &n) ? n : NONE;
+}
+
+static int extension_required(struct ctx *c, const struct scn_json_value *v)
+{
+    char name[128];
+    size_t n;
+    if (v->token != SCN_JSON_STRING)
+        return 0;
+    bool fits = scn_json_decode_string(c->text, v->at, v->size, name, sizeof name, &n);
+    for (int i = 0; fits && supported[i]; i++)
+        if (strlen(supported[i]) == n && memcmp(supported[i], name, n) == 0)
+            return 0;
+    for (char *p = name; *p; p++)
+        if ((unsigned char)*p < 0x20 || *p == 0x7f)
+            *p = '?';
+    return fail_at(c, v->at, "the file requires the glTF extension '%s%s', which is not "
+                   "supported (supported: %s)", name, fits ? "" : "...",
+                   scn_gltf_supported_extensions());
+}
+
+/* Members of element i of the top-level array f[0] (depth 3). */
+static int element_member(struct ctx *c, const struct scn_json_value *v)
+{
+    const struct scn_json_frame *f = v->frames;
+    uint64_t i = f[1].index;
+    const struct scn_json_frame *m = &f[2];
+    if (key_is(&f[0], "nodes")) {
+        struct node *n = list_at(&c->nodes, i, c);
+        if (!n)
+            return -1;
+        if (key_is(m, "mesh"))
+            n->mesh = as_index(c, v);
+        if (key_is(m, "skin")) {
+            /* Served as "____" to Assimp: see the header. */
+            struct scn_model_patch *p = list_add(&c->patches, c);
+            if (!p)
+                return -1;
+            p->at = c->base + m->key_at + 1;
+            p->size = (uint32_t)(m->key_size - 2);
+        }
+    } else if (key_is(&f[0], "accessors")) {
+        struct accessor *a = list_at(&c->accessors, i, c);
+        if (!a)
+            return -1;
+        if (key_is(m, "count"))
+            a->count = as_index(c, v);
+        else if (key_is(m, "componentType"))
+            a->component = as_index(c, v);
+        else if (key_is(m, "bufferView"))
+            a->view = as_index(c, v);
+        else if (key_is(m, "byteOffset"))
+            a->offset = as_index(c, v);
+        else if (key_is(m, "type") && v->token == SCN_JSON_STRING) {
+            static const char *const types[] = {"SCALAR", "VEC2", "VEC3", "VEC4",
+                                                "MAT2", "MAT3", "MAT4"};
+            static const unsigned comps[] = {1, 2, 3, 4, 4, 9, 16};
+            char t[8];
+            size_t n;
+            a->components = 0;
+            if (scn_json_decode_string(c->text, v->at, v->size, t, sizeof t, &n))
+                for (int k = 0; k < 7; k++)
+                    if (strcmp(t, types[k]) == 0)
+                        a->components = comps[k];
+        }
+    } else if (key_is(&f[0], "bufferViews")) {
+        struct view *w = list_at(&c->views, i, c);
+        if (!w)
+            return -1;
+        if (key_is(m, "buffer"))
+            w->buffer = as_index(c, v);
+        else if (key_is(m, "byteOffset"))
+            w->offset = as_index(c, v);
+        else if (key_is(m, "byteLength"))
+            w->length = as_index(c, v);
+        else if (key_is(m, "byteStride"))
+            w->stride = as_index(c, v);
+    } else if (key_is(&f[0], "buffers")) {
+        struct buffer *b = list_at(&c->buffers, i, c);
+        if (!b)
+            return -1;
+        if (key_is(m, "byteLength"))
+            b->length = as_index(c, v);
+        else if (key_is(m, "uri") && v->token == SCN_JSON_STRING) {
+            b->uri_at = v->at;
+            b->uri_size = v->size;
+        }
+    } else if (key_is(&f[0], "images")) {
+        struct image *im = list_at(&c->images, i, c);
+        if (!im)
+            return -1;
+        if (key_is(m, "bufferView"))
+            im->view = as_index(c, v);
+        else if (key_is(m, "uri") && v->token == SCN_JSON_STRING) {
+            im->uri_at = v->at;
+            im->uri_size = v->size;
+        }
+    }
+    return 0;
+}
+
+static int visit(const struct scn_json_value *v, void *user)
+{
+    struct ctx *c = user;
+    const struct scn_json_frame *f = v->frames;
+    int d = v->depth;
+    if (v->token == SCN_JSON_END)
+        return 0;
+    if (v->token == SCN_JSON_OBJECT && d < SCN_GLTF_MAX_JSON_DEPTH)
+        c->seen[d] = 0;
+    if (d == 0) {
+        if (v->token != SCN_JSON_OBJECT)
+            return fail_at(c, v->at, "a glTF file is one JSON object");
+        return 0;
+    }
+    if (check_duplicate(c, v) < 0)
+        return -1;
+    if (d == 1) {
+        if (key_is(&f[0], "scene"))
+            c->scene = as_index(c, v);
+        return 0;
+    }
+    if (d == 2) {
+        if (key_is(&f[0], "extensionsRequired") && !f[1].object)
+            return extension_required(c, v);
+        if (key_is(&f[0], "asset") && v->token == SCN_JSON_STRING &&
+            (key_is(&f[1], "version") || key_is(&f[1], "minVersion"))) {
+            bool min = key_is(&f[1], "minVersion");
+            char *out = min ? c->min_version : c->version;
+            if (!scn_json_decode_string(c->text, v->at, v->size, out, sizeof c->version, NULL))
+                snprintf(out, sizeof c->version, "?");
+            c->has_version |= !min;
+        }
+        /* An element of a top-level array: where it is, for messages. */
+        if (v->token == SCN_JSON_OBJECT && !f[1].object) {
+            if (key_is(&f[0], "nodes")) {
+                struct node *n = list_at(&c->nodes, f[1].index, c);
+                if (!n)
+                    return -1;
+                n->at = v->at;
+            } else if (key_is(&f[0], "accessors")) {
+                struct accessor *a = list_at(&c->accessors, f[1].index, c);
+                if (!a)
+                    return -1;
+                a->at = v->at;
+            } else if (key_is(&f[0], "bufferViews")) {
+                struct view *w = list_at(&c->views, f[1].index, c);
+                if (!w)
+                    return -1;
+                w->at = v->at;
+            } else if (key_is(&f[0], "buffers")) {
+                struct buffer *b = list_at(&c->buffers, f[1].index, c);
+                if (!b)
+                    return -1;
+                b->at = v->at;
+            }
+        }
+        return 0;
+    }
+    if (d == 3 && !f[1].object && f[2].object)
+        return element_member(c, v);
+    if (d == 4 && !f[1].object && !f[3].object && v->token == SCN_JSON_NUMBER) {
+        if (key_is(&f[0], "nodes") && key_is(&f[2], "children")) {
+            struct edge *e = list_add(&c->edges, c);
+            if (!e)
+                return -1;
+            *e = (struct edge){f[1].index, as_index(c, v), v->at};
+        } else if (key_is(&f[0], "scenes") && key_is(&f[2], "nodes")) {
+            struct edge *e = list_add(&c->roots, c);
+            if (!e)
+                return -1;
+            *e = (struct edge){f[1].index, as_index(c, v), v->at};
+        }
+        return 0;
+    }
+    if (d == 4 && key_is(&f[0], "accessors") && key_is(&f[2], "sparse") && f[3].object &&
+        key_is(&f[3], "count")) {
+        struct accessor *a = list_at(&c->accessors, f[1].index, c);
+        if (!a)
+            return -1;
+        a->sparse_count = as_index(c, v);
+        return 0;
+    }
+    if (!key_is(&f[0], "meshes") || d < 4 || f[1].object || !key_is(&f[2], "primitives") ||
+        f[3].object)
+        return 0;
+    /* Inside meshes[i].primitives[j]. */
+    if (d == 4 && v->token == SCN_JSON_OBJECT) {
+        struct primitive *p = list_add(&c->primitives, c);
+        if (!p)
+            return -1;
+        p->mesh = f[1].index;
+        p->at = v->at;
+        return 0;
+    }
+    struct primitive *p = c->primitives.count
+                              ? (struct primitive *)c->primitives.items + c->primitives.count - 1
+                              : NULL;
+    if (!p)
+        return 0;
+    if (d == 5 && key_is(&f[4], "indices")) {
+        p->indices = as_index(c, v);
+    } else if ((d == 6 && key_is(&f[4], "attributes") && f[5].object) ||
+               (d == 7 && key_is(&f[4], "targets") && !f[5].object && f[6].object)) {
+        uint64_t a = as_index(c, v);
+        if (a == NONE)
+            return 0;
+        if (d == 6 && key_is(&f[5], "POSITION") && p->position == NONE)
+            p->position = a;
+        struct ref *r = list_add(&c->refs, c);
+        if (!r)
+            return -1;
+        r->primitive = c->primitives.count - 1;
+        r->accessor = a;
+    }
+    return 0;
+}
+
+/* --- the checks of the whole ------------------------------------------- */
+
+static size_t where(size_t at)
+{
+    return at == SIZE_MAX ? 0 : at;
+}
+
+static uint64_t add(uint64_t a, uint64_t b)
+{
+    return b > UINT64_MAX - a ? UINT64_MAX : a + b;
+}
+
+static uint64_t mul(uint64_t a, uint64_t b)
+{
+    return a && b > UINT64_MAX / a ? UINT64_MAX : a * b;
+}
+
+static unsigned component_size(uint64_t type)
+{
+    switch (type) {
+    case 5120: case 5121: return 1;
+    case 5122: case 5123: return 2;
+    case 5125: case 5126: return 4;
+    default: return 0;
+    }
+}
+
+/* A "data:" URI's payload size once decoded (base64: 3 bytes per 4), as
+ * an upper bound; false when the URI is not one. */
+static bool data_uri(const char *text, size_t at, size_t size, uint64_t *decoded)
+{
+    const char *s = text + at + 1;
+    size_t n = size - 2;
+    if (n < 5 || memcmp(s, "data:", 5) != 0)
+        return false;
+    const char *comma = memchr(s, ',', n);
+    if (!comma) {
+        *decoded = 0;
+        return true;
+    }
+    size_t payload = n - (size_t)(comma - s) - 1;
+    bool base64 = comma - s >= 12 && memcmp(comma - 7, ";base64", 7) == 0;
+    *decoded = base64 ? (payload + 3) / 4 * 3 : payload;
+    return true;
+}
+
+static int check_version(struct ctx *c)
+{
+    if (!c->has_version)
+        return fail_at(c, 0, "no asset.version (glTF 2.0 §3.2 requires one)");
+    if (strncmp(c->version, "2.", 2) != 0)
+        return fail_at(c, 0, "asset.version is '%s': only glTF 2.0 is read", c->version);
+    if (c->min_version[0] && strcmp(c->min_version, "2.0") != 0)
+        return fail_at(c, 0, "asset.minVersion is '%s': this reader implements glTF 2.0",
+                       c->min_version);
+    return 0;
+}
+
+/* Each buffer against the bytes it names: its file (resolved as Assimp
+ * resolves it, the model's folder prefixed), its data: URI, the GLB's BIN
+ * chunk. The bytes Assimp will hold are counted. A file that cannot be
+ * opened is left to Assimp, which refuses it in its own words. */
+static int check_buffers(struct ctx *c, uint64_t bin_size, struct scn_gltf_facts *out)
+{
+    const char *slash = strrchr(c->path, '/'), *back = strrchr(c->path, '\\');
+    if (back > slash)
+        slash = back;
+    int dir_len = slash ? (int)(slash - c->path + 1) : 0;
+    for (size_t i = 0; i < c->buffers.count; i++) {
+        struct buffer *b = (struct buffer *)c->buffers.items + i;
+        uint64_t have = NONE, decoded;
+        const char *from = "";
+        char name[PATH_MAX], full[PATH_MAX + 64];
+        size_t name_len = 0;
+        if (b->uri_size == SIZE_MAX) {
+            if (c->binary && i == 0) {
+                have = bin_size;
+                from = "the GLB's BIN chunk";
+            }
+        } else if (data_uri(c->text, b->uri_at, b->uri_size, &decoded)) {
+            have = decoded;
+            from = "its data: URI";
+            out->file_bytes = add(out->file_bytes, decoded);
+        } else if (scn_json_decode_string(c->text, b->uri_at, b->uri_size, name, sizeof name,
+                                          &name_len) &&
+                   strlen(name) == name_len &&
+                   snprintf(full, sizeof full, "%.*s%s", dir_len, c->path, name) <
+                       (int)sizeof full) {
+            struct stat st;
+            if (stat(full, &st) == 0 && S_ISREG(st.st_mode)) {
+                have = (uint64_t)st.st_size;
+                from = "its file";
+                if (b->length != NONE)
+                    out->file_bytes = add(out->file_bytes, b->length);
+            }
+        }
+        if (have != NONE && b->length != NONE && b->length > have)
+            return fail_at(c, where(b->at), "buffers[%zu]: byteLength %llu, but %s has %llu "
+                           "bytes", i, (unsigned long long)b->length, from,
+                           (unsigned long long)have);
+    }
+    return 0;
+}
+
+static int check_views(struct ctx *c)
+{
+    for (size_t i = 0; i < c->views.count; i++) {
+        const struct view *w = (const struct view *)c->views.items + i;
+        if (w->buffer >= c->buffers.count || w->length == NONE)
+            continue; /* Assimp refuses these itself */
+        uint64_t size = ((const struct buffer *)c->buffers.items)[w->buffer].length;
+        uint64_t offset = w->offset == NONE ? 0 : w->offset;
+        if (size != NONE && add(offset, w->length) > size)
+            return fail_at(c, where(w->at), "bufferViews[%zu]: bytes %llu to %llu, past the "
+                           "end of buffers[%llu] (%llu bytes; glTF 2.0 §3.6.1)", i,
+                           (unsigned long long)offset, (unsigned long long)add(offset, w->length),
+                           (unsigned long long)w->buffer, (unsigned long long)size);
+    }
+    return 0;
+}
+
+/* Every accessor inside its buffer view (§3.6.2.4: offset + stride *
+ * (count - 1) + element size <= the view's length), so what Assimp decodes
+ * from a view is bounded by the file's bytes; one without a view is zeros
+ * (or sparse) of any count, bounded by model.h's index limit. */
+static int check_accessors(struct ctx *c, struct scn_gltf_facts *out)
+{
+    for (size_t i = 0; i < c->accessors.count; i++) {
+        const struct accessor *a = (const struct accessor *)c->accessors.items + i;
+        if (a->count == NONE)
+            continue;
+        if (a->count > SCN_MODEL_MAX_INDICES)
+            return fail_at(c, where(a->at), "accessors[%zu]: count %llu, more than %u", i,
+                           (unsigned long long)a->count, SCN_MODEL_MAX_INDICES);
+        if (a->sparse_count != NONE && a->sparse_count > a->count)
+            return fail_at(c, where(a->at), "accessors[%zu]: sparse.count %llu, more than its "
+                           "count %llu", i, (unsigned long long)a->sparse_count,
+                           (unsigned long long)a->count);
+        uint64_t elem = (uint64_t)component_size(a->component) * a->components;
+        /* An unknown type is refused by Assimp; counted at the largest. */
+        out->accessor_bytes = add(out->accessor_bytes, mul(a->count, elem ? elem : 64));
+        if (a->view == NONE || a->view >= c->views.count || elem == 0 || a->count == 0)
+            continue;
+        const struct view *w = (const struct view *)c->views.items + a->view;
+        if (w->length == NONE)
+            continue;
+        uint64_t stride = w->stride != NONE && w->stride >= elem ? w->stride : elem;
+        uint64_t need = add(add(a->offset == NONE ? 0 : a->offset, mul(stride, a->count - 1)),
+                            elem);
+        if (need > w->length)
+            return fail_at(c, where(a->at), "accessors[%zu]: %llu elements of %llu bytes need "
+                           "%llu bytes of bufferViews[%llu], which has %llu (glTF 2.0 §3.6.2)",
+                           i, (unsigned long long)a->count, (unsigned long long)elem,
+                           (unsigned long long)need, (unsigned long long)a->view,
+                           (unsigned long long)w->length);
+    }
+    return 0;
+}
+
+/* §3.5.2: "The node hierarchy MUST be a set of disjoint strict trees":
+ * at most one parent each, no cycle; and (ours) at most
+ * SCN_GLTF_MAX_NODE_DEPTH levels, which bounds every recursion of Assimp
+ * over nodes. Iterative: each node's chain of parents is walked once. */
+static int check_nodes(struct ctx *c)
+{
+    struct node *nodes = c->nodes.items;
+    size_t n = c->nodes.count;
+    for (size_t i = 0; i < n; i++) {
+        nodes[i].parent = NONE;
+        nodes[i].depth = 0;
+    }
+    for (size_t k = 0; k < c->edges.count; k++) {
+        const struct edge *e = (const struct edge *)c->edges.items + k;
+        if (e->to >= n)
+            continue; /* Assimp refuses an index out of range */
+        if (nodes[e->to].parent != NONE)
+            return fail_at(c, e->at, "node %llu is a child of node %llu and of node %llu (glTF "
+                           "2.0 §3.5.2: a node has at most one parent)",
+                           (unsigned long long)e->to, (unsigned long long)nodes[e->to].parent,
+                           (unsigned long long)e->from);
+        nodes[e->to].parent = e->from;
+    }
+    for (size_t k = 0; k < c->roots.count; k++) {
+        const struct edge *e = (const struct edge *)c->roots.items + k;
+        if (e->to < n && nodes[e->to].parent != NONE)
+            return fail_at(c, e->at, "scenes[%llu] lists node %llu, a child of node %llu "
+                           "(glTF 2.0 §3.5.1: a scene lists root nodes)",
+                           (unsigned long long)e->from, (unsigned long long)e->to,
+                           (unsigned long long)nodes[e->to].parent);
+    }
+    uint64_t *chain = malloc((n ? n : 1) * sizeof *chain);
+    if (!chain) {
+        c->failed = true;
+        return scn_fail(c->err, "%s: out of memory", c->path);
+    }
+    const uint32_t on_chain = UINT32_MAX;
+    int rc = 0;
+    for (size_t i = 0; i < n && rc == 0; i++) {
+        size_t len = 0;
+        uint64_t at = i;
+        /* Up to a root or a node whose depth is known. */
+        while (at < n && nodes[at].depth == 0) {
+            nodes[at].depth = on_chain;
+            chain[len++] = at;
+            at = nodes[at].parent;
+        }
+        if (at < n && nodes[at].depth == on_chain) {
+            rc = fail_at(c, where(nodes[at].at), "node %llu is its own ancestor (glTF 2.0 "
+                         "§3.5.2: the node hierarchy MUST NOT contain cycles)",
+                         (unsigned long long)at);
+            break;
+        }
+        uint64_t depth = at < n ? nodes[at].depth : 0;
+        while (len > 0) {
+            uint64_t node = chain[--len];
+            depth++;
+            if (depth > SCN_GLTF_MAX_NODE_DEPTH) {
+                rc = fail_at(c, where(nodes[node].at), "node %llu is %llu levels deep, more "
+                             "than %d", (unsigned long long)node, (unsigned long long)depth,
+                             SCN_GLTF_MAX_NODE_DEPTH);
+                break;
+            }
+            nodes[node].depth = (uint32_t)depth;
+        }
+    }
+    free(chain);
+    return rc;
+}
+
+/* The meshes' sizes: each primitive once as Assimp builds it, and as many
+ * times as nodes place its mesh (model_assimp.c copies it per node). */
+static int count_meshes(struct ctx *c, struct scn_gltf_facts *out)
+{
+    uint64_t meshes = 0;
+    const struct primitive *prims = c->primitives.items;
+    const struct accessor *acc = c->accessors.items;
+    for (size_t p = 0; p < c->primitives.count; p++)
+        if (prims[p].mesh + 1 > meshes)
+            meshes = prims[p].mesh + 1;
+    uint64_t *placed = calloc(meshes ? meshes : 1, sizeof *placed);
+    if (!placed) {
+        c->failed = true;
+        return scn_fail(c->err, "%s: out of memory", c->path);
+    }
+    for (size_t i = 0; i < c->nodes.count; i++) {
+        uint64_t m = ((const struct node *)c->nodes.items)[i].mesh;
+        if (m < meshes)
+            placed[m]++;
+    }
+    for (size_t p = 0; p < c->primitives.count; p++) {
+        uint64_t v = prims[p].position < c->accessors.count ? acc[prims[p].position].count : 0;
+        if (v == NONE)
+            v = 0;
+        uint64_t ix = prims[p].indices < c->accessors.count ? acc[prims[p].indices].count : v;
+        if (ix == NONE)
+            ix = 0;
+        out->mesh_vertices = add(out->mesh_vertices, v);
+        out->mesh_indices = add(out->mesh_indices, ix);
+        out->placed_vertices = add(out->placed_vertices, mul(v, placed[prims[p].mesh]));
+        out->placed_indices = add(out->placed_indices, mul(ix, placed[prims[p].mesh]));
+    }
+    for (size_t r = 0; r < c->refs.count; r++) {
+        const struct ref *ref = (const struct ref *)c->refs.items + r;
+        if (ref->accessor < c->accessors.count && acc[ref->accessor].count != NONE)
+            out->mesh_attributes = add(out->mesh_attributes, acc[ref->accessor].count);
+    }
+    free(placed);
+    if (out->placed_vertices > SCN_MODEL_MAX_VERTICES ||
+        out->placed_indices > SCN_MODEL_MAX_INDICES) {
+        c->failed = true;
+        return scn_fail(c->err, "%s: the nodes place %llu vertices and %llu indices, more "
+                        "than %u or %u", c->path, (unsigned long long)out->placed_vertices,
+                        (unsigned long long)out->placed_indices, SCN_MODEL_MAX_VERTICES,
+                        SCN_MODEL_MAX_INDICES);
+    }
+    return 0;
+}
+
+/* Images stored in the file are held by Assimp as stored (an aiTexture of
+ * the encoded bytes); we never decode them (model textures are named by
+ * file only, model.h), so they count at their stored size. */
+static void count_images(struct ctx *c, struct scn_gltf_facts *out)
+{
+    for (size_t i = 0; i < c->images.count; i++) {
+        const struct image *im = (const struct image *)c->images.items + i;
+        uint64_t decoded;
+        if (im->view < c->views.count) {
+            uint64_t len = ((const struct view *)c->views.items)[im->view].length;
+            if (len != NONE)
+                out->file_bytes = add(out->file_bytes, len);
+        } else if (im->uri_size != SIZE_MAX &&
+                   data_uri(c->text, im->uri_at, im->uri_size, &decoded)) {
+            out->file_bytes = add(out->file_bytes, decoded);
+        }
+    }
+}
+
+static void list_init(struct list *l, size_t size)
+{
+    memset(l, 0, sizeof *l);
+    l->size = size;
+}
+
+int scn_gltf_check(const char *path, struct scn_gltf_facts *out, struct scn_error *err)
+{
+    memset(out, 0, sizeof *out);
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    struct stat st;
+    if (fd < 0)
+        return scn_fail(err, "%s: cannot read the model", path);
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_size == 0) {
+        close(fd);
+        return scn_fail(err, "%s: %s", path, st.st_size == 0 ? "an empty file" : "not a regular file");
+    }
+    uint64_t size = (uint64_t)st.st_size;
+    if (size > SIZE_MAX / 2) {
+        close(fd);
+        return scn_fail(err, "%s: too large", path);
+    }
+    /* Mapped, not read: the file is counted against the memory budget
+     * (budget.c) only after this has looked at it. */
+    void *map = mmap(NULL, (size_t)size, PROT_READ, MAP_PRIVATE, fd, 0);
+    close(fd);
+    const unsigned char *data = map;
+    if (map == MAP_FAILED)
+        return scn_fail(err, "%s: cannot read the model", path);
+
+    struct ctx c;
+    memset(&c, 0, sizeof c);
+    c.path = path;
+    c.err = err;
+    c.scene = NONE;
+    list_init(&c.nodes, sizeof(struct node));
+    list_init(&c.edges, sizeof(struct edge));
+    list_init(&c.roots, sizeof(struct edge));
+    list_init(&c.accessors, sizeof(struct accessor));
+    list_init(&c.views, sizeof(struct view));
+    list_init(&c.buffers, sizeof(struct buffer));
+    list_init(&c.images, sizeof(struct image));
+    list_init(&c.primitives, sizeof(struct primitive));
+    list_init(&c.refs, sizeof(struct ref));
+    list_init(&c.patches, sizeof(struct scn_model_patch));
+
+    int rc = 0;
+    struct scn_glb_layout glb = {0};
+    c.binary = size >= 4 && memcmp(data, "glTF", 4) == 0;
+    if (c.binary) {
+        rc = scn_glb_layout(data, size, path, &glb, err);
+        c.text = (const char *)data + glb.json_at;
+        c.len = (size_t)glb.json_size;
+        c.base = (size_t)glb.json_at;
+    } else {
+        c.text = (const char *)data;
+        c.len = (size_t)size;
+        /* A UTF-8 byte order mark is not JSON, but is common. */
+        if (c.len >= 3 && memcmp(c.text, "\xEF\xBB\xBF", 3) == 0) {
+            c.text += 3;
+            c.len -= 3;
+            c.base = 3;
+        }
+    }
+    if (rc == 0) {
+        struct scn_json_fault fault;
+        rc = scn_json_scan(c.text, c.len, SCN_GLTF_MAX_JSON_DEPTH, visit, &c, &fault);
+        if (rc != 0 && !c.failed)
+            fail_at(&c, fault.at, "%s", fault.what);
+    }
+    out->file_bytes = size;
+    if (rc == 0)
+        rc = check_version(&c);
+    if (rc == 0)
+        rc = check_buffers(&c, glb.bin_size, out);
+    if (rc == 0)
+        rc = check_views(&c);
+    if (rc == 0)
+        rc = check_accessors(&c, out);
+    if (rc == 0)
+        rc = check_nodes(&c);
+    if (rc == 0)
+        rc = count_meshes(&c, out);
+    if (rc == 0)
+        count_images(&c, out);
+    munmap(map, (size_t)size);
+    free(c.nodes.items);
+    free(c.edges.items);
+    free(c.roots.items);
+    free(c.accessors.items);
+    free(c.views.items);
+    free(c.buffers.items);
+    free(c.images.items);
+    free(c.primitives.items);
+    free(c.refs.items);
+    if (rc != 0) {
+        free(c.patches.items);
+        memset(out, 0, sizeof *out);
+        return -1;
+    }
+    out->patches = c.patches.items;
+    out->patch_count = (int)c.patches.count;
+    return 0;
+}
+
+void scn_gltf_facts_free(struct scn_gltf_facts *facts)
+{
+    free(facts->patches);
+    memset(facts, 0, sizeof *facts);
+}
