@@ -68,8 +68,10 @@ int scn_model_texture(const char *path, const char *select, const char *role, ch
 int scn_model_check_ply_header(const char *path, struct scn_error *err);
 
 /* model_obj_check.c: 0 when path's OBJ stays within the counts that keep
- * Assimp's OBJ reader fast (SCN_MODEL_MAX_OBJ_GROUPS), else -1 with
+ * Assimp's OBJ reader fast and small (measured there), else -1 with
  * "PATH:LINE: ...". */
+#define SCN_MODEL_MAX_OBJ_OBJECTS 10000u
+#define SCN_MODEL_MAX_OBJ_MATERIALS 4096u
 int scn_model_check_obj(const char *path, struct scn_error *err);
 
 /* "supplied", "computed", ... for -v. */

@@ -20,6 +20,21 @@
  *                              half), none, or w = +1 everywhere (wrong)
  *   nan-gltf                   a triangle with a NaN position
  *   index-gltf                 a triangle with an index past the vertices
+ *   Hostile or unusual files for the model checks (model_gltf_check.h,
+ *   model_obj_check.c), made at test time rather than committed:
+ *   deep-gltf LEVELS           a triangle whose top-level extras nest
+ *                              LEVELS arrays deep
+ *   chain-gltf N               a chain of N nodes, the last with the mesh
+ *   cycle-gltf                 two nodes each the other's child, besides
+ *                              the scene's one
+ *   skin-gltf                  a skinned triangle (JOINTS_0, WEIGHTS_0, a
+ *                              joint node) whose skin has no
+ *                              inverseBindMatrices: valid (identity implied)
+ *   required-gltf NAME         a triangle that requires extension NAME
+ *   extbin-gltf SLICES STACKS  the sphere (with normals, uvs) whose buffer
+ *                              is OUT with .bin for .gltf, a file of its own
+ *   huge-chunk-glb             300 bytes whose JSON chunk says 0xfffffff0
+ *   groups-obj N o|g|usemtl    N triangles, each after its own statement
  *   tilt-ppm NX NY             a 4x4 normal map of the one tangent-space
  *                              normal (NX, NY, sqrt(1 - NX^2 - NY^2)), as
  *                              binary PPM (no image library needed)
@@ -117,13 +132,28 @@ static void base64(FILE *f, const unsigned char *b, size_t n)
     }
 }
 
+/* What a hostile or unusual variant changes in write_gltf's file (NULL
+ * fields: as usual). */
+struct gltf_extra {
+    const char *nodes;       /* the "nodes" array instead of one node */
+    const char *scene_nodes; /* the scene's "nodes" array instead of [0] */
+    const char *top;         /* more top-level members, starting with ',' */
+    const char *bin_path;    /* the buffer into this file, not a data: URI */
+    const char *bin_uri;     /* ... named so in the glTF */
+    bool skin;               /* JOINTS_0 and WEIGHTS_0 (joint 0, weight 1), in a second buffer */
+};
+
 /* One glTF 2.0 file: a mesh of one triangle primitive, one node, the buffer
  * (positions, normals, uvs, tangents, indices, in that order) embedded.
  * color_uri and normal_uri: image files of its material's base colour and
- * normal textures (relative to the file), or NULL for no material. */
-static int write_gltf(const struct model *m, const char *path, const char *color_uri,
-                      const char *normal_uri)
+ * normal textures (relative to the file), or NULL for no material. x: see
+ * struct gltf_extra, or NULL. */
+static int write_gltf_extra(const struct model *m, const char *path, const char *color_uri,
+                            const char *normal_uri, const struct gltf_extra *x)
 {
+    static const struct gltf_extra none;
+    if (!x)
+        x = &none;
     size_t sizes[5] = {(size_t)m->vc * 12, m->n ? (size_t)m->vc * 12 : 0, (size_t)m->vc * 8,
                        m->t ? (size_t)m->vc * 16 : 0, (size_t)m->ic * 4};
     size_t total = 0;
@@ -161,9 +191,11 @@ static int write_gltf(const struct model *m, const char *path, const char *color
     static const char *const names[4] = {"POSITION", "NORMAL", "TEXCOORD_0", "TANGENT"};
     static const char *const types[4] = {"VEC3", "VEC3", "VEC2", "VEC4"};
     fprintf(f, "{\"asset\":{\"version\":\"2.0\",\"generator\":\"tools/modelgen.c\"},\n"
-               "\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\n"
-               "\"nodes\":[{\"name\":\"model\",\"mesh\":0}],\n"
-               "\"meshes\":[{\"name\":\"model\",\"primitives\":[{\"attributes\":{");
+               "\"scene\":0,\"scenes\":[{\"nodes\":%s}],\n"
+               "\"nodes\":%s,\n"
+               "\"meshes\":[{\"name\":\"model\",\"primitives\":[{\"attributes\":{",
+            x->scene_nodes ? x->scene_nodes : "[0]",
+            x->nodes ? x->nodes : "[{\"name\":\"model\",\"mesh\":0}]");
     int view = 0, acc[5];
     bool first = true;
     for (int k = 0; k < 4; k++) {
@@ -175,6 +207,10 @@ static int write_gltf(const struct model *m, const char *path, const char *color
         first = false;
     }
     acc[4] = view;
+    /* The skin's attributes: the accessors after the indices, views 0 and
+     * 1 of buffer 1. */
+    if (x->skin)
+        fprintf(f, ",\"JOINTS_0\":%d,\"WEIGHTS_0\":%d", view + 1, view + 2);
     fprintf(f, "},\"indices\":%d,\"mode\":4%s}]}],\n", acc[4],
             color_uri ? ",\"material\":0" : "");
     if (color_uri)
@@ -193,8 +229,13 @@ static int write_gltf(const struct model *m, const char *path, const char *color
                     hi[0], hi[1], hi[2]);
         fprintf(f, "},");
     }
-    fprintf(f, "{\"bufferView\":%d,\"componentType\":5125,\"count\":%d,\"type\":\"SCALAR\"}],\n"
-               "\"bufferViews\":[", acc[4], m->ic);
+    fprintf(f, "{\"bufferView\":%d,\"componentType\":5125,\"count\":%d,\"type\":\"SCALAR\"}",
+            acc[4], m->ic);
+    if (x->skin)
+        fprintf(f, ",{\"bufferView\":%d,\"componentType\":5121,\"count\":%d,\"type\":\"VEC4\"},"
+                   "{\"bufferView\":%d,\"componentType\":5126,\"count\":%d,\"type\":\"VEC4\"}",
+                acc[4] + 1, m->vc, acc[4] + 2, m->vc);
+    fprintf(f, "],\n\"bufferViews\":[");
     at = 0;
     first = true;
     for (int k = 0; k < 5; k++) {
@@ -205,12 +246,51 @@ static int write_gltf(const struct model *m, const char *path, const char *color
         first = false;
         at += sizes[k];
     }
-    fprintf(f, "],\n\"buffers\":[{\"byteLength\":%zu,\"uri\":\"data:application/octet-stream;"
-               "base64,", total);
-    base64(f, buf, total);
-    fprintf(f, "\"}]}\n");
+    size_t skin_size = (size_t)m->vc * 20;
+    if (x->skin)
+        fprintf(f, ",{\"buffer\":1,\"byteOffset\":0,\"byteLength\":%zu},"
+                   "{\"buffer\":1,\"byteOffset\":%zu,\"byteLength\":%zu}",
+                (size_t)m->vc * 4, (size_t)m->vc * 4, (size_t)m->vc * 16);
+    int rc = 0;
+    if (x->bin_path) {
+        FILE *b = fopen(x->bin_path, "wb");
+        if (!b || fwrite(buf, 1, total, b) != total)
+            rc = -1;
+        if (b && fclose(b) != 0)
+            rc = -1;
+        fprintf(f, "],\n\"buffers\":[{\"byteLength\":%zu,\"uri\":\"%s\"}", total, x->bin_uri);
+    } else {
+        fprintf(f, "],\n\"buffers\":[{\"byteLength\":%zu,\"uri\":\"data:application/octet-stream;"
+                   "base64,", total);
+        base64(f, buf, total);
+        fprintf(f, "\"}");
+    }
+    if (x->skin) {
+        /* Joint 0 with weight 1 for every vertex. */
+        unsigned char *sb = calloc(skin_size, 1);
+        if (!sb) {
+            fclose(f);
+            free(buf);
+            return -1;
+        }
+        float one = 1.0f;
+        for (int i = 0; i < m->vc; i++)
+            memcpy(sb + (size_t)m->vc * 4 + (size_t)i * 16, &one, 4);
+        fprintf(f, ",{\"byteLength\":%zu,\"uri\":\"data:application/octet-stream;base64,",
+                skin_size);
+        base64(f, sb, skin_size);
+        fprintf(f, "\"}");
+        free(sb);
+    }
+    fprintf(f, "]%s}\n", x->top ? x->top : "");
     free(buf);
-    return fclose(f) == 0 ? 0 : -1;
+    return fclose(f) == 0 && rc == 0 ? 0 : -1;
+}
+
+static int write_gltf(const struct model *m, const char *path, const char *color_uri,
+                      const char *normal_uri)
+{
+    return write_gltf_extra(m, path, color_uri, normal_uri, NULL);
 }
 
 /* --- the models ----------------------------------------------------------- */
@@ -336,6 +416,19 @@ static void quad(struct model *m, int q, double x0, bool mirrored)
     memcpy(&m->idx[6 * q], tri, sizeof tri);
 }
 
+/* One triangle facing +z with normals and uvs. */
+static void triangle(struct model *m)
+{
+    model_alloc(m, 3, 3, true, false);
+    float p[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0}, uv[6] = {0, 0, 1, 0, 0, 1};
+    memcpy(m->p, p, sizeof p);
+    memcpy(m->uv, uv, sizeof uv);
+    for (int v = 0; v < 3; v++) {
+        m->n[3 * v + 2] = 1;
+        m->idx[v] = (uint32_t)v;
+    }
+}
+
 /* A normal map stores n as rgb = (n + 1) / 2 (docs/spec.md §3.1). */
 static int write_tilt_ppm(double nx, double ny, const char *path)
 {
@@ -405,7 +498,9 @@ static int usage(void)
 int main(int argc, char **argv)
 {
     if (argc == 2 && strcmp(argv[1], "--list") == 0) {
-        puts("sphere-obj\nknot-gltf\ntangent-gltf\nmirror-gltf\nnan-gltf\nindex-gltf\ntilt-ppm\ntilt-png");
+        puts("sphere-obj\nknot-gltf\ntangent-gltf\nmirror-gltf\nnan-gltf\nindex-gltf\ndeep-gltf\n"
+             "chain-gltf\ncycle-gltf\nskin-gltf\nrequired-gltf\nextbin-gltf\nhuge-chunk-glb\n"
+             "groups-obj\ntilt-ppm\ntilt-png");
         return 0;
     }
     if (argc < 3)
@@ -460,6 +555,102 @@ int main(int argc, char **argv)
         else
             m.idx[2] = 7;
         rc = write_gltf(&m, out, NULL, NULL);
+    } else if (strcmp(name, "deep-gltf") == 0 && argc == 4) {
+        long levels = atol(argv[3]);
+        if (levels < 1 || levels > 100000000)
+            return usage();
+        char *top = malloc((size_t)levels * 2 + 16);
+        if (!top)
+            return 1;
+        int n = sprintf(top, ",\"extras\":");
+        memset(top + n, '[', (size_t)levels);
+        memset(top + n + levels, ']', (size_t)levels);
+        top[n + 2 * levels] = '\0';
+        triangle(&m);
+        struct gltf_extra x = {.top = top};
+        rc = write_gltf_extra(&m, out, NULL, NULL, &x);
+        free(top);
+    } else if (strcmp(name, "chain-gltf") == 0 && argc == 4) {
+        long n = atol(argv[3]);
+        if (n < 1 || n > 10000000)
+            return usage();
+        char *nodes = malloc((size_t)n * 32 + 16), *p = nodes;
+        if (!nodes)
+            return 1;
+        p += sprintf(p, "[");
+        for (long i = 0; i < n; i++)
+            p += i + 1 < n ? sprintf(p, "{\"children\":[%ld]},", i + 1)
+                           : sprintf(p, "{\"name\":\"model\",\"mesh\":0}]");
+        triangle(&m);
+        struct gltf_extra x = {.nodes = nodes};
+        rc = write_gltf_extra(&m, out, NULL, NULL, &x);
+        free(nodes);
+    } else if (strcmp(name, "cycle-gltf") == 0 && argc == 3) {
+        triangle(&m);
+        struct gltf_extra x = {.nodes = "[{\"name\":\"model\",\"mesh\":0},{\"children\":[2]},"
+                                        "{\"children\":[1]}]"};
+        rc = write_gltf_extra(&m, out, NULL, NULL, &x);
+    } else if (strcmp(name, "skin-gltf") == 0 && argc == 3) {
+        triangle(&m);
+        struct gltf_extra x = {
+            .nodes = "[{\"name\":\"model\",\"mesh\":0,\"skin\":0},{\"name\":\"joint\"}]",
+            .scene_nodes = "[0,1]",
+            .top = ",\"skins\":[{\"joints\":[1]}]",
+            .skin = true,
+        };
+        rc = write_gltf_extra(&m, out, NULL, NULL, &x);
+    } else if (strcmp(name, "required-gltf") == 0 && argc == 4) {
+        char top[512];
+        if (strlen(argv[3]) > 200 || strpbrk(argv[3], "\"\\"))
+            return usage();
+        snprintf(top, sizeof top, ",\"extensionsUsed\":[\"%s\"],\"extensionsRequired\":[\"%s\"]",
+                 argv[3], argv[3]);
+        triangle(&m);
+        struct gltf_extra x = {.top = top};
+        rc = write_gltf_extra(&m, out, NULL, NULL, &x);
+    } else if (strcmp(name, "extbin-gltf") == 0 && argc == 5) {
+        int slices = atoi(argv[3]), stacks = atoi(argv[4]);
+        size_t n = strlen(out);
+        if (slices < 3 || stacks < 2 || slices > 4096 || stacks > 4096 || n < 6 ||
+            strcmp(out + n - 5, ".gltf") != 0)
+            return usage();
+        char *bin = malloc(n + 1);
+        if (!bin)
+            return 1;
+        memcpy(bin, out, n - 5);
+        strcpy(bin + n - 5, ".bin");
+        const char *slash = strrchr(bin, '/');
+        sphere(&m, slices, stacks, true);
+        struct gltf_extra x = {.bin_path = bin, .bin_uri = slash ? slash + 1 : bin};
+        rc = write_gltf_extra(&m, out, NULL, NULL, &x);
+        free(bin);
+    } else if (strcmp(name, "huge-chunk-glb") == 0 && argc == 3) {
+        /* The 12-byte header (300 bytes in all), a JSON chunk header whose
+         * length is 0xfffffff0, then spaces. */
+        unsigned char glb[300];
+        memset(glb, ' ', sizeof glb);
+        memcpy(glb, "glTF\002\000\000\000\054\001\000\000\360\377\377\377JSON", 20);
+        FILE *f = fopen(out, "wb");
+        rc = f && fwrite(glb, 1, sizeof glb, f) == sizeof glb ? 0 : -1;
+        if (f && fclose(f) != 0)
+            rc = -1;
+    } else if (strcmp(name, "groups-obj") == 0 && argc == 5) {
+        long n = atol(argv[3]);
+        const char *kind = argv[4];
+        if (n < 1 || n > 10000000 ||
+            (strcmp(kind, "o") != 0 && strcmp(kind, "g") != 0 && strcmp(kind, "usemtl") != 0))
+            return usage();
+        FILE *f = fopen(out, "w");
+        if (!f)
+            return 1;
+        for (long i = 0; i < n; i++)
+            fprintf(f, "v %ld 0 0\nv %ld 1 0\nv %ld 0 1\nvt 0 0\nvt 1 0\nvt 0 1\n", i, i, i);
+        for (long i = 0; i < n; i++)
+            fprintf(f, "%s g%ld\nf %ld/%ld %ld/%ld %ld/%ld\n", kind, i, 3 * i + 1, 3 * i + 1,
+                    3 * i + 2, 3 * i + 2, 3 * i + 3, 3 * i + 3);
+        rc = ferror(f) ? -1 : 0;
+        if (fclose(f) != 0)
+            rc = -1;
     } else if ((strcmp(name, "tilt-ppm") == 0 || strcmp(name, "tilt-png") == 0) && argc == 5) {
         bool png = strcmp(name, "tilt-png") == 0;
         double nx = atof(argv[3]), ny = atof(argv[4]);

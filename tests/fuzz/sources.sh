@@ -19,7 +19,8 @@ fuzz_image_src="core/image.c core/png_decode.c core/png_encode.c core/exr_decode
 fuzz_plugin_src="core/plugin.c core/plugin_share.c"
 # fuzz_model reads through the model module (model_assimp.so), as fuzz_image
 # through the image module: SCENE_MODULE_DIR.
-fuzz_model_src="core/model.c core/model_ply.c core/module_open.c core/mesh.c core/mesh_normals.c
+fuzz_model_src="core/model.c core/model_ply.c core/model_obj_check.c core/model_gltf_check.c
+           core/model_glb.c core/json_scan.c core/module_open.c core/mesh.c core/mesh_normals.c
            core/mesh_copy.c core/mesh_seams.c core/optics.c core/model_roles.c core/error.c
            core/file_read.c"
 # image.c and file_write.c lock (several encoder threads): -pthread. Of
