@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "image.h"
+#include "model.h"
 
 /* Saturating arithmetic: an absurd scene must give a huge estimate, never a
  * wrapped small one. */
@@ -75,13 +76,15 @@ static void object_mesh(const struct scene *scene, const struct scn_plan *plan, 
         vc = ic = mul(3, (uint64_t)o->triangle_count);
         break;
     case SCN_OBJECT_MESH: {
-        /* A file that cannot be read counts as nothing: loading it fails
-         * next with its own message. */
-        struct stat st;
-        uint64_t size = stat(o->model_path, &st) == 0 && S_ISREG(st.st_mode)
-                            ? (uint64_t)st.st_size : 0;
-        *bytes = mul(size, SCN_MODEL_BYTES_PER_FILE_BYTE);
-        *scratch = 0;
+        /* What the file says it holds (a glTF), or its size (OBJ, PLY):
+         * model_estimate.c. A file that cannot be read counts by its size
+         * or as nothing: loading it fails next with its own message. */
+        struct scn_model_cost cost;
+        scn_model_estimate(o->model_path, &cost);
+        *bytes = add(cost.reader_bytes, cost.vertices ? mesh_bytes(cost.vertices, cost.indices,
+                                                                   attrs)
+                                                      : 0);
+        *scratch = attrs & FX_ATTR_TANGENT ? mul(cost.vertices, TANGENT_SCRATCH_PER_VERTEX) : 0;
         return;
     }
     case SCN_OBJECT_WATER: {

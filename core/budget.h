@@ -36,8 +36,10 @@ enum scn_estimate_mode {
     SCN_ESTIMATE_REFERENCE /* the CPU ray-cast reference: no meshes, a float image */
 };
 
-/* A mesh object counts SCN_MODEL_BYTES_PER_FILE_BYTE times its model file's
- * size: its vertex count is unknown before Assimp has read it. Measured
+/* A mesh object of an OBJ or PLY file counts SCN_MODEL_BYTES_PER_FILE_BYTE
+ * times its model file's size: its vertex count is unknown before Assimp
+ * has read it (a glTF counts what it says it holds, external buffers and
+ * all: model_estimate.c). Measured
  * (peak RSS over a one-sphere scene, OSMesa): a 40.7 MB OBJ sphere of 180k
  * vertices +150 MB (3.7 times the file); the 0.94 MB glTF knot +15 MB, most
  * of it Assimp's own library, a fixed cost this estimate leaves out like

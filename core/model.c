@@ -77,7 +77,7 @@ static int check_file(const char *path, struct scn_gltf_facts *gltf, struct scn_
     static const char *const exts[] = {".obj", ".ply", ".gltf", ".glb"};
     for (size_t i = 0; i < sizeof exts / sizeof exts[0]; i++)
         if (has_extension(path, exts[i]))
-            return i == 0   ? scn_model_check_obj(path, err)
+            return i == 0   ? scn_model_check_obj(path, NULL, err)
                    : i == 1 ? scn_model_check_ply_header(path, err)
                             : scn_gltf_check(path, gltf, err);
     return scn_fail(err, "%s: unsupported model format (expected .obj, .ply, .gltf or .glb)",

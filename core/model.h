@@ -72,7 +72,23 @@ int scn_model_check_ply_header(const char *path, struct scn_error *err);
  * "PATH:LINE: ...". */
 #define SCN_MODEL_MAX_OBJ_OBJECTS 10000u
 #define SCN_MODEL_MAX_OBJ_MATERIALS 4096u
-int scn_model_check_obj(const char *path, struct scn_error *err);
+struct scn_model_obj_counts {
+    unsigned long objects, groups, materials; /* 'o', 'g', 'usemtl' statements */
+};
+int scn_model_check_obj(const char *path, struct scn_model_obj_counts *counts,
+                        struct scn_error *err);
+
+/* model_estimate.c: what reading path (a model file the scene names) will
+ * cost, before it is read: the reader's and the module's own memory, and
+ * the vertices and indices the mesh will have (0 when the format does not
+ * tell before reading; then reader_bytes counts the mesh too). A file that
+ * cannot be read or is refused counts by its size (loading it fails next,
+ * with its own message). budget.c adds the mesh's arrays. */
+struct scn_model_cost {
+    uint64_t reader_bytes;
+    uint64_t vertices, indices;
+};
+void scn_model_estimate(const char *path, struct scn_model_cost *out);
 
 /* "supplied", "computed", ... for -v. */
 const char *scn_model_source_name(enum scn_model_source s);

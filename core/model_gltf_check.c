@@ -699,7 +699,9 @@ static int count_meshes(struct ctx *c, struct scn_gltf_facts *out)
         out->mesh_indices = add(out->mesh_indices, ix);
         out->placed_vertices = add(out->placed_vertices, mul(v, placed[prims[p].mesh]));
         out->placed_indices = add(out->placed_indices, mul(ix, placed[prims[p].mesh]));
+        out->placed_primitives = add(out->placed_primitives, placed[prims[p].mesh]);
     }
+    out->nodes = c->nodes.count;
     for (size_t r = 0; r < c->refs.count; r++) {
         const struct ref *ref = (const struct ref *)c->refs.items + r;
         if (ref->accessor < c->accessors.count && acc[ref->accessor].count != NONE)

@@ -51,6 +51,9 @@ struct scn_gltf_facts {
      * as the nodes place them (model_assimp.c copies a mesh per node). */
     uint64_t mesh_vertices, mesh_indices, mesh_attributes;
     uint64_t placed_vertices, placed_indices;
+    /* Nodes and placed primitives: each an aiNode or aiMesh and our part,
+     * about a kilobyte or more each whatever their size. */
+    uint64_t nodes, placed_primitives;
     /* Bytes of the file that the model module serves as '_' (model_module.h). */
     struct scn_model_patch *patches;
     int patch_count;

@@ -29,7 +29,8 @@ static bool starts(const char *line, const char *word)
     return strncmp(line, word, n) == 0 && (line[n] == ' ' || line[n] == '\t');
 }
 
-int scn_model_check_obj(const char *path, struct scn_error *err)
+int scn_model_check_obj(const char *path, struct scn_model_obj_counts *counts,
+                        struct scn_error *err)
 {
     FILE *f = scn_file_open_regular(path, err);
     if (!f)
@@ -37,7 +38,7 @@ int scn_model_check_obj(const char *path, struct scn_error *err)
     /* Lines are read in pieces of the buffer; only a piece that starts a
      * line is looked at (a statement's keyword is at its start). */
     char buf[256];
-    unsigned long line = 0, objects = 0, materials = 0;
+    unsigned long line = 0, objects = 0, groups = 0, materials = 0;
     bool at_start = true;
     int rc = 0;
     while (fgets(buf, sizeof buf, f)) {
@@ -53,6 +54,7 @@ int scn_model_check_obj(const char *path, struct scn_error *err)
                           path, line, SCN_MODEL_MAX_OBJ_OBJECTS);
             break;
         }
+        groups += starts(s, "g");
         if (starts(s, "usemtl") && ++materials > SCN_MODEL_MAX_OBJ_MATERIALS) {
             rc = scn_fail(err, "%s:%lu: more than %u 'usemtl' statements (each can cost Assimp's "
                           "OBJ reader a material of ~36 KB and a mesh)",
@@ -63,5 +65,7 @@ int scn_model_check_obj(const char *path, struct scn_error *err)
     if (rc == 0 && ferror(f))
         rc = scn_fail(err, "%s: cannot read the model", path);
     fclose(f);
+    if (counts)
+        *counts = (struct scn_model_obj_counts){objects, groups, materials};
     return rc;
 }
