@@ -149,11 +149,11 @@ int scn_json_scan(const char *text, size_t len, int max_depth, scn_json_visit vi
         if (state == S_AFTER && depth == 0) {
             /* The root is complete: only the end may follow. */
             if (!end)
-                rc = fault_at(fault, i, "more text after the end of the JSON value");
+                rc = fault_at(fault, i, "more text after the value");
             break;
         }
         if (end) {
-            rc = fault_at(fault, i, "the JSON ends before its value is complete");
+            rc = fault_at(fault, i, "the text ends before the value is complete");
             break;
         }
         char c = text[i];
@@ -210,7 +210,7 @@ int scn_json_scan(const char *text, size_t len, int max_depth, scn_json_visit vi
         if (c == '{' || c == '[') {
             if (depth >= max_depth) {
                 char what[120];
-                snprintf(what, sizeof what, "JSON nested deeper than %d levels", max_depth);
+                snprintf(what, sizeof what, "nested deeper than %d levels", max_depth);
                 rc = fault_at(fault, i, what);
                 break;
             }

@@ -806,7 +806,7 @@ int scn_gltf_check(const char *path, struct scn_gltf_facts *out, struct scn_erro
         struct scn_json_fault fault;
         rc = scn_json_scan(c.text, c.len, SCN_GLTF_MAX_JSON_DEPTH, visit, &c, &fault);
         if (rc != 0 && !c.failed)
-            fail_at(&c, fault.at, "%s", fault.what);
+            fail_at(&c, fault.at, "JSON: %s", fault.what);
     }
     out->file_bytes = size;
     if (rc == 0)

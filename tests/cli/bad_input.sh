@@ -64,6 +64,14 @@ sed 's|"uri":"data:application/octet-stream;base64,[^"]*"|"uri":"mesh_fifo.bin"|
 grep -q '"uri":"mesh_fifo.bin"' "$W/mesh_buffer_fifo.gltf" ||
     { echo "bad_input: the knot's buffer URI was not replaced"; exit 1; }
 mkfifo "$W/mesh_fifo.bin"
+# Hostile models at a small size (tests/cli/model_limits.sh makes them at
+# the issue's): JSON nested one level past the limit, a chain of nodes one
+# too deep, a cycle of nodes, a required extension we lack, a GLB whose
+# JSON chunk claims 4 GiB.
+{ "$gen" deep-gltf "$W/mesh_deep.gltf" 65 && "$gen" chain-gltf "$W/mesh_chain.gltf" 257 &&
+  "$gen" cycle-gltf "$W/mesh_cycle.gltf" &&
+  "$gen" required-gltf "$W/mesh_meshopt.gltf" EXT_meshopt_compression &&
+  "$gen" huge-chunk-glb "$W/mesh_huge_chunk.glb"; } || { echo "bad_input: modelgen failed"; exit 1; }
 printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float0 0\n1 0 0\n3 0 1 5\n' \
     > "$W/mesh_ply.gltf"
 cp "$W/base.json" "$W/scene.png"
