@@ -10,9 +10,12 @@
  * Only the attributes asked for are kept.
  *
  * Every fault is one line naming the model file: a file that is not there
- * or not regular, an extension that is none of the four, what Assimp could
- * not read (truncated, corrupt), no triangles, an index out of range, a
- * position or attribute that is not finite, too many vertices.
+ * or not regular, an extension that is none of the four, what our own
+ * checks before Assimp refuse (model_gltf_check.h, model_obj_check.c,
+ * model_ply.c; with the line and column, or the byte, where it applies),
+ * what Assimp could not read (truncated, corrupt), no triangles, an index
+ * out of range, a position or attribute that is not finite, too many
+ * vertices. Assimp runs on a thread of a stack size chosen in model.c.
  */
 #ifndef SCN_MODEL_H
 #define SCN_MODEL_H

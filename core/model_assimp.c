@@ -37,7 +37,9 @@
 #include <unistd.h>
 
 /* Deeper node trees are refused rather than walked (a crafted file could
- * nest thousands of nodes; our walk is recursive). */
+ * nest thousands of nodes; our walk is recursive). For glTF, model.c has
+ * refused them before Assimp recursed over them (model_gltf_check.h, the
+ * same limit); this stays for the other formats and as a second guard. */
 #define MAX_NODE_DEPTH 256
 
 static char last_log[512];
