@@ -301,3 +301,24 @@ int scn_budget_check(const struct scn_estimate *e, uint64_t budget, const char *
                     "render targets %s), over the budget of %s (--memory-limit SIZE to change "
                     "it)%s", scene_path, total, meshes, textures, envs, targets, limit, model);
 }
+
+int scn_budget_check_model_textures(const struct scene *scene, const struct scn_plan *plan,
+                                    uint64_t budget, struct scn_error *err)
+{
+    for (int t = 0; budget && t < scene->texture_count; t++) {
+        const struct scn_texture *tex = &scene->textures[t];
+        if (!plan->texture_used[t] || !tex->model_path || tex->path)
+            continue;
+        struct scn_model_cost cost;
+        scn_model_estimate(tex->model_path, &cost);
+        if (cost.reader_bytes <= budget)
+            continue;
+        char need[32], limit[32];
+        scn_format_bytes(cost.reader_bytes, need, sizeof need);
+        scn_format_bytes(budget, limit, sizeof limit);
+        return scn_fail(err, "%s: texture '%s': reading its model %s needs about %s of memory, "
+                        "over the budget of %s (--memory-limit SIZE to change it)", scene->path,
+                        tex->name, tex->model_path, need, limit);
+    }
+    return 0;
+}

@@ -69,6 +69,13 @@ void scn_format_bytes(uint64_t bytes, char *out, size_t size);
 int scn_budget_check(const struct scn_estimate *e, uint64_t budget, const char *scene_path,
                      struct scn_error *err);
 
+/* Before a model's textures are looked up by role (which imports the
+ * model: assets.c), and so before scn_estimate_scene can see their files:
+ * -1 with one line when importing a used texture's model alone would pass
+ * the budget (its reader cost, model_estimate.c). */
+int scn_budget_check_model_textures(const struct scene *scene, const struct scn_plan *plan,
+                                    uint64_t budget, struct scn_error *err);
+
 /* Bakes above this many texels take more than about half a minute of one
  * core (measured: ~2.5M texels in 13 s on a loaded 2-core machine). */
 #define SCN_BAKE_TEXELS_WARN (8u << 20)

@@ -138,7 +138,12 @@ int scn_session_prepare(struct scn_session *s, const struct scn_session_options 
         return -1;
     }
     s->path.libraries = o->plugin_share;
+    /* A texture by role imports its model: within the budget too. */
     if (scn_plan_build(s->scene, &s->path, &s->plan, err) < 0 ||
+        scn_budget_check_model_textures(s->scene, &s->plan,
+                                        o->memory_limit ? o->memory_limit
+                                                        : scn_memory_default_budget(),
+                                        err) < 0 ||
         scn_assets_resolve_model_textures(s->scene, &s->plan, err) < 0) {
         scn_session_close(s);
         return -1;
@@ -315,7 +320,8 @@ int scn_session_rebuild(struct scn_session *s, struct scn_error *err)
     struct scn_plan plan;
     if (scn_plan_build(s->scene, &s->path, &plan, err) < 0)
         return -1;
-    if (scn_assets_resolve_model_textures(s->scene, &plan, err) < 0) {
+    if (scn_budget_check_model_textures(s->scene, &plan, s->memory_budget, err) < 0 ||
+        scn_assets_resolve_model_textures(s->scene, &plan, err) < 0) {
         scn_plan_free(&plan);
         return -1;
     }

@@ -10,7 +10,7 @@
 #   huge-chunk-glb (300 bytes, JSON chunk 0xfffffff0)        4.1 GB, 24 s
 #   groups-obj 100000 o                                      minutes
 #   extbin-gltf 1200 600 (40 MB .bin) under --memory-limit 50M: rendered at
-#     562 MB peak
+#     562 MB peak (and imported whole to look up a texture by role)
 # and the valid skin without inverseBindMatrices (SIGSEGV inside Assimp)
 # renders, as the same triangle without a skin does.
 . "$(dirname "$0")/prelude.sh"
@@ -87,6 +87,12 @@ refused "an OBJ of 100 000 'o' groups" \
 refused "a .gltf with a 40 MB .bin under --memory-limit 50M" \
     "m\.json: needs about [0-9.]+ MiB of memory .*over the budget of 50\.0 MiB .*the largest model, $tmp/big\.gltf, about" \
     render "$m" --set $file=big.gltf -o "$tmp/out/a.png" --memory-limit 50M
+# The same file as a texture's model by role: importing it to find the
+# texture is refused before it starts.
+refused "the same .gltf as a texture's model, --memory-limit 50M" \
+    "m\.json: texture 't': reading its model $tmp/big\.gltf needs about [0-9.]+ MiB of memory, over the budget of 50\.0 MiB" \
+    render "$m" --set 'textures.t={"model":"big.gltf","role":"base_color"}' \
+        --set materials.m.texture=t --set $file=unlit.gltf -o "$tmp/out/a.png" --memory-limit 50M
 
 # Accepted: 'g' groups past the 'o' limit (Assimp reads them in linear
 # time), and the skin.
