@@ -749,6 +749,7 @@ int scn_gltf_check(const char *path, struct scn_gltf_facts *out, struct scn_erro
     memset(out, 0, sizeof *out);
     int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
     struct stat st;
+    memset(&st, 0, sizeof st);
     if (fd < 0)
         return scn_fail(err, "%s: cannot read the model", path);
     if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_size == 0) {

@@ -23,10 +23,12 @@
 
 #include "file_read.h"
 
+/* Assimp's OBJ parser picks a statement by the line's first character
+ * ('o', 'g') or first word ("usemtl"), whatever follows; so do we (counting
+ * "oops" as an 'o' is stricter than Assimp, never laxer). */
 static bool starts(const char *line, const char *word)
 {
-    size_t n = strlen(word);
-    return strncmp(line, word, n) == 0 && (line[n] == ' ' || line[n] == '\t');
+    return strncmp(line, word, strlen(word)) == 0;
 }
 
 int scn_model_check_obj(const char *path, struct scn_model_obj_counts *counts,
