@@ -30,6 +30,8 @@
  *   skin-gltf                  a skinned triangle (JOINTS_0, WEIGHTS_0, a
  *                              joint node) whose skin has no
  *                              inverseBindMatrices: valid (identity implied)
+ *   skin-glb                   the same as a .glb (the mesh's buffer in its
+ *                              BIN chunk, the skin's a data: URI)
  *   required-gltf NAME         a triangle that requires extension NAME
  *   extbin-gltf SLICES STACKS  the sphere (with normals, uvs) whose buffer
  *                              is OUT with .bin for .gltf, a file of its own
@@ -141,7 +143,39 @@ struct gltf_extra {
     const char *bin_path;    /* the buffer into this file, not a data: URI */
     const char *bin_uri;     /* ... named so in the glTF */
     bool skin;               /* JOINTS_0 and WEIGHTS_0 (joint 0, weight 1), in a second buffer */
+    bool glb;                /* a .glb: the buffer in its BIN chunk */
 };
+
+static void put_le32(unsigned char *p, uint32_t v)
+{
+    for (int k = 0; k < 4; k++)
+        p[k] = (unsigned char)(v >> (8 * k));
+}
+
+/* The GLB container (glTF 2.0 §4.4) of json and bin, each padded to 4
+ * bytes (JSON with spaces, BIN with zeros). */
+static int write_glb(const char *path, const char *json, size_t json_len,
+                     const unsigned char *bin, size_t bin_len)
+{
+    size_t jp = (json_len + 3) & ~(size_t)3, bp = (bin_len + 3) & ~(size_t)3;
+    unsigned char head[20], chunk[8];
+    put_le32(head, 0x46546C67u);
+    put_le32(head + 4, 2);
+    put_le32(head + 8, (uint32_t)(12 + 8 + jp + 8 + bp));
+    put_le32(head + 12, (uint32_t)jp);
+    put_le32(head + 16, 0x4E4F534Au);
+    put_le32(chunk, (uint32_t)bp);
+    put_le32(chunk + 4, 0x004E4942u);
+    FILE *f = fopen(path, "wb");
+    if (!f)
+        return -1;
+    static const char pad[4] = {' ', ' ', ' ', ' '}, zero[4] = {0};
+    bool ok = fwrite(head, 1, 20, f) == 20 && fwrite(json, 1, json_len, f) == json_len &&
+              fwrite(pad, 1, jp - json_len, f) == jp - json_len && fwrite(chunk, 1, 8, f) == 8 &&
+              fwrite(bin, 1, bin_len, f) == bin_len &&
+              fwrite(zero, 1, bp - bin_len, f) == bp - bin_len;
+    return fclose(f) == 0 && ok ? 0 : -1;
+}
 
 /* One glTF 2.0 file: a mesh of one triangle primitive, one node, the buffer
  * (positions, normals, uvs, tangents, indices, in that order) embedded.
@@ -183,7 +217,9 @@ static int write_gltf_extra(const struct model *m, const char *path, const char 
             lo[c] = fminf(lo[c], m->p[3 * i + c]);
             hi[c] = fmaxf(hi[c], m->p[3 * i + c]);
         }
-    FILE *f = fopen(path, "w");
+    char *json = NULL;
+    size_t json_len = 0;
+    FILE *f = x->glb ? open_memstream(&json, &json_len) : fopen(path, "w");
     if (!f) {
         free(buf);
         return -1;
@@ -252,7 +288,9 @@ static int write_gltf_extra(const struct model *m, const char *path, const char 
                    "{\"buffer\":1,\"byteOffset\":%zu,\"byteLength\":%zu}",
                 (size_t)m->vc * 4, (size_t)m->vc * 4, (size_t)m->vc * 16);
     int rc = 0;
-    if (x->bin_path) {
+    if (x->glb) {
+        fprintf(f, "],\n\"buffers\":[{\"byteLength\":%zu}", total);
+    } else if (x->bin_path) {
         FILE *b = fopen(x->bin_path, "wb");
         if (!b || fwrite(buf, 1, total, b) != total)
             rc = -1;
@@ -283,8 +321,13 @@ static int write_gltf_extra(const struct model *m, const char *path, const char 
         free(sb);
     }
     fprintf(f, "]%s}\n", x->top ? x->top : "");
+    if (fclose(f) != 0)
+        rc = -1;
+    if (x->glb && rc == 0)
+        rc = write_glb(path, json, json_len, buf, total);
+    free(json);
     free(buf);
-    return fclose(f) == 0 && rc == 0 ? 0 : -1;
+    return rc;
 }
 
 static int write_gltf(const struct model *m, const char *path, const char *color_uri,
@@ -499,7 +542,7 @@ int main(int argc, char **argv)
 {
     if (argc == 2 && strcmp(argv[1], "--list") == 0) {
         puts("sphere-obj\nknot-gltf\ntangent-gltf\nmirror-gltf\nnan-gltf\nindex-gltf\ndeep-gltf\n"
-             "chain-gltf\ncycle-gltf\nskin-gltf\nrequired-gltf\nextbin-gltf\nhuge-chunk-glb\n"
+             "chain-gltf\ncycle-gltf\nskin-gltf\nskin-glb\nrequired-gltf\nextbin-gltf\nhuge-chunk-glb\n"
              "groups-obj\ntilt-ppm\ntilt-png");
         return 0;
     }
@@ -590,13 +633,14 @@ int main(int argc, char **argv)
         struct gltf_extra x = {.nodes = "[{\"name\":\"model\",\"mesh\":0},{\"children\":[2]},"
                                         "{\"children\":[1]}]"};
         rc = write_gltf_extra(&m, out, NULL, NULL, &x);
-    } else if (strcmp(name, "skin-gltf") == 0 && argc == 3) {
+    } else if ((strcmp(name, "skin-gltf") == 0 || strcmp(name, "skin-glb") == 0) && argc == 3) {
         triangle(&m);
         struct gltf_extra x = {
             .nodes = "[{\"name\":\"model\",\"mesh\":0,\"skin\":0},{\"name\":\"joint\"}]",
             .scene_nodes = "[0,1]",
             .top = ",\"skins\":[{\"joints\":[1]}]",
             .skin = true,
+            .glb = strcmp(name, "skin-glb") == 0,
         };
         rc = write_gltf_extra(&m, out, NULL, NULL, &x);
     } else if (strcmp(name, "required-gltf") == 0 && argc == 4) {

@@ -11,8 +11,8 @@
 #   groups-obj 100000 o                                      minutes
 #   extbin-gltf 1200 600 (40 MB .bin) under --memory-limit 50M: rendered at
 #     562 MB peak (and imported whole to look up a texture by role)
-# and the valid skin without inverseBindMatrices (SIGSEGV inside Assimp)
-# renders, as the same triangle without a skin does.
+# and the valid skin without inverseBindMatrices, as .gltf and .glb
+# (SIGSEGV inside Assimp), renders as the same triangle without a skin does.
 . "$(dirname "$0")/prelude.sh"
 gen=$build/bin/modelgen
 [ -x "$gen" ] || { echo "model_limits: no $gen (run make)"; exit 1; }
@@ -38,6 +38,7 @@ model huge-chunk-glb "$tmp/huge.glb"
 model groups-obj "$tmp/objects.obj" 100000 o
 model groups-obj "$tmp/groups.obj" 12000 g
 model skin-gltf "$tmp/skin.gltf"
+model skin-glb "$tmp/skin.glb"
 model extbin-gltf "$tmp/big.gltf" 1200 600
 
 # The address-space limit shows a refusal allocates nothing large; the
@@ -102,6 +103,7 @@ else
     bad "12 000 'g' groups: $(cat "$tmp/err")"
 fi
 if "$bin" render "$m" --set $file=skin.gltf -o "$tmp/skin.png" 2>"$tmp/err" &&
+   "$bin" render "$m" --set $file=skin.glb -o "$tmp/skin_glb.png" 2>>"$tmp/err" &&
    "$bin" render "$m" --set $file=unlit.gltf -o "$tmp/plain.png" 2>>"$tmp/err" &&
    "$bin" render "$m" --set $file=unlit.gltf --set objects.0.scale=[0.5,0.5,0.5] \
        -o "$tmp/small.png" 2>>"$tmp/err"; then
@@ -109,6 +111,12 @@ if "$bin" render "$m" --set $file=skin.gltf -o "$tmp/skin.png" 2>"$tmp/err" &&
         ok "a skin without inverseBindMatrices renders as the same triangle unskinned"
     else
         bad "skin.gltf differs from the triangle: $("$bin" compare "$tmp/skin.png" "$tmp/plain.png" 2>&1)"
+    fi
+    # The .glb form: its JSON chunk read at an offset, the skin hidden all the same.
+    if "$bin" compare "$tmp/skin_glb.png" "$tmp/plain.png" 2>&1 | grep -q 'PSNR inf'; then
+        ok "the same skin in a .glb renders as the triangle unskinned"
+    else
+        bad "skin.glb differs from the triangle: $("$bin" compare "$tmp/skin_glb.png" "$tmp/plain.png" 2>&1)"
     fi
     # The comparison can see a difference: the triangle at half size.
     if "$bin" compare "$tmp/skin.png" "$tmp/small.png" 2>&1 | grep -q 'PSNR inf'; then
