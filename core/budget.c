@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "image.h"
+#include "model.h"
 
 /* Saturating arithmetic: an absurd scene must give a huge estimate, never a
  * wrapped small one. */
@@ -75,13 +76,15 @@ static void object_mesh(const struct scene *scene, const struct scn_plan *plan, 
         vc = ic = mul(3, (uint64_t)o->triangle_count);
         break;
     case SCN_OBJECT_MESH: {
-        /* A file that cannot be read counts as nothing: loading it fails
-         * next with its own message. */
-        struct stat st;
-        uint64_t size = stat(o->model_path, &st) == 0 && S_ISREG(st.st_mode)
-                            ? (uint64_t)st.st_size : 0;
-        *bytes = mul(size, SCN_MODEL_BYTES_PER_FILE_BYTE);
-        *scratch = 0;
+        /* What the file says it holds (a glTF), or its size (OBJ, PLY):
+         * model_estimate.c. A file that cannot be read counts by its size
+         * or as nothing: loading it fails next with its own message. */
+        struct scn_model_cost cost;
+        scn_model_estimate(o->model_path, &cost);
+        *bytes = add(cost.reader_bytes, cost.vertices ? mesh_bytes(cost.vertices, cost.indices,
+                                                                   attrs)
+                                                      : 0);
+        *scratch = attrs & FX_ATTR_TANGENT ? mul(cost.vertices, TANGENT_SCRATCH_PER_VERTEX) : 0;
         return;
     }
     case SCN_OBJECT_WATER: {
@@ -297,4 +300,25 @@ int scn_budget_check(const struct scn_estimate *e, uint64_t budget, const char *
     return scn_fail(err, "%s: needs about %s of memory (meshes %s, textures %s, environments %s, "
                     "render targets %s), over the budget of %s (--memory-limit SIZE to change "
                     "it)%s", scene_path, total, meshes, textures, envs, targets, limit, model);
+}
+
+int scn_budget_check_model_textures(const struct scene *scene, const struct scn_plan *plan,
+                                    uint64_t budget, struct scn_error *err)
+{
+    for (int t = 0; budget && t < scene->texture_count; t++) {
+        const struct scn_texture *tex = &scene->textures[t];
+        if (!plan->texture_used[t] || !tex->model_path || tex->path)
+            continue;
+        struct scn_model_cost cost;
+        scn_model_estimate(tex->model_path, &cost);
+        if (cost.reader_bytes <= budget)
+            continue;
+        char need[32], limit[32];
+        scn_format_bytes(cost.reader_bytes, need, sizeof need);
+        scn_format_bytes(budget, limit, sizeof limit);
+        return scn_fail(err, "%s: texture '%s': reading its model %s needs about %s of memory, "
+                        "over the budget of %s (--memory-limit SIZE to change it)", scene->path,
+                        tex->name, tex->model_path, need, limit);
+    }
+    return 0;
 }

@@ -36,8 +36,10 @@ enum scn_estimate_mode {
     SCN_ESTIMATE_REFERENCE /* the CPU ray-cast reference: no meshes, a float image */
 };
 
-/* A mesh object counts SCN_MODEL_BYTES_PER_FILE_BYTE times its model file's
- * size: its vertex count is unknown before Assimp has read it. Measured
+/* A mesh object of an OBJ or PLY file counts SCN_MODEL_BYTES_PER_FILE_BYTE
+ * times its model file's size: its vertex count is unknown before Assimp
+ * has read it (a glTF counts what it says it holds, external buffers and
+ * all: model_estimate.c). Measured
  * (peak RSS over a one-sphere scene, OSMesa): a 40.7 MB OBJ sphere of 180k
  * vertices +150 MB (3.7 times the file); the 0.94 MB glTF knot +15 MB, most
  * of it Assimp's own library, a fixed cost this estimate leaves out like
@@ -66,6 +68,13 @@ void scn_format_bytes(uint64_t bytes, char *out, size_t size);
  * of Y; ...") when e->total exceeds budget (0: no budget known). */
 int scn_budget_check(const struct scn_estimate *e, uint64_t budget, const char *scene_path,
                      struct scn_error *err);
+
+/* Before a model's textures are looked up by role (which imports the
+ * model: assets.c), and so before scn_estimate_scene can see their files:
+ * -1 with one line when importing a used texture's model alone would pass
+ * the budget (its reader cost, model_estimate.c). */
+int scn_budget_check_model_textures(const struct scene *scene, const struct scn_plan *plan,
+                                    uint64_t budget, struct scn_error *err);
 
 /* Bakes above this many texels take more than about half a minute of one
  * core (measured: ~2.5M texels in 13 s on a loaded 2-core machine). */

@@ -10,9 +10,12 @@
  * Only the attributes asked for are kept.
  *
  * Every fault is one line naming the model file: a file that is not there
- * or not regular, an extension that is none of the four, what Assimp could
- * not read (truncated, corrupt), no triangles, an index out of range, a
- * position or attribute that is not finite, too many vertices.
+ * or not regular, an extension that is none of the four, what our own
+ * checks before Assimp refuse (model_gltf_check.h, model_obj_check.c,
+ * model_ply.c; with the line and column, or the byte, where it applies),
+ * what Assimp could not read (truncated, corrupt), no triangles, an index
+ * out of range, a position or attribute that is not finite, too many
+ * vertices. Assimp runs on a thread of a stack size chosen in model.c.
  */
 #ifndef SCN_MODEL_H
 #define SCN_MODEL_H
@@ -66,6 +69,29 @@ int scn_model_texture(const char *path, const char *select, const char *role, ch
  * -1 with "PATH:LINE: ..." (Assimp 5.2 loops forever on some malformed
  * ones). */
 int scn_model_check_ply_header(const char *path, struct scn_error *err);
+
+/* model_obj_check.c: 0 when path's OBJ stays within the counts that keep
+ * Assimp's OBJ reader fast and small (measured there), else -1 with
+ * "PATH:LINE: ...". */
+#define SCN_MODEL_MAX_OBJ_OBJECTS 10000u
+#define SCN_MODEL_MAX_OBJ_MATERIALS 4096u
+struct scn_model_obj_counts {
+    unsigned long objects, groups, materials; /* 'o', 'g', 'usemtl' statements */
+};
+int scn_model_check_obj(const char *path, struct scn_model_obj_counts *counts,
+                        struct scn_error *err);
+
+/* model_estimate.c: what reading path (a model file the scene names) will
+ * cost, before it is read: the reader's and the module's own memory, and
+ * the vertices and indices the mesh will have (0 when the format does not
+ * tell before reading; then reader_bytes counts the mesh too). A file that
+ * cannot be read or is refused counts by its size (loading it fails next,
+ * with its own message). budget.c adds the mesh's arrays. */
+struct scn_model_cost {
+    uint64_t reader_bytes;
+    uint64_t vertices, indices;
+};
+void scn_model_estimate(const char *path, struct scn_model_cost *out);
 
 /* "supplied", "computed", ... for -v. */
 const char *scn_model_source_name(enum scn_model_source s);
