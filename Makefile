@@ -42,8 +42,8 @@ LDFLAGS_ALL := $(SAN_FLAGS) $(LDFLAGS)
 pc_cflags = $(shell $(PKG_CONFIG) --cflags $(1) 2>/dev/null)
 pc_libs = $(shell $(PKG_CONFIG) --libs $(1) 2>/dev/null)
 
-# libpng: PNG output without loading OpenImageIO (core/png_encode.h).
-# OpenEXRCore: EXR likewise (core/exr_encode.h, core/exr_decode.h). The
+# libpng: PNG output without loading OpenImageIO (core/image/png_encode.h).
+# OpenEXRCore: EXR likewise (core/image/exr_encode.h, core/image/exr_decode.h). The
 # OpenEXR .pc lists the whole C++ library too; the core links only
 # OpenEXRCore (libz and libc beneath it), with its -L.
 EXR_CFLAGS := $(call pc_cflags,OpenEXR)
@@ -54,22 +54,29 @@ CORE_LIBS := $(call pc_libs,libfyaml libpng) $(EXR_LIBS) -ldl -lm
 # --- three layers, one way: app/ -> bench/ -> core/. Each folder's objects
 # see only their own headers and those of the layers below (LAYER_INC), so an
 # include that points upwards does not compile.
-# The core library: everything in core/ but the backend modules.
-CORE_SRC := $(filter-out core/backend_%.c core/model_assimp.c,$(wildcard core/*.c))
+# The core library: core/ and its subsystem folders (core/scene, image,
+# geom, gl, plugin, base), but core/modules/, whose files are each built as
+# a shared object of their own. A new folder needs no edit here.
+CORE_DIRS := $(patsubst %/,%,$(filter-out core/glsl/,$(sort $(dir $(wildcard core/*/*.c core/*/*.h core/*/*.cc)))))
+CORE_SRC := $(wildcard core/*.c) $(filter-out core/modules/%,$(wildcard core/*/*.c))
+# Every core folder is on the include path, so an #include names the header
+# alone ("scene.h"), wherever its folder: the folders are rooms for the
+# reader, not a second naming scheme.
+CORE_INC := -Icore $(CORE_DIRS:%=-I%)
 CORE_OBJ := $(CORE_SRC:%.c=$(B)/obj/%.o)
 # The core is libscene, built both ways from the same (-fPIC) objects and
 # installed both ways: the archive, which the scene binary, the tests and
 # the tools link (so the binary stays one self-contained file and starts
 # as before), and the shared library for programs of one's own.
 CORE_LIB := $(B)/lib/libscene.a
-# The version is core/version.h's. The soname follows the library's own
+# The version is core/base/version.h's. The soname follows the library's own
 # interface (the scn_* calls and the structs a caller allocates, such as
 # scn_session_options), not the effect or image module ABIs: plugins and
 # modules are matched at run time by the library against the lib/scene it
 # ships with, and a program linking libscene never calls them. While the
 # major is 0 those structs may change in any release, so the soname names
 # the minor too (libscene.so.0.15); from 1.0 on it is the major alone.
-SCN_VERSION := $(shell sed -n 's/^\#define SCN_VERSION "\([0-9.]*\)".*/\1/p' core/version.h)
+SCN_VERSION := $(shell sed -n 's/^\#define SCN_VERSION "\([0-9.]*\)".*/\1/p' core/base/version.h)
 SCN_VERSION_MAJOR := $(word 1,$(subst ., ,$(SCN_VERSION)))
 SCN_VERSION_MINOR := $(word 2,$(subst ., ,$(SCN_VERSION)))
 SONAME_VERSION := $(if $(filter 0,$(SCN_VERSION_MAJOR)),0.$(SCN_VERSION_MINOR),$(SCN_VERSION_MAJOR))
@@ -87,7 +94,7 @@ APP_OBJ := $(APP_SRC:%.c=$(B)/obj/%.o)
 
 BIN := $(B)/bin/scene
 LIBDIR := $(B)/lib/scene
-# Each backend module core/backend_<name>.c links only the pkg-config
+# Each backend module core/modules/backend_<name>.c links only the pkg-config
 # package named here.
 BACKEND_PKG_osmesa := osmesa
 BACKEND_PKG_egl := egl
@@ -105,9 +112,10 @@ GLSL_SNIPPETS := $(patsubst core/glsl/%,$(LIBDIR)/glsl/%,$(wildcard core/glsl/*.
 # --- the headers installed under include/scene: the plugin contract
 # (effect.h) and the library's public header with every header it reaches
 # (found by the compiler, so a new include needs no edit here).
-PUBLIC_HEADERS := $(sort core/effect.h $(filter core/%.h,$(shell $(CC) -MM -x c -Icore $(CORE_CFLAGS) \
+PUBLIC_HEADERS := $(sort core/effect.h $(filter core/%.h,$(shell $(CC) -MM -x c $(CORE_INC) $(CORE_CFLAGS) \
                     core/libscene.h 2>/dev/null)))
-INCLUDE_FILES := $(PUBLIC_HEADERS:core/%=$(B)/include/scene/%)
+# Installed flat, as they are included: include/scene/scene.h.
+INCLUDE_FILES := $(addprefix $(B)/include/scene/,$(notdir $(PUBLIC_HEADERS)))
 
 # --- generated textures for the scenes (tools/texgen, deterministic)
 TEXGEN := $(B)/bin/texgen
@@ -166,9 +174,9 @@ check-deps:
 	$(Q)missing=""; for p in $(DEPS); do $(PKG_CONFIG) --exists $$p || missing="$$missing $$p"; done; \
 	if [ -n "$$missing" ]; then echo "missing pkg-config packages:$$missing (run 'make deps')" >&2; exit 1; fi
 
-LAYER_INC := -Icore
-$(B)/obj/bench/%.o: LAYER_INC := -Ibench -Icore
-$(B)/obj/app/%.o: LAYER_INC := -Iapp -Ibench -Icore
+LAYER_INC := $(CORE_INC)
+$(B)/obj/bench/%.o: LAYER_INC := -Ibench $(CORE_INC)
+$(B)/obj/app/%.o: LAYER_INC := -Iapp -Ibench $(CORE_INC)
 $(B)/obj/%.o: %.c
 	@mkdir -p $(dir $@) $(B)/obj
 	@echo "  CC      $<"
@@ -193,7 +201,7 @@ $(SHARED_LINKS): $(SHARED_LIB)
 # build/lib/pkgconfig works as with an installed one); tools/install.sh
 # rewrites its prefix. Requires.private and Libs.private are what the core
 # links (CORE_LIBS): what --static adds for libscene.a.
-$(SCENE_PC): Makefile core/version.h
+$(SCENE_PC): Makefile core/base/version.h
 	@mkdir -p $(dir $@)
 	$(Q){ echo '# scene.pc -- build a program against libscene (libscene.h):'; \
 	  echo '# cc $$(pkg-config --cflags scene) -o mine mine.c $$(pkg-config --libs scene)'; \
@@ -223,20 +231,20 @@ scene: $(BIN)
 	$(Q)ln -sf $(BIN) scene
 
 # --- modules, each linked with only its own library
-$(LIBDIR)/modules/image_oiio.so: core/image_oiio.cc core/image.h core/image_module.h
+$(LIBDIR)/modules/image_oiio.so: core/modules/image_oiio.cc core/image/image.h core/modules/image_module.h
 	@mkdir -p $(dir $@) $(B)/obj
 	@echo "  CXX     $<"
-	$(Q)$(CXX) $(CXXFLAGS_ALL) -MF $(B)/obj/dep-$(notdir $@).d $(call pc_cflags,OpenImageIO) -Icore -shared -o $@ $< \
+	$(Q)$(CXX) $(CXXFLAGS_ALL) -MF $(B)/obj/dep-$(notdir $@).d $(call pc_cflags,OpenImageIO) $(CORE_INC) -shared -o $@ $< \
 	    $(LDFLAGS_ALL) $(call pc_libs,OpenImageIO) -Wl,-z,defs
-$(LIBDIR)/modules/model_assimp.so: core/model_assimp.c core/model_module.h
+$(LIBDIR)/modules/model_assimp.so: core/modules/model_assimp.c core/modules/model_module.h
 	@mkdir -p $(dir $@) $(B)/obj
 	@echo "  CC      $<"
-	$(Q)$(CC) $(CFLAGS_ALL) -MF $(B)/obj/dep-$(notdir $@).d $(call pc_cflags,assimp) -fvisibility=hidden -Icore -shared -o $@ $< \
+	$(Q)$(CC) $(CFLAGS_ALL) -MF $(B)/obj/dep-$(notdir $@).d $(call pc_cflags,assimp) -fvisibility=hidden $(CORE_INC) -shared -o $@ $< \
 	    $(LDFLAGS_ALL) $(call pc_libs,assimp) -Wl,-z,defs
-$(LIBDIR)/modules/backend_%.so: core/backend_%.c core/backend.h
+$(LIBDIR)/modules/backend_%.so: core/modules/backend_%.c core/modules/backend.h
 	@mkdir -p $(dir $@) $(B)/obj
 	@echo "  CC      $<"
-	$(Q)$(CC) $(CFLAGS_ALL) -MF $(B)/obj/dep-$(notdir $@).d $(call pc_cflags,$(BACKEND_PKG_$*)) -Icore -shared -o $@ $< $(LDFLAGS_ALL) $(call pc_libs,$(BACKEND_PKG_$*)) -Wl,-z,defs
+	$(Q)$(CC) $(CFLAGS_ALL) -MF $(B)/obj/dep-$(notdir $@).d $(call pc_cflags,$(BACKEND_PKG_$*)) $(CORE_INC) -shared -o $@ $< $(LDFLAGS_ALL) $(call pc_libs,$(BACKEND_PKG_$*)) -Wl,-z,defs
 
 # --- effects: a plugin sees effect.h only and links no GL (-z defs proves it)
 .SECONDEXPANSION:
@@ -254,7 +262,8 @@ $(LIBDIR)/effects/%: effects/%
 $(LIBDIR)/glsl/%: core/glsl/%
 	@mkdir -p $(dir $@) $(B)/obj
 	$(Q)ln -sf $(abspath $<) $@
-$(B)/include/scene/%.h: core/%.h
+$(foreach h,$(PUBLIC_HEADERS),$(eval $(B)/include/scene/$(notdir $(h)): $(h)))
+$(INCLUDE_FILES):
 	@mkdir -p $(dir $@) $(B)/obj
 	$(Q)cp $< $@
 
@@ -272,7 +281,7 @@ $(PNG_LEVELS): $(B)/obj/tools/png-levels.o $(CORE_LIB)
 $(B)/obj/tools/%.o: tools/%.c
 	@mkdir -p $(dir $@) $(B)/obj
 	@echo "  CC      $<"
-	$(Q)$(CC) $(CFLAGS_ALL) $(CORE_CFLAGS) -Icore -c $< -o $@
+	$(Q)$(CC) $(CFLAGS_ALL) $(CORE_CFLAGS) $(CORE_INC) -c $< -o $@
 
 # --- the model generator and the models it makes (tools/modelgen.c)
 MODELGEN := $(B)/bin/modelgen
@@ -308,15 +317,15 @@ endif
 # tests/unit/scratch.c: the scratch-folder helpers several runners share;
 # tests/unit/oiio_oracle.c: the image module opened as an oracle.
 TEST_SUPPORT_OBJ := $(B)/obj/tests/scratch.o $(B)/obj/tests/oiio_oracle.o
-$(TEST_SUPPORT_OBJ): $(B)/obj/tests/%.o: tests/unit/%.c tests/unit/%.h core/image_module.h
+$(TEST_SUPPORT_OBJ): $(B)/obj/tests/%.o: tests/unit/%.c tests/unit/%.h core/modules/image_module.h
 	@mkdir -p $(dir $@)
 	@echo "  CC      $<"
-	$(Q)$(CC) $(CFLAGS_ALL) $(call pc_cflags,cmocka) -Icore -c -o $@ $<
+	$(Q)$(CC) $(CFLAGS_ALL) $(call pc_cflags,cmocka) $(CORE_INC) -c -o $@ $<
 
 $(B)/tests/%: tests/unit/%.c $(TEST_SUPPORT_OBJ) $(BENCH_LIB) $(CORE_LIB)
 	@mkdir -p $(dir $@) $(B)/obj
 	@echo "  CC      $<"
-	$(Q)$(CC) $(CFLAGS_ALL) $(CORE_CFLAGS) $(call pc_cflags,cmocka) -Ibench -Icore -o $@ $< $(TEST_SUPPORT_OBJ) $(BENCH_LIB) $(CORE_LIB) \
+	$(Q)$(CC) $(CFLAGS_ALL) $(CORE_CFLAGS) $(call pc_cflags,cmocka) -Ibench $(CORE_INC) -o $@ $< $(TEST_SUPPORT_OBJ) $(BENCH_LIB) $(CORE_LIB) \
 	    $(LDFLAGS_ALL) $(call pc_libs,cmocka) $(CORE_LIBS) $(TEST_EXTRA_LIBS)
 # test_png_decode writes its damaged PNGs' chunks with zlib's crc32 and compress.
 $(B)/tests/test_png_decode: TEST_EXTRA_LIBS := $(call pc_libs,zlib)
@@ -356,7 +365,7 @@ FUZZ_TARGETS := $(shell $(FUZZ_SOURCES) echo $$fuzz_targets)
 FUZZ_LIBS := $(shell $(FUZZ_SOURCES) echo $$fuzz_libs)
 FUZZ_REPLAY_BIN := $(FUZZ_TARGETS:%=$(FUZZ_REPLAY)/%)
 FUZZ_REPLAY_CFLAGS := -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 -Wall -Wextra \
-                      -Wno-unused-parameter -Icore $(CORE_CFLAGS) -MMD -MP
+                      -Wno-unused-parameter $(CORE_INC) $(CORE_CFLAGS) -MMD -MP
 FUZZ_REPLAY_SAN := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 $(FUZZ_REPLAY)/sanitizers:
 	@mkdir -p $(dir $@)

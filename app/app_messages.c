@@ -13,7 +13,7 @@
 
 static const char *command;
 
-void scn_app_set_command(const char *name)
+void app_set_command(const char *name)
 {
     command = name;
 }
@@ -50,7 +50,7 @@ static void put_printable(const char *text, size_t len)
     }
 }
 
-void scn_app_message(const char *fmt, ...)
+void app_message(const char *fmt, ...)
 {
     /* A log line still in the buffer comes first: lines stay in order. */
     if (log_stream)
@@ -103,7 +103,7 @@ static ssize_t write_prefixed(void *cookie, const char *buf, size_t size)
     return (ssize_t)size;
 }
 
-FILE *scn_app_log(void)
+FILE *app_log(void)
 {
     if (log_stream)
         return log_stream;

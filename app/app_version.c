@@ -4,7 +4,7 @@
 #include "commands.h"
 #include "libscene.h"
 
-void scn_print_version(FILE *out)
+void app_print_version(FILE *out)
 {
     struct scn_version_info v;
     scn_version_get(&v);

@@ -13,13 +13,13 @@
  * --help and --version. */
 #define MAX_OPTIONS 64
 
-static const struct scn_option builtin_options[] = {
-    {SCN_OPT_HELP, "help", NULL, "print this help and exit", 0},
-    {SCN_OPT_VERSION, "version", NULL, "print the version and the ABI numbers, and exit", 0},
+static const struct app_option builtin_options[] = {
+    {APP_OPT_HELP, "help", NULL, "print this help and exit", 0},
+    {APP_OPT_VERSION, "version", NULL, "print the version and the ABI numbers, and exit", 0},
     {0, NULL, NULL, NULL, 0},
 };
 
-static bool clashes(const struct scn_option *const *all, int n, const struct scn_option *o)
+static bool clashes(const struct app_option *const *all, int n, const struct app_option *o)
 {
     for (int i = 0; i < n; i++)
         if (all[i]->id == o->id || strcmp(all[i]->name, o->name) == 0)
@@ -31,13 +31,13 @@ static bool clashes(const struct scn_option *const *all, int n, const struct scn
  * options it takes, then --help and --version. -1 when they do not fit or
  * two share an id or a name (a table to fix: every run refuses it, so the
  * first test of the command shows it). */
-static int collect(const struct scn_command_spec *spec, const struct scn_option **all)
+static int collect(const struct app_command_spec *spec, const struct app_option **all)
 {
     int n = 0;
-    const struct scn_option *groups[] = {spec->options, scn_common_options, builtin_options};
+    const struct app_option *groups[] = {spec->options, app_common_options, builtin_options};
     for (size_t g = 0; g < sizeof groups / sizeof groups[0]; g++) {
-        for (const struct scn_option *o = groups[g]; o && o->id; o++) {
-            if (groups[g] == scn_common_options && !(spec->common & o->common_bit))
+        for (const struct app_option *o = groups[g]; o && o->id; o++) {
+            if (groups[g] == app_common_options && !(spec->common & o->common_bit))
                 continue;
             if (n == MAX_OPTIONS || clashes(all, n, o))
                 return -1;
@@ -47,19 +47,19 @@ static int collect(const struct scn_command_spec *spec, const struct scn_option 
     return n;
 }
 
-static bool has_short(const struct scn_option *o)
+static bool has_short(const struct app_option *o)
 {
-    return o->id < SCN_OPT_LONG_ONLY && o->id != SCN_OPT_ARGUMENT;
+    return o->id < APP_OPT_LONG_ONLY && o->id != APP_OPT_ARGUMENT;
 }
 
-void scn_options_print_help(const struct scn_command_spec *spec, FILE *out)
+void app_options_print_help(const struct app_command_spec *spec, FILE *out)
 {
-    const struct scn_option *all[MAX_OPTIONS];
+    const struct app_option *all[MAX_OPTIONS];
     int n = collect(spec, all);
     fprintf(out, "usage: scene %s%s%s\n\n%s\n", spec->name, spec->synopsis[0] ? " " : "",
             spec->synopsis, spec->description);
     for (int i = 0; i < n; i++) {
-        const struct scn_option *o = all[i];
+        const struct app_option *o = all[i];
         char left[128];
         int used = has_short(o) ? snprintf(left, sizeof left, "-%c, ", o->id) : 0;
         snprintf(left + used, sizeof left - (size_t)used, "--%s%s%s", o->name,
@@ -76,7 +76,7 @@ void scn_options_print_help(const struct scn_command_spec *spec, FILE *out)
         fprintf(out, "\n%s", spec->footer);
 }
 
-static const struct scn_option *find_id(const struct scn_option *const *all, int n, int id)
+static const struct app_option *find_id(const struct app_option *const *all, int n, int id)
 {
     for (int i = 0; i < n; i++)
         if (all[i]->id == id)
@@ -96,7 +96,7 @@ static void typed_name(const char *element, int letter, char *out, size_t size)
 
 /* How many long names begin with `typed` (after its "--"): more than one
  * makes an abbreviation ambiguous rather than unknown. */
-static int prefix_matches(const struct scn_option *const *all, int n, const char *typed)
+static int prefix_matches(const struct app_option *const *all, int n, const char *typed)
 {
     size_t len = strlen(typed + 2);
     int matches = 0;
@@ -106,43 +106,43 @@ static int prefix_matches(const struct scn_option *const *all, int n, const char
 }
 
 /* Why getopt_long stopped at argv[optind - 1] ('?' or ':'), printed. */
-static void print_refusal(const struct scn_command_spec *spec, const struct scn_option *const *all,
+static void print_refusal(const struct app_command_spec *spec, const struct app_option *const *all,
                           int n, int c, char **argv)
 {
     const char *element = argv[optind - 1];
     char typed[128];
-    const struct scn_option *known = optopt ? find_id(all, n, optopt) : NULL;
+    const struct app_option *known = optopt ? find_id(all, n, optopt) : NULL;
     if (c == ':') {
         typed_name(element, optopt, typed, sizeof typed);
-        scn_app_message("option '%s' needs a value (%s)", typed,
+        app_message("option '%s' needs a value (%s)", typed,
                         known && known->metavar ? known->metavar : "see --help");
     } else if (known) {
         /* A known id with '?': a long option given "=value" it does not take. */
-        scn_app_message("option '--%s' takes no value", known->name);
+        app_message("option '--%s' takes no value", known->name);
     } else if (optopt) {
-        scn_app_message("unknown option '-%c' (see scene %s --help)", optopt, spec->name);
+        app_message("unknown option '-%c' (see scene %s --help)", optopt, spec->name);
     } else {
         typed_name(element, 0, typed, sizeof typed);
         if (prefix_matches(all, n, typed) > 1)
-            scn_app_message("option '%s' is ambiguous (see scene %s --help)", typed, spec->name);
+            app_message("option '%s' is ambiguous (see scene %s --help)", typed, spec->name);
         else
-            scn_app_message("unknown option '%s' (see scene %s --help)", typed, spec->name);
+            app_message("unknown option '%s' (see scene %s --help)", typed, spec->name);
     }
 }
 
-enum scn_parse_result scn_options_parse(const struct scn_command_spec *spec, int argc,
+enum app_parse_result app_options_parse(const struct app_command_spec *spec, int argc,
                                         char **argv, struct scn_session_options *scene,
-                                        scn_option_handler handler, void *ctx)
+                                        app_option_handler handler, void *ctx)
 {
-    const struct scn_option *all[MAX_OPTIONS];
+    const struct app_option *all[MAX_OPTIONS];
     int n = collect(spec, all);
     if (n < 0) {
-        scn_app_message("the option table of '%s' is broken: more than %d options, or two "
+        app_message("the option table of '%s' is broken: more than %d options, or two "
                         "with one id or name", spec->name, MAX_OPTIONS);
-        return SCN_PARSE_USAGE;
+        return APP_PARSE_USAGE;
     }
     struct option longs[MAX_OPTIONS + 1];
-    /* '-': operands come back in order as SCN_OPT_ARGUMENT, whatever
+    /* '-': operands come back in order as APP_OPT_ARGUMENT, whatever
      * POSIXLY_CORRECT says, so SCENE may come before or after the options;
      * ':': a missing value is told apart from an unknown option. */
     char shorts[2 + 2 * MAX_OPTIONS + 1] = "-:";
@@ -164,38 +164,38 @@ enum scn_parse_result scn_options_parse(const struct scn_command_spec *spec, int
     while ((c = getopt_long(argc, argv, shorts, longs, NULL)) != -1) {
         if (c == '?' || c == ':') {
             print_refusal(spec, all, n, c, argv);
-            return SCN_PARSE_USAGE;
+            return APP_PARSE_USAGE;
         }
-        if (c == SCN_OPT_HELP) {
-            scn_options_print_help(spec, stdout);
-            return SCN_PARSE_DONE;
+        if (c == APP_OPT_HELP) {
+            app_options_print_help(spec, stdout);
+            return APP_PARSE_DONE;
         }
-        if (c == SCN_OPT_VERSION) {
-            scn_print_version(stdout);
-            return SCN_PARSE_DONE;
+        if (c == APP_OPT_VERSION) {
+            app_print_version(stdout);
+            return APP_PARSE_DONE;
         }
-        const struct scn_option *o = find_id(all, n, c);
-        int rc = o && o->common_bit ? scn_common_option(scene, c, optarg)
+        const struct app_option *o = find_id(all, n, c);
+        int rc = o && o->common_bit ? app_common_option(scene, c, optarg)
                                     : handler(ctx, c, optarg);
         if (rc < 0)
-            return SCN_PARSE_USAGE;
+            return APP_PARSE_USAGE;
     }
     /* After "--": every element left is an operand. */
     for (int i = optind; i < argc; i++)
-        if (handler(ctx, SCN_OPT_ARGUMENT, argv[i]) < 0)
-            return SCN_PARSE_USAGE;
-    return SCN_PARSE_GO_ON;
+        if (handler(ctx, APP_OPT_ARGUMENT, argv[i]) < 0)
+            return APP_PARSE_USAGE;
+    return APP_PARSE_GO_ON;
 }
 
-int scn_parse_exit_status(enum scn_parse_result result)
+int app_parse_exit_status(enum app_parse_result result)
 {
-    return result == SCN_PARSE_DONE ? SCN_EXIT_OK : SCN_EXIT_USAGE;
+    return result == APP_PARSE_DONE ? SCN_EXIT_OK : SCN_EXIT_USAGE;
 }
 
-int scn_refuse_operands(void *ctx, int id, const char *value)
+int app_refuse_operands(void *ctx, int id, const char *value)
 {
     (void)ctx;
     (void)id;
-    scn_app_message("unexpected argument '%s'", value);
+    app_message("unexpected argument '%s'", value);
     return -1;
 }

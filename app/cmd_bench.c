@@ -18,9 +18,9 @@ struct bench_args {
     const char *sweep;
 };
 
-enum { OPT_FRAMES = SCN_OPT_OWN, OPT_WARMUP, OPT_CSV, OPT_ANIMATE, OPT_SWEEP };
+enum { OPT_FRAMES = APP_OPT_OWN, OPT_WARMUP, OPT_CSV, OPT_ANIMATE, OPT_SWEEP };
 
-static const struct scn_option bench_options[] = {
+static const struct app_option bench_options[] = {
     {OPT_FRAMES, "frames", "N", "timed frames (default 60)", 0},
     {OPT_WARMUP, "warmup", "W", "untimed frames first (default 5)", 0},
     {OPT_CSV, "csv", NULL, "one CSV line instead of the report", 0},
@@ -35,7 +35,7 @@ static const struct scn_option bench_options[] = {
     {0, NULL, NULL, NULL, 0},
 };
 
-static const struct scn_command_spec bench_spec = {
+static const struct app_command_spec bench_spec = {
     "bench", "SCENE [options]",
     "Time SCENE's frames: W warm-up frames, then N frames each timed by a GL\n"
     "timer query and by the wall clock (draw + glFinish), then N frames with\n"
@@ -43,7 +43,7 @@ static const struct scn_command_spec bench_spec = {
     "Prints medians, the 10th-90th percentile spread, set-up costs (parse,\n"
     "effects, textures, context, compile) and peak memory, with the machine,\n"
     "backend and GL renderer.\n",
-    bench_options, SCN_COMMON_ALL, NULL,
+    bench_options, APP_COMMON_ALL, NULL,
 };
 
 /* A frame count in min..100000. */
@@ -53,7 +53,7 @@ static int parse_count(const char *option, const char *text, int min, int *out)
     long n = strtol(text, &end, 10);
     /* Out-of-range text saturates at LONG_MAX, above the bound. */
     if (end == text || *end || n < min || n > 100000) {
-        scn_app_message("--%s %s: expected a count", option, text);
+        app_message("--%s %s: expected a count", option, text);
         return -1;
     }
     *out = (int)n;
@@ -70,54 +70,54 @@ static int bench_option(void *ctx, int id, const char *value)
     case OPT_ANIMATE: b->time_step = 1.0 / 60.0; return 0;
     case OPT_SWEEP: b->sweep = value; return 0;
     }
-    return scn_scene_operand(&b->o, id, value);
+    return app_scene_operand(&b->o, id, value);
 }
 
 /* The measurement's reporter on a terminal: progress as it happens on
  * stderr, the closing summary on stdout. */
-static void report_to_terminal(void *ctx, enum scn_report_kind kind, const char *text)
+static void report_to_terminal(void *ctx, enum bench_report_kind kind, const char *text)
 {
     /* Progress through the prefixing log stream: "scene bench: " per line. */
     FILE *progress = ctx;
-    fputs(text, kind == SCN_REPORT_SUMMARY ? stdout : progress);
-    if (kind != SCN_REPORT_SUMMARY)
+    fputs(text, kind == BENCH_REPORT_SUMMARY ? stdout : progress);
+    if (kind != BENCH_REPORT_SUMMARY)
         fflush(progress);
 }
 
-int scn_cmd_bench(int argc, char **argv)
+int app_cmd_bench(int argc, char **argv)
 {
     struct bench_args args = {.frames = 60, .warmup = 5};
-    scn_session_options_init(&args.o);
-    enum scn_parse_result parsed =
-        scn_options_parse(&bench_spec, argc, argv, &args.o, bench_option, &args);
-    if (parsed != SCN_PARSE_GO_ON)
-        return scn_parse_exit_status(parsed);
+    app_session_options_init(&args.o);
+    enum app_parse_result parsed =
+        app_options_parse(&bench_spec, argc, argv, &args.o, bench_option, &args);
+    if (parsed != APP_PARSE_GO_ON)
+        return app_parse_exit_status(parsed);
     struct scn_session_options o = args.o;
     int frames = args.frames, warmup = args.warmup;
     double time_step = args.time_step;
     bool csv = args.csv;
     const char *sweep = args.sweep;
     if (sweep) {
-        const struct scn_bench_reporter terminal = {report_to_terminal, o.log};
-        switch (scn_bench_sweep(&o, sweep, frames, warmup, &terminal)) {
+        const struct bench_reporter terminal = {report_to_terminal, o.log};
+        switch (bench_sweep(&o, sweep, frames, warmup, &terminal)) {
         case SCN_SWEEP_OK: return SCN_EXIT_OK;
         case SCN_SWEEP_BAD_REQUEST: return SCN_EXIT_USAGE;
         default: return SCN_EXIT_FAILURE;
         }
     }
     if (!o.scene_path) {
-        scn_app_message("needs SCENE (see scene bench --help)");
+        app_message("needs SCENE (see scene bench --help)");
         return SCN_EXIT_USAGE;
     }
     struct scn_session s;
     struct scn_error err;
     if (scn_session_open(&s, &o, &err) < 0) {
-        scn_app_error(&err);
+        app_error(&err);
         return SCN_EXIT_FAILURE;
     }
-    struct scn_bench_result r;
-    if (scn_bench_frames(&s, warmup, frames, time_step, &r, &err) < 0) {
-        scn_app_error(&err);
+    struct bench_result r;
+    if (bench_frames(&s, warmup, frames, time_step, &r, &err) < 0) {
+        app_error(&err);
         scn_session_close(&s);
         return SCN_EXIT_FAILURE;
     }
@@ -127,13 +127,13 @@ int scn_cmd_bench(int argc, char **argv)
         /* scene,size,machine,backend,renderer,animate,wall_ms,gl_ms,readback_ms,
          * wall_p10_p90_ms,throughput_fps,readback_fps,peak_mib */
         printf("%s,%dx%d,\"%s\",\"%s\",\"%s\",%d,%.4f,%.4f,%.4f,%.4f,%.1f,%.1f,%.1f\n",
-               s.scene->path, s.width, s.height, scn_machine_description(), backend, renderer,
+               s.scene->path, s.width, s.height, bench_machine_description(), backend, renderer,
                time_step > 0, r.wall.median * 1e3, r.gpu.n ? r.gpu.median * 1e3 : NAN,
                r.with_readback.median * 1e3, (r.wall.p90 - r.wall.p10) * 1e3, r.throughput_fps,
-               r.readback_fps, scn_peak_rss_mib());
+               r.readback_fps, bench_peak_rss_mib());
     } else {
         printf("scene:    %s at %dx%d\n", s.scene->path, s.width, s.height);
-        printf("machine:  %s\nbackend:  %s\nrenderer: %s\n", scn_machine_description(), backend,
+        printf("machine:  %s\nbackend:  %s\nrenderer: %s\n", bench_machine_description(), backend,
                renderer);
         printf("frames:   %d timed after %d warm-up\n", frames, warmup);
         printf("render only, wall clock (draw + glFinish): median %.3f ms, p10-p90 %.3f-%.3f ms "
@@ -155,8 +155,8 @@ int scn_cmd_bench(int argc, char **argv)
                s.assets_seconds * 1e3, s.context_seconds * 1e3,
                scn_renderer_upload_seconds(s.renderer) * 1e3,
                scn_renderer_compile_seconds(s.renderer) * 1e3);
-        printf("process:  %.3f s since start, peak memory %.1f MiB\n", scn_process_seconds(),
-               scn_peak_rss_mib());
+        printf("process:  %.3f s since start, peak memory %.1f MiB\n", bench_process_seconds(),
+               bench_peak_rss_mib());
     }
     scn_session_close(&s);
     return SCN_EXIT_OK;

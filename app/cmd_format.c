@@ -7,7 +7,7 @@
 #include "commands.h"
 #include "libscene.h"
 
-static const struct scn_command_spec format_spec = {
+static const struct app_command_spec format_spec = {
     "format", "",
     "Print the scene file format as Markdown: every section and key, its type,\n"
     "its default, its range or allowed names, and what it means, from the\n"
@@ -15,16 +15,16 @@ static const struct scn_command_spec format_spec = {
     NULL, 0, NULL,
 };
 
-int scn_cmd_format(int argc, char **argv)
+int app_cmd_format(int argc, char **argv)
 {
-    enum scn_parse_result parsed = scn_options_parse(&format_spec, argc, argv, NULL,
-                                                     scn_refuse_operands, NULL);
-    if (parsed != SCN_PARSE_GO_ON)
-        return scn_parse_exit_status(parsed);
+    enum app_parse_result parsed = app_options_parse(&format_spec, argc, argv, NULL,
+                                                     app_refuse_operands, NULL);
+    if (parsed != APP_PARSE_GO_ON)
+        return app_parse_exit_status(parsed);
     scn_schema_write_doc(stdout);
     /* A reference cut short (a full disk, a closed pipe) is a failure. */
     if (fflush(stdout) != 0 || ferror(stdout)) {
-        scn_app_message("cannot write the reference");
+        app_message("cannot write the reference");
         return SCN_EXIT_FAILURE;
     }
     return SCN_EXIT_OK;

@@ -7,7 +7,7 @@
 #include "commands.h"
 #include "libscene.h"
 
-static const struct scn_command_spec quality_spec = {
+static const struct app_command_spec quality_spec = {
     "quality", "",
     "Print every quality knob (the keys under \"quality\", and `--set\n"
     "quality.KEY=VALUE`) as a Markdown table: its type, its values, its\n"
@@ -16,16 +16,16 @@ static const struct scn_command_spec quality_spec = {
     NULL, 0, NULL,
 };
 
-int scn_cmd_quality(int argc, char **argv)
+int app_cmd_quality(int argc, char **argv)
 {
-    enum scn_parse_result parsed = scn_options_parse(&quality_spec, argc, argv, NULL,
-                                                     scn_refuse_operands, NULL);
-    if (parsed != SCN_PARSE_GO_ON)
-        return scn_parse_exit_status(parsed);
+    enum app_parse_result parsed = app_options_parse(&quality_spec, argc, argv, NULL,
+                                                     app_refuse_operands, NULL);
+    if (parsed != APP_PARSE_GO_ON)
+        return app_parse_exit_status(parsed);
     scn_quality_write_doc(stdout);
     /* A table cut short (a full disk, a closed pipe) is a failure. */
     if (fflush(stdout) != 0 || ferror(stdout)) {
-        scn_app_message("cannot write the table");
+        app_message("cannot write the table");
         return SCN_EXIT_FAILURE;
     }
     return SCN_EXIT_OK;

@@ -15,16 +15,16 @@ struct reference_args {
     int samples;
 };
 
-enum { OPT_SAMPLES = SCN_OPT_OWN };
+enum { OPT_SAMPLES = APP_OPT_OWN };
 
-static const struct scn_option reference_options[] = {
+static const struct app_option reference_options[] = {
     {'o', "output", "FILE", "the image (written atomically)", 0},
     {OPT_SAMPLES, "samples", "N", "N x N samples per pixel, 1..64 (default 4: 16 per pixel)", 0},
     {0, NULL, NULL, NULL, 0},
 };
 
 /* No --backend: nothing here uses GL. */
-static const struct scn_command_spec reference_spec = {
+static const struct app_command_spec reference_spec = {
     "reference", "SCENE -o FILE [options]",
     "Render SCENE on the CPU in double precision -- exact spheres and triangles,\n"
     "per-sample shading, the analytic sky for generated environments, the same\n"
@@ -33,7 +33,7 @@ static const struct scn_command_spec reference_spec = {
     "converges to, the one `scene bench --sweep` scores against. Each effect\n"
     "shades with its own CPU twin; water, and effects without a twin, are\n"
     "skipped with a warning that names them. Needs no GL.\n",
-    reference_options, SCN_COMMON_ALL & ~SCN_COMMON_BACKEND, NULL,
+    reference_options, APP_COMMON_ALL & ~APP_COMMON_BACKEND, NULL,
 };
 
 static int reference_option(void *ctx, int id, const char *value)
@@ -44,36 +44,36 @@ static int reference_option(void *ctx, int id, const char *value)
     case OPT_SAMPLES: {
         char *end;
         long n = strtol(value, &end, 10);
-        if (end == value || *end || n < 1 || n > SCN_REFERENCE_MAX_SAMPLES) {
-            scn_app_message("--samples %s: expected an integer in 1..%d (samples per axis)", value,
-                            SCN_REFERENCE_MAX_SAMPLES);
+        if (end == value || *end || n < 1 || n > BENCH_REFERENCE_MAX_SAMPLES) {
+            app_message("--samples %s: expected an integer in 1..%d (samples per axis)", value,
+                            BENCH_REFERENCE_MAX_SAMPLES);
             return -1;
         }
         r->samples = (int)n;
         return 0;
     }
     }
-    return scn_scene_operand(&r->o, id, value);
+    return app_scene_operand(&r->o, id, value);
 }
 
-int scn_cmd_reference(int argc, char **argv)
+int app_cmd_reference(int argc, char **argv)
 {
     struct reference_args args = {.samples = 4};
-    scn_session_options_init(&args.o);
-    enum scn_parse_result parsed =
-        scn_options_parse(&reference_spec, argc, argv, &args.o, reference_option, &args);
-    if (parsed != SCN_PARSE_GO_ON)
-        return scn_parse_exit_status(parsed);
+    app_session_options_init(&args.o);
+    enum app_parse_result parsed =
+        app_options_parse(&reference_spec, argc, argv, &args.o, reference_option, &args);
+    if (parsed != APP_PARSE_GO_ON)
+        return app_parse_exit_status(parsed);
     struct scn_session_options o = args.o;
     const char *output = args.output;
     int samples = args.samples;
     if (!o.scene_path || !output) {
-        scn_app_message("needs SCENE and -o FILE (see scene reference --help)");
+        app_message("needs SCENE and -o FILE (see scene reference --help)");
         return SCN_EXIT_USAGE;
     }
     const char *ext = strrchr(output, '.');
     if (!ext || (strcmp(ext, ".png") != 0 && strcmp(ext, ".exr") != 0)) {
-        scn_app_message("%s: the output must end in .png or .exr", output);
+        app_message("%s: the output must end in .png or .exr", output);
         return SCN_EXIT_USAGE;
     }
 
@@ -83,36 +83,36 @@ int scn_cmd_reference(int argc, char **argv)
     /* The output may not replace an input: the scene file is checked before
      * it is read, the files it names before any of them is. */
     if (scn_output_not(output, o.scene_path, "the scene file", &err) < 0) {
-        scn_app_error(&err);
+        app_error(&err);
         return SCN_EXIT_FAILURE;
     }
     if (scn_session_prepare(&s, &o, &err) < 0) {
-        scn_app_error(&err);
+        app_error(&err);
         return SCN_EXIT_FAILURE;
     }
     int rc = scn_output_not_scene_input(output, s.scene, &err);
     if (rc == 0)
         rc = scn_assets_load(s.scene, &s.plan, &s.assets, &err);
     struct scn_image img;
-    struct scn_reference_info info;
+    struct bench_reference_info info;
     if (rc == 0)
-        rc = scn_reference_render(s.scene, &s.plan, &s.assets, s.width, s.height, samples,
+        rc = bench_reference_render(s.scene, &s.plan, &s.assets, s.width, s.height, samples,
                                   &img, &info, &err);
     if (rc == 0) {
         if (info.unsupported_objects)
-            scn_app_message("warning: %s: skipped %d object%s the reference "
+            app_message("warning: %s: skipped %d object%s the reference "
                     "cannot render: %s", s.scene->path, info.unsupported_objects,
                     info.unsupported_objects == 1 ? "" : "s", info.unsupported);
         if (o.verbose)
-            scn_app_message("reference: %dx%d, %d samples per pixel, %.3f s", s.width,
+            app_message("reference: %dx%d, %d samples per pixel, %.3f s", s.width,
                     s.height, samples * samples, info.seconds);
         rc = scn_image_write(output, &img, &err);
         scn_image_free(&img);
         if (rc == 0 && o.verbose)
-            scn_app_message("wrote %s", output);
+            app_message("wrote %s", output);
     }
     if (rc < 0)
-        scn_app_error(&err);
+        app_error(&err);
     scn_session_close(&s);
     return rc < 0 ? SCN_EXIT_FAILURE : SCN_EXIT_OK;
 }

@@ -20,7 +20,7 @@
 #include "video_pipe.h"
 
 enum {
-    OPT_FRAMES = SCN_OPT_OWN,
+    OPT_FRAMES = APP_OPT_OWN,
     OPT_FPS,
     OPT_FLOAT,
     OPT_CHECK_FINITE,
@@ -32,7 +32,7 @@ enum {
     OPT_NO_SHARE,
 };
 
-static const struct scn_option render_options[] = {
+static const struct app_option render_options[] = {
     {'o', "output", "FILE",
      "the image; with --frames a pattern such as out_%04d.png\n(a video or - takes every frame "
      "in order); with\nseveral scenes a folder DIR/", 0},
@@ -66,7 +66,7 @@ static const struct scn_option render_options[] = {
     {0, NULL, NULL, NULL, 0},
 };
 
-static const struct scn_command_spec render_spec = {
+static const struct app_command_spec render_spec = {
     "render", "SCENE -o OUTPUT [options]\n       scene render SCENE... -o DIR/ [options]",
     "Render SCENE headless. OUTPUT is chosen by its extension: .png (8-bit, written\n"
     "through libpng), .exr (float as half, through OpenEXRCore), any other image\n"
@@ -75,7 +75,7 @@ static const struct scn_command_spec render_spec = {
     ".mov .avi .gif), or - for standard output (PNG, or --raw). Several scenes\n"
     "render one after another in one GL context, each into DIR/. Files are written\n"
     "atomically: they appear complete or not at all.\n",
-    render_options, SCN_COMMON_ALL, NULL,
+    render_options, APP_COMMON_ALL, NULL,
 };
 
 /* Frame numbers stay within int (the %d of a pattern) and a sequence
@@ -385,7 +385,7 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
 {
     struct scn_error err;
     if (rq->out.kind == OUTPUT_FOLDER && check_batch(scenes, scene_count, o, rq, &err) < 0) {
-        scn_app_error(&err);
+        app_error(&err);
         return SCN_EXIT_FAILURE;
     }
     struct stream_sink stream = {STDOUT_FILENO, rq->ro.raw, {rq->ro.compression}};
@@ -412,7 +412,7 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
         if (check_outputs(rq, scenes[0], NULL, &err) < 0 ||
             video_size(o, rq, scenes[0], &w, &h, &err) < 0 ||
             video_pipe_open(&video, rq->output, w, h, rq->fps, &err) < 0) {
-            scn_app_error(&err);
+            app_error(&err);
             return SCN_EXIT_FAILURE;
         }
         po.prepare = NULL;
@@ -423,7 +423,7 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
     if (frame_pipeline_start(&pipe, &po, &err) < 0) {
         if (rq->out.kind == OUTPUT_VIDEO)
             video_pipe_close(&video, false, NULL);
-        scn_app_error(&err);
+        app_error(&err);
         return SCN_EXIT_FAILURE;
     }
     struct scn_session_context context = {0};
@@ -435,7 +435,7 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
         o->plugin_share = scn_plugin_share_new();
         context.programs = scn_program_share_new();
         if (!o->texshare || !o->plugin_share || !context.programs) {
-            scn_app_message("out of memory");
+            app_message("out of memory");
             frame_pipeline_finish(pipe, &err);
             scn_session_context_close(&context);
             scn_plugin_share_free(o->plugin_share);
@@ -456,7 +456,7 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
             break;
         }
         progress_end(&progress);
-        scn_app_error(&err);
+        app_error(&err);
         failed++;
         if (scene_count == 1)
             break;
@@ -464,13 +464,13 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
     int rc = frame_pipeline_finish(pipe, &err);
     progress_end(&progress);
     if (rc < 0) {
-        scn_app_error(&err);
+        app_error(&err);
         failed++;
         stopped = true;
     }
     if (rq->out.kind == OUTPUT_VIDEO && video_pipe_close(&video, failed == 0, &err) < 0 &&
         failed == 0) {
-        scn_app_error(&err);
+        app_error(&err);
         failed++;
     }
     scn_session_context_close(&context);
@@ -480,12 +480,12 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
     scn_texshare_free(o->texshare);
     o->texshare = NULL;
     if (failed == 0 && o->verbose && rq->out.kind != OUTPUT_STDOUT)
-        scn_app_message("wrote %s", rq->output);
+        app_message("wrote %s", rq->output);
     /* The count tells of scenes skipped past; a batch that a write stopped
      * has said so in one line, as a sequence does (the scenes after it
      * never ran, so "N of M failed" would be wrong). */
     if (failed && scene_count > 1 && !stopped)
-        scn_app_message("%d of %d scenes failed", failed, scene_count);
+        app_message("%d of %d scenes failed", failed, scene_count);
     return failed ? SCN_EXIT_FAILURE : SCN_EXIT_OK;
 }
 
@@ -504,7 +504,7 @@ static int check_request(const char *const *scenes, int scene_count, const char 
     bool any_float = false;
     for (int k = 0; k < rq->ro.folder_ext_count; k++) {
         if (render_output_classify(rq->output, rq->ro.folder_ext[k], &rq->out, &err) < 0) {
-            scn_app_error(&err);
+            app_error(&err);
             return SCN_EXIT_USAGE;
         }
         any_float |= rq->out.is_float;
@@ -517,10 +517,10 @@ static int check_request(const char *const *scenes, int scene_count, const char 
      * lies about it, so the option is refused rather than ignored. */
     if (rq->ro.format && rq->out.kind != OUTPUT_FOLDER) {
         if (rq->out.kind == OUTPUT_STDOUT)
-            scn_app_message("--format %s: only with -o DIR/ (-o - writes PNG, or raw RGB "
+            app_message("--format %s: only with -o DIR/ (-o - writes PNG, or raw RGB "
                             "with --raw)", rq->ro.format);
         else
-            scn_app_message("--format %s: only with -o DIR/ (-o %s takes its format from "
+            app_message("--format %s: only with -o DIR/ (-o %s takes its format from "
                             "its extension)", rq->ro.format, rq->output);
         return SCN_EXIT_USAGE;
     }
@@ -528,37 +528,37 @@ static int check_request(const char *const *scenes, int scene_count, const char 
     if (rq->out.is_float)
         o->float_target = true;
     if (rq->ro.raw && rq->out.kind != OUTPUT_STDOUT) {
-        scn_app_message("--raw writes to standard output (-o -)");
+        app_message("--raw writes to standard output (-o -)");
         return SCN_EXIT_USAGE;
     }
     if (rq->out.kind == OUTPUT_STDOUT && isatty(STDOUT_FILENO)) {
-        scn_app_message("-o -: standard output is a terminal; redirect it to a file or "
+        app_message("-o -: standard output is a terminal; redirect it to a file or "
               "a pipe");
         return SCN_EXIT_USAGE;
     }
     if (rq->out.kind == OUTPUT_VIDEO && video_find_ffmpeg(rq->output, &err) < 0) {
-        scn_app_error(&err);
+        app_error(&err);
         return SCN_EXIT_FAILURE;
     }
     if (scene_count > 1 && rq->out.kind != OUTPUT_FOLDER) {
-        scn_app_message("%d scenes need a folder to write into (-o DIR/)",
+        app_message("%d scenes need a folder to write into (-o DIR/)",
                 scene_count);
         return SCN_EXIT_USAGE;
     }
     if (rq->out.kind == OUTPUT_FOLDER && frames) {
-        scn_app_message("--frames writes one scene's frames: give a pattern such as "
+        app_message("--frames writes one scene's frames: give a pattern such as "
               "-o DIR/out_%%04d.png");
         return SCN_EXIT_USAGE;
     }
     if (frames) {
         if (parse_frames(frames, &rq->first, &rq->last) < 0) {
-            scn_app_message("--frames %s: expected A:B with 0 <= A <= B <= %d "
+            app_message("--frames %s: expected A:B with 0 <= A <= B <= %d "
                     "and at most %ld frames", frames, INT_MAX, MAX_FRAME_SPAN);
             return SCN_EXIT_USAGE;
         }
         rq->sequence = true;
         if (rq->out.kind == OUTPUT_IMAGE && check_pattern(rq->output) < 0) {
-            scn_app_message("-o %s: with --frames the output needs one %%d "
+            app_message("-o %s: with --frames the output needs one %%d "
                     "of width at most %d (e.g. out_%%04d.png)", rq->output,
                     MAX_PATTERN_WIDTH);
             return SCN_EXIT_USAGE;
@@ -572,11 +572,11 @@ static int check_request(const char *const *scenes, int scene_count, const char 
                                          sizeof a) != 0 ||
                 render_output_batch_name(rq->output, scenes[j], rq->ro.folder_ext[0], b,
                                          sizeof b) != 0) {
-                scn_app_message("-o %s: a file name is too long", rq->output);
+                app_message("-o %s: a file name is too long", rq->output);
                 return SCN_EXIT_USAGE;
             }
             if (strcmp(a, b) == 0) {
-                scn_app_message("%s and %s would both write %s (rename one, or "
+                app_message("%s and %s would both write %s (rename one, or "
                         "render them in two calls)", scenes[j], scenes[i], a);
                 return SCN_EXIT_USAGE;
             }
@@ -595,7 +595,7 @@ static int parse_fps(const char *text, double *fps)
     char *end;
     *fps = strtod(text, &end);
     if (end == text || *end || !(*fps >= MIN_FPS && *fps <= MAX_FPS)) {
-        scn_app_message("--fps %s: expected a number in [%g, %g]", text, MIN_FPS, MAX_FPS);
+        app_message("--fps %s: expected a number in [%g, %g]", text, MIN_FPS, MAX_FPS);
         return -1;
     }
     return 0;
@@ -627,9 +627,9 @@ static int render_option(void *ctx, int id, const char *value)
     case OPT_RAW: r->rq.ro.raw = true; return 0;
     case OPT_FORMAT: return render_parse_format(value, &r->rq.ro);
     case OPT_NO_SHARE: r->rq.no_share = true; return 0;
-    case SCN_OPT_ARGUMENT:
+    case APP_OPT_ARGUMENT:
         if (r->scene_count == MAX_SCENES) {
-            scn_app_message("more than %d scenes", MAX_SCENES);
+            app_message("more than %d scenes", MAX_SCENES);
             return -1;
         }
         r->scenes[r->scene_count++] = value;
@@ -638,31 +638,31 @@ static int render_option(void *ctx, int id, const char *value)
     return -1;
 }
 
-int scn_cmd_render(int argc, char **argv)
+int app_cmd_render(int argc, char **argv)
 {
     /* Static: a thousand scene names are too many for the stack's taste. */
     static struct render_args r;
     memset(&r, 0, sizeof r);
-    scn_session_options_init(&r.o);
+    app_session_options_init(&r.o);
     r.rq.fps = 30;
     render_output_options_default(&r.rq.ro);
-    enum scn_parse_result parsed =
-        scn_options_parse(&render_spec, argc, argv, &r.o, render_option, &r);
-    if (parsed != SCN_PARSE_GO_ON)
-        return scn_parse_exit_status(parsed);
+    enum app_parse_result parsed =
+        app_options_parse(&render_spec, argc, argv, &r.o, render_option, &r);
+    if (parsed != APP_PARSE_GO_ON)
+        return app_parse_exit_status(parsed);
     if (r.print_renderer) {
         struct scn_error perr;
         char text[512];
         if (scn_backend_renderer(r.o.backend ? r.o.backend : "osmesa", text, sizeof text,
                                  &perr) < 0) {
-            scn_app_error(&perr);
+            app_error(&perr);
             return SCN_EXIT_FAILURE;
         }
         printf("%s\n", text);
         return SCN_EXIT_OK;
     }
     if (r.scene_count == 0 || !r.rq.output) {
-        scn_app_message("needs SCENE and -o FILE (see scene render --help)");
+        app_message("needs SCENE and -o FILE (see scene render --help)");
         return SCN_EXIT_USAGE;
     }
     int status = check_request(r.scenes, r.scene_count, r.frames, &r.rq, &r.o);
@@ -671,7 +671,7 @@ int scn_cmd_render(int argc, char **argv)
     return run_render(r.scenes, r.scene_count, &r.o, &r.rq);
 }
 
-static const struct scn_command_spec check_spec = {
+static const struct app_command_spec check_spec = {
     "check", "SCENE... [options]",
     "Parse and validate SCENE, load the effects it names and validate their\n"
     "parameters, read every image file it uses as render would, compile and link\n"
@@ -680,7 +680,7 @@ static const struct scn_command_spec check_spec = {
     "1 with the message render would give otherwise. Several scenes are checked\n"
     "one after another, each as if alone, past any that fails; the exit is 1 if\n"
     "any failed.\n",
-    NULL, SCN_COMMON_ALL, NULL,
+    NULL, APP_COMMON_ALL, NULL,
 };
 
 /* The scenes a check names, in order. */
@@ -693,10 +693,10 @@ struct check_args {
 static int check_operand(void *ctx, int id, const char *value)
 {
     struct check_args *c = ctx;
-    if (id != SCN_OPT_ARGUMENT)
+    if (id != APP_OPT_ARGUMENT)
         return -1;
     if (c->scene_count == MAX_SCENES) {
-        scn_app_message("more than %d scenes", MAX_SCENES);
+        app_message("more than %d scenes", MAX_SCENES);
         return -1;
     }
     c->scenes[c->scene_count++] = value;
@@ -712,14 +712,14 @@ static int check_scene(const char *scene_path, const struct scn_session_options 
     struct scn_session s;
     struct scn_error err;
     if (scn_session_prepare(&s, &o, &err) < 0) {
-        scn_app_error(&err);
+        app_error(&err);
         return -1;
     }
     int rc = scn_assets_check_files(s.scene, &s.plan, &err);
     if (rc == 0)
         rc = scn_session_check_programs(&s, &o, &err);
     if (rc < 0)
-        scn_app_error(&err);
+        app_error(&err);
     if (rc == 0)
         printf("%s: ok (%d objects, %d effects)\n", s.scene->path, s.scene->object_count,
                s.plan.effect_count);
@@ -727,18 +727,18 @@ static int check_scene(const char *scene_path, const struct scn_session_options 
     return rc;
 }
 
-int scn_cmd_check(int argc, char **argv)
+int app_cmd_check(int argc, char **argv)
 {
     /* Static: a thousand scene names are too many for the stack's taste. */
     static struct check_args c;
     memset(&c, 0, sizeof c);
-    scn_session_options_init(&c.o);
-    enum scn_parse_result parsed =
-        scn_options_parse(&check_spec, argc, argv, &c.o, check_operand, &c);
-    if (parsed != SCN_PARSE_GO_ON)
-        return scn_parse_exit_status(parsed);
+    app_session_options_init(&c.o);
+    enum app_parse_result parsed =
+        app_options_parse(&check_spec, argc, argv, &c.o, check_operand, &c);
+    if (parsed != APP_PARSE_GO_ON)
+        return app_parse_exit_status(parsed);
     if (c.scene_count == 0) {
-        scn_app_message("needs SCENE (see scene check --help)");
+        app_message("needs SCENE (see scene check --help)");
         return SCN_EXIT_USAGE;
     }
     /* Each scene's result is on its own line (the ok line or the error), so
@@ -748,6 +748,6 @@ int scn_cmd_check(int argc, char **argv)
         if (check_scene(c.scenes[i], &c.o) < 0)
             failed++;
     if (failed && c.scene_count > 1)
-        scn_app_message("%d of %d scenes failed", failed, c.scene_count);
+        app_message("%d of %d scenes failed", failed, c.scene_count);
     return failed ? SCN_EXIT_FAILURE : SCN_EXIT_OK;
 }

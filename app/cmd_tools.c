@@ -11,9 +11,9 @@
 
 /* effects takes --effects and --effects-from-scene, but not as the scene
  * options: here the flag names the SCENE operand's folder. */
-enum { OPT_EFFECTS_DIR = SCN_OPT_OWN, OPT_FROM_SCENE, OPT_MARKDOWN };
+enum { OPT_EFFECTS_DIR = APP_OPT_OWN, OPT_FROM_SCENE, OPT_MARKDOWN };
 
-static const struct scn_option effects_options[] = {
+static const struct app_option effects_options[] = {
     {OPT_EFFECTS_DIR, "effects", "DIR", "look for effects in DIR first", 0},
     {OPT_FROM_SCENE, "effects-from-scene", NULL,
      "also search the folder of the SCENE operand (runs the\ncode of the effects found there)", 0},
@@ -22,7 +22,7 @@ static const struct scn_option effects_options[] = {
     {0, NULL, NULL, NULL, 0},
 };
 
-static const struct scn_command_spec effects_spec = {
+static const struct app_command_spec effects_spec = {
     "effects", "[--effects DIR] [--effects-from-scene SCENE] [--markdown NAME]",
     "List every effect found along the search path (--effects DIR,\n"
     "SCENE_EFFECT_PATH, the built-in effects), with its parameters, defaults,\n"
@@ -56,7 +56,7 @@ static int effects_option(void *ctx, int id, const char *value)
     case OPT_MARKDOWN: e->markdown = value; return 0;
     }
     if (e->scene_path) {
-        scn_app_message("unexpected argument '%s'", value);
+        app_message("unexpected argument '%s'", value);
         return -1;
     }
     e->scene_path = value;
@@ -195,7 +195,7 @@ static int effect_markdown(const char *name, const struct scn_effect_path *path)
     struct scn_plugin plugin;
     struct scn_error err;
     if (scn_plugin_load(name, path, &plugin, &err) < 0) {
-        scn_app_message("%s", err.message);
+        app_message("%s", err.message);
         return SCN_EXIT_FAILURE;
     }
     print_markdown(&plugin.fx);
@@ -203,23 +203,23 @@ static int effect_markdown(const char *name, const struct scn_effect_path *path)
     /* A table cut short (a full disk, a closed pipe) is a failure: the
      * README it was meant for would be rewritten with half of it. */
     if (fflush(stdout) != 0 || ferror(stdout)) {
-        scn_app_message("cannot write the table");
+        app_message("cannot write the table");
         return SCN_EXIT_FAILURE;
     }
     return SCN_EXIT_OK;
 }
 
-int scn_cmd_effects(int argc, char **argv)
+int app_cmd_effects(int argc, char **argv)
 {
     struct effects_args args = {NULL, NULL, false, NULL};
-    enum scn_parse_result parsed =
-        scn_options_parse(&effects_spec, argc, argv, NULL, effects_option, &args);
-    if (parsed != SCN_PARSE_GO_ON)
-        return scn_parse_exit_status(parsed);
+    enum app_parse_result parsed =
+        app_options_parse(&effects_spec, argc, argv, NULL, effects_option, &args);
+    if (parsed != APP_PARSE_GO_ON)
+        return app_parse_exit_status(parsed);
     const char *dir = args.dir, *scene_path = args.scene_path;
     bool from_scene = args.from_scene;
     if (from_scene != (scene_path != NULL)) {
-        scn_app_message("%s",
+        app_message("%s",
                 from_scene ? "--effects-from-scene needs the SCENE whose folder to search"
                            : "SCENE is searched only with --effects-from-scene (its effects' "
                              "code would run)");
@@ -236,7 +236,7 @@ int scn_cmd_effects(int argc, char **argv)
     struct scn_effect_path path;
     struct scn_error err;
     if (scn_effect_path_init(&path, dir, scene_path ? scene_dir : NULL, builtin, &err) < 0) {
-        scn_app_message("%s", err.message);
+        app_message("%s", err.message);
         return SCN_EXIT_USAGE;
     }
     if (args.markdown) {
@@ -248,15 +248,15 @@ int scn_cmd_effects(int argc, char **argv)
     scn_plugin_foreach(&path, print_effect, &count);
     scn_effect_path_free(&path);
     if (count == 0) {
-        scn_app_message("no effects found (built-in folder: %s)", builtin);
+        app_message("no effects found (built-in folder: %s)", builtin);
         return SCN_EXIT_FAILURE;
     }
     return SCN_EXIT_OK;
 }
 
-enum { OPT_WARN = SCN_OPT_OWN, OPT_FAIL, OPT_FRACTION, OPT_DIFF, OPT_SHEET };
+enum { OPT_WARN = APP_OPT_OWN, OPT_FAIL, OPT_FRACTION, OPT_DIFF, OPT_SHEET };
 
-static const struct scn_option compare_options[] = {
+static const struct app_option compare_options[] = {
     {OPT_WARN, "warn", "T", "per-channel tolerance (default 3/255)", 0},
     {OPT_FAIL, "fail", "T", "no pixel may exceed this (default 32/255)", 0},
     {OPT_FRACTION, "fraction", "F", "share of pixels allowed above --warn (default 0.001)", 0},
@@ -265,7 +265,7 @@ static const struct scn_option compare_options[] = {
     {0, NULL, NULL, NULL, 0},
 };
 
-static const struct scn_command_spec compare_spec = {
+static const struct app_command_spec compare_spec = {
     "compare", "EXPECTED ACTUAL... [options]",
     "Compare two images through OpenImageIO with the snapshot policy: pass when\n"
     "identical; else pass when at most FRACTION of the pixels have a channel\n"
@@ -314,7 +314,7 @@ static int compare_option(void *ctx, int id, const char *value)
                                              : NULL;
     if (threshold) {
         if (parse_threshold(value, threshold) < 0) {
-            scn_app_message("--%s %s: expected a value in [0,1] or N/255",
+            app_message("--%s %s: expected a value in [0,1] or N/255",
                             id == OPT_WARN ? "warn" : id == OPT_FAIL ? "fail" : "fraction", value);
             return -1;
         }
@@ -338,7 +338,7 @@ static int compare_one(const struct scn_image *a, const char *actual, const char
     struct scn_error err;
     struct scn_image b;
     if (scn_image_read(actual, true, SCN_MAX_IMAGE_SIDE, &b, &err) < 0) {
-        scn_app_error(&err);
+        app_error(&err);
         return SCN_EXIT_USAGE;
     }
     struct scn_compare_result r;
@@ -363,7 +363,7 @@ static int compare_one(const struct scn_image *a, const char *actual, const char
     }
     scn_image_free(&b);
     if (rc < 0) {
-        scn_app_error(&err);
+        app_error(&err);
         return SCN_EXIT_USAGE;
     }
     printf("%s%s%s: max error %.1f/255 at (%d, %d), mean %.4f/255, RMSE %.4f/255, PSNR %s%.2f dB, "
@@ -381,18 +381,18 @@ static int compare_files(int argc, char **argv, struct scn_compare_policy *polic
                          const char **files)
 {
     struct compare_args args = {policy, files, 0, NULL, NULL};
-    enum scn_parse_result parsed =
-        scn_options_parse(&compare_spec, argc, argv, NULL, compare_option, &args);
-    if (parsed != SCN_PARSE_GO_ON)
-        return scn_parse_exit_status(parsed);
+    enum app_parse_result parsed =
+        app_options_parse(&compare_spec, argc, argv, NULL, compare_option, &args);
+    if (parsed != APP_PARSE_GO_ON)
+        return app_parse_exit_status(parsed);
     const char *diff = args.diff, *sheet = args.sheet;
     int nfiles = args.nfiles;
     if (nfiles < 2) {
-        scn_app_message("needs EXPECTED and ACTUAL (see scene compare --help)");
+        app_message("needs EXPECTED and ACTUAL (see scene compare --help)");
         return SCN_EXIT_USAGE;
     }
     if ((diff || sheet) && nfiles > 2) {
-        scn_app_message("--%s writes one comparison's images: give one ACTUAL",
+        app_message("--%s writes one comparison's images: give one ACTUAL",
                         diff ? "diff" : "sheet");
         return SCN_EXIT_USAGE;
     }
@@ -405,12 +405,12 @@ static int compare_files(int argc, char **argv, struct scn_compare_policy *polic
             continue;
         if (scn_output_not(outputs[k], files[0], "the expected image", &err) < 0 ||
             scn_output_not(outputs[k], files[1], "the actual image", &err) < 0) {
-            scn_app_error(&err);
+            app_error(&err);
             return SCN_EXIT_USAGE;
         }
     }
     if (diff && sheet && (strcmp(diff, sheet) == 0 || scn_same_file(diff, sheet))) {
-        scn_app_message("--diff and --sheet name the same file %s", diff);
+        app_message("--diff and --sheet name the same file %s", diff);
         return SCN_EXIT_USAGE;
     }
     char mod[4200];
@@ -418,7 +418,7 @@ static int compare_files(int argc, char **argv, struct scn_compare_policy *polic
     scn_image_set_module_dir(mod);
     struct scn_image a;
     if (scn_image_read(files[0], true, SCN_MAX_IMAGE_SIDE, &a, &err) < 0) {
-        scn_app_error(&err);
+        app_error(&err);
         return SCN_EXIT_USAGE;
     }
     /* Trouble (2) outweighs a failure (1), a failure a pass (0); an
@@ -433,14 +433,14 @@ static int compare_files(int argc, char **argv, struct scn_compare_policy *polic
     return status;
 }
 
-int scn_cmd_compare(int argc, char **argv)
+int app_cmd_compare(int argc, char **argv)
 {
     struct scn_compare_policy policy;
     scn_compare_policy_default(&policy);
     /* No more operands than arguments. */
     const char **files = calloc((size_t)argc + 1, sizeof *files);
     if (!files) {
-        scn_app_message("out of memory");
+        app_message("out of memory");
         return SCN_EXIT_USAGE;
     }
     int status = compare_files(argc, argv, &policy, files);

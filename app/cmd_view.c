@@ -11,9 +11,9 @@
 #include "commands.h"
 #include "view_live.h"
 
-enum { OPT_SCREENSHOT = SCN_OPT_OWN, OPT_AFTER, OPT_MAX_FRAMES };
+enum { OPT_SCREENSHOT = APP_OPT_OWN, OPT_AFTER, OPT_MAX_FRAMES };
 
-static const struct scn_option view_options[] = {
+static const struct app_option view_options[] = {
     {OPT_SCREENSHOT, "screenshot", "FILE", "where S (and --after) write (default screenshot.png)", 0},
     {OPT_AFTER, "after", "N",
      "take the screenshot after N frames and exit (tests);\nthe animation is paused at the "
@@ -24,7 +24,7 @@ static const struct scn_option view_options[] = {
 
 /* The window always uses the glfw backend: --backend is not among the
  * scene options it takes. */
-static const struct scn_command_spec view_spec = {
+static const struct app_command_spec view_spec = {
     "view", "SCENE [options]",
     "Open SCENE in a window. Drag with the left button to orbit, scroll to zoom.\n"
     "Keys: Q cycle quality presets (draft, default, high, reference); E cycle the\n"
@@ -37,7 +37,7 @@ static const struct scn_command_spec view_spec = {
     "rebuilt when its file changes; a compile error is printed with file:line and\n"
     "the previous program keeps drawing. Needs a display (under X without one:\n"
     "xvfb-run scene view ...).\n",
-    view_options, SCN_COMMON_ALL & ~SCN_COMMON_BACKEND,
+    view_options, APP_COMMON_ALL & ~APP_COMMON_BACKEND,
     "Signal SIGUSR1 takes a screenshot too (FILE, then FILE-2.png, ...).\n",
 };
 
@@ -97,7 +97,7 @@ static int parse_count(const char *option, const char *text, long *out)
     errno = 0;
     long n = strtol(text, &end, 10);
     if (end == text || *end || errno == ERANGE || n < 1 || n > INT_MAX) {
-        scn_app_message("--%s %s: expected a count in 1..%d", option, text, INT_MAX);
+        app_message("--%s %s: expected a count in 1..%d", option, text, INT_MAX);
         return -1;
     }
     *out = n;
@@ -112,24 +112,24 @@ static int view_option(void *ctx, int id, const char *value)
     case OPT_AFTER: return parse_count("after", value, &v->after);
     case OPT_MAX_FRAMES: return parse_count("max-frames", value, &v->max_frames);
     }
-    return scn_scene_operand(&v->o, id, value);
+    return app_scene_operand(&v->o, id, value);
 }
 
-/* Returns SCN_PARSE_GO_ON with *v filled in, or what stopped the parse
+/* Returns APP_PARSE_GO_ON with *v filled in, or what stopped the parse
  * (printed). */
-static enum scn_parse_result parse_view_args(int argc, char **argv, struct view_args *v)
+static enum app_parse_result parse_view_args(int argc, char **argv, struct view_args *v)
 {
-    scn_session_options_init(&v->o);
+    app_session_options_init(&v->o);
     v->shot_path = "screenshot.png";
     v->after = v->max_frames = -1;
-    enum scn_parse_result parsed = scn_options_parse(&view_spec, argc, argv, &v->o, view_option, v);
-    if (parsed != SCN_PARSE_GO_ON)
+    enum app_parse_result parsed = app_options_parse(&view_spec, argc, argv, &v->o, view_option, v);
+    if (parsed != APP_PARSE_GO_ON)
         return parsed;
     if (!v->o.scene_path) {
-        scn_app_message("needs SCENE (see scene view --help)");
-        return SCN_PARSE_USAGE;
+        app_message("needs SCENE (see scene view --help)");
+        return APP_PARSE_USAGE;
     }
-    return SCN_PARSE_GO_ON;
+    return APP_PARSE_GO_ON;
 }
 
 static bool has_display(void)
@@ -146,28 +146,28 @@ static int open_view_session(struct scn_session *s, struct scn_session_options *
 {
     struct scn_error err;
     if (scn_output_not(shot_path, o->scene_path, "the scene file", &err) < 0) {
-        scn_app_error(&err);
+        app_error(&err);
         return -1;
     }
     if (scn_session_prepare(s, o, &err) < 0) {
-        scn_app_error(&err);
+        app_error(&err);
         return -1;
     }
     if (scn_output_not_scene_input(shot_path, s->scene, &err) < 0) {
-        scn_app_error(&err);
+        app_error(&err);
         scn_session_close(s);
         return -1;
     }
     /* After the scene is validated, before the window: GLFW's own words
      * for this are "cannot initialise"; say what to do. */
     if (!has_display()) {
-        scn_app_message("no display (DISPLAY/WAYLAND_DISPLAY unset): run under xvfb-run, or "
+        app_message("no display (DISPLAY/WAYLAND_DISPLAY unset): run under xvfb-run, or "
                         "use `scene render`");
         scn_session_close(s);
         return -1;
     }
     if (scn_session_start(s, o, &err) < 0) {
-        scn_app_error(&err);
+        app_error(&err);
         return -1;
     }
     return 0;
@@ -176,7 +176,7 @@ static int open_view_session(struct scn_session *s, struct scn_session_options *
 /* The window's state between frames. */
 struct view_state {
     struct scn_camera camera, file_camera; /* the orbit; the scene file's */
-    struct scn_view_live live;
+    struct app_view_live live;
     bool paused;
     double t_scene, t_last;
     int preset, env, shots;
@@ -199,13 +199,13 @@ static struct view_keys apply_keys(struct scn_session *s, struct view_state *v,
             v->preset = (v->preset + 1) % 4;
             s->scene->quality = s->base_quality;
             scn_quality_preset(presets[v->preset], &s->scene->quality);
-            scn_app_message("quality: %s", presets[v->preset]);
+            app_message("quality: %s", presets[v->preset]);
             k.rebuild = true;
         } else if (key == 'E') {
             v->env = (v->env + 1) % 4;
             s->base_quality.environment = (enum scn_env_choice)v->env;
             s->scene->quality.environment = (enum scn_env_choice)v->env;
-            scn_app_message("environment: %s", env_names[v->env]);
+            app_message("environment: %s", env_names[v->env]);
             k.rebuild = true;
         } else if (key == 'R') {
             v->camera = s->scene->camera;
@@ -227,11 +227,11 @@ static int rebuild_or_restore(struct scn_session *s, const struct scn_quality *q
     struct scn_error err;
     if (scn_session_rebuild(s, &err) == 0)
         return 0;
-    scn_app_error(&err);
+    app_error(&err);
     s->scene->quality = *quality_before;
     s->base_quality = *base_before;
     if (scn_session_rebuild(s, &err) < 0) {
-        scn_app_error(&err);
+        app_error(&err);
         return -1;
     }
     return 0;
@@ -276,9 +276,9 @@ static void take_numbered_screenshot(const struct scn_session *s, struct view_st
     /* Numbered names are new each time: they too must not be inputs. */
     if (scn_output_not_scene_input(path, s->scene, &err) < 0 ||
         screenshot(in->width, in->height, path, &err) < 0)
-        scn_app_error(&err);
+        app_error(&err);
     else
-        scn_app_message("screenshot: %s", path);
+        app_message("screenshot: %s", path);
 }
 
 /* The frame loop until the window closes, Esc, --after or --max-frames.
@@ -293,7 +293,7 @@ static int run_view_loop(struct scn_session *s, const struct view_args *args)
     v.t_scene = s->scene->time;
     v.t_last = s->backend->time(s->ctx);
     v.preset = 1;
-    scn_view_live_init(&v.live, args->o.scene_path, v.t_last);
+    app_view_live_init(&v.live, args->o.scene_path, v.t_last);
     for (long frame = 1;; frame++) {
         struct scn_input in;
         memset(&in, 0, sizeof in);
@@ -318,14 +318,14 @@ static int run_view_loop(struct scn_session *s, const struct view_args *args)
         if (!v.paused)
             v.t_scene += now - v.t_last;
         v.t_last = now;
-        if (scn_view_live_reload(&v.live, s, &args->o, now))
+        if (app_view_live_reload(&v.live, s, &args->o, now))
             adopt_new_scene(s, &v);
         /* A generated sphere map follows the orbit: re-baked in slices of
          * at most VIEW_REBAKE_BUDGET_S a frame (render.h), so dragging never
          * stalls on a whole bake; the frames in between stay right. */
         if (scn_renderer_follow_camera(s->renderer, &v.camera, VIEW_REBAKE_BUDGET_S, &err) < 0 ||
             scn_renderer_draw(s->renderer, v.t_scene, &v.camera, &err) < 0) {
-            scn_app_error(&err);
+            app_error(&err);
             return -1;
         }
         blit_to_window(s, &in);
@@ -334,25 +334,25 @@ static int run_view_loop(struct scn_session *s, const struct view_args *args)
             take_numbered_screenshot(s, &v, args->shot_path, &in);
         if (args->after > 0 && frame >= args->after) {
             if (screenshot(in.width, in.height, args->shot_path, &err) < 0) {
-                scn_app_error(&err);
+                app_error(&err);
                 return -1;
             }
             break;
         }
         s->backend->present(s->ctx);
-        scn_view_live_frame(&v.live, s, s->backend->time(s->ctx));
+        app_view_live_frame(&v.live, s, s->backend->time(s->ctx));
         if (args->max_frames > 0 && frame >= args->max_frames)
             break;
     }
     return 0;
 }
 
-int scn_cmd_view(int argc, char **argv)
+int app_cmd_view(int argc, char **argv)
 {
     struct view_args args;
-    enum scn_parse_result parsed = parse_view_args(argc, argv, &args);
-    if (parsed != SCN_PARSE_GO_ON)
-        return scn_parse_exit_status(parsed);
+    enum app_parse_result parsed = parse_view_args(argc, argv, &args);
+    if (parsed != APP_PARSE_GO_ON)
+        return app_parse_exit_status(parsed);
     /* Before anything slow: a screenshot request must never kill us. */
     signal(SIGUSR1, on_sigusr1);
     args.o.backend = "glfw";
@@ -362,7 +362,7 @@ int scn_cmd_view(int argc, char **argv)
     struct scn_session s;
     if (open_view_session(&s, &args.o, args.shot_path) < 0)
         return SCN_EXIT_FAILURE;
-    scn_app_message("%s (drag to orbit, scroll to zoom, Esc to quit)", s.scene->path);
+    app_message("%s (drag to orbit, scroll to zoom, Esc to quit)", s.scene->path);
     int rc = run_view_loop(&s, &args);
     scn_session_close(&s);
     return rc < 0 ? SCN_EXIT_FAILURE : SCN_EXIT_OK;

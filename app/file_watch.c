@@ -34,7 +34,7 @@ static bool stat_file(const char *path, struct timespec *mtime, off_t *size)
     return true;
 }
 
-void scn_file_watch_init(struct scn_file_watch *w, const char *path)
+void app_file_watch_init(struct app_file_watch *w, const char *path)
 {
     memset(w, 0, sizeof *w);
     w->path = path;
@@ -43,7 +43,7 @@ void scn_file_watch_init(struct scn_file_watch *w, const char *path)
     w->content_hash = hash_content(path);
 }
 
-bool scn_file_watch_poll(struct scn_file_watch *w)
+bool app_file_watch_poll(struct app_file_watch *w)
 {
     struct timespec mtime;
     off_t size;

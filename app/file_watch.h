@@ -1,14 +1,14 @@
 /* file_watch.h -- noticing, by polling, that a file's content changed on
  * disk (the window's reload of its scene file on save). */
-#ifndef SCN_FILE_WATCH_H
-#define SCN_FILE_WATCH_H
+#ifndef APP_FILE_WATCH_H
+#define APP_FILE_WATCH_H
 
 #include <stdbool.h>
 #include <stdint.h>
 #include <sys/types.h>
 #include <time.h>
 
-struct scn_file_watch {
+struct app_file_watch {
     const char *path;
     /* What stat said at the last poll, and whether it has stayed so. */
     struct timespec mtime;
@@ -18,12 +18,12 @@ struct scn_file_watch {
 };
 
 /* Start watching path as it is now. */
-void scn_file_watch_init(struct scn_file_watch *w, const char *path);
+void app_file_watch_init(struct app_file_watch *w, const char *path);
 
 /* True once for each new content: when mtime or size changed, then stayed
  * the same for one more poll (an editor's save is finished), and the bytes
  * differ from the last ones reported. A missing file (an editor between
  * deleting and writing) is no change. */
-bool scn_file_watch_poll(struct scn_file_watch *w);
+bool app_file_watch_poll(struct app_file_watch *w);
 
-#endif /* SCN_FILE_WATCH_H */
+#endif /* APP_FILE_WATCH_H */

@@ -16,8 +16,8 @@
  * frames prepared but not yet written are dropped, the one being written
  * finishes (or its sink removes what it wrote), and push/finish report
  * that first failure. */
-#ifndef SCN_FRAME_PIPELINE_H
-#define SCN_FRAME_PIPELINE_H
+#ifndef APP_FRAME_PIPELINE_H
+#define APP_FRAME_PIPELINE_H
 
 #include <stdbool.h>
 
@@ -71,4 +71,4 @@ int frame_pipeline_finish(struct frame_pipeline *p, struct scn_error *err);
 /* Monotonic seconds, for frame times. */
 double frame_clock(void);
 
-#endif /* SCN_FRAME_PIPELINE_H */
+#endif /* APP_FRAME_PIPELINE_H */

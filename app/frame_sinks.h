@@ -2,8 +2,8 @@
  * an image file written atomically, or standard output as PNG or as raw
  * RGB bytes (8 bits a channel, rows top first, frames one after another:
  * ffmpeg's rawvideo rgb24). */
-#ifndef SCN_FRAME_SINKS_H
-#define SCN_FRAME_SINKS_H
+#ifndef APP_FRAME_SINKS_H
+#define APP_FRAME_SINKS_H
 
 #include <stdbool.h>
 #include <stdint.h>
@@ -27,4 +27,4 @@ int frame_sink_stream(void *ctx, const struct frame *f, struct scn_error *err);
 /* Every byte written to fd, retrying on EINTR; -1 with errno. */
 int write_fully(int fd, const void *bytes, size_t size);
 
-#endif /* SCN_FRAME_SINKS_H */
+#endif /* APP_FRAME_SINKS_H */

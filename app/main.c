@@ -31,7 +31,7 @@ static void usage(void)
 int main(int argc, char **argv)
 {
     if (argc < 2) {
-        scn_app_message("no command given (see scene --help)");
+        app_message("no command given (see scene --help)");
         return SCN_EXIT_USAGE;
     }
     /* Before any command writes: an interrupted write removes its
@@ -43,23 +43,23 @@ int main(int argc, char **argv)
         return SCN_EXIT_OK;
     }
     if (strcmp(cmd, "--version") == 0) {
-        scn_print_version(stdout);
+        app_print_version(stdout);
         return SCN_EXIT_OK;
     }
     static const struct {
         const char *name;
         int (*run)(int argc, char **argv);
     } commands[] = {
-        {"render", scn_cmd_render},   {"view", scn_cmd_view},       {"check", scn_cmd_check},
-        {"effects", scn_cmd_effects}, {"compare", scn_cmd_compare}, {"bench", scn_cmd_bench},
-        {"reference", scn_cmd_reference}, {"quality", scn_cmd_quality},
-        {"format", scn_cmd_format},
+        {"render", app_cmd_render},   {"view", app_cmd_view},       {"check", app_cmd_check},
+        {"effects", app_cmd_effects}, {"compare", app_cmd_compare}, {"bench", app_cmd_bench},
+        {"reference", app_cmd_reference}, {"quality", app_cmd_quality},
+        {"format", app_cmd_format},
     };
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (strcmp(cmd, commands[i].name) == 0) {
-            scn_app_set_command(commands[i].name);
+            app_set_command(commands[i].name);
             return commands[i].run(argc - 1, argv + 1);
         }
-    scn_app_message("unknown command '%s' (see scene --help)", cmd);
+    app_message("unknown command '%s' (see scene --help)", cmd);
     return SCN_EXIT_USAGE;
 }

@@ -39,7 +39,7 @@ void progress_frame(struct progress *p, long number, double seconds, const char 
     format_duration(rate > 0 ? (p->total - p->done) / rate : 0, eta, sizeof eta);
     if (!p->tty) {
         /* Called under the pipeline's lock: the lines never interleave. */
-        scn_app_message("frame %ld (%d/%d) %.1f ms, %.1f frames/s, ETA %s, wrote %s", number,
+        app_message("frame %ld (%d/%d) %.1f ms, %.1f frames/s, ETA %s, wrote %s", number,
                         p->done, p->total, seconds * 1e3, rate, eta, written);
     } else {
         int filled = p->total ? p->done * BAR_WIDTH / p->total : BAR_WIDTH;

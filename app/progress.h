@@ -4,8 +4,8 @@
  * left. Elsewhere (a log, a CI job, a farm): one line per frame written,
  * "frame N (i/total) 41.2 ms, 23.8 frames/s, ETA 0:03, wrote FILE", so a
  * script sees the run advance. quiet shows nothing. */
-#ifndef SCN_PROGRESS_H
-#define SCN_PROGRESS_H
+#ifndef APP_PROGRESS_H
+#define APP_PROGRESS_H
 
 #include <stdbool.h>
 #include <stdio.h>
@@ -23,4 +23,4 @@ void progress_frame(struct progress *p, long number, double seconds, const char 
 /* Ends the bar's line (a terminal) after the last frame or a failure. */
 void progress_end(struct progress *p);
 
-#endif /* SCN_PROGRESS_H */
+#endif /* APP_PROGRESS_H */

@@ -1,8 +1,8 @@
 /* render_output.h -- what `scene render -o` names: an image (its format
  * from the extension), a frame pattern, standard output, a video through
  * ffmpeg, or a folder for a batch of scenes; and the batch naming rule. */
-#ifndef SCN_RENDER_OUTPUT_H
-#define SCN_RENDER_OUTPUT_H
+#ifndef APP_RENDER_OUTPUT_H
+#define APP_RENDER_OUTPUT_H
 
 #include <stdbool.h>
 #include <stddef.h>
@@ -32,4 +32,4 @@ int render_output_classify(const char *output, const char *folder_ext,
 int render_output_batch_name(const char *dir, const char *scene_path, const char *ext,
                              char *path, size_t size);
 
-#endif /* SCN_RENDER_OUTPUT_H */
+#endif /* APP_RENDER_OUTPUT_H */

@@ -26,7 +26,7 @@ static int parse_int(const char *option, const char *text, int lo, int hi, int *
     char *end;
     long v = strtol(text, &end, 10);
     if (end == text || *end || v < lo || v > hi) {
-        scn_app_message("%s %s: expected a whole number in %d..%d", option, text, lo, hi);
+        app_message("%s %s: expected a whole number in %d..%d", option, text, lo, hi);
         return -1;
     }
     *out = (int)v;
@@ -56,19 +56,19 @@ int render_parse_format(const char *text, struct render_output_options *o)
             len--;
         }
         if (len == 0 || memchr(p, '/', len) || len + 2 > RENDER_EXT_SIZE) {
-            scn_app_message("--format %s: expected an extension such as png, or a comma "
+            app_message("--format %s: expected an extension such as png, or a comma "
                             "list such as png,exr", text);
             return -1;
         }
         if (count == RENDER_MAX_FORMATS) {
-            scn_app_message("--format %s: at most %d extensions", text, RENDER_MAX_FORMATS);
+            app_message("--format %s: at most %d extensions", text, RENDER_MAX_FORMATS);
             return -1;
         }
         snprintf(exts[count], sizeof exts[count], ".%.*s", (int)len, p);
         /* Two equal extensions would write one file twice. */
         for (int k = 0; k < count; k++)
             if (strcmp(exts[k], exts[count]) == 0) {
-                scn_app_message("--format %s: %s is listed twice", text, exts[count]);
+                app_message("--format %s: %s is listed twice", text, exts[count]);
                 return -1;
             }
         count++;

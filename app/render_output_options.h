@@ -2,8 +2,8 @@
  * options (compression, encoder threads, progress, raw stream, batch
  * format) and their checks; the options themselves are rows of render's
  * table in cmd_render.c, so --help lists them with the rest. */
-#ifndef SCN_RENDER_OUTPUT_OPTIONS_H
-#define SCN_RENDER_OUTPUT_OPTIONS_H
+#ifndef APP_RENDER_OUTPUT_OPTIONS_H
+#define APP_RENDER_OUTPUT_OPTIONS_H
 
 #include <stdbool.h>
 
@@ -38,4 +38,4 @@ int render_parse_compression(const char *text, struct render_output_options *o);
 int render_parse_encoders(const char *text, struct render_output_options *o);
 int render_parse_format(const char *text, struct render_output_options *o);
 
-#endif /* SCN_RENDER_OUTPUT_OPTIONS_H */
+#endif /* APP_RENDER_OUTPUT_OPTIONS_H */

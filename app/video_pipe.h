@@ -6,8 +6,8 @@
  * renamed over the target only when ffmpeg exits 0 after the last frame;
  * on any failure, or a signal, it is removed (file_write.h), so the video
  * appears complete or not at all. */
-#ifndef SCN_VIDEO_PIPE_H
-#define SCN_VIDEO_PIPE_H
+#ifndef APP_VIDEO_PIPE_H
+#define APP_VIDEO_PIPE_H
 
 #include <stdbool.h>
 #include <sys/types.h>
@@ -37,4 +37,4 @@ int video_pipe_frame(void *ctx, const struct frame *f, struct scn_error *err);
  * stop ffmpeg and remove what it wrote. -1 when the video was not made. */
 int video_pipe_close(struct video_pipe *v, bool success, struct scn_error *err);
 
-#endif /* SCN_VIDEO_PIPE_H */
+#endif /* APP_VIDEO_PIPE_H */

@@ -12,7 +12,7 @@
 /* The frame time's smoothing: each frame moves it this share of the way. */
 #define FRAME_SMOOTHING 0.1
 
-static void show_title(const struct scn_view_live *l, const struct scn_session *s)
+static void show_title(const struct app_view_live *l, const struct scn_session *s)
 {
     char title[SCN_ERROR_SIZE + 512];
     int n = snprintf(title, sizeof title, "%s", s->scene->path);
@@ -23,36 +23,36 @@ static void show_title(const struct scn_view_live *l, const struct scn_session *
     s->backend->set_title(s->ctx, title);
 }
 
-void scn_view_live_init(struct scn_view_live *l, const char *scene_path, double now)
+void app_view_live_init(struct app_view_live *l, const char *scene_path, double now)
 {
     memset(l, 0, sizeof *l);
-    scn_file_watch_init(&l->scene_file, scene_path);
+    app_file_watch_init(&l->scene_file, scene_path);
     l->last_check = l->last_title = l->last_frame = now;
 }
 
 /* A failure is printed once (the poll reports each content once) and
  * stays in the title until a reload succeeds. */
-static void keep_error(struct scn_view_live *l, const struct scn_session *s,
+static void keep_error(struct app_view_live *l, const struct scn_session *s,
                        const struct scn_error *err)
 {
-    scn_app_message("%s", err->message);
+    app_message("%s", err->message);
     snprintf(l->error, sizeof l->error, "%s", err->message);
     show_title(l, s);
 }
 
-bool scn_view_live_reload(struct scn_view_live *l, struct scn_session *s,
+bool app_view_live_reload(struct app_view_live *l, struct scn_session *s,
                           const struct scn_session_options *o, double now)
 {
     if (now - l->last_check < RELOAD_PERIOD_S)
         return false;
     l->last_check = now;
     struct scn_error err;
-    if (scn_file_watch_poll(&l->scene_file)) {
+    if (app_file_watch_poll(&l->scene_file)) {
         if (scn_session_reload_scene(s, o, &err) < 0) {
             keep_error(l, s, &err);
             return false;
         }
-        scn_app_message("reloaded scene %s", s->scene->path);
+        app_message("reloaded scene %s", s->scene->path);
         l->error[0] = '\0';
         show_title(l, s);
         return true;
@@ -61,14 +61,14 @@ bool scn_view_live_reload(struct scn_view_live *l, struct scn_session *s,
     if (n < 0) {
         keep_error(l, s, &err);
     } else if (n > 0) {
-        scn_app_message("reloaded %d program%s", n, n == 1 ? "" : "s");
+        app_message("reloaded %d program%s", n, n == 1 ? "" : "s");
         l->error[0] = '\0';
         show_title(l, s);
     }
     return false;
 }
 
-void scn_view_live_frame(struct scn_view_live *l, const struct scn_session *s, double now)
+void app_view_live_frame(struct app_view_live *l, const struct scn_session *s, double now)
 {
     double ms = (now - l->last_frame) * 1e3;
     l->last_frame = now;

@@ -26,7 +26,7 @@ static int compare_doubles(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
-void scn_stats_of(double *v, int n, struct scn_stats *out)
+void bench_stats_of(double *v, int n, struct bench_stats *out)
 {
     memset(out, 0, sizeof *out);
     if (n <= 0)
@@ -40,7 +40,7 @@ void scn_stats_of(double *v, int n, struct scn_stats *out)
     out->n = n;
 }
 
-const char *scn_machine_description(void)
+const char *bench_machine_description(void)
 {
     static char text[256];
     if (text[0])
@@ -65,7 +65,7 @@ const char *scn_machine_description(void)
     return text;
 }
 
-double scn_peak_rss_mib(void)
+double bench_peak_rss_mib(void)
 {
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
@@ -74,7 +74,7 @@ double scn_peak_rss_mib(void)
 
 /* Seconds since this process started, from /proc (start time in clock
  * ticks since boot) and CLOCK_BOOTTIME. */
-double scn_process_seconds(void)
+double bench_process_seconds(void)
 {
     FILE *f = fopen("/proc/self/stat", "r");
     if (!f)
@@ -102,8 +102,8 @@ double scn_process_seconds(void)
     return now - (double)start / (double)sysconf(_SC_CLK_TCK);
 }
 
-int scn_bench_frames(struct scn_session *s, int warmup, int frames, double time_step,
-                     struct scn_bench_result *out, struct scn_error *err)
+int bench_frames(struct scn_session *s, int warmup, int frames, double time_step,
+                     struct bench_result *out, struct scn_error *err)
 {
     memset(out, 0, sizeof *out);
     double *wall = calloc((size_t)frames, sizeof *wall);
@@ -157,10 +157,10 @@ int scn_bench_frames(struct scn_session *s, int warmup, int frames, double time_
         rc = scn_renderer_readback_loop(s->renderer, t, time_step, frames, readback, &total,
                                         err);
     if (rc == 0) {
-        scn_stats_of(wall, frames, &out->wall);
+        bench_stats_of(wall, frames, &out->wall);
         if (gpu_ok == frames)
-            scn_stats_of(gpu, frames, &out->gpu);
-        scn_stats_of(readback, frames, &out->with_readback);
+            bench_stats_of(gpu, frames, &out->gpu);
+        bench_stats_of(readback, frames, &out->with_readback);
         out->readback_fps = total > 0 ? frames / total : 0;
     }
     free(wall);

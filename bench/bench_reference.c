@@ -37,7 +37,7 @@ static double now_seconds(void)
 /* --- what a scene offers ------------------------------------------------------ */
 
 /* True when the effect's vertex or fragment shader mentions `define` (the
- * core's compile-time switches, core/render.c make_defines). */
+ * core's compile-time switches, core/gl/render.c make_defines). */
 static bool effect_reads(const struct scn_plugin *p, const char *define)
 {
     const char *files[2] = {p->fx.vertex_shader, p->fx.fragment_shader};
@@ -98,14 +98,14 @@ static double sphere_pixels(const struct scene *sc, int width, int height)
             (ty * depth - fabs(e[1])) / sqrt(1 + ty * ty) < -r)
             continue;
         double d = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-        double p = r * scn_silhouette_pixels_per_unit(r, d, sc->camera.fov_degrees, height);
+        double p = r * bench_silhouette_pixels_per_unit(r, d, sc->camera.fov_degrees, height);
         if (!isnan(p) && (isnan(best) || p > best))
             best = p;
     }
     return best;
 }
 
-void scn_sweep_learn_scene(const struct scn_session *s, struct scn_sweep_info *info)
+void bench_sweep_learn_scene(const struct scn_session *s, struct bench_sweep_info *info)
 {
     const struct scene *sc = s->scene;
     const struct scn_plan *plan = &s->plan;
@@ -116,9 +116,9 @@ void scn_sweep_learn_scene(const struct scn_session *s, struct scn_sweep_info *i
     for (int i = 0; i < sc->object_count; i++) {
         const struct scn_object *o = &sc->objects[i];
         if (o->type == SCN_OBJECT_SPHERE)
-            info->offers |= SCN_SWEEP_HAS_SPHERE;
+            info->offers |= BENCH_SWEEP_HAS_SPHERE;
         if (o->type == SCN_OBJECT_WATER) {
-            info->offers |= SCN_SWEEP_HAS_WATER;
+            info->offers |= BENCH_SWEEP_HAS_WATER;
             if (info->water_count++ == 0) {
                 info->water_resolution[0] = o->resolution[0];
                 info->water_resolution[1] = o->resolution[1];
@@ -128,33 +128,33 @@ void scn_sweep_learn_scene(const struct scn_session *s, struct scn_sweep_info *i
             }
         }
         if (plan->object_attributes && (plan->object_attributes[i] & FX_ATTR_TANGENT))
-            info->offers |= SCN_SWEEP_HAS_TANGENTS;
+            info->offers |= BENCH_SWEEP_HAS_TANGENTS;
     }
     for (int t = 0; t < sc->texture_count; t++)
         if (plan->texture_used && plan->texture_used[t])
-            info->offers |= SCN_SWEEP_HAS_TEXTURE;
+            info->offers |= BENCH_SWEEP_HAS_TEXTURE;
     for (int e = 0; e < sc->environment_count; e++) {
         if (!plan->environment_kinds || !plan->environment_kinds[e])
             continue;
-        info->offers |= SCN_SWEEP_HAS_ENV | SCN_SWEEP_HAS_TEXTURE;
+        info->offers |= BENCH_SWEEP_HAS_ENV | BENCH_SWEEP_HAS_TEXTURE;
         const struct scn_environment *env = &sc->environments[e];
         if (env->generator && strcmp(env->generator, "sky") == 0)
-            info->offers |= SCN_SWEEP_HAS_SKY;
+            info->offers |= BENCH_SWEEP_HAS_SKY;
         else if (is_baked_sky(env) && info->baked_sky_count < 4 && strlen(env->name) < 60) {
             snprintf(info->baked_sky[info->baked_sky_count++], sizeof info->baked_sky[0],
                      "environments.%s", env->name);
-            info->offers |= SCN_SWEEP_HAS_SKY;
+            info->offers |= BENCH_SWEEP_HAS_SKY;
         }
     }
     bool *fresnel = calloc((size_t)plan->effect_count + 1, sizeof *fresnel);
     for (int k = 0; k < plan->effect_count; k++) {
         if (effect_reads(&plan->effects[k], "SCN_FRESNEL_EXACT")) {
-            info->offers |= SCN_SWEEP_HAS_FRESNEL;
+            info->offers |= BENCH_SWEEP_HAS_FRESNEL;
             if (fresnel)
                 fresnel[k] = true;
         }
         if (effect_reads(&plan->effects[k], "SCN_LIGHTING_PER_VERTEX"))
-            info->offers |= SCN_SWEEP_HAS_LIGHTING;
+            info->offers |= BENCH_SWEEP_HAS_LIGHTING;
     }
     for (int m = 0; fresnel && m < sc->material_count && isnan(info->fresnel_n2); m++) {
         int k = plan->materials[m].effect;
@@ -164,13 +164,13 @@ void scn_sweep_learn_scene(const struct scn_session *s, struct scn_sweep_info *i
         }
     }
     free(fresnel);
-    if (info->offers & SCN_SWEEP_HAS_SPHERE)
+    if (info->offers & BENCH_SWEEP_HAS_SPHERE)
         info->sphere_pixels = sphere_pixels(sc, s->width, s->height);
 }
 
 /* --- GL helpers ------------------------------------------------------------ */
 
-int scn_sweep_add_override(struct scn_session_options *o, const char *key, const char *value,
+int bench_sweep_add_override(struct scn_session_options *o, const char *key, const char *value,
                            struct scn_error *err)
 {
     if (o->override_count >= SCN_MAX_OVERRIDES)
@@ -181,7 +181,7 @@ int scn_sweep_add_override(struct scn_session_options *o, const char *key, const
     return 0;
 }
 
-void scn_sweep_learn_gl(struct scn_session *s, struct scn_sweep_gl *gl)
+void bench_sweep_learn_gl(struct scn_session *s, struct bench_sweep_gl *gl)
 {
     if (gl->known)
         return;
@@ -202,7 +202,7 @@ void scn_sweep_learn_gl(struct scn_session *s, struct scn_sweep_gl *gl)
 
 /* Draw the scene's own time once more and read it: the frame that is
  * scored is the scene's, whatever the timing loops drew last. */
-int scn_sweep_read_frame(struct scn_session *s, struct scn_image *frame, struct scn_error *err)
+int bench_sweep_read_frame(struct scn_session *s, struct scn_image *frame, struct scn_error *err)
 {
     if (scn_renderer_draw(s->renderer, s->scene->time, NULL, err) < 0)
         return -1;
@@ -372,8 +372,8 @@ static int downsample(const struct scn_image *in, int factor, struct scn_image *
  * the finest water, the analytic environment, the most MSAA samples, and
  * 2x2 supersampling on top (rendered at twice the size and averaged). */
 static int gl_reference(const struct scn_session_options *base, const char *path,
-                        const struct scn_sweep_info *info, const char *why,
-                        struct scn_sweep_gl *gl, struct scn_image *out, char *text,
+                        const struct bench_sweep_info *info, const char *why,
+                        struct bench_sweep_gl *gl, struct scn_image *out, char *text,
                         size_t text_size, struct scn_error *err)
 {
     struct scn_session_options o = *base;
@@ -386,7 +386,7 @@ static int gl_reference(const struct scn_session_options *base, const char *path
     o.height = factor * info->height;
     char water_text[16];
     snprintf(water_text, sizeof water_text, "%d", REFERENCE_WATER);
-    bool water = info->offers & SCN_SWEEP_HAS_WATER, env = info->offers & SCN_SWEEP_HAS_ENV;
+    bool water = info->offers & BENCH_SWEEP_HAS_WATER, env = info->offers & BENCH_SWEEP_HAS_ENV;
     /* Over any --set: the "reference" preset's water knobs (the quality
      * table's), then the finer water. */
     char pin_key[REFERENCE_MAX_PINNED][48], pin_value[REFERENCE_MAX_PINNED][32];
@@ -400,18 +400,18 @@ static int gl_reference(const struct scn_session_options *base, const char *path
             return scn_fail(err, "sweep: more than %d water knobs", REFERENCE_MAX_PINNED);
         snprintf(pin_key[pinned], sizeof pin_key[pinned], "quality.%s", k->name);
         scn_quality_knob_format(k, v, pin_value[pinned], sizeof pin_value[pinned]);
-        if (scn_sweep_add_override(&o, pin_key[pinned], pin_value[pinned], err) < 0)
+        if (bench_sweep_add_override(&o, pin_key[pinned], pin_value[pinned], err) < 0)
             return -1;
         pinned++;
     }
-    if (water && scn_sweep_add_override(&o, "quality.water_resolution", water_text, err) < 0)
+    if (water && bench_sweep_add_override(&o, "quality.water_resolution", water_text, err) < 0)
         return -1;
-    if (env && scn_sweep_add_override(&o, "quality.environment", "analytic", err) < 0)
+    if (env && bench_sweep_add_override(&o, "quality.environment", "analytic", err) < 0)
         return -1;
     struct scn_session s;
     if (scn_session_open(&s, &o, err) < 0)
         return -1;
-    scn_sweep_learn_gl(&s, gl);
+    bench_sweep_learn_gl(&s, gl);
     int rc = 0;
     int want = gl->max_samples < REFERENCE_MSAA ? gl->max_samples : REFERENCE_MSAA;
     if (want > s.scene->quality.msaa) {
@@ -445,7 +445,7 @@ static int gl_reference(const struct scn_session_options *base, const char *path
              factor, samples * factor * factor);
     struct scn_image big = {0};
     if (rc == 0)
-        rc = scn_sweep_read_frame(&s, &big, err);
+        rc = bench_sweep_read_frame(&s, &big, err);
     scn_session_close(&s);
     if (rc == 0)
         rc = downsample(&big, factor, out, err);
@@ -453,10 +453,10 @@ static int gl_reference(const struct scn_session_options *base, const char *path
     return rc;
 }
 
-int scn_sweep_reference(const struct scn_session_options *base, const char *path,
-                        const struct scn_sweep_info *info, struct scn_sweep_gl *gl,
-                        struct scn_sweep_scene *sc, struct scn_image *out,
-                        const struct scn_bench_reporter *reporter, struct scn_error *err)
+int bench_sweep_reference(const struct scn_session_options *base, const char *path,
+                        const struct bench_sweep_info *info, struct bench_sweep_gl *gl,
+                        struct bench_sweep_scene *sc, struct scn_image *out,
+                        const struct bench_reporter *reporter, struct scn_error *err)
 {
     struct scn_session_options o = *base;
     o.scene_path = path;
@@ -467,11 +467,11 @@ int scn_sweep_reference(const struct scn_session_options *base, const char *path
     if (scn_session_prepare(&s, &o, err) < 0)
         return -1;
     /* Does the ray caster render everything here? One sample says. */
-    struct scn_reference_info ri;
+    struct bench_reference_info ri;
     struct scn_image probe;
     int rc = scn_assets_load(s.scene, &s.plan, &s.assets, err);
     if (rc == 0)
-        rc = scn_reference_render(s.scene, &s.plan, &s.assets, 1, 1, 1, &probe, &ri, err);
+        rc = bench_reference_render(s.scene, &s.plan, &s.assets, 1, 1, 1, &probe, &ri, err);
     if (rc < 0) {
         scn_session_close(&s);
         return -1;
@@ -489,14 +489,14 @@ int scn_sweep_reference(const struct scn_session_options *base, const char *path
                  "per-sample shading, %dx%d = %d stratified samples per pixel (box filter)",
                  REFERENCE_SAMPLES, REFERENCE_SAMPLES, REFERENCE_SAMPLES * REFERENCE_SAMPLES);
         if (use_cache && cache_load(cached, info->width, info->height, out) == 0) {
-            scn_report(reporter, SCN_REPORT_PROGRESS, "sweep: %s: reference from the cache %s\n",
+            bench_report(reporter, BENCH_REPORT_PROGRESS, "sweep: %s: reference from the cache %s\n",
                        sc->name, cached);
         } else {
             double t0 = now_seconds();
-            rc = scn_reference_render(s.scene, &s.plan, &s.assets, info->width, info->height,
+            rc = bench_reference_render(s.scene, &s.plan, &s.assets, info->width, info->height,
                                       REFERENCE_SAMPLES, out, NULL, err);
             if (rc == 0) {
-                scn_report(reporter, SCN_REPORT_PROGRESS,
+                bench_report(reporter, BENCH_REPORT_PROGRESS,
                            "sweep: %s: CPU reference, %d spp, %.1f s\n", sc->name,
                            REFERENCE_SAMPLES * REFERENCE_SAMPLES, now_seconds() - t0);
                 if (use_cache)
@@ -515,7 +515,7 @@ int scn_sweep_reference(const struct scn_session_options *base, const char *path
     if (gl_reference(base, path, info, why, gl, out, sc->reference_text,
                      sizeof sc->reference_text, err) < 0)
         return -1;
-    scn_report(reporter, SCN_REPORT_PROGRESS,
+    bench_report(reporter, BENCH_REPORT_PROGRESS,
                "sweep: %s: GL reference (the ray caster cannot render %s), %.1f s\n", sc->name, why,
                now_seconds() - t0);
     return 0;

@@ -15,9 +15,9 @@
 #include <unistd.h>
 
 /* The targets. */
-#define TARGET_FRAME_MS SCN_SWEEP_TARGET_FRAME_MS
-#define TARGET_PSNR_DB SCN_SWEEP_TARGET_PSNR_DB
-#define TARGET_SLOWDOWN SCN_SWEEP_TARGET_SLOWDOWN
+#define TARGET_FRAME_MS BENCH_SWEEP_TARGET_FRAME_MS
+#define TARGET_PSNR_DB BENCH_SWEEP_TARGET_PSNR_DB
+#define TARGET_SLOWDOWN BENCH_SWEEP_TARGET_SLOWDOWN
 /* Markdown files larger than this are not ours to splice. */
 #define MAX_MARKDOWN_BYTES (4 << 20)
 
@@ -119,7 +119,7 @@ static void md_number(struct text *t, double v, const char *fmt)
 
 /* --- Pareto ------------------------------------------------------------------ */
 
-void scn_sweep_mark_pareto(struct scn_sweep_row *rows, int count)
+void bench_sweep_mark_pareto(struct bench_sweep_row *rows, int count)
 {
     if (!rows || count <= 0)
         return;
@@ -144,7 +144,7 @@ void scn_sweep_mark_pareto(struct scn_sweep_row *rows, int count)
                     error[n] = rows[j].score.rmse;
                     index[n++] = j;
                 }
-            scn_pareto_mark(cost, error, n, front);
+            bench_pareto_mark(cost, error, n, front);
             for (int k = 0; k < n; k++)
                 rows[index[k]].pareto = front[k];
         }
@@ -157,14 +157,14 @@ void scn_sweep_mark_pareto(struct scn_sweep_row *rows, int count)
 
 /* --- CSV ---------------------------------------------------------------------- */
 
-int scn_sweep_write_csv(const char *path, const struct scn_sweep_report *report,
+int bench_sweep_write_csv(const char *path, const struct bench_sweep_report *report,
                         struct scn_error *err)
 {
     struct text t = {0};
-    text_add(&t, "%s\n", SCN_SWEEP_CSV_HEADER);
+    text_add(&t, "%s\n", BENCH_SWEEP_CSV_HEADER);
     for (int i = 0; i < report->row_count; i++) {
-        const struct scn_sweep_row *r = &report->rows[i];
-        const struct scn_sweep_scene *sc = &report->scenes[r->scene];
+        const struct bench_sweep_row *r = &report->rows[i];
+        const struct bench_sweep_scene *sc = &report->scenes[r->scene];
         csv_field(&t, sc->name, true);
         csv_field(&t, r->knob, false);
         csv_field(&t, r->value, false);
@@ -194,11 +194,11 @@ int scn_sweep_write_csv(const char *path, const struct scn_sweep_report *report,
 
 /* --- Markdown ----------------------------------------------------------------- */
 
-static const struct scn_sweep_row *find_row(const struct scn_sweep_report *report, int scene,
+static const struct bench_sweep_row *find_row(const struct bench_sweep_report *report, int scene,
                                             const char *knob, const char *value)
 {
     for (int i = 0; i < report->row_count; i++) {
-        const struct scn_sweep_row *r = &report->rows[i];
+        const struct bench_sweep_row *r = &report->rows[i];
         if (r->scene == scene && strcmp(r->knob, knob) == 0 && strcmp(r->value, value) == 0)
             return r;
     }
@@ -210,9 +210,9 @@ static const char *met(bool ok)
     return ok ? "**met**" : "**not met**";
 }
 
-static void md_targets(struct text *t, const struct scn_sweep_report *report, int scene)
+static void md_targets(struct text *t, const struct bench_sweep_report *report, int scene)
 {
-    const struct scn_sweep_row *d = find_row(report, scene, "preset", "default");
+    const struct bench_sweep_row *d = find_row(report, scene, "preset", "default");
     if (!d || isnan(d->ms_median)) {
         text_add(t, "- the default preset was not measured\n");
         return;
@@ -223,16 +223,16 @@ static void md_targets(struct text *t, const struct scn_sweep_report *report, in
     text_add(t, "- default preset: PSNR %.2f dB against the reference; target >= %.0f dB: %s\n",
              d->score.psnr, TARGET_PSNR_DB, met(d->score.psnr >= TARGET_PSNR_DB));
     text_add(t, "- default preset on the Pareto front: %s\n", met(d->pareto));
-    const struct scn_sweep_row *fast = NULL;
+    const struct bench_sweep_row *fast = NULL;
     for (int i = 0; i < report->row_count; i++) {
-        const struct scn_sweep_row *r = &report->rows[i];
+        const struct bench_sweep_row *r = &report->rows[i];
         if (r->scene == scene && r->score.psnr >= TARGET_PSNR_DB && !isnan(r->ms_median) &&
             (!fast || r->ms_median < fast->ms_median))
             fast = r;
     }
-    const struct scn_sweep_scene *sc = &report->scenes[scene];
+    const struct bench_sweep_scene *sc = &report->scenes[scene];
     if (fast && sc->ab_rounds > 0 && sc->ab_row >= 0 && sc->ab_row < report->row_count) {
-        const struct scn_sweep_row *ab = &report->rows[sc->ab_row];
+        const struct bench_sweep_row *ab = &report->rows[sc->ab_row];
         text_add(t, "- fastest row reaching %.0f dB: %s = %s at %.2f ms (%.2f dB); the table's "
                  "figures give the default %.2fx its time. Timed alternately with the default "
                  "(%d rounds, fresh sessions): medians %.2f and %.2f ms, the default %.2fx "
@@ -252,15 +252,15 @@ static void md_targets(struct text *t, const struct scn_sweep_report *report, in
         text_add(t, "- no row reaches %.0f dB\n", TARGET_PSNR_DB);
 }
 
-static void md_scene(struct text *t, const struct scn_sweep_report *report, int scene)
+static void md_scene(struct text *t, const struct bench_sweep_report *report, int scene)
 {
-    const struct scn_sweep_scene *sc = &report->scenes[scene];
+    const struct bench_sweep_scene *sc = &report->scenes[scene];
     text_add(t, "\n### %s (%s)\n\nReference: %s\n\n", sc->name, sc->path, sc->reference_text);
     text_add(t, "| | knob | value | ms | p10–p90 ms | GL ms | RMSE | PSNR dB | mean | p99 | "
                 "%% > 3/255 | predicted | note |\n");
     text_add(t, "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---|\n");
     for (int i = 0; i < report->row_count; i++) {
-        const struct scn_sweep_row *r = &report->rows[i];
+        const struct bench_sweep_row *r = &report->rows[i];
         if (r->scene != scene)
             continue;
         text_add(t, "| %s |", r->pareto ? "★" : "");
@@ -285,7 +285,7 @@ static void md_scene(struct text *t, const struct scn_sweep_report *report, int 
     md_targets(t, report, scene);
 }
 
-int scn_sweep_markdown(const struct scn_sweep_report *report, char **out,
+int bench_sweep_markdown(const struct bench_sweep_report *report, char **out,
                        struct scn_error *err)
 {
     struct text t = {0};
@@ -294,7 +294,7 @@ int scn_sweep_markdown(const struct scn_sweep_report *report, char **out,
     struct tm tm;
     if (localtime_r(&now, &tm))
         strftime(when, sizeof when, "%Y-%m-%d %H:%M", &tm);
-    text_add(&t, "%s\n\n", SCN_SWEEP_MD_BEGIN);
+    text_add(&t, "%s\n\n", BENCH_SWEEP_MD_BEGIN);
     text_add(&t, "Measured %s on **%s**; backend **%s**; GL renderer **%s**.\n\n", when,
              report->machine, report->backend, report->renderer);
     if (report->width)
@@ -331,7 +331,7 @@ int scn_sweep_markdown(const struct scn_sweep_report *report, char **out,
                  "error in reflectance).\n");
     for (int s = 0; s < report->scene_count; s++)
         md_scene(&t, report, s);
-    text_add(&t, "\n%s\n", SCN_SWEEP_MD_END);
+    text_add(&t, "\n%s\n", BENCH_SWEEP_MD_END);
     if (t.failed) {
         free(t.s);
         return scn_fail(err, "out of memory writing the tables");
@@ -351,15 +351,15 @@ static const char *find_marker(const char *text, size_t n, const char *marker)
     return NULL;
 }
 
-int scn_sweep_splice(const char *old, size_t old_length, const char *generated, char **out,
+int bench_sweep_splice(const char *old, size_t old_length, const char *generated, char **out,
                      struct scn_error *err)
 {
     if (!generated || !out)
         return scn_fail(err, "splice: invalid arguments");
     struct text t = {0};
-    const char *begin = old ? find_marker(old, old_length, SCN_SWEEP_MD_BEGIN) : NULL;
+    const char *begin = old ? find_marker(old, old_length, BENCH_SWEEP_MD_BEGIN) : NULL;
     const char *end = begin ? find_marker(begin, old_length - (size_t)(begin - old),
-                                          SCN_SWEEP_MD_END) : NULL;
+                                          BENCH_SWEEP_MD_END) : NULL;
     if (begin && !end) {
         free(t.s);
         return scn_fail(err, "the generated part has a begin marker but no end marker: "
@@ -372,7 +372,7 @@ int scn_sweep_splice(const char *old, size_t old_length, const char *generated, 
         text_add(&t, "%.*s%s\n%s", (int)old_length, old,
                  old[old_length - 1] == '\n' ? "" : "\n", generated);
     } else {
-        const char *after = end + strlen(SCN_SWEEP_MD_END);
+        const char *after = end + strlen(BENCH_SWEEP_MD_END);
         if ((size_t)(after - old) < old_length && *after == '\n')
             after++;
         text_add(&t, "%.*s%s", (int)(begin - old), old, generated);
@@ -386,7 +386,7 @@ int scn_sweep_splice(const char *old, size_t old_length, const char *generated, 
     return 0;
 }
 
-int scn_sweep_write_markdown(const char *path, const struct scn_sweep_report *report,
+int bench_sweep_write_markdown(const char *path, const struct bench_sweep_report *report,
                              struct scn_error *err)
 {
     char *old = NULL;
@@ -415,9 +415,9 @@ int scn_sweep_write_markdown(const char *path, const struct scn_sweep_report *re
         return scn_fail(err, "%s", open_err.message);
     }
     char *generated = NULL, *text = NULL;
-    int rc = scn_sweep_markdown(report, &generated, err);
+    int rc = bench_sweep_markdown(report, &generated, err);
     if (rc == 0)
-        rc = scn_sweep_splice(old, old_length, generated, &text, err);
+        rc = bench_sweep_splice(old, old_length, generated, &text, err);
     if (rc == 0)
         rc = write_atomically(path, text, strlen(text), err);
     free(old);

@@ -52,8 +52,8 @@ static float select_kth(float *v, long n, long k)
     return v[k];
 }
 
-int scn_score_image(const struct scn_image *reference, const struct scn_image *image,
-                    struct scn_score *out, struct scn_error *err)
+int bench_score_image(const struct scn_image *reference, const struct scn_image *image,
+                    struct bench_score *out, struct scn_error *err)
 {
     if (!reference || !image || !out)
         return scn_fail(err, "score: invalid arguments");
@@ -74,7 +74,7 @@ int scn_score_image(const struct scn_image *reference, const struct scn_image *i
         return scn_fail(err, "score: out of memory for %zu pixels", n);
     double sum_sq = 0.0, sum_abs = 0.0, max_abs = 0.0;
     size_t over = 0;
-    const double threshold = SCN_SCORE_OVER_THRESHOLD / 255.0 + 1e-6;
+    const double threshold = BENCH_SCORE_OVER_THRESHOLD / 255.0 + 1e-6;
     for (size_t i = 0; i < n; i++) {
         double pixel_max = 0.0;
         for (int c = 0; c < 3; c++) {
@@ -90,7 +90,7 @@ int scn_score_image(const struct scn_image *reference, const struct scn_image *i
         worst[i] = (float)(pixel_max * 255.0);
     }
     double samples = 3.0 * (double)n;
-    struct scn_score s;
+    struct bench_score s;
     s.rmse = sqrt(sum_sq / samples) * 255.0;
     s.psnr = s.rmse > 0.0 ? 20.0 * log10(255.0 / s.rmse) : INFINITY;
     s.mean_abs = sum_abs / samples * 255.0;
@@ -107,7 +107,7 @@ int scn_score_image(const struct scn_image *reference, const struct scn_image *i
     return 0;
 }
 
-int scn_pareto_mark(const double *cost, const double *error, int n, bool *on_front)
+int bench_pareto_mark(const double *cost, const double *error, int n, bool *on_front)
 {
     if (n < 0 || (n > 0 && (!cost || !error || !on_front)))
         return -1;
@@ -124,7 +124,7 @@ int scn_pareto_mark(const double *cost, const double *error, int n, bool *on_fro
     return 0;
 }
 
-double scn_chordal_error(double radius, int n)
+double bench_chordal_error(double radius, int n)
 {
     if (!(radius >= 0.0) || n < 3)
         return NAN;
@@ -133,7 +133,7 @@ double scn_chordal_error(double radius, int n)
     return 2.0 * radius * s * s;
 }
 
-double scn_silhouette_pixels_per_unit(double radius, double distance, double fov_degrees,
+double bench_silhouette_pixels_per_unit(double radius, double distance, double fov_degrees,
                                       int height)
 {
     if (!(radius > 0.0) || !(distance > radius) || !isfinite(distance) ||
@@ -150,7 +150,7 @@ static double schlick_error(double n1, double n2, double r0, double degrees)
     return fabs(scn_schlick(r0, c) - scn_fresnel_exact(n1, n2, c));
 }
 
-int scn_schlick_worst_error(double n1, double n2, int steps, double *max_error,
+int bench_schlick_worst_error(double n1, double n2, int steps, double *max_error,
                             double *angle_degrees)
 {
     if (!(n1 > 0.0) || !(n2 > 0.0) || !isfinite(n1) || !isfinite(n2) || steps < 2 ||

@@ -5,8 +5,8 @@
  * Nothing here touches GL or files; `scene bench --sweep` (bench_sweep.c)
  * feeds it rendered frames and timings.
  */
-#ifndef SCN_BENCH_SCORE_H
-#define SCN_BENCH_SCORE_H
+#ifndef BENCH_SCORE_H
+#define BENCH_SCORE_H
 
 #include <stdbool.h>
 
@@ -18,7 +18,7 @@
  * divided by 255, so a reference brighter than white (a specular highlight
  * above 1) does not count against an 8-bit frame that saturates. Every
  * figure but psnr and pct_over_3 is in 1/255 units. */
-struct scn_score {
+struct bench_score {
     double rmse;       /* root mean square channel difference */
     double psnr;       /* 20 log10(255 / rmse) dB; INFINITY when rmse is 0 */
     double mean_abs;   /* mean absolute channel difference */
@@ -30,12 +30,12 @@ struct scn_score {
 };
 
 /* The threshold of pct_over_3, in 1/255 units. */
-#define SCN_SCORE_OVER_THRESHOLD 3.0
+#define BENCH_SCORE_OVER_THRESHOLD 3.0
 
 /* Score `image` against `reference`: same width and height (either may be
  * 8-bit or float). On failure returns -1 and *out is untouched. */
-int scn_score_image(const struct scn_image *reference, const struct scn_image *image,
-                    struct scn_score *out, struct scn_error *err);
+int bench_score_image(const struct scn_image *reference, const struct scn_image *image,
+                    struct bench_score *out, struct scn_error *err);
 
 /* Mark the Pareto front of n (cost, error) pairs, lower being better in
  * both: on_front[i] is true unless some other pair j dominates i, that is
@@ -45,7 +45,7 @@ int scn_score_image(const struct scn_image *reference, const struct scn_image *i
  * equal pictures cannot knock either off. A pair with a NaN is never on the
  * front and dominates nothing. n may be 0; n < 0 or NULL arrays with n > 0
  * return -1. */
-int scn_pareto_mark(const double *cost, const double *error, int n, bool *on_front);
+int bench_pareto_mark(const double *cost, const double *error, int n, bool *on_front);
 
 /* The chordal error (sagitta) of a circle of radius r drawn with n
  * segments: r (1 - cos(pi / n)), the largest distance between an edge of
@@ -53,7 +53,7 @@ int scn_pareto_mark(const double *cost, const double *error, int n, bool *on_fro
  * sphere of n slices and n/2 stacks has the same angular step 2 pi / n both
  * ways, so this is its edges' error; the centre of a quad lies up to about
  * twice as far inside. NaN when r < 0 or n < 3. */
-double scn_chordal_error(double radius, int n);
+double bench_chordal_error(double radius, int n);
 
 /* Pixels per world unit of a small displacement perpendicular to the line
  * of sight at the silhouette of a sphere of radius r whose centre is at
@@ -64,15 +64,15 @@ double scn_chordal_error(double radius, int n);
  * y = f tan a with f = (height / 2) / tan(fov / 2), so a displacement delta
  * across the ray turns a by delta / s and moves y by f delta / (s cos^2 a)
  * = f delta d^2 / s^3. NaN when d <= r or the arguments are out of range. */
-double scn_silhouette_pixels_per_unit(double radius, double distance, double fov_degrees,
+double bench_silhouette_pixels_per_unit(double radius, double distance, double fov_degrees,
                                       int height);
 
 /* Schlick's approximation against the exact Fresnel equations for light
- * from index n1 into n2 (core/optics.h): the largest |R_schlick - R_exact|
+ * from index n1 into n2 (core/geom/optics.h): the largest |R_schlick - R_exact|
  * over incidence angles 0..90 degrees by a scan of `steps` angles (>= 2,
  * refined around the worst one), and the angle where it occurs (degrees).
  * Returns -1 for bad arguments (outputs untouched). */
-int scn_schlick_worst_error(double n1, double n2, int steps, double *max_error,
+int bench_schlick_worst_error(double n1, double n2, int steps, double *max_error,
                             double *angle_degrees);
 
-#endif /* SCN_BENCH_SCORE_H */
+#endif /* BENCH_SCORE_H */

@@ -1,7 +1,7 @@
 /* bench_sweep.c -- the speed/accuracy sweep of `scene bench --sweep DIR`:
  * every quality knob's settings, one knob at a time from the default preset
  * (and the four presets), on the staff scenes (or the one SCENE given);
- * each row timed by scn_bench_frames in two passes (the second in reverse
+ * each row timed by bench_frames in two passes (the second in reverse
  * order) and one frame scored against the scene's reference (the CPU ray
  * caster where it renders everything in the scene, else the GL path's
  * converged highest setting: bench_reference.c). The files are written by
@@ -41,14 +41,14 @@ struct setting {
 };
 
 /* The sweep skips a knob on scenes without what it affects. */
-_Static_assert((unsigned)SCN_SWEEP_HAS_SPHERE == (unsigned)SCN_KNOB_AFFECTS_SPHERE &&
-               (unsigned)SCN_SWEEP_HAS_WATER == (unsigned)SCN_KNOB_AFFECTS_WATER &&
-               (unsigned)SCN_SWEEP_HAS_ENV == (unsigned)SCN_KNOB_AFFECTS_ENV &&
-               (unsigned)SCN_SWEEP_HAS_SKY == (unsigned)SCN_KNOB_AFFECTS_SKY &&
-               (unsigned)SCN_SWEEP_HAS_FRESNEL == (unsigned)SCN_KNOB_AFFECTS_FRESNEL &&
-               (unsigned)SCN_SWEEP_HAS_LIGHTING == (unsigned)SCN_KNOB_AFFECTS_LIGHTING &&
-               (unsigned)SCN_SWEEP_HAS_TANGENTS == (unsigned)SCN_KNOB_AFFECTS_TANGENTS &&
-               (unsigned)SCN_SWEEP_HAS_TEXTURE == (unsigned)SCN_KNOB_AFFECTS_TEXTURE,
+_Static_assert((unsigned)BENCH_SWEEP_HAS_SPHERE == (unsigned)SCN_KNOB_AFFECTS_SPHERE &&
+               (unsigned)BENCH_SWEEP_HAS_WATER == (unsigned)SCN_KNOB_AFFECTS_WATER &&
+               (unsigned)BENCH_SWEEP_HAS_ENV == (unsigned)SCN_KNOB_AFFECTS_ENV &&
+               (unsigned)BENCH_SWEEP_HAS_SKY == (unsigned)SCN_KNOB_AFFECTS_SKY &&
+               (unsigned)BENCH_SWEEP_HAS_FRESNEL == (unsigned)SCN_KNOB_AFFECTS_FRESNEL &&
+               (unsigned)BENCH_SWEEP_HAS_LIGHTING == (unsigned)SCN_KNOB_AFFECTS_LIGHTING &&
+               (unsigned)BENCH_SWEEP_HAS_TANGENTS == (unsigned)SCN_KNOB_AFFECTS_TANGENTS &&
+               (unsigned)BENCH_SWEEP_HAS_TEXTURE == (unsigned)SCN_KNOB_AFFECTS_TEXTURE,
                "bench_sweep.h's SCN_SWEEP_HAS_* are quality.h's SCN_KNOB_AFFECTS_*");
 
 /* The rows, in the tables' order: the four presets (the default first:
@@ -153,7 +153,7 @@ static double load_average(void)
  * resolution) is that count when every water has the same square one; 0
  * and 1 MSAA samples are both off. */
 static int drawn_value(const struct scn_quality_knob *k, const struct scn_quality *q,
-                       const struct scn_sweep_info *info)
+                       const struct bench_sweep_info *info)
 {
     int v = scn_quality_knob_get(k, q);
     if (k->field == offsetof(struct scn_quality, water_resolution) && v <= 0 &&
@@ -168,7 +168,7 @@ static int drawn_value(const struct scn_quality_knob *k, const struct scn_qualit
  * table the same where it matters (the Newton steps only to per-pixel
  * normals, the anisotropy only to the anisotropic filter). */
 static bool same_quality(const struct scn_quality *a, const struct scn_quality *b,
-                         const struct scn_sweep_info *info)
+                         const struct bench_sweep_info *info)
 {
     for (int i = 0; i < scn_quality_knob_count; i++) {
         const struct scn_quality_knob *k = &scn_quality_knobs[i];
@@ -183,7 +183,7 @@ static bool same_quality(const struct scn_quality *a, const struct scn_quality *
 /* --- options for a row ------------------------------------------------------------ */
 
 static int setting_options(const struct scn_session_options *base, const char *path,
-                           const struct setting *st, const struct scn_sweep_info *info,
+                           const struct setting *st, const struct bench_sweep_info *info,
                            struct scn_session_options *ro, struct scn_error *err)
 {
     *ro = *base;
@@ -194,11 +194,11 @@ static int setting_options(const struct scn_session_options *base, const char *p
     ro->height = info->height;
     for (int k = 0; k < 2; k++)
         if (st->sets[k].key &&
-            scn_sweep_add_override(ro, st->sets[k].key, st->sets[k].value, err) < 0)
+            bench_sweep_add_override(ro, st->sets[k].key, st->sets[k].value, err) < 0)
             return -1;
     if (strcmp(st->knob, "environment_size") == 0)
         for (int k = 0; k < info->baked_sky_count; k++)
-            if (scn_sweep_add_override(ro, info->baked_sky[k], "{generate: sky}", err) < 0)
+            if (bench_sweep_add_override(ro, info->baked_sky[k], "{generate: sky}", err) < 0)
                 return -1;
     return 0;
 }
@@ -211,22 +211,22 @@ struct timing {
 };
 
 /* Slow rows get fewer timed frames (never below ROW_MIN_FRAMES), so that
- * scn_bench_frames' three loops of them take about ROW_BUDGET_S a pass:
+ * bench_frames' three loops of them take about ROW_BUDGET_S a pass:
  * the sweep must fit `make bench` in minutes, and a frame of a second
  * varies far less, relatively, than one of a few milliseconds. */
 #define ROW_BUDGET_S 5.0
 #define ROW_MIN_FRAMES 5
 
 /* One timing pass of a row: a session, `frames` frames through
- * scn_bench_frames; with `frame` non-NULL also the scored frame. */
+ * bench_frames; with `frame` non-NULL also the scored frame. */
 static int measure(const struct scn_session_options *o, int frames, int warmup,
                    struct timing *t, struct scn_image *frame, struct scn_quality *quality,
-                   uint32_t *env_kinds, struct scn_sweep_gl *gl, struct scn_error *err)
+                   uint32_t *env_kinds, struct bench_sweep_gl *gl, struct scn_error *err)
 {
     struct scn_session s;
     if (scn_session_open(&s, o, err) < 0)
         return -1;
-    scn_sweep_learn_gl(&s, gl);
+    bench_sweep_learn_gl(&s, gl);
     if (quality)
         *quality = s.scene->quality;
     if (env_kinds) {
@@ -239,7 +239,7 @@ static int measure(const struct scn_session_options *o, int frames, int warmup,
      * frame time; both count as warm-up. */
     int rc = 0;
     if (frame)
-        rc = scn_sweep_read_frame(&s, frame, err);
+        rc = bench_sweep_read_frame(&s, frame, err);
     else if ((rc = scn_renderer_draw(s.renderer, s.scene->time, NULL, err)) == 0)
         glFinish();
     double t0 = now_seconds();
@@ -250,11 +250,11 @@ static int measure(const struct scn_session_options *o, int frames, int warmup,
         int n = (int)(ROW_BUDGET_S / (3.0 * estimate));
         frames = n < ROW_MIN_FRAMES ? (frames < ROW_MIN_FRAMES ? frames : ROW_MIN_FRAMES) : n;
     }
-    struct scn_bench_result r;
+    struct bench_result r;
     /* Time step 0: every frame at the scene's time, so the rows time the
      * drawing; the water is built once, not per frame. */
     if (rc == 0)
-        rc = scn_bench_frames(&s, warmup > 2 ? warmup - 2 : 0, frames, 0.0, &r, err);
+        rc = bench_frames(&s, warmup > 2 ? warmup - 2 : 0, frames, 0.0, &r, err);
     if (o->context)
         scn_session_close_keeping_context(&s, o->context);
     else
@@ -274,7 +274,7 @@ static int measure(const struct scn_session_options *o, int frames, int warmup,
 
 /* With SCENE_SWEEP_IMAGES naming a folder, the references and every row's
  * scored frame are written there as PNG, to look at what a figure means. */
-static void dump_image(const struct scn_bench_reporter *reporter, const char *scene,
+static void dump_image(const struct bench_reporter *reporter, const char *scene,
                        const char *knob, const char *value, const struct scn_image *img)
 {
     const char *dir = getenv("SCENE_SWEEP_IMAGES");
@@ -289,17 +289,17 @@ static void dump_image(const struct scn_bench_reporter *reporter, const char *sc
             *p = '_';
     struct scn_error err;
     if (scn_image_write(name, img, &err) < 0)
-        scn_report(reporter, SCN_REPORT_PROGRESS, "sweep: %s\n", err.message);
+        bench_report(reporter, BENCH_REPORT_PROGRESS, "sweep: %s\n", err.message);
 }
 
 /* --- one scene ------------------------------------------------------------------------- */
 
 struct sweep {
     const struct scn_session_options *base;
-    const struct scn_bench_reporter *reporter;
+    const struct bench_reporter *reporter;
     int frames, warmup;
-    struct scn_sweep_gl gl;
-    struct scn_sweep_report report;
+    struct bench_sweep_gl gl;
+    struct bench_sweep_report report;
     /* The scene's rows draw one after another in one GL context, sharing
      * the programs they have in common, as a batch's scenes do: each row
      * is still a session of its own (its renderer, textures and frame
@@ -311,7 +311,7 @@ struct sweep {
     double start;
 };
 
-static void unmeasured(struct scn_sweep_row *row)
+static void unmeasured(struct bench_sweep_row *row)
 {
     row->ms_median = row->ms_p10 = row->ms_p90 = row->gl_ms = NAN;
     row->score.rmse = row->score.psnr = row->score.mean_abs = row->score.p99_abs = NAN;
@@ -319,7 +319,7 @@ static void unmeasured(struct scn_sweep_row *row)
 }
 
 static void predict(const struct setting *st, const struct scn_quality *q,
-                    const struct scn_sweep_info *info, struct scn_sweep_row *row)
+                    const struct bench_sweep_info *info, struct bench_sweep_row *row)
 {
     row->predicted = NAN;
     row->predicted_text[0] = '\0';
@@ -327,9 +327,9 @@ static void predict(const struct setting *st, const struct scn_quality *q,
     if ((st->impostor || q->sphere_impostor) && !isnan(info->sphere_pixels)) {
         row->predicted = 0.0;
         snprintf(row->predicted_text, sizeof row->predicted_text, "0 px (exact)");
-    } else if (sphere_row && (info->offers & SCN_SWEEP_HAS_SPHERE) && !isnan(info->sphere_pixels)) {
+    } else if (sphere_row && (info->offers & BENCH_SWEEP_HAS_SPHERE) && !isnan(info->sphere_pixels)) {
         int n = q->sphere_slices < 2 * q->sphere_stacks ? q->sphere_slices : 2 * q->sphere_stacks;
-        row->predicted = scn_chordal_error(1.0, n) * info->sphere_pixels;
+        row->predicted = bench_chordal_error(1.0, n) * info->sphere_pixels;
         snprintf(row->predicted_text, sizeof row->predicted_text, "%.3g px chordal",
                  row->predicted);
     } else if (st->fresnel && !isnan(info->fresnel_n2)) {
@@ -337,7 +337,7 @@ static void predict(const struct setting *st, const struct scn_quality *q,
         if (st->fresnel == 2) {
             row->predicted = 0.0;
             snprintf(row->predicted_text, sizeof row->predicted_text, "0 (exact)");
-        } else if (scn_schlick_worst_error(info->fresnel_n1, info->fresnel_n2, 9001, &e, &a) ==
+        } else if (bench_schlick_worst_error(info->fresnel_n1, info->fresnel_n2, 9001, &e, &a) ==
                    0) {
             row->predicted = e;
             snprintf(row->predicted_text, sizeof row->predicted_text,
@@ -346,10 +346,10 @@ static void predict(const struct setting *st, const struct scn_quality *q,
     }
 }
 
-static void append_note(struct scn_sweep_row *row, const char *fmt, ...)
+static void append_note(struct bench_sweep_row *row, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 
-static void append_note(struct scn_sweep_row *row, const char *fmt, ...)
+static void append_note(struct bench_sweep_row *row, const char *fmt, ...)
 {
     size_t n = strlen(row->note);
     if (n && n + 2 < sizeof row->note) {
@@ -392,9 +392,9 @@ static void note_load(struct sweep *sw)
 
 /* Pass 1 of a row: its options, the default check, the scored frame and
  * the first half of its frames. Returns -1 when the row failed (noted). */
-static int first_pass(struct sweep *sw, const char *path, const struct scn_sweep_info *info,
+static int first_pass(struct sweep *sw, const char *path, const struct bench_sweep_info *info,
                       const struct scn_image *reference, struct pending *p,
-                      struct scn_sweep_row *row, struct scn_image *default_frame,
+                      struct bench_sweep_row *row, struct scn_image *default_frame,
                       struct scn_quality *default_quality, bool is_default,
                       bool have_default)
 {
@@ -425,7 +425,7 @@ static int first_pass(struct sweep *sw, const char *path, const struct scn_sweep
             goto fail;
         p->measured = true;
         p->passes = 1;
-        scn_report(sw->reporter, SCN_REPORT_PROGRESS,
+        bench_report(sw->reporter, BENCH_REPORT_PROGRESS,
                    "sweep: %s %s=%s (the default's settings): pass 1: %.2f ms\n", name, st->knob,
                    st->value, p->pass[0].median);
         return 0;
@@ -437,7 +437,7 @@ static int first_pass(struct sweep *sw, const char *path, const struct scn_sweep
     if (measure(&p->ro, (sw->frames + 1) / 2, sw->warmup, &p->pass[0], &frame, &used,
                 &env_kinds, &sw->gl, &err) < 0)
         goto fail;
-    if (scn_score_image(reference, &frame, &row->score, &err) < 0) {
+    if (bench_score_image(reference, &frame, &row->score, &err) < 0) {
         scn_image_free(&frame);
         goto fail;
     }
@@ -464,7 +464,7 @@ static int first_pass(struct sweep *sw, const char *path, const struct scn_sweep
     if (st->environment_kind && !(env_kinds & (1u << st->environment_kind)))
         append_note(row, "no effect here samples a %s: each keeps its own kind",
                     env_kind_name(st->environment_kind));
-    scn_report(sw->reporter, SCN_REPORT_PROGRESS,
+    bench_report(sw->reporter, BENCH_REPORT_PROGRESS,
                "sweep: %s %s=%s: pass 1: %.2f ms, RMSE %.3f/255, PSNR %.2f dB "
                "[%.1f s; %.0f s in all]\n",
                name, st->knob, st->value, p->pass[0].median, row->score.rmse, row->score.psnr,
@@ -472,7 +472,7 @@ static int first_pass(struct sweep *sw, const char *path, const struct scn_sweep
     return 0;
 fail:
     append_note(row, "failed: %s", err.message);
-    scn_report(sw->reporter, SCN_REPORT_PROGRESS, "sweep: %s %s=%s: %s\n", name, st->knob,
+    bench_report(sw->reporter, BENCH_REPORT_PROGRESS, "sweep: %s %s=%s: %s\n", name, st->knob,
                st->value, err.message);
     sw->failures++;
     return -1;
@@ -484,7 +484,7 @@ fail:
  * pass runs the rows in reverse order, so a load that comes and goes
  * during the sweep gets two chances to miss each row. When the passes
  * disagree by more than a fifth, the note says so. */
-static void combine_passes(const struct pending *p, struct scn_sweep_row *row, int frames)
+static void combine_passes(const struct pending *p, struct bench_sweep_row *row, int frames)
 {
     const struct timing *a = &p->pass[0], *b = &p->pass[1];
     const struct timing *best = p->passes == 2 && b->median < a->median ? b : a;
@@ -527,31 +527,31 @@ static double median_of(double *v, int n)
  * the two are timed again, alternately (default, row, default, row...),
  * each round in fresh sessions, and the ratio of the medians is what the
  * target is judged by; the per-round ratios show the spread. */
-static void alternate_timing(struct sweep *sw, struct scn_sweep_scene *sc,
+static void alternate_timing(struct sweep *sw, struct bench_sweep_scene *sc,
                              const struct pending *pend, int n, int default_index,
-                             const struct scn_sweep_row *rows)
+                             const struct bench_sweep_row *rows)
 {
     int fast = -1;
     for (int i = 0; i < n; i++) {
-        const struct scn_sweep_row *r = &rows[pend[i].row];
+        const struct bench_sweep_row *r = &rows[pend[i].row];
         if (!pend[i].measured || pend[i].copy_of_default || i == default_index ||
-            !(r->score.psnr >= SCN_SWEEP_TARGET_PSNR_DB) || isnan(r->ms_median))
+            !(r->score.psnr >= BENCH_SWEEP_TARGET_PSNR_DB) || isnan(r->ms_median))
             continue;
         if (fast < 0 || r->ms_median < rows[pend[fast].row].ms_median)
             fast = i;
     }
     if (fast < 0 || rows[pend[fast].row].ms_median >= rows[pend[default_index].row].ms_median)
         return; /* none, or the default is itself the fastest */
-    double dms[SCN_SWEEP_AB_ROUNDS], fms[SCN_SWEEP_AB_ROUNDS], ratio[SCN_SWEEP_AB_ROUNDS];
+    double dms[BENCH_SWEEP_AB_ROUNDS], fms[BENCH_SWEEP_AB_ROUNDS], ratio[BENCH_SWEEP_AB_ROUNDS];
     int rounds = 0;
     struct scn_error err;
-    for (int k = 0; k < SCN_SWEEP_AB_ROUNDS; k++) {
+    for (int k = 0; k < BENCH_SWEEP_AB_ROUNDS; k++) {
         struct timing a, b;
         if (measure(&pend[default_index].ro, sw->frames, sw->warmup, &a, NULL, NULL, NULL,
                     &sw->gl, &err) < 0 ||
             measure(&pend[fast].ro, sw->frames, sw->warmup, &b, NULL, NULL, NULL, &sw->gl,
                     &err) < 0) {
-            scn_report(sw->reporter, SCN_REPORT_PROGRESS,
+            bench_report(sw->reporter, BENCH_REPORT_PROGRESS,
                        "sweep: %s: alternate timing failed: %s\n", sc->name, err.message);
             sw->failures++;
             return;
@@ -569,7 +569,7 @@ static void alternate_timing(struct sweep *sw, struct scn_sweep_scene *sc,
     sc->ab_ratio_min = ratio[0];
     sc->ab_ratio_max = ratio[rounds - 1];
     sc->ab_ratio = sc->ab_default_ms / sc->ab_fast_ms;
-    scn_report(sw->reporter, SCN_REPORT_PROGRESS,
+    bench_report(sw->reporter, BENCH_REPORT_PROGRESS,
                "sweep: %s: the default against %s=%s, %d alternate rounds: %.2f and "
                "%.2f ms, %.2fx\n",
                sc->name, pend[fast].st->knob, pend[fast].st->value, rounds, sc->ab_default_ms,
@@ -577,7 +577,7 @@ static void alternate_timing(struct sweep *sw, struct scn_sweep_scene *sc,
 }
 
 /* The scene's name for the report: the file name without its extension. */
-static void name_scene(struct scn_sweep_scene *sc, const char *path)
+static void name_scene(struct bench_sweep_scene *sc, const char *path)
 {
     const char *slash = strrchr(path, '/');
     snprintf(sc->name, sizeof sc->name, "%s", slash ? slash + 1 : path);
@@ -588,7 +588,7 @@ static void name_scene(struct scn_sweep_scene *sc, const char *path)
 }
 
 /* Learn the scene (parse and plan only): which knobs it can use. */
-static int learn_scene(const struct sweep *sw, const char *path, struct scn_sweep_info *info)
+static int learn_scene(const struct sweep *sw, const char *path, struct bench_sweep_info *info)
 {
     struct scn_error err;
     struct scn_session_options o = *sw->base;
@@ -596,10 +596,10 @@ static int learn_scene(const struct sweep *sw, const char *path, struct scn_swee
     o.quality = NULL;
     struct scn_session s;
     if (scn_session_prepare(&s, &o, &err) < 0) {
-        scn_report(sw->reporter, SCN_REPORT_PROGRESS, "sweep: %s\n", err.message);
+        bench_report(sw->reporter, BENCH_REPORT_PROGRESS, "sweep: %s\n", err.message);
         return -1;
     }
-    scn_sweep_learn_scene(&s, info);
+    bench_sweep_learn_scene(&s, info);
     scn_session_close(&s);
     return 0;
 }
@@ -609,9 +609,9 @@ static int learn_scene(const struct sweep *sw, const char *path, struct scn_swee
  * Returns the number of pending rows; *default_index is the default
  * preset's, or -1. */
 static int sweep_first_pass(struct sweep *sw, const char *path, int scene_index,
-                            const struct scn_sweep_info *info,
+                            const struct bench_sweep_info *info,
                             const struct scn_image *reference, struct pending *pend,
-                            struct scn_sweep_row *rows, int *row_count,
+                            struct bench_sweep_row *rows, int *row_count,
                             struct scn_image *default_frame,
                             struct scn_quality *default_quality, int *default_index)
 {
@@ -621,7 +621,7 @@ static int sweep_first_pass(struct sweep *sw, const char *path, int scene_index,
         const struct setting *st = &settings[k];
         if ((st->needs & info->offers) != st->needs)
             continue;
-        struct scn_sweep_row *row = &rows[*row_count];
+        struct bench_sweep_row *row = &rows[*row_count];
         memset(row, 0, sizeof *row);
         unmeasured(row);
         row->scene = scene_index;
@@ -643,8 +643,8 @@ static int sweep_first_pass(struct sweep *sw, const char *path, int scene_index,
 }
 
 /* Pass 2, in reverse, the rest of each row's frames. */
-static void sweep_second_pass(struct sweep *sw, const struct scn_sweep_scene *sc,
-                              struct pending *pend, int n, struct scn_sweep_row *rows)
+static void sweep_second_pass(struct sweep *sw, const struct bench_sweep_scene *sc,
+                              struct pending *pend, int n, struct bench_sweep_row *rows)
 {
     struct scn_error err;
     for (int i = n - 1; i >= 0 && sw->frames / 2 > 0; i--) {
@@ -659,7 +659,7 @@ static void sweep_second_pass(struct sweep *sw, const struct scn_sweep_scene *sc
             continue;
         }
         p->passes = 2;
-        scn_report(sw->reporter, SCN_REPORT_PROGRESS,
+        bench_report(sw->reporter, BENCH_REPORT_PROGRESS,
                    "sweep: %s %s=%s: pass 2: %.2f ms [%.0f s in all]\n", sc->name, p->st->knob,
                    p->st->value, p->pass[1].median, now_seconds() - sw->start);
     }
@@ -670,10 +670,10 @@ static void sweep_second_pass(struct sweep *sw, const struct scn_sweep_scene *sc
  * disturbed row cannot decide them; the rows that share its settings then
  * report that time and its score. */
 static void settle_default_rows(const struct pending *pend, int n, int default_index,
-                                struct scn_sweep_row *rows)
+                                struct bench_sweep_row *rows)
 {
     const struct pending *dp = &pend[default_index];
-    struct scn_sweep_row *d = &rows[dp->row];
+    struct bench_sweep_row *d = &rows[dp->row];
     struct row_time sharing[MAX_SETTINGS];
     int m = 0;
     for (int i = 0; i < n; i++)
@@ -683,7 +683,7 @@ static void settle_default_rows(const struct pending *pend, int n, int default_i
         }
     qsort(sharing, (size_t)m, sizeof *sharing, compare_row_times);
     if (m > 1) {
-        const struct scn_sweep_row *mid = &rows[sharing[(m - 1) / 2].row];
+        const struct bench_sweep_row *mid = &rows[sharing[(m - 1) / 2].row];
         d->ms_median = mid->ms_median;
         d->ms_p10 = mid->ms_p10;
         d->ms_p90 = mid->ms_p90;
@@ -694,7 +694,7 @@ static void settle_default_rows(const struct pending *pend, int n, int default_i
     for (int i = 0; i < n; i++) {
         if (!pend[i].copy_of_default)
             continue;
-        struct scn_sweep_row *r = &rows[pend[i].row];
+        struct bench_sweep_row *r = &rows[pend[i].row];
         r->ms_median = d->ms_median;
         r->ms_p10 = d->ms_p10;
         r->ms_p90 = d->ms_p90;
@@ -704,19 +704,19 @@ static void settle_default_rows(const struct pending *pend, int n, int default_i
 }
 
 static int sweep_scene(struct sweep *sw, const char *path, int scene_index,
-                       struct scn_sweep_row *rows, int *row_count)
+                       struct bench_sweep_row *rows, int *row_count)
 {
     struct scn_error err;
-    struct scn_sweep_scene *sc = &sw->report.scenes[scene_index];
+    struct bench_sweep_scene *sc = &sw->report.scenes[scene_index];
     name_scene(sc, path);
 
-    struct scn_sweep_info info;
+    struct bench_sweep_info info;
     if (learn_scene(sw, path, &info) < 0)
         return -1;
     struct scn_image reference = {0};
-    if (scn_sweep_reference(sw->base, path, &info, &sw->gl, sc, &reference, sw->reporter,
+    if (bench_sweep_reference(sw->base, path, &info, &sw->gl, sc, &reference, sw->reporter,
                             &err) < 0) {
-        scn_report(sw->reporter, SCN_REPORT_PROGRESS, "sweep: %s: the reference: %s\n", sc->name,
+        bench_report(sw->reporter, BENCH_REPORT_PROGRESS, "sweep: %s: the reference: %s\n", sc->name,
                    err.message);
         return -1;
     }
@@ -729,7 +729,7 @@ static int sweep_scene(struct sweep *sw, const char *path, int scene_index,
     if (!pend) {
         scn_session_context_close(&sw->context);
         scn_image_free(&reference);
-        scn_report(sw->reporter, SCN_REPORT_PROGRESS, "sweep: out of memory\n");
+        bench_report(sw->reporter, BENCH_REPORT_PROGRESS, "sweep: out of memory\n");
         return -1;
     }
     int default_index;
@@ -770,27 +770,27 @@ static int ensure_dir(const char *dir, struct scn_error *err)
     return 0;
 }
 
-int scn_bench_sweep(const struct scn_session_options *base, const char *dir, int frames,
-                    int warmup, const struct scn_bench_reporter *reporter)
+int bench_sweep(const struct scn_session_options *base, const char *dir, int frames,
+                    int warmup, const struct bench_reporter *reporter)
 {
     struct scn_error err;
     if (!dir || !*dir || frames < 1 || frames > 100000 || warmup < 0 || warmup > 100000) {
-        scn_report(reporter, SCN_REPORT_PROGRESS,
+        bench_report(reporter, BENCH_REPORT_PROGRESS,
                    "scene bench --sweep: needs a folder, 1..100000 frames and "
                    "0..100000 warm-up frames\n");
         return SCN_SWEEP_BAD_REQUEST;
     }
     if (base->override_count > SCN_MAX_OVERRIDES - 8) {
-        scn_report(reporter, SCN_REPORT_PROGRESS,
+        bench_report(reporter, BENCH_REPORT_PROGRESS,
                    "scene bench --sweep: at most %d --set overrides\n", SCN_MAX_OVERRIDES - 8);
         return SCN_SWEEP_BAD_REQUEST;
     }
     if (ensure_dir(dir, &err) < 0) {
-        scn_report(reporter, SCN_REPORT_PROGRESS, "scene bench --sweep: %s\n", err.message);
+        bench_report(reporter, BENCH_REPORT_PROGRESS, "scene bench --sweep: %s\n", err.message);
         return SCN_SWEEP_FAILED;
     }
     if (sweep_settings() < 0) {
-        scn_report(reporter, SCN_REPORT_PROGRESS,
+        bench_report(reporter, BENCH_REPORT_PROGRESS,
                    "scene bench --sweep: the quality table has more than %d sweep "
                    "values\n",
                    MAX_SETTINGS);
@@ -803,7 +803,7 @@ int scn_bench_sweep(const struct scn_session_options *base, const char *dir, int
         scene_count = 1;
     }
     if (base->quality)
-        scn_report(reporter, SCN_REPORT_PROGRESS,
+        bench_report(reporter, BENCH_REPORT_PROGRESS,
                    "scene bench --sweep: --quality %s is ignored: the sweep sets its "
                    "own\n",
                    base->quality);
@@ -819,7 +819,7 @@ int scn_bench_sweep(const struct scn_session_options *base, const char *dir, int
     if (!shared.texshare || !shared.plugin_share) {
         scn_plugin_share_free(shared.plugin_share);
         scn_texshare_free(shared.texshare);
-        scn_report(reporter, SCN_REPORT_PROGRESS, "scene bench --sweep: out of memory\n");
+        bench_report(reporter, BENCH_REPORT_PROGRESS, "scene bench --sweep: out of memory\n");
         return SCN_SWEEP_FAILED;
     }
     struct sweep sw;
@@ -830,11 +830,11 @@ int scn_bench_sweep(const struct scn_session_options *base, const char *dir, int
     sw.warmup = warmup;
     sw.start = now_seconds();
     sw.report.load_min = sw.report.load_max = NAN;
-    struct scn_sweep_row *rows = calloc((size_t)scene_count * MAX_SETTINGS, sizeof *rows);
+    struct bench_sweep_row *rows = calloc((size_t)scene_count * MAX_SETTINGS, sizeof *rows);
     if (!rows) {
         scn_plugin_share_free(shared.plugin_share);
         scn_texshare_free(shared.texshare);
-        scn_report(reporter, SCN_REPORT_PROGRESS, "scene bench --sweep: out of memory\n");
+        bench_report(reporter, BENCH_REPORT_PROGRESS, "scene bench --sweep: out of memory\n");
         return SCN_SWEEP_FAILED;
     }
     int row_count = 0, failed_scenes = 0;
@@ -845,8 +845,8 @@ int scn_bench_sweep(const struct scn_session_options *base, const char *dir, int
     }
     scn_plugin_share_free(shared.plugin_share);
     scn_texshare_free(shared.texshare);
-    struct scn_sweep_report *rep = &sw.report;
-    snprintf(rep->machine, sizeof rep->machine, "%s", scn_machine_description());
+    struct bench_sweep_report *rep = &sw.report;
+    snprintf(rep->machine, sizeof rep->machine, "%s", bench_machine_description());
     snprintf(rep->backend, sizeof rep->backend, "%s", sw.gl.known ? sw.gl.backend : "unknown");
     snprintf(rep->renderer, sizeof rep->renderer, "%s", sw.gl.known ? sw.gl.renderer : "unknown");
     rep->width = base->width;
@@ -857,25 +857,25 @@ int scn_bench_sweep(const struct scn_session_options *base, const char *dir, int
     rep->max_anisotropy = sw.gl.max_anisotropy;
     rep->rows = rows;
     rep->row_count = row_count;
-    scn_sweep_mark_pareto(rows, row_count);
+    bench_sweep_mark_pareto(rows, row_count);
     rep->seconds = now_seconds() - sw.start;
 
     char csv[4200], md[4200];
     snprintf(csv, sizeof csv, "%s/tradeoffs.csv", dir);
     snprintf(md, sizeof md, "%s/tradeoffs.md", dir);
-    int rc = scn_sweep_write_csv(csv, rep, &err);
+    int rc = bench_sweep_write_csv(csv, rep, &err);
     if (rc == 0)
-        rc = scn_sweep_write_markdown(md, rep, &err);
+        rc = bench_sweep_write_markdown(md, rep, &err);
     free(rows);
     if (rc < 0) {
-        scn_report(reporter, SCN_REPORT_PROGRESS, "scene bench --sweep: %s\n", err.message);
+        bench_report(reporter, BENCH_REPORT_PROGRESS, "scene bench --sweep: %s\n", err.message);
         return SCN_SWEEP_FAILED;
     }
-    scn_report(reporter, SCN_REPORT_SUMMARY,
+    bench_report(reporter, BENCH_REPORT_SUMMARY,
                "sweep: %d rows over %d scene%s in %.1f s; wrote %s and %s\n", row_count,
                scene_count, scene_count == 1 ? "" : "s", rep->seconds, csv, md);
     if (failed_scenes || sw.failures) {
-        scn_report(reporter, SCN_REPORT_PROGRESS,
+        bench_report(reporter, BENCH_REPORT_PROGRESS,
                    "scene bench --sweep: %d row%s and %d scene%s failed (see the "
                    "notes)\n",
                    sw.failures, sw.failures == 1 ? "" : "s", failed_scenes,

@@ -28,7 +28,7 @@ static double now_seconds(void)
 
 /* --- camera --------------------------------------------------------------- */
 
-void scn_reference_camera_ray(const struct scn_view_matrices *view, int width, int height,
+void bench_reference_camera_ray(const struct scn_view_matrices *view, int width, int height,
                               double x, double y, double origin[3], double dir[3])
 {
     /* GL's window coordinates count y up from the bottom edge; NDC is
@@ -45,7 +45,7 @@ void scn_reference_camera_ray(const struct scn_view_matrices *view, int width, i
 
 /* --- geometry ------------------------------------------------------------- */
 
-void scn_reference_sphere_uv(const double n_object[3], double uv[2])
+void bench_reference_sphere_uv(const double n_object[3], double uv[2])
 {
     double n[3];
     if (scn_normalize3(n_object, n) != 0) {
@@ -107,7 +107,7 @@ static int sphere_roots(const double o[3], const double d[3], double r, double t
  * taken into object space with the inverse (S^-1 (x - center)); the ray
  * parameter is the same in both spaces. */
 static int hit_sphere(const struct scn_object *obj, const double origin[3], const double dir[3],
-                      double t_min, double t_max, struct scn_reference_hit *hit)
+                      double t_min, double t_max, struct bench_reference_hit *hit)
 {
     double o[3], d[3];
     for (int i = 0; i < 3; i++) {
@@ -130,7 +130,7 @@ static int hit_sphere(const struct scn_object *obj, const double origin[3], cons
      * the point, so the result is still the outward normal. */
     double nw[3] = {n[0] / obj->scale[0], n[1] / obj->scale[1], n[2] / obj->scale[2]};
     scn_unit_or(nw, up, hit->normal);
-    scn_reference_sphere_uv(n, hit->uv);
+    bench_reference_sphere_uv(n, hit->uv);
     /* Tangent frame from the parametrisation: dP/dtheta is along
      * (-sin theta, 0, cos theta) and dP/dphi along (cos phi cos theta,
      * sin phi, cos phi sin theta) (u = theta / 2 pi, v = phi / pi); surface
@@ -188,7 +188,7 @@ static int hit_triangle(const double *p0, const double *p1, const double *p2,
  * interpolation computes the same), the tangent frame from the uv deltas. */
 static void triangle_surface(const struct scn_object *obj, int k, double t, double b1, double b2,
                              const double origin[3], const double dir[3],
-                             struct scn_reference_hit *hit)
+                             struct bench_reference_hit *hit)
 {
     const double *p[3], *n[3], *uv[3];
     for (int i = 0; i < 3; i++) {
@@ -238,7 +238,7 @@ static void triangle_surface(const struct scn_object *obj, int k, double t, doub
  * but water, which is never hit). */
 static int intersect(const struct scene *scene, const unsigned char *skip,
                      const double origin[3], const double dir[3], double t_min, double t_max,
-                     struct scn_reference_hit *hit)
+                     struct bench_reference_hit *hit)
 {
     int found = 0;
     double best = t_max;
@@ -247,7 +247,7 @@ static int intersect(const struct scene *scene, const unsigned char *skip,
         if ((skip && skip[o]) || obj->type == SCN_OBJECT_WATER)
             continue;
         if (obj->type == SCN_OBJECT_SPHERE) {
-            struct scn_reference_hit h;
+            struct bench_reference_hit h;
             if (hit_sphere(obj, origin, dir, t_min, best, &h)) {
                 h.object = o;
                 *hit = h;
@@ -282,9 +282,9 @@ static int intersect(const struct scene *scene, const unsigned char *skip,
     return found;
 }
 
-int scn_reference_intersect(const struct scene *scene, const double origin[3],
+int bench_reference_intersect(const struct scene *scene, const double origin[3],
                             const double dir[3], double t_min, double t_max,
-                            struct scn_reference_hit *hit)
+                            struct bench_reference_hit *hit)
 {
     if (!scene || !origin || !dir || !hit)
         return 0;
@@ -297,9 +297,9 @@ struct ref_context {
     const struct scene *scene;
     struct scn_view_matrices view;
     int width, height, spp_axis;
-    struct scn_ref_material *materials; /* per scene material */
+    struct bench_ref_material *materials; /* per scene material */
     unsigned char *skip;                /* per object: not rendered */
-    struct scn_ref_background background;
+    struct bench_ref_background background;
     struct scn_image *out;
     atomic_int next_row; /* the next row a worker takes */
 };
@@ -307,13 +307,13 @@ struct ref_context {
 static void trace(const struct ref_context *c, const double origin[3], const double dir[3],
                   double rgb[3])
 {
-    struct scn_reference_hit h;
+    struct bench_reference_hit h;
     const struct scn_camera *cam = &c->scene->camera;
     if (!intersect(c->scene, c->skip, origin, dir, cam->near_plane, cam->far_plane, &h)) {
-        scn_ref_background_colour(&c->background, dir, rgb);
+        bench_ref_background_colour(&c->background, dir, rgb);
         return;
     }
-    scn_ref_shade(c->scene, c->view.eye_world,
+    bench_ref_shade(c->scene, c->view.eye_world,
                   &c->materials[c->scene->objects[h.object].material], &h, dir, rgb);
 }
 
@@ -332,7 +332,7 @@ static void render_row(const struct ref_context *c, int y)
                  * 256 jittered ones). One sample is the pixel centre, as GL
                  * rasterises. */
                 double origin[3], dir[3], rgb[3];
-                scn_reference_camera_ray(&c->view, c->width, c->height,
+                bench_reference_camera_ray(&c->view, c->width, c->height,
                                          x + ((double)i + 0.5) * inv_n,
                                          y + ((double)j + 0.5) * inv_n, origin, dir);
                 trace(c, origin, dir, rgb);
@@ -358,7 +358,7 @@ static void *worker(void *arg)
 }
 
 /* Add "what" to the list of unsupported things (each named once). */
-static void note_unsupported(struct scn_reference_info *info, const char *what)
+static void note_unsupported(struct bench_reference_info *info, const char *what)
 {
     info->unsupported_objects++;
     if (strstr(info->unsupported, what))
@@ -372,20 +372,20 @@ static void note_unsupported(struct scn_reference_info *info, const char *what)
 
 static int context_setup(struct ref_context *c, const struct scene *scene,
                          const struct scn_plan *plan, const struct scn_assets *assets,
-                         struct scn_reference_info *info, struct scn_error *err)
+                         struct bench_reference_info *info, struct scn_error *err)
 {
     c->materials = calloc((size_t)scene->material_count + 1, sizeof *c->materials);
     c->skip = calloc((size_t)scene->object_count + 1, 1);
     if (!c->materials || !c->skip)
         return scn_fail(err, "reference: out of memory");
     for (int m = 0; m < scene->material_count; m++)
-        if (scn_ref_material_setup(scene, plan, assets, m, &c->materials[m], err) < 0)
+        if (bench_ref_material_setup(scene, plan, assets, m, &c->materials[m], err) < 0)
             return -1;
     for (int o = 0; o < scene->object_count; o++) {
         const struct scn_object *obj = &scene->objects[o];
         if (obj->material < 0 || obj->material >= scene->material_count)
             return scn_fail(err, "reference: objects[%d]: material index out of range", o);
-        const struct scn_ref_material *rm = &c->materials[obj->material];
+        const struct bench_ref_material *rm = &c->materials[obj->material];
         if (obj->type == SCN_OBJECT_WATER) {
             c->skip[o] = 1;
             note_unsupported(info, "water (height field)");
@@ -401,7 +401,7 @@ static int context_setup(struct ref_context *c, const struct scene *scene,
             note_unsupported(info, what);
         }
     }
-    if (scn_ref_background_setup(scene, plan, assets, &c->background, err) < 0)
+    if (bench_ref_background_setup(scene, plan, assets, &c->background, err) < 0)
         return -1;
     if (!c->background.known) {
         char what[128];
@@ -418,10 +418,10 @@ static int online_cpus(void)
     return n < 1 ? 1 : n > REF_MAX_THREADS ? REF_MAX_THREADS : (int)n;
 }
 
-int scn_reference_render(const struct scene *scene, const struct scn_plan *plan,
+int bench_reference_render(const struct scene *scene, const struct scn_plan *plan,
                          const struct scn_assets *assets, int width, int height,
                          int samples_per_axis, struct scn_image *out,
-                         struct scn_reference_info *info, struct scn_error *err)
+                         struct bench_reference_info *info, struct scn_error *err)
 {
     double start = now_seconds();
     if (!scene || !plan || !assets || !out)
@@ -429,15 +429,15 @@ int scn_reference_render(const struct scene *scene, const struct scn_plan *plan,
     if (width < 1 || height < 1 || width > SCN_MAX_IMAGE_SIDE || height > SCN_MAX_IMAGE_SIDE)
         return scn_fail(err, "reference: image size %dx%d out of range (1..%d)", width, height,
                         SCN_MAX_IMAGE_SIDE);
-    if (samples_per_axis < 1 || samples_per_axis > SCN_REFERENCE_MAX_SAMPLES)
+    if (samples_per_axis < 1 || samples_per_axis > BENCH_REFERENCE_MAX_SAMPLES)
         return scn_fail(err, "reference: %d samples per axis out of range (1..%d)",
-                        samples_per_axis, SCN_REFERENCE_MAX_SAMPLES);
+                        samples_per_axis, BENCH_REFERENCE_MAX_SAMPLES);
     if ((scene->material_count > 0 && !plan->materials) ||
         (scene->texture_count > 0 && !assets->textures) ||
         (scene->environment_count > 0 && !assets->environments))
         return scn_fail(err, "reference: the plan or assets do not belong to this scene");
 
-    struct scn_reference_info local;
+    struct bench_reference_info local;
     memset(&local, 0, sizeof local);
     struct ref_context *c = calloc(1, sizeof *c);
     if (!c)

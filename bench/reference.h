@@ -21,20 +21,20 @@
  * effect a material names, its twin shades it.
  *
  * Objects of an effect without a twin, a background effect without one,
- * and water height fields, are skipped and reported in scn_reference_info;
+ * and water height fields, are skipped and reported in bench_reference_info;
  * the picture is then not a reference for that scene.
  *
  * Nothing here touches GL.
  */
-#ifndef SCN_REFERENCE_H
-#define SCN_REFERENCE_H
+#ifndef BENCH_REFERENCE_H
+#define BENCH_REFERENCE_H
 
 #include "libscene.h"
 
 /* The most samples per axis (64^2 = 4096 per pixel). */
-#define SCN_REFERENCE_MAX_SAMPLES 64
+#define BENCH_REFERENCE_MAX_SAMPLES 64
 
-struct scn_reference_info {
+struct bench_reference_info {
     /* Objects skipped (water, effects without a CPU twin), plus 1 for a
      * background effect without one (drawn as the scene's colour). */
     int unsupported_objects;
@@ -50,18 +50,18 @@ struct scn_reference_info {
  * rasterises). Uses every online CPU (pthreads over rows).
  *
  * width, height in [1, SCN_MAX_IMAGE_SIDE]; samples_per_axis in
- * [1, SCN_REFERENCE_MAX_SAMPLES]; plan from scn_plan_build and assets from
+ * [1, BENCH_REFERENCE_MAX_SAMPLES]; plan from scn_plan_build and assets from
  * scn_assets_load for this scene. info may be NULL. On failure returns -1,
  * *out untouched. */
-int scn_reference_render(const struct scene *scene, const struct scn_plan *plan,
+int bench_reference_render(const struct scene *scene, const struct scn_plan *plan,
                          const struct scn_assets *assets, int width, int height,
                          int samples_per_axis, struct scn_image *out,
-                         struct scn_reference_info *info, struct scn_error *err);
+                         struct bench_reference_info *info, struct scn_error *err);
 
 /* --- the pieces, for tests and for callers that want single rays -------- */
 
 /* What a ray hit. All vectors world space. */
-struct scn_reference_hit {
+struct bench_reference_hit {
     int object;          /* index into scene->objects */
     int triangle;        /* the triangle within a triangles object, else -1 */
     double t;            /* the ray parameter: point = origin + t dir */
@@ -77,16 +77,16 @@ struct scn_reference_hit {
 /* The nearest hit with t in [t_min, t_max] among the scene's spheres and
  * triangles (water is never hit). Returns 1 and fills *hit, or 0 (hit
  * untouched) when the ray misses. dir need not be unit length. */
-int scn_reference_intersect(const struct scene *scene, const double origin[3],
+int bench_reference_intersect(const struct scene *scene, const double origin[3],
                             const double dir[3], double t_min, double t_max,
-                            struct scn_reference_hit *hit);
+                            struct bench_reference_hit *hit);
 
 /* The primary ray through image position (x, y) (continuous, y down from
  * the top edge; a pixel's centre is (x + 0.5, y + 0.5)) of a width x height
  * image: origin the eye, dir in world space with eye-space z = -1, so the
  * ray parameter t is the eye-space depth and GL's clip volume is t in
  * [near, far]. */
-void scn_reference_camera_ray(const struct scn_view_matrices *view, int width, int height,
+void bench_reference_camera_ray(const struct scn_view_matrices *view, int width, int height,
                               double x, double y, double origin[3], double dir[3]);
 
 /* The sphere's texture coordinates (docs/spec.md §2, inverted) of an object-space
@@ -94,6 +94,6 @@ void scn_reference_camera_ray(const struct scn_view_matrices *view, int width, i
  * phi = acos(-n_y), theta = atan2(n_z, n_x) in [0, 2 pi),
  * uv = (theta / 2 pi, phi / pi). n need not be unit length; a zero or
  * non-finite n gives (0, 0). */
-void scn_reference_sphere_uv(const double n_object[3], double uv[2]);
+void bench_reference_sphere_uv(const double n_object[3], double uv[2]);
 
-#endif /* SCN_REFERENCE_H */
+#endif /* BENCH_REFERENCE_H */

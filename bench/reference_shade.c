@@ -75,7 +75,7 @@ static bool image_ready(const struct scn_image *img)
            (img->is_float ? img->pixelsf != NULL : img->pixels8 != NULL);
 }
 
-static void env_radiance(const struct scn_ref_env *env, const double dir_world[3], double rgb[3])
+static void env_radiance(const struct bench_ref_env *env, const double dir_world[3], double rgb[3])
 {
     if (env->analytic) {
         scn_sky_radiance(dir_world, rgb);
@@ -98,7 +98,7 @@ static void env_radiance(const struct scn_ref_env *env, const double dir_world[3
 }
 
 static int env_setup(const struct scene *scene, const struct scn_assets *assets,
-                     const struct scn_param_binding *b, struct scn_ref_env *env,
+                     const struct scn_param_binding *b, struct bench_ref_env *env,
                      const char *who, struct scn_error *err)
 {
     memset(env, 0, sizeof *env);
@@ -147,7 +147,7 @@ static int texture_of(const struct scene *scene, const struct scn_assets *assets
  * textures and environments the scene named loaded and ready to sample. */
 static int values_setup(const struct scene *scene, const struct scn_assets *assets,
                         const struct scn_plugin *plugin, const struct scn_param_binding *b,
-                        const char *who, struct scn_ref_effect_values *out,
+                        const char *who, struct bench_ref_effect_values *out,
                         struct scn_error *err)
 {
     for (uint32_t i = 0; i < plugin->fx.param_count && i < SCN_MAX_PARAMS; i++) {
@@ -171,8 +171,8 @@ static int values_setup(const struct scene *scene, const struct scn_assets *asse
     return 0;
 }
 
-int scn_ref_material_setup(const struct scene *scene, const struct scn_plan *plan,
-                           const struct scn_assets *assets, int m, struct scn_ref_material *rm,
+int bench_ref_material_setup(const struct scene *scene, const struct scn_plan *plan,
+                           const struct scn_assets *assets, int m, struct bench_ref_material *rm,
                            struct scn_error *err)
 {
     memset(rm, 0, sizeof *rm);
@@ -200,7 +200,7 @@ int scn_ref_material_setup(const struct scene *scene, const struct scn_plan *pla
 
 /* What the host keeps per call: the hit (its object's wrapping). */
 struct shade_call {
-    const struct scn_reference_hit *hit; /* NULL for a background pixel */
+    const struct bench_reference_hit *hit; /* NULL for a background pixel */
 };
 
 static void host_sample_texture(const struct fx_reference_input *in,
@@ -289,7 +289,7 @@ static void any_perpendicular(const double n[3], double out[3])
 /* The tangent frame at a hit: T along dP/du made perpendicular to N
  * (Gram-Schmidt), B = +-(N x T) on the side of dP/dv, as the GL path's
  * tangent attribute (xyz + handedness) defines it. */
-static void tangent_frame(const struct scn_reference_hit *h, double T[3], double B[3])
+static void tangent_frame(const struct bench_reference_hit *h, double T[3], double B[3])
 {
     const double *N = h->normal;
     double t[3];
@@ -307,7 +307,7 @@ static void tangent_frame(const struct scn_reference_hit *h, double T[3], double
 
 /* The input every twin gets for a ray along dir: the ray itself. */
 static void input_init(struct fx_reference_input *in, const struct shade_call *call,
-                       const struct scn_ref_effect_values *params, const double dir[3])
+                       const struct bench_ref_effect_values *params, const double dir[3])
 {
     memset(in, 0, sizeof *in);
     in->size = sizeof *in;
@@ -319,8 +319,8 @@ static void input_init(struct fx_reference_input *in, const struct shade_call *c
     scn_unit_or(dir, minus_z, in->incident);
 }
 
-void scn_ref_shade(const struct scene *s, const double eye[3], const struct scn_ref_material *rm,
-                   const struct scn_reference_hit *h, const double dir[3], double rgb[3])
+void bench_ref_shade(const struct scene *s, const double eye[3], const struct bench_ref_material *rm,
+                   const struct bench_reference_hit *h, const double dir[3], double rgb[3])
 {
     const struct scn_material *mat = rm->mat;
     struct shade_call call = {.hit = h};
@@ -361,8 +361,8 @@ void scn_ref_shade(const struct scene *s, const double eye[3], const struct scn_
 
 /* --- background ----------------------------------------------------------- */
 
-int scn_ref_background_setup(const struct scene *scene, const struct scn_plan *plan,
-                             const struct scn_assets *assets, struct scn_ref_background *bg,
+int bench_ref_background_setup(const struct scene *scene, const struct scn_plan *plan,
+                             const struct scn_assets *assets, struct bench_ref_background *bg,
                              struct scn_error *err)
 {
     memset(bg, 0, sizeof *bg);
@@ -383,7 +383,7 @@ int scn_ref_background_setup(const struct scene *scene, const struct scn_plan *p
     return 0;
 }
 
-void scn_ref_background_colour(const struct scn_ref_background *bg, const double dir[3],
+void bench_ref_background_colour(const struct bench_ref_background *bg, const double dir[3],
                                double rgb[3])
 {
     if (!bg->reference) {

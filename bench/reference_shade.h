@@ -3,8 +3,8 @@
  * only: each effect's parameters resolved once before any ray is cast, and
  * its CPU twin (effect.h, ABI 1.2) called per hit with the host's
  * samplers. Not a public interface; see reference.h. */
-#ifndef SCN_REFERENCE_SHADE_H
-#define SCN_REFERENCE_SHADE_H
+#ifndef BENCH_REFERENCE_SHADE_H
+#define BENCH_REFERENCE_SHADE_H
 
 #include <stdbool.h>
 
@@ -14,7 +14,7 @@
 /* How an environment is evaluated: the analytic sky itself when the
  * environment is generated from it (or the effect samples it analytically),
  * else the loaded pixels of the kind the effect samples. */
-struct scn_ref_env {
+struct bench_ref_env {
     bool analytic;
     int kind; /* FX_ENV_SPHEREMAP or FX_ENV_CUBEMAP when not analytic */
     const struct scn_env_assets *pixels;
@@ -29,56 +29,56 @@ struct fx_ref_texture {
     const struct scn_image *image;
 };
 struct fx_ref_environment {
-    struct scn_ref_env env;
+    struct bench_ref_env env;
 };
 
 /* An effect's resources and parameter values, resolved once for its twin. */
-struct scn_ref_effect_values {
+struct bench_ref_effect_values {
     struct fx_ref_value values[SCN_MAX_PARAMS];
     struct fx_ref_texture textures[SCN_MAX_PARAMS];
     struct fx_ref_environment environments[SCN_MAX_PARAMS];
 };
 
 /* One material with its effect's parameters resolved to values. */
-struct scn_ref_material {
+struct bench_ref_material {
     /* The twin of the material's effect; NULL for an effect without one,
      * and for a material no object uses. */
     void (*reference)(const struct fx_reference_input *in, double rgb[3]);
     bool tangents; /* the effect reads the tangent frame */
     const struct scn_material *mat;
     struct fx_ref_texture texture; /* the material's texture; image NULL: none */
-    struct scn_ref_effect_values params;
+    struct bench_ref_effect_values params;
 };
 
 /* What shows where no object is: the background effect's twin, or the
  * scene's colour when there is no background effect. known is false for a
  * background effect without a twin (then the scene's colour is used). */
-struct scn_ref_background {
+struct bench_ref_background {
     bool known;
     void (*reference)(const struct fx_reference_input *in, double rgb[3]);
     double color[3];
-    struct scn_ref_effect_values params;
+    struct bench_ref_effect_values params;
 };
 
 /* Resolve material m (reference NULL for an effect without a twin, and
  * for a material no object uses). Fails when a texture or environment
  * the plan needs is missing from the assets. */
-int scn_ref_material_setup(const struct scene *scene, const struct scn_plan *plan,
+int bench_ref_material_setup(const struct scene *scene, const struct scn_plan *plan,
                            const struct scn_assets *assets, int m,
-                           struct scn_ref_material *out, struct scn_error *err);
+                           struct bench_ref_material *out, struct scn_error *err);
 
-int scn_ref_background_setup(const struct scene *scene, const struct scn_plan *plan,
-                             const struct scn_assets *assets, struct scn_ref_background *out,
+int bench_ref_background_setup(const struct scene *scene, const struct scn_plan *plan,
+                             const struct scn_assets *assets, struct bench_ref_background *out,
                              struct scn_error *err);
 
 /* The colour seen along dir (world space, any length) where nothing is
  * hit. */
-void scn_ref_background_colour(const struct scn_ref_background *bg, const double dir[3],
+void bench_ref_background_colour(const struct bench_ref_background *bg, const double dir[3],
                                double rgb[3]);
 
 /* The colour of a surface hit seen from eye (world space) along dir. */
-void scn_ref_shade(const struct scene *scene, const double eye[3],
-                   const struct scn_ref_material *rm, const struct scn_reference_hit *hit,
+void bench_ref_shade(const struct scene *scene, const double eye[3],
+                   const struct bench_ref_material *rm, const struct bench_reference_hit *hit,
                    const double dir[3], double rgb[3]);
 
-#endif /* SCN_REFERENCE_SHADE_H */
+#endif /* BENCH_REFERENCE_SHADE_H */

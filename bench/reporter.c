@@ -5,7 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
-void scn_report(const struct scn_bench_reporter *reporter, enum scn_report_kind kind,
+void bench_report(const struct bench_reporter *reporter, enum bench_report_kind kind,
                 const char *fmt, ...)
 {
     if (!reporter || !reporter->emit)

@@ -65,7 +65,7 @@ state=$(mktemp -d "${TMPDIR:-/tmp}/run-all.XXXXXX") || exit 1
 # After an interrupt a test still ending (its own trap cleaning up) may write
 # in its scratch folder while it is removed: try again a moment later.
 trap 'rm -rf "$state" 2>/dev/null || { sleep 1; rm -rf "$state"; }' EXIT
-# The texture cache (core/texcache.h) is this run's own, in its scratch
+# The texture cache (core/image/texcache.h) is this run's own, in its scratch
 # state (removed with it): no test reads or fills the user's cache, and each
 # texture file, generated texture and baked sky the tests use is decoded or
 # generated once per run and taken from the cache afterwards, instead of in

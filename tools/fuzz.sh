@@ -23,10 +23,10 @@ if ! command -v "$cc" >/dev/null 2>&1; then
     exit 1
 fi
 mkdir -p "$B"
+. tests/fuzz/sources.sh
 cflags="-std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 -fno-omit-frame-pointer
         -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-        -Wall -Wextra -Wno-unused-parameter -Icore $(pkg-config --cflags libfyaml libpng OpenEXR)"
-. tests/fuzz/sources.sh
+        -Wall -Wextra -Wno-unused-parameter $fuzz_core_inc $(pkg-config --cflags libfyaml libpng OpenEXR)"
 libs=$fuzz_libs
 # FUZZ_TARGETS: a subset of the targets, e.g. FUZZ_TARGETS=fuzz_model (then
 # each named target gets SECONDS / 5 all the same).
@@ -41,15 +41,15 @@ mkdir -p "$B/modules"
 echo "  CXX     $B/modules/image_oiio.so"
 # shellcheck disable=SC2046
 $cxx -std=c++17 -g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined \
-    -fPIC -shared -Icore $(pkg-config --cflags OpenImageIO) -o "$B/modules/image_oiio.so" \
-    core/image_oiio.cc $(pkg-config --libs OpenImageIO)
+    -fPIC -shared $fuzz_core_inc $(pkg-config --cflags OpenImageIO) -o "$B/modules/image_oiio.so" \
+    core/modules/image_oiio.cc $(pkg-config --libs OpenImageIO)
 # fuzz_model reads through the model module the same way.
 echo "  CC      $B/modules/model_assimp.so"
 # shellcheck disable=SC2046
 $cc -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -g -O1 -fno-omit-frame-pointer \
     -fsanitize=fuzzer-no-link,address,undefined \
-    -fPIC -shared -Icore $(pkg-config --cflags assimp) -o "$B/modules/model_assimp.so" \
-    core/model_assimp.c $(pkg-config --libs assimp)
+    -fPIC -shared $fuzz_core_inc $(pkg-config --cflags assimp) -o "$B/modules/model_assimp.so" \
+    core/modules/model_assimp.c $(pkg-config --libs assimp)
 for t in $targets; do
     src=$(fuzz_target_src "$t")
     echo "  CC      $B/$t"

@@ -3,7 +3,7 @@
 # platform), for docs/tradeoffs.md's GPU rows. Run from the repository root
 # with an installed tree in PREFIX (tools/install.sh PREFIX build) and, in
 # .gl/, the Debian packages of libglvnd's EGL, libfyaml and OpenEXRCore
-# (libopenexr-3-1-30: the binary links libOpenEXRCore, core/exr_encode.c)
+# (libopenexr-3-1-30: the binary links libOpenEXRCore, core/image/exr_encode.c)
 # (unpacked into / here: the GPU machine has the NVIDIA driver but not
 # these). The scenes name
 # generated textures, so OpenImageIO is never loaded there.

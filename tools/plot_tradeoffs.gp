@@ -3,7 +3,7 @@
 # 1/255 (log), one series per knob, the presets labelled, the Pareto front
 # drawn through the starred rows, each row's p10-p90 time spread as a bar.
 # Usage: gnuplot -e "csv='docs/tradeoffs.csv'; png='docs/tradeoffs.png'" tools/plot_tradeoffs.gp
-# Columns (SCN_SWEEP_CSV_HEADER, bench/bench_sweep.h): 1 scene, 2 knob, 3 value,
+# Columns (BENCH_SWEEP_CSV_HEADER, bench/bench_sweep.h): 1 scene, 2 knob, 3 value,
 # 4 reference, 5 ms_median, 6 ms_p10, 7 ms_p90, 8 gl_ms, 9 rmse, 10 psnr,
 # 11 mean_abs, 12 p99_abs, 13 pct_over_3, 14 pareto, 15 predicted.
 

@@ -1,4 +1,4 @@
-/* texgen.c -- writes the project's procedural textures (core/texgen.h) to
+/* texgen.c -- writes the project's procedural textures (core/image/texgen.h) to
  * image files: `texgen NAME OUT.png [WIDTH HEIGHT]`, `texgen --list`.
  * Exit status: 0 done, 1 failed, 2 usage error. */
 #include <errno.h>

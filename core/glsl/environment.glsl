@@ -3,7 +3,7 @@
 // own screen-space derivatives. Shared by the background and thinfilm
 // effects; any effect with an environment parameter may #include it.
 //
-// Conventions (core/effect.h, core/envmap.h):
+// Conventions (core/effect.h, core/image/envmap.h):
 //   kind 1  sphere map: d is in the map's frame (X_from_eye * an eye-space
 //           direction), the picture of a mirror ball seen from +z (docs/spec.md
 //           section 7.1); v = 0 is the image's bottom row. The frame is eye

@@ -1,6 +1,6 @@
 // fresnel.glsl -- Fresnel reflectance (Schlick's approximation and the exact
 // unpolarised equations) and the environment-reflection mix, shared by the
-// fresnel (sphere map) and cubemap effects. The GLSL twin of core/optics.c:
+// fresnel (sphere map) and cubemap effects. The GLSL twin of core/geom/optics.c:
 // the same formulas, clamps and special cases, in float, so a shader and the
 // C reference agree to float rounding.
 //
@@ -16,7 +16,7 @@
 // (Fresnel's equations at theta = 0; Hecht, "Optics", section 4.6.2):
 //   R0 = ((n1 - n2) / (n1 + n2))^2
 // 0.0201 for air (1.0) to water (1.33), 0.04 for glass (1.5). A non-positive
-// or non-finite index gives 1 (a perfect mirror) as core/optics.c does, so a
+// or non-finite index gives 1 (a perfect mirror) as core/geom/optics.c does, so a
 // bad index shows up in the picture instead of vanishing.
 float scn_fresnel_r0(float n1, float n2)
 {

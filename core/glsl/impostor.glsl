@@ -186,7 +186,7 @@ scn_impostor_hit scn_impostor_intersect(vec3 eye_object, vec3 point_object, floa
 
 // Texture coordinates of the hit and their screen-space derivatives.
 //
-// uv: the sphere parametrisation (docs/spec.md §2, core/mesh.h)
+// uv: the sphere parametrisation (docs/spec.md §2, core/geom/mesh.h)
 //   n = [sin(phi) cos(theta), -cos(phi), sin(phi) sin(theta)],
 //   uv = [theta / 2pi, phi / pi],  theta in [0, 2pi), phi in [0, pi],
 // inverted: phi = acos(-n.y), theta = atan(n.z, n.x) wrapped to [0, 2pi)
@@ -253,7 +253,7 @@ void scn_impostor_uv_analytic(scn_impostor_hit h, out vec2 uv, out vec2 duv_dx,
 // least two rows. Near a pole the longitude's gradient grows without bound
 // and would select the last level, one row averaging the whole map -- the
 // other pole included. The core's lat/long sampler stops there too
-// (GL_TEXTURE_MAX_LOD, core/textures.c), but with explicit gradients
+// (GL_TEXTURE_MAX_LOD, core/gl/textures.c), but with explicit gradients
 // llvmpipe was seen to go past it; this is the same limit, in the shader.
 // size: the texture's level-0 size in texels (textureSize(t, 0)).
 void scn_impostor_limit_footprint(vec2 size, inout vec2 duv_dx, inout vec2 duv_dy)

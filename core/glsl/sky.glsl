@@ -1,5 +1,5 @@
 // sky.glsl -- the analytic sky evaluated in the shader: the GLSL twin of
-// scn_sky_radiance in core/envmap.c (same constants, same formulas, float
+// scn_sky_radiance in core/image/envmap.c (same constants, same formulas, float
 // instead of double), for environments of kind analytic (effect.h
 // FX_ENV_ANALYTIC; quality "environment": "analytic"). An effect samples the
 // sky with no texture at all, so there is no filtering and no sphere-map
@@ -10,7 +10,7 @@
 // in degrees where the names say so: azimuth 0 toward +z and 90 toward +x,
 // elevation 0 at the horizon.
 //
-// Keep in step with core/envmap.c: tests/unit/test_fresnel_mirror.c renders
+// Keep in step with core/image/envmap.c: tests/unit/test_fresnel_mirror.c renders
 // through this file and compares every pixel with the C function.
 #ifndef SCN_SKY_GLSL
 #define SCN_SKY_GLSL
@@ -35,7 +35,7 @@ const float SCN_SKY_SUN_EDGE = 0.1 * SCN_SKY_DEG;
 
 // The distant blocks: (azimuth centre, half-width, top elevation) in
 // degrees and their colours, front to back (the first that covers a
-// direction wins), as BLOCKS[] in core/envmap.c.
+// direction wins), as BLOCKS[] in core/image/envmap.c.
 #define SCN_SKY_BLOCK_COUNT 10
 #define SCN_SKY_BLOCKS_TOP 15.0
 const vec3 SCN_SKY_BLOCK_SHAPE[SCN_SKY_BLOCK_COUNT] = vec3[SCN_SKY_BLOCK_COUNT](

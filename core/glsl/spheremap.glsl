@@ -1,11 +1,11 @@
 // spheremap.glsl -- sphere-map coordinates of a direction (docs/spec.md §5)
 // and their screen-space gradients, for a mip-mapped textureGrad lookup that
 // stays right near the map's singular direction. The GLSL twin of
-// scn_spheremap_uv in core/envmap.c: same formula, same guards, same limit
+// scn_spheremap_uv in core/image/envmap.c: same formula, same guards, same limit
 // at the singularity, so the shader and the C reference pick the same texel.
 //
-// Space: every vector here is in the SPHERE MAP'S FRAME (core/envmap.h,
-// core/envframe.h): +z is the map's centre, -z its singular rim. By default
+// Space: every vector here is in the SPHERE MAP'S FRAME (core/image/envmap.h,
+// core/image/envframe.h): +z is the map's centre, -z its singular rim. By default
 // that frame is EYE SPACE, as docs/spec.md §5 and GL_SPHERE_MAP define it (+z
 // toward the viewer, so the singular direction is straight away from him,
 // eye -z); a generated map is baked for the camera, a fixed one names its
@@ -18,7 +18,7 @@
 #define SCN_SPHEREMAP_GLSL
 
 // Below this the denominator p is treated as zero: the direction is the
-// singular -z to float precision (core/envmap.c uses the same 1e-12).
+// singular -z to float precision (core/image/envmap.c uses the same 1e-12).
 #define SCN_SPHEREMAP_P_EPS 1e-12
 
 // Below this p the gradient is taken as zero (see scn_spheremap_uv_grad).

@@ -4,7 +4,7 @@
 // finely the height field is tessellated, so a coarse grid shades like a
 // fine one (docs/tradeoffs.md measures how coarse).
 //
-// The height field (docs/spec.md §8; core/mesh.c scn_water_height, the
+// The height field (docs/spec.md §8; core/geom/mesh.c scn_water_height, the
 // double-precision twin of this function), in the water's OBJECT space,
 // where x and z run over [-1, 1] and y is the height before the object's
 // scale:

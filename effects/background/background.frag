@@ -3,7 +3,7 @@
 //
 // The background shows the environment's own direction d, not a
 // reflection: a sphere map stores at (u, v) the radiance arriving from the
-// direction scn_spheremap_direction(u, v) gives (core/envmap.c), so looking
+// direction scn_spheremap_direction(u, v) gives (core/image/envmap.c), so looking
 // up d with the forward formula (docs/spec.md §5) is exact:
 //   p = 2 sqrt(x^2 + y^2 + (z + 1)^2),  u = x/p + 0.5,  v = y/p + 0.5
 // with (x, y, z) = d, unit length, in the sphere map's frame. A cube map is

@@ -9,7 +9,7 @@
 //   R_w = environment_from_eye R          eye -> world (a rotation)
 //   c_e = the cube map at R_w: the face of R_w's largest component,
 //         (s, t) = ((sc / |ma| + 1) / 2, (tc / |ma| + 1) / 2) by the GL
-//         face table (GL 3.3 spec, table 3.19; core/envmap.h), filtered
+//         face table (GL 3.3 spec, table 3.19; core/image/envmap.h), filtered
 //         across face edges (seamless: cubemap.c enables it)
 //   R0  = ((n1 - n2) / (n1 + n2))^2,  n1 = u_scene_ior (air), n2 = u_material_ior
 //   F   = R0 + (1 - R0) (1 - cos theta)^5,  cos theta = N . (-I)

@@ -9,7 +9,7 @@
 //         for a sphere map read in eye space (the default, as GL_SPHERE_MAP:
 //         a mirror ball seen head-on shows the map image itself), else the
 //         rotation into the frame a generated map was baked in (the camera
-//         of its bake) or a fixed map's "spheremap_axes" (core/envframe.h)
+//         of its bake) or a fixed map's "spheremap_axes" (core/image/envframe.h)
 //   sphere map (docs/spec.md §5):  p = 2 sqrt(x^2 + y^2 + (z+1)^2),
 //                           u = x/p + 0.5,  v = y/p + 0.5    of R_e
 //   R0  = ((n1 - n2) / (n1 + n2))^2,  n1 = u_scene_ior (air), n2 = u_material_ior

@@ -58,7 +58,7 @@ uniform float u_time;            // seconds
 
 uniform int environment_kind;    // 1 sphere map, 2 cube map
 uniform mat3 environment_from_eye;   // eye -> the environment's frame: identity for
-                                     // an eye-space sphere map (core/envframe.h)
+                                     // an eye-space sphere map (core/image/envframe.h)
 uniform sampler2D environment_spheremap;
 uniform samplerCube environment_cube;
 uniform float film_ior;

@@ -1,7 +1,7 @@
 #!/bin/sh
 # batch_sharing.sh -- a batch's scenes share what they have in common: the
-# image files (core/texshare.c), the effect libraries (core/plugin_share.c)
-# and the linked programs (core/program_share.c). -v says per scene how many
+# image files (core/image/texshare.c), the effect libraries (core/plugin/plugin_share.c)
+# and the linked programs (core/gl/program_share.c). -v says per scene how many
 # of its files, programs and effects an earlier scene had; one file under
 # two spellings is one; a program from other sources (another quality
 # switch) is not shared; a reused program starts with its uniforms as after

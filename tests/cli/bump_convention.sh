@@ -1,7 +1,7 @@
 #!/bin/sh
 # bump_convention.sh -- the bump effect's normal-map convention, by numbers:
 # a flat plane carrying the generated map "bumps_normal" (the exact normals
-# of h(u,v) = 0.5 + 0.5 sin(2 pi 4 u) sin(2 pi 4 v), core/texgen.c), drawn
+# of h(u,v) = 0.5 + 0.5 sin(2 pi 4 u) sin(2 pi 4 v), core/image/texgen.c), drawn
 # with the bump effect, must match the same plane shaded with the analytic
 # normals by the test effect tests/effects/bump_analytic (normal computed
 # from uv, frame given by hand, lit in eye space: it shares neither the
@@ -37,7 +37,8 @@ TOL="--warn 8/255 --fraction 0.01 --fail 32/255"
 mkdir "$tmp/bump_analytic"
 cp tests/effects/bump_analytic/bump_analytic.vert tests/effects/bump_analytic/bump_analytic.frag \
     "$tmp/bump_analytic/"
-if ! cc -shared -fPIC -fvisibility=hidden -Icore -o "$tmp/bump_analytic/bump_analytic.so" \
+# -Icore/image: texgen.h, for the generator's constants.
+if ! cc -shared -fPIC -fvisibility=hidden -Icore -Icore/image -o "$tmp/bump_analytic/bump_analytic.so" \
     tests/effects/bump_analytic/bump_analytic.c -Wl,-z,defs; then
     echo "bump_convention: cannot build tests/effects/bump_analytic"
     exit 1

@@ -106,9 +106,9 @@ for c in $commands; do
     done < "$tmp/all"
     ok "$c: the $refused options of other commands that its --help does not list are refused"
     expect_usage "$c" "$c -Z" "scene $c: unknown option '-Z' (see scene $c --help)" "$c" -Z
-    # --version: the one version, from core/version.h.
+    # --version: the one version, from core/base/version.h.
     run "$c" --version
-    want=$(sed -n 's/^#define SCN_VERSION "\(.*\)"$/scene \1/p' core/version.h)
+    want=$(sed -n 's/^#define SCN_VERSION "\(.*\)"$/scene \1/p' core/base/version.h)
     [ "$rc" -eq 0 ] && [ "$(head -n 1 "$tmp/out")" = "$want" ] ||
         bad "$c --version: exit $rc, '$(head -n 1 "$tmp/out")' (expected '$want')"
 done

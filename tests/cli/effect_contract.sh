@@ -1,6 +1,6 @@
 #!/bin/sh
 # effect_contract.sh -- the GLSL side of the effect contract
-# (core/program_contract.h): a parameter whose uniform has another type, a
+# (core/gl/program_contract.h): a parameter whose uniform has another type, a
 # misspelt uniform, a core uniform of the wrong type and a GLSL syntax error
 # are refused by `scene render` and by `scene check` with the same one line;
 # a declared but unused uniform is a note (render -v, check), never an
@@ -160,7 +160,7 @@ uniform float gain;
 layout(location = 0) out vec4 frag_color;
 void main() { frag_color = vec4(vec3(gain * float(u_time)), 1.0); }'
 scene coretime
-refused coretime "effect 'coretime': core uniform 'u_time' is int but the core sets it as float (core/core_uniforms.h)" \
+refused coretime "effect 'coretime': core uniform 'u_time' is int but the core sets it as float (core/gl/core_uniforms.h)" \
     "core uniform u_time declared int"
 
 # --- a GLSL syntax error: check compiles too, so it refuses as render does

@@ -105,7 +105,7 @@ else
     bad "installed render failed: $(grep -v 'file=\|calling\|symbol\|binding\|^ *[0-9]*:	*$' "$tmp/render.log" | tail -5)"
 fi
 # Neither a PNG-only render nor a comparison of PNGs loads the image module
-# (core/png_decode.c, core/image_compare.c), nor does EXR (core/exr_encode.c):
+# (core/image/png_decode.c, core/image/image_compare.c), nor does EXR (core/image/exr_encode.c):
 # writing compare's difference as TIFF, which needs OpenImageIO, shows where
 # the installed binary finds it.
 LD_DEBUG=files "$prefix/bin/scene" compare "$tmp/elsewhere/earth.png" "$tmp/elsewhere/earth.png" \

@@ -42,7 +42,7 @@ else
 fi
 
 # --- what is installed --------------------------------------------------
-version=$(sed -n 's/^#define SCN_VERSION "\([0-9.]*\)".*/\1/p' core/version.h)
+version=$(sed -n 's/^#define SCN_VERSION "\([0-9.]*\)".*/\1/p' core/base/version.h)
 solib=$prefix/lib/libscene.so.$version
 soname=$(readelf -d "$solib" 2>/dev/null | sed -n 's/.*(SONAME).*\[\(.*\)\]/\1/p')
 case $soname in

@@ -1,6 +1,6 @@
 #!/bin/sh
 # png_textures.sh -- PNG textures through the core's libpng decoder
-# (core/png_decode.c): a PNG-only scene renders with -v naming libpng for
+# (core/image/png_decode.c): a PNG-only scene renders with -v naming libpng for
 # its texture and OpenImageIO never loaded; hostile PNGs made here are each
 # refused in one line naming the file, exit 1, no output, no libpng text;
 # bytes after IEND, a zTXt bomb and an IDAT holding 16 KiB of surplus data

@@ -1,5 +1,5 @@
 #!/bin/sh
-# texture_cache.sh -- the decoded-texture cache (core/texcache.h) from the
+# texture_cache.sh -- the decoded-texture cache (core/image/texcache.h) from the
 # command line: a first render fills a cache folder of its own, a second
 # takes every image file from it without loading OpenImageIO, and both give
 # the image the cache-off render gives (and the golden-equivalent pixels,

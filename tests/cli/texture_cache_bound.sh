@@ -1,6 +1,6 @@
 #!/bin/sh
 # texture_cache_bound.sh -- the texture cache's size bound
-# (core/texcache_evict.h) from the command line: two loops of `scene render`
+# (core/image/texcache_evict.h) from the command line: two loops of `scene render`
 # sharing one cache folder with a tiny SCENE_TEXTURE_CACHE_MAX, each
 # storing, hitting and evicting while the other does, give the very images
 # the cache-off renders give and leave the folder within its bound; an

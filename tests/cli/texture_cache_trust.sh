@@ -1,6 +1,6 @@
 #!/bin/sh
 # texture_cache_trust.sh -- what the texture cache trusts
-# (core/texcache_folder.h), from the command line: under umask 000 the
+# (core/image/texcache_folder.h), from the command line: under umask 000 the
 # folders are made 0700 and the entries 0600; an entry another user owns is
 # not read (the render is the cache-off one, -v says so once, ours replaces
 # it); a shared 1777 folder is not used (one -v note); rendering with

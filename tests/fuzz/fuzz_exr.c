@@ -1,5 +1,5 @@
 /* fuzz_exr.c -- libFuzzer target: the core's own OpenEXR decoder
- * (core/exr_decode.c, OpenEXRCore), which reads every EXR texture and
+ * (core/image/exr_decode.c, OpenEXRCore), which reads every EXR texture and
  * every EXR `scene compare` is given, with no OpenImageIO module involved.
  *
  * Input: the first byte's low bit picks 8-bit or float; the rest is the

@@ -1,5 +1,5 @@
 /* fuzz_png.c -- libFuzzer target: the core's own PNG decoder
- * (core/png_decode.c, libpng), which reads every PNG texture, with no
+ * (core/image/png_decode.c, libpng), which reads every PNG texture, with no
  * OpenImageIO module involved.
  *
  * Input: the first byte's low bit picks 8-bit or float; the rest is the

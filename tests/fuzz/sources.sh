@@ -10,21 +10,21 @@
 # error.c makes its messages printable through utf8.c, which the parser
 # (scene_doc.c) also checks its input with.
 # fuzz_png and fuzz_exr fuzz those decoders, no module.
-fuzz_scene_src="core/scene.c core/scene_check.c core/scene_doc.c core/scene_materials.c
-           core/scene_objects.c core/quality.c core/error.c core/utf8.c core/envmap.c core/optics.c core/file_read.c
-           core/scene_schema.c core/suggest.c core/texgen.c core/image.c core/image_buffer.c core/png_decode.c core/png_encode.c
-           core/exr_decode.c core/exr_encode.c core/image_compare.c core/file_write.c core/model_roles.c
-           core/module_open.c"
-fuzz_image_src="core/image.c core/image_buffer.c core/png_decode.c core/png_encode.c core/exr_decode.c core/exr_encode.c
-           core/image_compare.c core/error.c core/utf8.c core/file_read.c core/file_write.c core/module_open.c"
+fuzz_scene_src="core/scene/scene.c core/scene/scene_check.c core/scene/scene_doc.c core/scene/scene_materials.c
+           core/scene/scene_objects.c core/scene/quality.c core/base/error.c core/base/utf8.c core/image/envmap.c core/geom/optics.c core/base/file_read.c
+           core/scene/scene_schema.c core/scene/suggest.c core/image/texgen.c core/image/image.c core/image/image_buffer.c core/image/png_decode.c core/image/png_encode.c
+           core/image/exr_decode.c core/image/exr_encode.c core/image/image_compare.c core/base/file_write.c core/geom/model_roles.c
+           core/base/module_open.c"
+fuzz_image_src="core/image/image.c core/image/image_buffer.c core/image/png_decode.c core/image/png_encode.c core/image/exr_decode.c core/image/exr_encode.c
+           core/image/image_compare.c core/base/error.c core/base/utf8.c core/base/file_read.c core/base/file_write.c core/base/module_open.c"
 # fuzz_descriptor checks descriptors through plugin.c, which keeps a batch's
 # libraries loaded through plugin_share.c.
-fuzz_plugin_src="core/plugin.c core/plugin_share.c"
+fuzz_plugin_src="core/plugin/plugin.c core/plugin/plugin_share.c"
 # fuzz_model reads through the model module (model_assimp.so), as fuzz_image
 # through the image module: SCENE_MODULE_DIR.
-fuzz_model_src="core/model.c core/model_ply.c core/module_open.c core/mesh.c core/mesh_normals.c
-           core/mesh_copy.c core/mesh_seams.c core/optics.c core/model_roles.c core/error.c core/utf8.c
-           core/file_read.c"
+fuzz_model_src="core/geom/model.c core/geom/model_ply.c core/base/module_open.c core/geom/mesh.c core/geom/mesh_normals.c
+           core/geom/mesh_copy.c core/geom/mesh_seams.c core/geom/optics.c core/geom/model_roles.c core/base/error.c core/base/utf8.c
+           core/base/file_read.c"
 # image.c and file_write.c lock (several encoder threads): -pthread. Of
 # OpenEXR's libraries only OpenEXRCore (with its -L), as the Makefile's
 # EXR_LIBS.
@@ -32,6 +32,9 @@ fuzz_exr_libs=$(for w in $(pkg-config --libs OpenEXR); do
     case $w in -L* | -lOpenEXRCore*) printf '%s ' "$w" ;; esac
 done)
 fuzz_libs="$(pkg-config --libs libfyaml libpng) $fuzz_exr_libs -lz -ldl -lm -pthread"
+# The core's folders on the include path, as the Makefile's CORE_INC: an
+# #include names the header alone.
+fuzz_core_inc="-Icore $(for d in core/*/; do [ "$d" = core/glsl/ ] || printf -- '-I%s ' "${d%/}"; done)"
 # Every target, tests/fuzz/<target>.c each.
 fuzz_targets="fuzz_scene fuzz_set fuzz_descriptor fuzz_image fuzz_png fuzz_exr fuzz_model"
 # fuzz_target_src TARGET: the core files TARGET links (besides its own .c).

@@ -46,8 +46,8 @@ static void test_score_identical(void **state)
     struct scn_image a, b;
     solid8(&a, 7, 5, 10, 200, 30);
     solid8(&b, 7, 5, 10, 200, 30);
-    struct scn_score s;
-    assert_int_equal(scn_score_image(&a, &b, &s, NULL), 0);
+    struct bench_score s;
+    assert_int_equal(bench_score_image(&a, &b, &s, NULL), 0);
     assert_near(s.rmse, 0.0, 0.0);
     assert_true(isinf(s.psnr) && s.psnr > 0);
     assert_near(s.mean_abs, 0.0, 0.0);
@@ -63,8 +63,8 @@ static void test_score_known_difference(void **state)
     struct scn_image ref, img;
     solid8(&ref, 4, 4, 10, 10, 10);
     solid8(&img, 4, 4, 13, 10, 10);
-    struct scn_score s;
-    assert_int_equal(scn_score_image(&ref, &img, &s, NULL), 0);
+    struct bench_score s;
+    assert_int_equal(bench_score_image(&ref, &img, &s, NULL), 0);
     /* Channel errors (3, 0, 0) everywhere: RMS sqrt(9 / 3), mean 1. */
     assert_near(s.rmse, sqrt(3.0), 1e-12);
     assert_near(s.mean_abs, 1.0, 1e-12);
@@ -74,12 +74,12 @@ static void test_score_known_difference(void **state)
     assert_near(s.psnr, 20.0 * log10(255.0 / sqrt(3.0)), 1e-9);
     scn_image_free(&img);
     solid8(&img, 4, 4, 14, 10, 10);
-    assert_int_equal(scn_score_image(&ref, &img, &s, NULL), 0);
+    assert_int_equal(bench_score_image(&ref, &img, &s, NULL), 0);
     assert_near(s.pct_over_3, 100.0, 1e-12);
     /* Alpha is not scored. */
     img.pixels8[3] = 0;
-    struct scn_score s2;
-    assert_int_equal(scn_score_image(&ref, &img, &s2, NULL), 0);
+    struct bench_score s2;
+    assert_int_equal(bench_score_image(&ref, &img, &s2, NULL), 0);
     assert_near(s2.rmse, s.rmse, 0.0);
     scn_image_free(&ref);
     scn_image_free(&img);
@@ -95,8 +95,8 @@ static void test_score_percentile(void **state)
      * selection: sorted 0..99, the 99th of 100 is 98. */
     for (int i = 0; i < 100; i++)
         img.pixels8[4 * i + 1] = (uint8_t)(99 - i);
-    struct scn_score s;
-    assert_int_equal(scn_score_image(&ref, &img, &s, NULL), 0);
+    struct bench_score s;
+    assert_int_equal(bench_score_image(&ref, &img, &s, NULL), 0);
     assert_near(s.p99_abs, 98.0, 1e-6);
     assert_near(s.max_abs, 99.0, 1e-9);
     scn_image_free(&ref);
@@ -108,7 +108,7 @@ static void test_score_percentile(void **state)
     solid8(&img, 150, 1, 0, 0, 0);
     for (int i = 0; i < 150; i++)
         img.pixels8[4 * ((i * 7) % 150)] = (uint8_t)i;
-    assert_int_equal(scn_score_image(&ref, &img, &s, NULL), 0);
+    assert_int_equal(bench_score_image(&ref, &img, &s, NULL), 0);
     assert_near(s.p99_abs, 148.0, 1e-6);
     scn_image_free(&ref);
     scn_image_free(&img);
@@ -119,7 +119,7 @@ static void test_score_percentile(void **state)
         solid8(&img, 40, 25, 0, 0, 0);
         for (int i = 0; i < bad; i++)
             img.pixels8[4 * (i * 89 % 1000) + 2] = 50;
-        assert_int_equal(scn_score_image(&ref, &img, &s, NULL), 0);
+        assert_int_equal(bench_score_image(&ref, &img, &s, NULL), 0);
         assert_near(s.p99_abs, bad == 10 ? 0.0 : 50.0, 1e-6);
         assert_near(s.pct_over_3, bad / 10.0, 1e-9);
         scn_image_free(&ref);
@@ -138,8 +138,8 @@ static void test_score_float_reference(void **state)
     img.pixels8[4] = 0;
     img.pixels8[5] = 255; /* 0.5 off */
     img.pixels8[6] = 64;  /* 0.25 + 0.25/255 */
-    struct scn_score s;
-    assert_int_equal(scn_score_image(&ref, &img, &s, NULL), 0);
+    struct bench_score s;
+    assert_int_equal(bench_score_image(&ref, &img, &s, NULL), 0);
     /* Channel errors in 1/255: 0 0 0 | 0 127.5 0.25. */
     assert_near(s.mean_abs, (127.5 + 0.25) / 6.0, 1e-4);
     assert_near(s.max_abs, 127.5, 1e-4);
@@ -153,12 +153,12 @@ static void test_score_refuses_mismatch(void **state)
     struct scn_image a, b;
     solid8(&a, 4, 3, 0, 0, 0);
     solid8(&b, 3, 4, 0, 0, 0);
-    struct scn_score s = {.rmse = 42};
+    struct bench_score s = {.rmse = 42};
     struct scn_error err = {""};
-    assert_int_equal(scn_score_image(&a, &b, &s, &err), -1);
+    assert_int_equal(bench_score_image(&a, &b, &s, &err), -1);
     assert_non_null(strstr(err.message, "3x4"));
     assert_near(s.rmse, 42, 0); /* untouched */
-    assert_int_equal(scn_score_image(NULL, &b, &s, &err), -1);
+    assert_int_equal(bench_score_image(NULL, &b, &s, &err), -1);
     scn_image_free(&a);
     scn_image_free(&b);
 }
@@ -176,15 +176,15 @@ static void test_pareto_hand_made(void **state)
      * H's error of 0 dominates nothing. */
     bool expected[] = {true, true, true, true, false, true, true, false, false, false};
     bool front[10];
-    assert_int_equal(scn_pareto_mark(c, e, 10, front), 0);
+    assert_int_equal(bench_pareto_mark(c, e, 10, front), 0);
     for (int i = 0; i < 10; i++)
         if (front[i] != expected[i])
             fail_msg("row %c: front %d, expected %d", 'A' + i, front[i], expected[i]);
-    assert_int_equal(scn_pareto_mark(c, e, 0, front), 0);
-    assert_int_equal(scn_pareto_mark(c, e, -1, front), -1);
-    assert_int_equal(scn_pareto_mark(NULL, e, 3, front), -1);
+    assert_int_equal(bench_pareto_mark(c, e, 0, front), 0);
+    assert_int_equal(bench_pareto_mark(c, e, -1, front), -1);
+    assert_int_equal(bench_pareto_mark(NULL, e, 3, front), -1);
     /* One point is its own front. */
-    assert_int_equal(scn_pareto_mark(c, e, 1, front), 0);
+    assert_int_equal(bench_pareto_mark(c, e, 1, front), 0);
     assert_true(front[0]);
 }
 
@@ -208,7 +208,7 @@ static void test_pareto_properties(void **state)
             c[i] = rand() % 8;
             e[i] = rand() % 8;
         }
-        assert_int_equal(scn_pareto_mark(c, e, n, f), 0);
+        assert_int_equal(bench_pareto_mark(c, e, n, f), 0);
         int on = 0;
         for (int i = 0; i < n; i++) {
             on += f[i];
@@ -228,14 +228,14 @@ static void test_pareto_properties(void **state)
 
 static void test_chordal(void **state)
 {
-    assert_near(scn_chordal_error(3.0, 64), 3.0 * (1.0 - cos(PI / 64)), 1e-15);
-    assert_near(scn_chordal_error(1.0, 4), 1.0 - sqrt(0.5), 1e-15);
-    assert_near(scn_chordal_error(2.0, 3), 1.0, 1e-15); /* triangle: r (1 - 1/2) */
+    assert_near(bench_chordal_error(3.0, 64), 3.0 * (1.0 - cos(PI / 64)), 1e-15);
+    assert_near(bench_chordal_error(1.0, 4), 1.0 - sqrt(0.5), 1e-15);
+    assert_near(bench_chordal_error(2.0, 3), 1.0, 1e-15); /* triangle: r (1 - 1/2) */
     /* Large n: r pi^2 / (2 n^2), where 1 - cos loses every digit. */
     double n = 1e7;
-    assert_near(scn_chordal_error(1.0, (int)n) / (PI * PI / (2 * n * n)), 1.0, 1e-9);
-    assert_true(isnan(scn_chordal_error(1.0, 2)));
-    assert_true(isnan(scn_chordal_error(-1.0, 8)));
+    assert_near(bench_chordal_error(1.0, (int)n) / (PI * PI / (2 * n * n)), 1.0, 1e-9);
+    assert_true(isnan(bench_chordal_error(1.0, 2)));
+    assert_true(isnan(bench_chordal_error(-1.0, 8)));
 }
 
 /* The sagitta seen at the silhouette: the closed form against a numerical
@@ -244,7 +244,7 @@ static void test_chordal(void **state)
 static void test_silhouette_pixels(void **state)
 {
     double f = 300.0 / tan(PI / 6);
-    double ppu = scn_silhouette_pixels_per_unit(3.0, 10.0, 60.0, 600);
+    double ppu = bench_silhouette_pixels_per_unit(3.0, 10.0, 60.0, 600);
     assert_near(ppu, f * 100.0 / pow(91.0, 1.5), 1e-9);
     assert_near(ppu, 59.86, 0.01); /* the earth scene */
     double h = 1e-6;
@@ -252,15 +252,15 @@ static void test_silhouette_pixels(void **state)
     assert_near(ppu, (y1 - y0) / (2 * h), 1e-4);
     /* Nearer than the old small-angle figure 300 / (s tan 30). */
     assert_true(ppu > 300.0 / (sqrt(91.0) * tan(PI / 6)));
-    assert_true(isnan(scn_silhouette_pixels_per_unit(3.0, 3.0, 60.0, 600)));
-    assert_true(isnan(scn_silhouette_pixels_per_unit(3.0, 10.0, 180.0, 600)));
-    assert_true(isnan(scn_silhouette_pixels_per_unit(3.0, 10.0, 60.0, 0)));
+    assert_true(isnan(bench_silhouette_pixels_per_unit(3.0, 3.0, 60.0, 600)));
+    assert_true(isnan(bench_silhouette_pixels_per_unit(3.0, 10.0, 180.0, 600)));
+    assert_true(isnan(bench_silhouette_pixels_per_unit(3.0, 10.0, 60.0, 0)));
 }
 
 static void test_schlick_worst(void **state)
 {
     double e = 0, a = 0;
-    assert_int_equal(scn_schlick_worst_error(1.0, 1.333, 91, &e, &a), 0);
+    assert_int_equal(bench_schlick_worst_error(1.0, 1.333, 91, &e, &a), 0);
     /* No denser brute-force scan finds worse. */
     double r0 = scn_fresnel_r0(1.0, 1.333), best = 0, best_a = 0;
     for (int i = 0; i <= 900000; i++) {
@@ -276,27 +276,27 @@ static void test_schlick_worst(void **state)
     /* The figure the docs quote: about 0.059 near 84 degrees. */
     assert_true(e > 0.05 && e < 0.07);
     assert_true(a > 80 && a < 88);
-    assert_int_equal(scn_schlick_worst_error(1.0, 1.333, 1, &e, &a), -1);
-    assert_int_equal(scn_schlick_worst_error(0.0, 1.333, 91, &e, &a), -1);
-    assert_int_equal(scn_schlick_worst_error(1.0, NAN, 91, &e, &a), -1);
+    assert_int_equal(bench_schlick_worst_error(1.0, 1.333, 1, &e, &a), -1);
+    assert_int_equal(bench_schlick_worst_error(0.0, 1.333, 91, &e, &a), -1);
+    assert_int_equal(bench_schlick_worst_error(1.0, NAN, 91, &e, &a), -1);
 }
 
 /* --- the files ------------------------------------------------------------------ */
 
 static void test_splice(void **state)
 {
-    const char *gen = SCN_SWEEP_MD_BEGIN "\nTABLE\n" SCN_SWEEP_MD_END "\n";
+    const char *gen = BENCH_SWEEP_MD_BEGIN "\nTABLE\n" BENCH_SWEEP_MD_END "\n";
     char *out = NULL;
     /* New document. */
-    assert_int_equal(scn_sweep_splice(NULL, 0, gen, &out, NULL), 0);
+    assert_int_equal(bench_sweep_splice(NULL, 0, gen, &out, NULL), 0);
     assert_non_null(strstr(out, "TABLE"));
     assert_int_equal(strncmp(out, "# ", 2), 0);
     free(out);
     /* Prose around the old tables survives; the old tables do not. A marker
      * quoted inside a line of prose is not a marker. */
-    const char *old = "# Title\n\nIntro mentions " SCN_SWEEP_MD_END " inline.\n\n"
-                      SCN_SWEEP_MD_BEGIN "\nOLD TABLE\n" SCN_SWEEP_MD_END "\n\n## After\nprose\n";
-    assert_int_equal(scn_sweep_splice(old, strlen(old), gen, &out, NULL), 0);
+    const char *old = "# Title\n\nIntro mentions " BENCH_SWEEP_MD_END " inline.\n\n"
+                      BENCH_SWEEP_MD_BEGIN "\nOLD TABLE\n" BENCH_SWEEP_MD_END "\n\n## After\nprose\n";
+    assert_int_equal(bench_sweep_splice(old, strlen(old), gen, &out, NULL), 0);
     assert_null(strstr(out, "OLD TABLE"));
     assert_non_null(strstr(out, "TABLE"));
     assert_non_null(strstr(out, "Intro mentions"));
@@ -304,29 +304,29 @@ static void test_splice(void **state)
     assert_int_equal(strncmp(out, "# Title\n", 8), 0);
     /* Spliced twice: the same text (idempotent). */
     char *again = NULL;
-    assert_int_equal(scn_sweep_splice(out, strlen(out), gen, &again, NULL), 0);
+    assert_int_equal(bench_sweep_splice(out, strlen(out), gen, &again, NULL), 0);
     assert_string_equal(out, again);
     free(again);
     free(out);
     /* Prose without markers: the tables are appended. */
     const char *prose = "# Mine\nno tables yet";
-    assert_int_equal(scn_sweep_splice(prose, strlen(prose), gen, &out, NULL), 0);
+    assert_int_equal(bench_sweep_splice(prose, strlen(prose), gen, &out, NULL), 0);
     assert_int_equal(strncmp(out, "# Mine\nno tables yet\n", 21), 0);
     assert_non_null(strstr(out, "TABLE"));
     free(out);
     /* A begin without an end is refused, not guessed at. */
-    const char *broken = "x\n" SCN_SWEEP_MD_BEGIN "\nhalf\n";
+    const char *broken = "x\n" BENCH_SWEEP_MD_BEGIN "\nhalf\n";
     struct scn_error err = {""};
     out = NULL;
-    assert_int_equal(scn_sweep_splice(broken, strlen(broken), gen, &out, &err), -1);
+    assert_int_equal(bench_sweep_splice(broken, strlen(broken), gen, &out, &err), -1);
     assert_null(out);
     assert_non_null(strstr(err.message, "end marker"));
 }
 
-static struct scn_sweep_row make_row(int scene, const char *knob, const char *value, double ms,
+static struct bench_sweep_row make_row(int scene, const char *knob, const char *value, double ms,
                                      double rmse)
 {
-    struct scn_sweep_row r;
+    struct bench_sweep_row r;
     memset(&r, 0, sizeof r);
     r.scene = scene;
     r.knob = knob;
@@ -344,7 +344,7 @@ static struct scn_sweep_row make_row(int scene, const char *knob, const char *va
 /* Rows of two scenes: a scene's rows are never dominated by another's. */
 static void test_report(void **state)
 {
-    struct scn_sweep_row rows[5] = {
+    struct bench_sweep_row rows[5] = {
         make_row(0, "preset", "default", 10, 1.0),
         make_row(0, "msaa", "4", 20, 2.0),          /* dominated by the default */
         make_row(1, "preset", "default", 15, 3.0),  /* slower and worse than scene 0's */
@@ -352,14 +352,14 @@ static void test_report(void **state)
         make_row(1, "preset", "draft", 30, 4.0),    /* dominated within scene 1 */
     };
     rows[3].predicted = 2.5;
-    scn_sweep_mark_pareto(rows, 5);
+    bench_sweep_mark_pareto(rows, 5);
     assert_true(rows[0].pareto);
     assert_false(rows[1].pareto);
     assert_true(rows[2].pareto);
     assert_true(rows[3].pareto);
     assert_false(rows[4].pareto);
 
-    struct scn_sweep_report rep;
+    struct bench_sweep_report rep;
     memset(&rep, 0, sizeof rep);
     rep.load_min = rep.load_max = NAN;
     snprintf(rep.machine, sizeof rep.machine, "test machine");
@@ -376,7 +376,7 @@ static void test_report(void **state)
     rep.row_count = 5;
 
     char *md = NULL;
-    assert_int_equal(scn_sweep_markdown(&rep, &md, NULL), 0);
+    assert_int_equal(bench_sweep_markdown(&rep, &md, NULL), 0);
     assert_non_null(strstr(md, "test machine"));
     assert_non_null(strstr(md, "| ★ | preset | default | 10.00 |"));
     assert_non_null(strstr(md, "|  | msaa | 4 | 20.00 |"));
@@ -395,12 +395,12 @@ static void test_report(void **state)
     assert_non_null(mkdtemp(dir));
     char path[256];
     snprintf(path, sizeof path, "%s/t.csv", dir);
-    assert_int_equal(scn_sweep_write_csv(path, &rep, NULL), 0);
+    assert_int_equal(bench_sweep_write_csv(path, &rep, NULL), 0);
     FILE *f = fopen(path, "r");
     assert_non_null(f);
     char line[512];
     assert_non_null(fgets(line, sizeof line, f));
-    assert_string_equal(line, SCN_SWEEP_CSV_HEADER "\n");
+    assert_string_equal(line, BENCH_SWEEP_CSV_HEADER "\n");
     int lines = 0;
     bool saw_slices = false;
     while (fgets(line, sizeof line, f)) {

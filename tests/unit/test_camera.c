@@ -1,5 +1,5 @@
-/* test_camera.c -- the matrix maths (core/mat4.h) and the camera built on it
- * (core/camera.h): products, inverses, normal matrices, look-at and
+/* test_camera.c -- the matrix maths (core/geom/mat4.h) and the camera built on it
+ * (core/geom/camera.h): products, inverses, normal matrices, look-at and
  * orientation cameras, gluPerspective's projection and the orbit. */
 #include <math.h>
 #include <setjmp.h>

@@ -1,5 +1,5 @@
 /* test_envmap.c -- the analytic sky, the sphere-map and cube-map mappings
- * and the bilinear sphere-map lookup (core/envmap.h). */
+ * and the bilinear sphere-map lookup (core/image/envmap.h). */
 #include <float.h>
 #include <math.h>
 #include <setjmp.h>

@@ -1,6 +1,6 @@
 /* test_files.c -- the file-system edges of the core: atomic replacement
- * (core/file_write.h), non-blocking regular-file opens (core/file_read.h)
- * and outputs that are inputs (core/output_guard.h). */
+ * (core/base/file_write.h), non-blocking regular-file opens (core/base/file_read.h)
+ * and outputs that are inputs (core/base/output_guard.h). */
 #include <dirent.h>
 #include <errno.h>
 #include <setjmp.h>

@@ -1,5 +1,5 @@
 /* test_fresnel_mirror.c -- the fresnel and cubemap effects' shaders against
- * the double-precision references of core/envmap.c and core/optics.c, pixel
+ * the double-precision references of core/image/envmap.c and core/geom/optics.c, pixel
  * by pixel.
  *
  * Each case is a small scene (a flat mirror quad, a generated sky); the
@@ -7,7 +7,7 @@
  * a.json b.json ... --float --format exr -o DIR/` (one process, one GL
  * context: a batch renders each scene as a render of its own would), and
  * each test reads its cases' pictures back. For every pixel it traces the
- * same ray in C: the camera matrices of core/camera.c,
+ * same ray in C: the camera matrices of core/geom/camera.c,
  * the ray through the pixel centre, its intersection with the plane, the
  * reflection about the plane's normal, then the environment lookup the
  * effect makes (scn_spheremap_sample of the same baked sphere map, a

@@ -232,8 +232,8 @@ static void test_module_missing(void **state)
     assert_non_null(strstr(err.message, "never.tif"));
     assert_false(scn_image_module_loaded());
     assert_int_equal(count_entries(NULL), before);
-    /* PNG is written through libpng alone (core/png_encode.h), EXR through
-     * OpenEXRCore (core/exr_encode.h), and their sizes read from their
+    /* PNG is written through libpng alone (core/image/png_encode.h), EXR through
+     * OpenEXRCore (core/image/exr_encode.h), and their sizes read from their
      * headers: none of it needs the module. */
     static const char *const without[] = { "without_module.png", "without_module.exr" };
     for (int i = 0; i < 2; i++) {

@@ -104,7 +104,7 @@ struct counts {
 };
 
 /* Which pixel centres see the sphere (object 0) inside its pole cap: the
- * ray of core/camera.c's matrices against the exact (scaled) sphere, the
+ * ray of core/geom/camera.c's matrices against the exact (scaled) sphere, the
  * hit's texture v beyond CAP_V from the equator. The cap stays clear of
  * the equator, where coarse mip levels legitimately mix the bands. */
 #define CAP_V 0.2
@@ -118,10 +118,10 @@ static void count(const struct scene *scene, const struct scn_image *img, bool n
         for (int x = 0; x < img->width; x++) {
             const float *p = img->pixelsf + 4 * ((size_t)y * (size_t)img->width + (size_t)x);
             double origin[3], dir[3];
-            scn_reference_camera_ray(&view, img->width, img->height, x + 0.5, y + 0.5, origin,
+            bench_reference_camera_ray(&view, img->width, img->height, x + 0.5, y + 0.5, origin,
                                      dir);
-            struct scn_reference_hit hit;
-            if (!scn_reference_intersect(scene, origin, dir, 0.0, 1e9, &hit))
+            struct bench_reference_hit hit;
+            if (!bench_reference_intersect(scene, origin, dir, 0.0, 1e9, &hit))
                 continue;
             if (hit.object == 1) {
                 if (p[0] > 0.5 && p[1] < 0.5 && p[2] < 0.5)

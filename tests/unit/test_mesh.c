@@ -1,4 +1,4 @@
-/* test_mesh.c -- unit tests for core/mesh.c: sphere tessellation, triangle
+/* test_mesh.c -- unit tests for core/geom/mesh.c: sphere tessellation, triangle
  * lists, tangent frames (docs/spec.md §3.1's matrix form and its v flip, handedness,
  * degenerate and extreme inputs) and the water height field. */
 #include <setjmp.h>

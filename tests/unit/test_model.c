@@ -1,6 +1,6 @@
 /* test_model.c -- unit tests for the model path: angle-weighted normals
- * (core/mesh_normals.c), the mirror-seam split (core/mesh_seams.c), the
- * mesh object's model matrix (mat4.c), and scn_model_load (core/model.c
+ * (core/geom/mesh_normals.c), the mirror-seam split (core/geom/mesh_seams.c), the
+ * mesh object's model matrix (mat4.c), and scn_model_load (core/geom/model.c
  * through model_assimp.so, SCENE_MODULE_DIR else build/lib/scene/modules)
  * on small files written here. */
 #include <setjmp.h>

@@ -1,5 +1,5 @@
 /* test_optics.c -- the reference Fresnel functions, reflection and robust
- * normalisation (core/optics.h). */
+ * normalisation (core/geom/optics.h). */
 #include <float.h>
 #include <math.h>
 #include <setjmp.h>

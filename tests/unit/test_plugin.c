@@ -1,4 +1,4 @@
-/* test_plugin.c -- the plugin checks of core/plugin.h on descriptors built
+/* test_plugin.c -- the plugin checks of core/plugin/plugin.h on descriptors built
  * in memory (no .so): what scn_descriptor_validate accepts and refuses, and
  * how scn_plugin_bind_params resolves a scene's values (defaults, ranges,
  * types, resources by name, required ones, unknown keys). */

@@ -1,5 +1,5 @@
 /* test_plugin_share.c -- effect libraries kept loaded for a batch
- * (core/plugin_share.h): a kept library stays mapped after its scene let
+ * (core/plugin/plugin_share.h): a kept library stays mapped after its scene let
  * it go, is reported held while its file is unchanged, and is let go when
  * the file changes (so the next load maps the new one) or the batch ends.
  * A copy of the built-in phong library in a scratch folder stands in for an

@@ -1,6 +1,6 @@
-/* test_program_key.c -- a program variant's key (core/program_key.h):
+/* test_program_key.c -- a program variant's key (core/gl/program_key.h):
  * equality and hash, the #defines each key stands for, and the cache
- * (core/program_cache.h) holding one program per (effect, key). */
+ * (core/gl/program_cache.h) holding one program per (effect, key). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>

@@ -1,5 +1,5 @@
 /* test_program_share.c -- the table of a batch's linked programs
- * (core/program_share.h): a program is found only by byte-identical
+ * (core/gl/program_share.h): a program is found only by byte-identical
  * sources of both stages, handed to one holder at a time, found again once
  * released, and every kept program reaches the delete callback once. */
 #include <setjmp.h>

@@ -1,4 +1,4 @@
-/* test_quality.c -- the table of quality knobs (core/quality.c): every row
+/* test_quality.c -- the table of quality knobs (core/scene/quality.c): every row
  * sound (defaults and presets within its range, unique names and fields),
  * each knob parsed into its own field and printed back the same, the
  * presets as the table says, the messages for an unknown key and

@@ -74,10 +74,10 @@ static void set_texture(struct fixture *f, int t, int w, int h, const double *rg
 }
 
 static void render(struct fixture *f, int w, int h, int samples, struct scn_image *out,
-                   struct scn_reference_info *info)
+                   struct bench_reference_info *info)
 {
     struct scn_error err = {{0}};
-    if (scn_reference_render(f->scene, &f->plan, &f->assets, w, h, samples, out, info, &err) !=
+    if (bench_reference_render(f->scene, &f->plan, &f->assets, w, h, samples, out, info, &err) !=
         0)
         fail_msg("render: %s", err.message);
     assert_int_equal(out->width, w);
@@ -246,7 +246,7 @@ static void test_pixel_box_filter(void **state)
 static void expect_uv(double nx, double ny, double nz, double eu, double ev)
 {
     double n[3] = {nx, ny, nz}, uv[2];
-    scn_reference_sphere_uv(n, uv);
+    bench_reference_sphere_uv(n, uv);
     if (!(fabs(uv[0] - eu) <= 1e-12 && fabs(uv[1] - ev) <= 1e-12))
         fail_msg("uv of (%g, %g, %g) = (%.15g, %.15g), expected (%g, %g)", nx, ny, nz, uv[0],
                  uv[1], eu, ev);
@@ -269,7 +269,7 @@ static void test_sphere_uv_known_points(void **state)
                       theta / (2 * PI), phi / PI);
         }
     double zero[3] = {0, 0, 0}, uv[2] = {9, 9};
-    scn_reference_sphere_uv(zero, uv);
+    bench_reference_sphere_uv(zero, uv);
     assert_true(uv[0] == 0 && uv[1] == 0);
 }
 
@@ -282,9 +282,9 @@ static void test_intersect_sphere_points(void **state)
                      "     material: white}\n"
                      "  - {type: sphere, center: [0, 10, 0], radius: 0.5, scale: [4, 2, 2],\n"
                      "     material: white}\n");
-    struct scn_reference_hit h;
+    struct bench_reference_hit h;
     const double o1[3] = {0, 0, 10}, d1[3] = {0, 0, -2};
-    assert_int_equal(scn_reference_intersect(f.scene, o1, d1, 0, 100, &h), 1);
+    assert_int_equal(bench_reference_intersect(f.scene, o1, d1, 0, 100, &h), 1);
     assert_int_equal(h.object, 0);
     assert_near(h.t, 4.0, 1e-12); /* |d| = 2: 8 units away */
     assert_near(h.point[2], 2.0, 1e-12);
@@ -293,21 +293,21 @@ static void test_intersect_sphere_points(void **state)
     assert_near(h.uv[1], 0.5, 1e-12);
     /* From below: the south pole, v = 0. */
     const double o2[3] = {0, -10, 0}, d2[3] = {0, 1, 0};
-    assert_int_equal(scn_reference_intersect(f.scene, o2, d2, 0, 100, &h), 1);
+    assert_int_equal(bench_reference_intersect(f.scene, o2, d2, 0, 100, &h), 1);
     assert_near(h.point[1], -2.0, 1e-12);
     assert_near(h.normal[1], -1.0, 1e-12);
     assert_near(h.uv[1], 0.0, 1e-12);
     /* The mirrored sphere hit from +x: the world point (11, 0, 0) is the
      * object point (-1, 0, 0) (u = 0.5), and the normal is still outward. */
     const double o3[3] = {20, 0, 0}, d3[3] = {-1, 0, 0};
-    assert_int_equal(scn_reference_intersect(f.scene, o3, d3, 0, 100, &h), 1);
+    assert_int_equal(bench_reference_intersect(f.scene, o3, d3, 0, 100, &h), 1);
     assert_int_equal(h.object, 1);
     assert_near(h.point[0], 11.0, 1e-12);
     assert_near(h.normal[0], 1.0, 1e-12);
     assert_near(h.uv[0], 0.5, 1e-12);
     /* From +z it faces +z with u = 0.25, whatever the mirror. */
     const double o4[3] = {10, 0, 10}, d4[3] = {0, 0, -1};
-    assert_int_equal(scn_reference_intersect(f.scene, o4, d4, 0, 100, &h), 1);
+    assert_int_equal(bench_reference_intersect(f.scene, o4, d4, 0, 100, &h), 1);
     assert_int_equal(h.object, 1);
     assert_near(h.normal[2], 1.0, 1e-12);
     assert_near(h.uv[0], 0.25, 1e-12);
@@ -315,7 +315,7 @@ static void test_intersect_sphere_points(void **state)
      * the normal is the gradient (x/4, y-10, z), not the scaled sphere
      * normal. */
     const double o7[3] = {sqrt(2.0), 10, 10}, d7[3] = {0, 0, -1};
-    assert_int_equal(scn_reference_intersect(f.scene, o7, d7, 0, 100, &h), 1);
+    assert_int_equal(bench_reference_intersect(f.scene, o7, d7, 0, 100, &h), 1);
     assert_int_equal(h.object, 2);
     assert_near(h.point[2], sqrt(0.5), 1e-12);
     double g[3] = {sqrt(2.0) / 4, 0, sqrt(0.5)};
@@ -325,11 +325,11 @@ static void test_intersect_sphere_points(void **state)
     /* Outside [t_min, t_max]: from inside the first sphere only its far
      * side; past t_max nothing. */
     const double o5[3] = {0, 0, 0}, d5[3] = {0, 0, 1};
-    assert_int_equal(scn_reference_intersect(f.scene, o5, d5, 0, 100, &h), 1);
+    assert_int_equal(bench_reference_intersect(f.scene, o5, d5, 0, 100, &h), 1);
     assert_near(h.t, 2.0, 1e-12);
-    assert_int_equal(scn_reference_intersect(f.scene, o1, d1, 0, 3.9, &h), 0);
+    assert_int_equal(bench_reference_intersect(f.scene, o1, d1, 0, 3.9, &h), 0);
     const double d6[3] = {0, 1, 0};
-    assert_int_equal(scn_reference_intersect(f.scene, o1, d6, 0, 100, &h), 0);
+    assert_int_equal(bench_reference_intersect(f.scene, o1, d6, 0, 100, &h), 0);
     fixture_close(&f);
 }
 
@@ -341,10 +341,10 @@ static void test_intersect_triangle_interpolates(void **state)
                  "  - {type: triangle, vertices: [[0, 0, 0], [4, 0, 0], [0, 4, 0]],\n"
                  "     normals: [[0, 0, 1], [1, 0, 0], [0, 1, 0]],\n"
                  "     uvs: [[0.1, 0.2], [0.9, 0.2], [0.1, 0.6]], material: white}\n");
-    struct scn_reference_hit h;
+    struct bench_reference_hit h;
     /* (1, 2, 0): barycentrics (0.25, 0.25, 0.5). */
     const double o[3] = {1, 2, 5}, d[3] = {0, 0, -1};
-    assert_int_equal(scn_reference_intersect(f.scene, o, d, 0, 100, &h), 1);
+    assert_int_equal(bench_reference_intersect(f.scene, o, d, 0, 100, &h), 1);
     assert_int_equal(h.triangle, 0);
     assert_near(h.t, 5.0, 1e-12);
     double n[3] = {0.25, 0.5, 0.25};
@@ -360,9 +360,9 @@ static void test_intersect_triangle_interpolates(void **state)
     assert_near(h.bitangent[0], 0.0, 1e-12);
     /* Outside the triangle, and from behind (two-sided). */
     const double o2[3] = {3, 3, 5};
-    assert_int_equal(scn_reference_intersect(f.scene, o2, d, 0, 100, &h), 0);
+    assert_int_equal(bench_reference_intersect(f.scene, o2, d, 0, 100, &h), 0);
     const double o3[3] = {1, 1, -5}, d3[3] = {0, 0, 1};
-    assert_int_equal(scn_reference_intersect(f.scene, o3, d3, 0, 100, &h), 1);
+    assert_int_equal(bench_reference_intersect(f.scene, o3, d3, 0, 100, &h), 1);
     fixture_close(&f);
 }
 
@@ -773,7 +773,7 @@ static void test_water_is_reported_and_skipped(void **state)
                  "     resolution: [8, 8]}\n"
                  "  - {type: sphere, radius: 1, material: white}\n");
     struct scn_image img;
-    struct scn_reference_info info;
+    struct bench_reference_info info;
     memset(&info, 0x5a, sizeof info);
     render(&f, 40, 30, 1, &img, &info);
     assert_int_equal(info.unsupported_objects, 1);
@@ -811,16 +811,16 @@ static void test_bad_arguments(void **state)
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         err.message[0] = '\0';
-        assert_int_equal(scn_reference_render(f.scene, &f.plan, &f.assets, bad[i].w, bad[i].h,
+        assert_int_equal(bench_reference_render(f.scene, &f.plan, &f.assets, bad[i].w, bad[i].h,
                                               bad[i].n, &img, NULL, &err),
                          -1);
         if (!strstr(err.message, bad[i].text))
             fail_msg("message '%s' lacks '%s'", err.message, bad[i].text);
         assert_int_equal(img.width, 77); /* untouched */
     }
-    assert_int_equal(scn_reference_render(NULL, &f.plan, &f.assets, 4, 4, 1, &img, NULL, &err),
+    assert_int_equal(bench_reference_render(NULL, &f.plan, &f.assets, 4, 4, 1, &img, NULL, &err),
                      -1);
-    assert_int_equal(scn_reference_render(f.scene, &f.plan, NULL, 4, 4, 1, &img, NULL, &err), -1);
+    assert_int_equal(bench_reference_render(f.scene, &f.plan, NULL, 4, 4, 1, &img, NULL, &err), -1);
     assert_int_equal(img.width, 77);
     fixture_close(&f);
 }
@@ -835,7 +835,7 @@ static void test_missing_texture_refused(void **state)
     scn_image_free(&f.assets.textures[0]);
     struct scn_image img = {.width = 77};
     struct scn_error err = {{0}};
-    assert_int_equal(scn_reference_render(f.scene, &f.plan, &f.assets, 4, 4, 1, &img, NULL, &err),
+    assert_int_equal(bench_reference_render(f.scene, &f.plan, &f.assets, 4, 4, 1, &img, NULL, &err),
                      -1);
     assert_non_null(strstr(err.message, "texture 't' is not loaded"));
     assert_int_equal(img.width, 77);
@@ -851,14 +851,14 @@ static void test_camera_ray(void **state)
     struct scn_view_matrices v;
     scn_camera_matrices(&cam, 2.0, &v);
     double o[3], d[3];
-    scn_reference_camera_ray(&v, 1, 1, 0.5, 0.5, o, d);
+    bench_reference_camera_ray(&v, 1, 1, 0.5, 0.5, o, d);
     assert_near(o[0], 1, 1e-12);
     assert_near(o[2], 3, 1e-12);
     assert_near(d[0], 0, 1e-12);
     assert_near(d[1], 0, 1e-12);
     assert_near(d[2], -1, 1e-12);
     /* Top-left corner of a 200x100 image: up (y = 0 is the top) and left. */
-    scn_reference_camera_ray(&v, 200, 100, 0, 0, o, d);
+    bench_reference_camera_ray(&v, 200, 100, 0, 0, o, d);
     double t = tan(30.0 * PI / 180.0);
     assert_near(d[0], -2.0 * t, 1e-12);
     assert_near(d[1], t, 1e-12);

@@ -1,5 +1,5 @@
 /* test_scene_schema.c -- the tables of the scene format
- * (core/scene_schema.c): every row sound (a doc line, a unique name, what
+ * (core/scene/scene_schema.c): every row sound (a doc line, a unique name, what
  * its type needs, a default within its own range), the defaults the parser
  * applies are the tables', every object type of the table has code that
  * parses it, and a type not in the table is refused with the table's

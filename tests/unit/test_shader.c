@@ -1,5 +1,5 @@
 /* test_shader.c -- a stage's GLSL source from an effect's files
- * (core/shader_source.h): #include from the effect's folder and the
+ * (core/gl/shader_source.h): #include from the effect's folder and the
  * snippets, each file once, the #line numbering, #version blanked, include
  * errors by file:line, and driver logs mapped back to the file. */
 #include <setjmp.h>

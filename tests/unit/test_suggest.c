@@ -1,4 +1,4 @@
-/* test_suggest.c -- "did you mean" (core/suggest.c): the edit distance
+/* test_suggest.c -- "did you mean" (core/scene/suggest.c): the edit distance
  * (insertions, deletions, substitutions, neighbour swaps), the threshold
  * that keeps far names from being suggested, ties, known names, and the
  * variant over records. */

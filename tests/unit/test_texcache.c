@@ -1,8 +1,8 @@
-/* test_texcache.c -- mip levels made on the CPU (core/mipmap.h), the
- * content hash (core/hash64.h) and the decoded-texture cache
- * (core/texcache.h): its key, its checks, its opt-out, for files and for
+/* test_texcache.c -- mip levels made on the CPU (core/image/mipmap.h), the
+ * content hash (core/base/hash64.h) and the decoded-texture cache
+ * (core/image/texcache.h): its key, its checks, its opt-out, for files and for
  * generated images (keyed by name, size, parameters and build-id,
- * core/build_id.h).
+ * core/base/build_id.h).
  *
  * Needs image_oiio.so for the decodes of a miss: from SCENE_MODULE_DIR,
  * else build/lib/scene/modules (tests run from the repository root).

@@ -1,5 +1,5 @@
 /* test_texcache_bound.c -- the texture cache's size bound
- * (core/texcache_evict.h, core/texcache_folder.h): SCENE_TEXTURE_CACHE_MAX
+ * (core/image/texcache_evict.h, core/image/texcache_folder.h): SCENE_TEXTURE_CACHE_MAX
  * read as a size, least recently used entries evicted first (a hit counts
  * as a use), no entry over a quarter of the bound kept, abandoned
  * temporaries removed, and two processes storing and evicting in one

@@ -1,5 +1,5 @@
-/* test_texcache_trust.c -- what the texture cache (core/texcache.h)
- * trusts (core/texcache_folder.h): entries written 0600 and folders made
+/* test_texcache_trust.c -- what the texture cache (core/image/texcache.h)
+ * trusts (core/image/texcache_folder.h): entries written 0600 and folders made
  * 0700 whatever the umask; an entry another user planted, with other
  * pixels and hashes that check out, is not read (nor one others may
  * write, nor a link); a folder that is not the user's, or that others may

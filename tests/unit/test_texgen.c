@@ -1,4 +1,4 @@
-/* test_texgen.c -- the procedural textures (core/texgen.h): sizes,
+/* test_texgen.c -- the procedural textures (core/image/texgen.h): sizes,
  * determinism, orientation, the normal-map conventions and bad requests. */
 #include <math.h>
 #include <setjmp.h>

@@ -1,5 +1,5 @@
 /* test_texshare.c -- decoded image files shared between a batch's scenes
- * (core/texshare.h): a copy comes back for the same file, the same file
+ * (core/image/texshare.h): a copy comes back for the same file, the same file
  * under another spelling matches, and a rewritten file does not. */
 #include <setjmp.h>
 #include <stdarg.h>

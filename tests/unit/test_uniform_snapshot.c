@@ -1,5 +1,5 @@
 /* test_uniform_snapshot.c -- a linked program's uniforms put back as they
- * were after link (core/uniform_snapshot.h), on an OSMesa context: every
+ * were after link (core/gl/uniform_snapshot.h), on an OSMesa context: every
  * row of the type table that GLSL 3.30 initialisers can give a value
  * (floats, vectors, ints, unsigned, bools, square and non-square matrices,
  * each element of an array, a sampler's unit) is changed, then restored

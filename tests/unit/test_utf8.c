@@ -1,4 +1,4 @@
-/* test_utf8.c -- core/utf8.c: where text stops being UTF-8 (the parser's
+/* test_utf8.c -- core/base/utf8.c: where text stops being UTF-8 (the parser's
  * check of a scene file and of a --set key), and the printable form every
  * message quotes text in: C0, DEL and C1 controls, and bytes that are not
  * UTF-8, each one '?'; every other character kept as it was. */

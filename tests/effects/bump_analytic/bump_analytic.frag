@@ -1,5 +1,5 @@
 // bump_analytic.frag -- test reference effect, fragment stage: the exact
-// normal of h(u, v) = 0.5 + 0.5 sin(2 pi k u) sin(2 pi k v) (core/texgen.c's
+// normal of h(u, v) = 0.5 + 0.5 sin(2 pi k u) sin(2 pi k v) (core/image/texgen.c's
 // "bumps"), n = normalize(-S s dh/du, -S s dh/dv, 1) in the frame
 // (+u, +v, normal), taken to EYE space with the hand-given directions and
 // lit there with the bump effect's formula (bump.frag):

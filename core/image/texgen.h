@@ -73,7 +73,7 @@ int scn_texgen_check(const char *generator, int width, int height, struct scn_er
 /* Rows [row_begin, row_end) (rows top first) of the analytic sky baked as
  * a sphere map whose frame is map_to_world (envmap.h): the texel for map
  * direction d shows the sky at world direction map_to_world d. A generated
- * environment is baked this way for its camera (core/envframe.h); rows may
+ * environment is baked this way for its camera (core/image/envframe.h); rows may
  * be baked a few at a time. img must be 8-bit and square. */
 #define SCN_TEXGEN_SKY_SPHEREMAP_SIZE 512 /* "sky_spheremap"'s default side */
 void scn_texgen_sky_spheremap_rows(struct scn_image *img, const double map_to_world[9],

@@ -2,7 +2,7 @@
 //
 // The project's only C++. It is a separate shared module so that the core
 // loads OpenImageIO only when a file is touched (see image.h). The ABI is
-// core/image_module.h: one exported function returning a table of C
+// core/modules/image_module.h: one exported function returning a table of C
 // function pointers. No exception leaves this file: every entry point
 // catches everything and turns it into -1 plus a one-line message.
 //

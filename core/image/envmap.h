@@ -11,7 +11,7 @@
  * 3x3, columns the map's x, y, z in world space):
  *   - by default a sphere map is in EYE SPACE, as GL_SPHERE_MAP reads it:
  *     its frame is the camera's eye -> world rotation, so the map turns with
- *     the camera (core/envframe.h);
+ *     the camera (core/image/envframe.h);
  *   - a generated sphere map is baked for a camera, so its frame is that
  *     camera's rotation at the bake;
  *   - a scene may fix a map in the world by naming its axes

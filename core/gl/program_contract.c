@@ -367,7 +367,7 @@ static int check_core(const struct contract_ctx *c)
         char have[48];
         describe(a, have, sizeof have);
         return scn_fail(c->err, "effect '%s'%s: core uniform '%s' is %s but the core sets it "
-                        "as %s (core/core_uniforms.h)", c->effect, c->variant,
+                        "as %s (core/gl/core_uniforms.h)", c->effect, c->variant,
                         core_rules[i].name, have, core_rules[i].types);
     }
     return 0;
