@@ -1,8 +1,8 @@
 #!/bin/sh
 # model_limits.sh -- the hostile model files of issue 22, each made here
 # by tools/modelgen.c at the issue's size, are refused before Assimp reads
-# them (core/model_gltf_check.c, core/model_glb.c, core/model_obj_check.c,
-# core/model_estimate.c): exit 1, one line naming the file and the place
+# them (core/geom/model_gltf_check.c, core/geom/model_glb.c, core/geom/model_obj_check.c,
+# core/geom/model_estimate.c): exit 1, one line naming the file and the place
 # (FILE:LINE:COL in a .gltf, FILE: byte N in a .glb, FILE:LINE in an OBJ),
 # no output file, in under 10 s, within 1 GiB of address space. Before:
 #   deep-gltf 200000 (extras nested 200 000 deep, 400 KB)   SIGSEGV

@@ -1,6 +1,6 @@
 /* test_model_gltf_check.c -- unit tests for the bounded JSON scanner
- * (core/json_scan.c), the GLB container check (core/model_glb.c) and the
- * glTF check before Assimp (core/model_gltf_check.c), on texts and files
+ * (core/base/json_scan.c), the GLB container check (core/geom/model_glb.c) and the
+ * glTF check before Assimp (core/geom/model_gltf_check.c), on texts and files
  * written here. No model module is needed. */
 #include <setjmp.h>
 #include <stdarg.h>
