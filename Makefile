@@ -452,4 +452,10 @@ farm-test: all
 clean:
 	rm -rf build build-sanitize scene scenes/textures scenes/models
 
+# A source a dependency file names that has since moved or gone (core/
+# was once flat): made by doing nothing, as -MP does for headers, so that
+# an old build tree rebuilds what depended on it (and writes its new .d)
+# instead of stopping at "No rule to make target".
+core/%.c core/%.cc core/%.h: ;
+
 -include $(shell find $(B)/obj -name '*.d' 2>/dev/null)
