@@ -12,7 +12,9 @@
 #ifndef SCN_BACKEND_H
 #define SCN_BACKEND_H
 
+#include <stdarg.h>
 #include <stddef.h>
+#include <stdio.h>
 
 /* The entry function's name, spelled once: the symbol string the loader
  * looks up is made from it. */
@@ -70,5 +72,19 @@ typedef const struct scn_backend_api *(*scn_backend_entry_fn)(void);
     {                                                                                              \
         return &(api);                                                                             \
     }
+
+/* A backend's one-line reason into the caller's buffer (create's err):
+ * the same helper for every backend, so each writes its errors alike. */
+static inline void scn_backend_set_err(char *err, size_t err_size, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static inline void scn_backend_set_err(char *err, size_t err_size, const char *fmt, ...)
+{
+    if (!err || err_size == 0)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, err_size, fmt, ap);
+    va_end(ap);
+}
 
 #endif /* SCN_BACKEND_H */

@@ -47,19 +47,6 @@ struct egl_ext {
 
 enum { PATH_DEVICE = 1, PATH_SURFACELESS = 2, PATH_DEFAULT = 4, PATH_ALL = 7 };
 
-static void set_err(char *err, size_t err_size, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-
-static void set_err(char *err, size_t err_size, const char *fmt, ...)
-{
-    if (!err || err_size == 0)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, err_size, fmt, ap);
-    va_end(ap);
-}
-
 static const char *egl_error_name(EGLint code)
 {
     static const struct {
@@ -147,28 +134,28 @@ static int open_display(struct egl_ctx *c, EGLDisplay dpy, char *why, size_t why
     static const EGLint pbuffer_attribs[] = {EGL_WIDTH, 1, EGL_HEIGHT, 1, EGL_NONE};
 
     if (dpy == EGL_NO_DISPLAY) {
-        set_err(why, why_size, "no display (%s)", egl_error_name(eglGetError()));
+        scn_backend_set_err(why, why_size, "no display (%s)", egl_error_name(eglGetError()));
         return -1;
     }
     EGLint major = 0, minor = 0;
     if (!eglInitialize(dpy, &major, &minor)) {
-        set_err(why, why_size, "eglInitialize failed (%s)", egl_error_name(eglGetError()));
+        scn_backend_set_err(why, why_size, "eglInitialize failed (%s)", egl_error_name(eglGetError()));
         return -1;
     }
     EGLConfig config = NULL;
     EGLint count = 0;
     if (!eglChooseConfig(dpy, config_attribs, &config, 1, &count) || count < 1) {
-        set_err(why, why_size, "no pbuffer OpenGL RGBA8/depth24 config (%s)",
+        scn_backend_set_err(why, why_size, "no pbuffer OpenGL RGBA8/depth24 config (%s)",
                 egl_error_name(eglGetError()));
         goto fail;
     }
     if (!eglBindAPI(EGL_OPENGL_API)) {
-        set_err(why, why_size, "desktop OpenGL not supported (%s)", egl_error_name(eglGetError()));
+        scn_backend_set_err(why, why_size, "desktop OpenGL not supported (%s)", egl_error_name(eglGetError()));
         goto fail;
     }
     c->context = eglCreateContext(dpy, config, EGL_NO_CONTEXT, context_attribs);
     if (c->context == EGL_NO_CONTEXT) {
-        set_err(why, why_size, "no GL 3.3 core context (%s)", egl_error_name(eglGetError()));
+        scn_backend_set_err(why, why_size, "no GL 3.3 core context (%s)", egl_error_name(eglGetError()));
         goto fail;
     }
     c->surface = EGL_NO_SURFACE;
@@ -179,11 +166,11 @@ static int open_display(struct egl_ctx *c, EGLDisplay dpy, char *why, size_t why
         eglGetError();
         c->surface = eglCreatePbufferSurface(dpy, config, pbuffer_attribs);
         if (c->surface == EGL_NO_SURFACE) {
-            set_err(why, why_size, "no 1x1 pbuffer (%s)", egl_error_name(eglGetError()));
+            scn_backend_set_err(why, why_size, "no 1x1 pbuffer (%s)", egl_error_name(eglGetError()));
             goto fail;
         }
         if (!eglMakeCurrent(dpy, c->surface, c->surface, c->context)) {
-            set_err(why, why_size, "eglMakeCurrent failed (%s)", egl_error_name(eglGetError()));
+            scn_backend_set_err(why, why_size, "eglMakeCurrent failed (%s)", egl_error_name(eglGetError()));
             goto fail;
         }
     }
@@ -214,13 +201,13 @@ static int is_software_device(const struct egl_ext *ext, EGLDeviceEXT dev)
 static int open_device_platform(struct egl_ctx *c, const struct egl_ext *ext, char *why, size_t why_size)
 {
     if (!ext->device_platform) {
-        set_err(why, why_size, "EGL_EXT_device_enumeration/EGL_EXT_platform_device not supported");
+        scn_backend_set_err(why, why_size, "EGL_EXT_device_enumeration/EGL_EXT_platform_device not supported");
         return -1;
     }
     EGLDeviceEXT devices[MAX_DEVICES];
     EGLint count = 0;
     if (!ext->query_devices(MAX_DEVICES, devices, &count) || count < 1) {
-        set_err(why, why_size, "no devices (%s)", egl_error_name(eglGetError()));
+        scn_backend_set_err(why, why_size, "no devices (%s)", egl_error_name(eglGetError()));
         return -1;
     }
     if (count > MAX_DEVICES)
@@ -238,7 +225,7 @@ static int open_device_platform(struct egl_ctx *c, const struct egl_ext *ext, ch
                 return 0;
             }
             /* the last reason is kept: with one device that is the only one */
-            set_err(why, why_size, "device %d of %d: %s", (int)i + 1, (int)count, reason);
+            scn_backend_set_err(why, why_size, "device %d of %d: %s", (int)i + 1, (int)count, reason);
         }
     }
     return -1;
@@ -247,7 +234,7 @@ static int open_device_platform(struct egl_ctx *c, const struct egl_ext *ext, ch
 static int open_surfaceless_platform(struct egl_ctx *c, const struct egl_ext *ext, char *why, size_t why_size)
 {
     if (!ext->surfaceless_platform) {
-        set_err(why, why_size, "EGL_MESA_platform_surfaceless not supported");
+        scn_backend_set_err(why, why_size, "EGL_MESA_platform_surfaceless not supported");
         return -1;
     }
     EGLDisplay dpy = ext->get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL);
@@ -297,13 +284,13 @@ static void *egl_create(const struct scn_backend_options *options, char *err, si
     int paths = PATH_ALL;
     const char *forced = getenv("SCENE_EGL_PLATFORM");
     if (parse_paths(forced, &paths) != 0) {
-        set_err(err, err_size, "EGL: SCENE_EGL_PLATFORM=\"%.40s\" is not one of device, surfaceless, default",
+        scn_backend_set_err(err, err_size, "EGL: SCENE_EGL_PLATFORM=\"%.40s\" is not one of device, surfaceless, default",
                 forced);
         return NULL;
     }
     struct egl_ctx *c = calloc(1, sizeof *c);
     if (!c) {
-        set_err(err, err_size, "EGL: out of memory");
+        scn_backend_set_err(err, err_size, "EGL: out of memory");
         return NULL;
     }
     c->display = EGL_NO_DISPLAY;
@@ -321,7 +308,7 @@ static void *egl_create(const struct scn_backend_options *options, char *err, si
         describe_display(c);
         return c;
     }
-    set_err(err, err_size, "EGL: no display could be initialised (device: %s; surfaceless: %s; default: %s)",
+    scn_backend_set_err(err, err_size, "EGL: no display could be initialised (device: %s; surfaceless: %s; default: %s)",
             device_why, surfaceless_why, default_why);
     free(c);
     return NULL;

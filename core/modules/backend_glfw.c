@@ -34,19 +34,6 @@ struct glfw_ctx {
     char description[160];
 };
 
-static void set_err(char *err, size_t err_size, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-
-static void set_err(char *err, size_t err_size, const char *fmt, ...)
-{
-    if (!err || err_size == 0)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, err_size, fmt, ap);
-    va_end(ap);
-}
-
 /* GLFW keeps the last error per thread, so no error callback (and no global
  * buffer for it) is needed to report why a call failed. */
 static const char *glfw_last_error(void)
@@ -131,7 +118,7 @@ static int resolve_options(const struct scn_backend_options *options, int *width
     *title = options && options->title ? options->title : "scene";
     *visible = options ? options->visible != 0 : 1;
     if (*width < 1 || *width > MAX_SIZE || *height < 1 || *height > MAX_SIZE) {
-        set_err(err, err_size, "GLFW: window size %dx%d is outside 1..%d", *width, *height, MAX_SIZE);
+        scn_backend_set_err(err, err_size, "GLFW: window size %dx%d is outside 1..%d", *width, *height, MAX_SIZE);
         return -1;
     }
     return 0;
@@ -145,12 +132,12 @@ static void *glfw_create(const struct scn_backend_options *options, char *err, s
         return NULL;
     struct glfw_ctx *c = calloc(1, sizeof *c);
     if (!c) {
-        set_err(err, err_size, "GLFW: out of memory");
+        scn_backend_set_err(err, err_size, "GLFW: out of memory");
         return NULL;
     }
     glfwGetError(NULL); /* forget errors of earlier, unrelated calls */
     if (!glfwInit()) {
-        set_err(err, err_size, "GLFW: cannot initialise: %s", glfw_last_error());
+        scn_backend_set_err(err, err_size, "GLFW: cannot initialise: %s", glfw_last_error());
         free(c);
         return NULL;
     }
@@ -168,7 +155,7 @@ static void *glfw_create(const struct scn_backend_options *options, char *err, s
     glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE);
     c->window = glfwCreateWindow(width, height, title, NULL, NULL);
     if (!c->window) {
-        set_err(err, err_size, "GLFW: cannot create a %dx%d window with a GL 3.3 core context: %s",
+        scn_backend_set_err(err, err_size, "GLFW: cannot create a %dx%d window with a GL 3.3 core context: %s",
                 width, height, glfw_last_error());
         glfwTerminate();
         free(c);

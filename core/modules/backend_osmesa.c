@@ -21,19 +21,6 @@ struct osmesa_ctx {
     char description[96];
 };
 
-static void set_err(char *err, size_t err_size, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-
-static void set_err(char *err, size_t err_size, const char *fmt, ...)
-{
-    if (!err || err_size == 0)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, err_size, fmt, ap);
-    va_end(ap);
-}
-
 static void *osmesa_get_proc(void *ctx, const char *name)
 {
     if (!name)
@@ -72,18 +59,18 @@ static void *osmesa_create(const struct scn_backend_options *options, char *err,
 
     struct osmesa_ctx *c = calloc(1, sizeof *c);
     if (!c) {
-        set_err(err, err_size, "OSMesa: out of memory");
+        scn_backend_set_err(err, err_size, "OSMesa: out of memory");
         return NULL;
     }
     c->context = OSMesaCreateContextAttribs(attribs, NULL);
     if (!c->context) {
-        set_err(err, err_size, "OSMesa: could not create a GL 3.3 core context "
+        scn_backend_set_err(err, err_size, "OSMesa: could not create a GL 3.3 core context "
                 "(OSMesaCreateContextAttribs failed)");
         free(c);
         return NULL;
     }
     if (!OSMesaMakeCurrent(c->context, c->pixel, GL_UNSIGNED_BYTE, 1, 1)) {
-        set_err(err, err_size, "OSMesa: could not make the context current");
+        scn_backend_set_err(err, err_size, "OSMesa: could not make the context current");
         OSMesaDestroyContext(c->context);
         free(c);
         return NULL;
