@@ -123,7 +123,11 @@ elif found=$(foreign_frame "$probe_log"); then
     # module-missing path instead of loading OpenImageIO.
     mkdir -p "$cache/modules"
     for m in "$SCENE_MODULE_DIR"/*.so; do
-        case $m in */image_oiio.so) ;; *) ln -s "$(pwd)/$m" "$cache/modules/" ;; esac
+        case $m in
+        */image_oiio.so) ;;
+        /*) ln -s "$m" "$cache/modules/" ;;
+        *) ln -s "$(pwd)/$m" "$cache/modules/" ;;
+        esac
     done
     SCENE_MODULE_DIR="$cache/modules"
 else
