@@ -63,6 +63,13 @@ trap 'rm -rf "$cache"' EXIT
 export SCENE_TEXTURE_CACHE="$cache/textures"
 export MESA_SHADER_CACHE_DIR="$cache/mesa-shaders"
 export XDG_CACHE_HOME="$cache/xdg-cache"
+# And no Mesa shader disk cache at all under valgrind: a cold cache makes
+# Mesa write its blobs from a thread of its own, through zstd, whose
+# deliberate reads of uninitialised hash-table memory (and Mesa's own
+# check request on the blob) memcheck reports by the thousand, none of it
+# ours. A warm cache (the user's ~/.cache, as before) hid it, which made
+# the result depend on what the machine had run before.
+export MESA_SHADER_CACHE_DISABLE=true MESA_GLSL_CACHE_DISABLE=true
 
 # foreign_frame LOG: prints "OBJECT|FUNCTION|BYTES" when LOG shows valgrind
 # refusing an instruction whose first frame is in a shared object outside
