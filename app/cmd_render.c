@@ -432,16 +432,19 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
      * the context the first scene makes. */
     if (scene_count > 1 && !rq->no_share) {
         o->texshare = scn_texshare_new();
+        o->model_share = scn_model_share_new();
         o->plugin_share = scn_plugin_share_new();
         context.programs = scn_program_share_new();
-        if (!o->texshare || !o->plugin_share || !context.programs) {
+        if (!o->texshare || !o->model_share || !o->plugin_share || !context.programs) {
             app_message("out of memory");
             frame_pipeline_finish(pipe, &err);
             scn_session_context_close(&context);
             scn_plugin_share_free(o->plugin_share);
             scn_texshare_free(o->texshare);
+            scn_model_share_free(o->model_share);
             o->plugin_share = NULL;
             o->texshare = NULL;
+            o->model_share = NULL;
             return SCN_EXIT_FAILURE;
         }
     }
@@ -479,6 +482,8 @@ static int run_render(const char *const *scenes, int scene_count, struct scn_ses
     o->plugin_share = NULL;
     scn_texshare_free(o->texshare);
     o->texshare = NULL;
+    scn_model_share_free(o->model_share);
+    o->model_share = NULL;
     if (failed == 0 && o->verbose && rq->out.kind != OUTPUT_STDOUT)
         app_message("wrote %s", rq->output);
     /* The count tells of scenes skipped past; a batch that a write stopped

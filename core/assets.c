@@ -202,14 +202,14 @@ static uint32_t shared_attributes(const struct scene *scene, const struct scn_pl
     return attrs;
 }
 
-static int load_model(const struct scene *scene, const struct scn_plan *plan, int index,
+static int load_model(const struct scene *scene, struct scn_model_share *share, int index,
                       uint32_t attributes, struct scn_mesh *mesh, struct scn_model_report *report,
                       struct scn_error *err)
 {
     char where[4200]; /* for scn_scene_where */
     const struct scn_object *o = &scene->objects[index];
-    if (scn_model_load(o->model_path, o->model_select, attributes, scene->quality.tangents,
-                       mesh, report, err) < 0)
+    if (scn_model_load_shared(share, o->model_path, o->model_select, attributes,
+                              scene->quality.tangents, mesh, report, err) < 0)
         return scn_fail_prefix(err, "%s: objects[%d].file",
                                scn_scene_where(scene, o->pos, where, sizeof where), index);
     return 0;
@@ -223,7 +223,8 @@ static int model_assets(const struct scene *scene, const struct scn_plan *plan,
 {
     struct scn_mesh all;
     struct scn_model_report report;
-    if (load_model(scene, plan, o, shared_attributes(scene, plan, o), &all, &report, err) < 0)
+    if (load_model(scene, a->model_share, o, shared_attributes(scene, plan, o), &all, &report,
+                   err) < 0)
         return -1;
     int rc = 0;
     for (int j = o; j < scene->object_count && rc == 0; j++) {
@@ -320,17 +321,20 @@ static int load_environment(const struct scene *scene, const struct scn_environm
 int scn_assets_load(const struct scene *scene, const struct scn_plan *plan,
                     struct scn_assets *assets, struct scn_error *err)
 {
-    return scn_assets_load_shared(scene, plan, NULL, assets, err);
+    return scn_assets_load_shared(scene, plan, NULL, NULL, assets, err);
 }
 
 int scn_assets_load_shared(const struct scene *scene, const struct scn_plan *plan,
-                           struct scn_texshare *share, struct scn_assets *assets,
-                           struct scn_error *err)
+                           struct scn_texshare *share, struct scn_model_share *models,
+                           struct scn_assets *assets, struct scn_error *err)
 {
     double start = now_seconds();
     struct scn_assets a;
     memset(&a, 0, sizeof a);
     a.share = share;
+    /* Every object of a file, whatever its node, from one import. */
+    struct scn_model_share *own = models ? NULL : scn_model_share_new();
+    a.model_share = models ? models : own;
     a.textures = calloc((size_t)scene->texture_count + 1, sizeof *a.textures);
     a.texture_mips = calloc((size_t)scene->texture_count + 1, sizeof *a.texture_mips);
     a.environments = calloc((size_t)scene->environment_count + 1, sizeof *a.environments);
@@ -352,6 +356,8 @@ int scn_assets_load_shared(const struct scene *scene, const struct scn_plan *pla
         if (plan->environment_kinds[e])
             rc = load_environment(scene, &scene->environments[e], plan->environment_kinds[e],
                                   false, &a.environments[e], &a, err);
+    scn_model_share_free(own);
+    a.model_share = NULL;
     if (rc < 0) {
         scn_assets_free(&a, scene);
         return -1;
@@ -365,19 +371,24 @@ int scn_assets_load_shared(const struct scene *scene, const struct scn_plan *pla
 int scn_assets_check_files(const struct scene *scene, const struct scn_plan *plan,
                            struct scn_error *err)
 {
-    /* One model, then one image at a time: each is read, checked and
-     * dropped. */
+    /* One mesh, then one image at a time: each is read, checked and
+     * dropped; each model file imported once for all its objects, as a
+     * render does. */
+    struct scn_model_share *models = scn_model_share_new();
     for (int o = 0; o < scene->object_count; o++) {
         if (scene->objects[o].type != SCN_OBJECT_MESH)
             continue;
         struct scn_mesh mesh = { 0 };
         struct scn_model_report report;
-        int rc = load_model(scene, plan, o, mesh_attributes(plan->object_attributes[o]), &mesh,
-                            &report, err);
+        int rc = load_model(scene, models, o, mesh_attributes(plan->object_attributes[o]),
+                            &mesh, &report, err);
         scn_mesh_free(&mesh);
-        if (rc < 0)
+        if (rc < 0) {
+            scn_model_share_free(models);
             return -1;
+        }
     }
+    scn_model_share_free(models);
     for (int t = 0; t < scene->texture_count; t++) {
         if (!plan->texture_used[t] || !scene->textures[t].path)
             continue;
@@ -456,15 +467,15 @@ void scn_assets_describe_models(const struct scn_assets *assets, const struct sc
 }
 
 int scn_assets_resolve_model_textures(struct scene *scene, const struct scn_plan *plan,
-                                      struct scn_error *err)
+                                      struct scn_model_share *models, struct scn_error *err)
 {
     char where[4200]; /* for scn_scene_where */
     for (int t = 0; t < scene->texture_count; t++) {
         struct scn_texture *tex = &scene->textures[t];
         if (!plan->texture_used[t] || !tex->model_path || tex->path)
             continue;
-        if (scn_model_texture(tex->model_path, tex->model_node, tex->model_role, &tex->path,
-                              err) < 0)
+        if (scn_model_texture_shared(models, tex->model_path, tex->model_node, tex->model_role,
+                                     &tex->path, err) < 0)
             return scn_fail_prefix(err, "%s: textures.%s",
                                    scn_scene_where(scene, tex->pos, where, sizeof where),
                                    tex->name);

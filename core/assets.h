@@ -52,17 +52,20 @@ struct scn_assets {
      * generated, and how many of each an earlier scene had made already. */
     int files_read, files_shared, generated, generated_shared;
     struct scn_texshare *share;     /* during the load only */
+    struct scn_model_share *model_share; /* during the load only */
 };
 
 struct scn_texshare;
+struct scn_model_share;
 
 int scn_assets_load(const struct scene *scene, const struct scn_plan *plan,
                     struct scn_assets *assets, struct scn_error *err);
 /* The same, image files taken from and given to share (texshare.h; NULL:
- * none), as a batch's scenes do. */
+ * none), as a batch's scenes do, and each model file imported once through
+ * models (model.h's scn_model_share; NULL: a share of this load's own). */
 int scn_assets_load_shared(const struct scene *scene, const struct scn_plan *plan,
-                           struct scn_texshare *share, struct scn_assets *assets,
-                           struct scn_error *err);
+                           struct scn_texshare *share, struct scn_model_share *models,
+                           struct scn_assets *assets, struct scn_error *err);
 /* What `scene check` runs: every image file the plan uses read and checked
  * exactly as scn_assets_load does (so check and render give the same
  * message), one at a time and dropped; generated images are not made (their
@@ -74,7 +77,7 @@ int scn_assets_check_files(const struct scene *scene, const struct scn_plan *pla
  * which probes texture files. -1 with "file:line:col: textures.NAME:
  * MODEL: ..." in err. */
 int scn_assets_resolve_model_textures(struct scene *scene, const struct scn_plan *plan,
-                                      struct scn_error *err);
+                                      struct scn_model_share *models, struct scn_error *err);
 /* -v's lines on each model: what the file gave and what was computed. */
 void scn_assets_describe_models(const struct scn_assets *assets, const struct scene *scene,
                                 FILE *out);

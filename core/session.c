@@ -138,13 +138,20 @@ int scn_session_prepare(struct scn_session *s, const struct scn_session_options 
         return -1;
     }
     s->path.libraries = o->plugin_share;
+    s->own_models = !o->model_share;
+    s->models = o->model_share ? o->model_share : scn_model_share_new();
+    if (!s->models) {
+        scn_session_close(s);
+        return scn_fail(err, "out of memory");
+    }
+    s->models_before = scn_model_share_counts(s->models);
     /* A texture by role imports its model: within the budget too. */
     if (scn_plan_build(s->scene, &s->path, &s->plan, err) < 0 ||
         scn_budget_check_model_textures(s->scene, &s->plan,
                                         o->memory_limit ? o->memory_limit
                                                         : scn_memory_default_budget(),
                                         err) < 0 ||
-        scn_assets_resolve_model_textures(s->scene, &s->plan, err) < 0) {
+        scn_assets_resolve_model_textures(s->scene, &s->plan, s->models, err) < 0) {
         scn_session_close(s);
         return -1;
     }
@@ -243,13 +250,36 @@ int scn_session_check_programs(struct scn_session *s, const struct scn_session_o
     return scn_renderer_check_programs(s->scene, &s->plan, &ro, err);
 }
 
+/* -v's line on this scene's model imports: how many uses (mesh objects
+ * read, role textures asked) of how many files were served by an import
+ * already made, in this scene or an earlier one of the batch. */
+static void describe_model_imports(const struct scn_session *s,
+                                   const struct scn_session_options *o)
+{
+    struct scn_model_share_counts now = scn_model_share_counts(s->models);
+    int uses = now.uses - s->models_before.uses;
+    int imports = now.imports - s->models_before.imports;
+    int shared = now.shared - s->models_before.shared;
+    if (o->verbose && o->log && uses > 0)
+        fprintf(o->log, "model imports: %d for %d use%s (%d shared)\n", imports, uses,
+                uses == 1 ? "" : "s", shared);
+}
+
 int scn_session_start(struct scn_session *s, const struct scn_session_options *o,
                       struct scn_error *err)
 {
     double t0 = now_seconds();
-    if (scn_assets_load_shared(s->scene, &s->plan, o->texshare, &s->assets, err) < 0)
+    if (scn_assets_load_shared(s->scene, &s->plan, o->texshare, s->models, &s->assets, err) <
+        0)
         goto fail;
     s->assets_seconds = s->assets.load_seconds;
+    describe_model_imports(s, o);
+    /* Every object and role texture of the scene has its mesh or file now:
+     * its own imports go (a batch's stay for the next scene). */
+    if (s->own_models) {
+        scn_model_share_free(s->models);
+        s->models = NULL;
+    }
     if (o->verbose && o->log && o->texshare)
         fprintf(o->log, "textures: %d of %d image files and %d of %d generated shared with "
                 "earlier scenes\n", s->assets.files_shared, s->assets.files_read,
@@ -335,8 +365,15 @@ int scn_session_rebuild(struct scn_session *s, struct scn_error *err)
     struct scn_plan plan;
     if (scn_plan_build(s->scene, &s->path, &plan, err) < 0)
         return -1;
+    /* One import per model file for the rebuild's textures and meshes. */
+    struct scn_model_share *models = scn_model_share_new();
+    if (!models) {
+        scn_plan_free(&plan);
+        return scn_fail(err, "out of memory");
+    }
     if (scn_budget_check_model_textures(s->scene, &plan, s->memory_budget, err) < 0 ||
-        scn_assets_resolve_model_textures(s->scene, &plan, err) < 0) {
+        scn_assets_resolve_model_textures(s->scene, &plan, models, err) < 0) {
+        scn_model_share_free(models);
         scn_plan_free(&plan);
         return -1;
     }
@@ -345,11 +382,14 @@ int scn_session_rebuild(struct scn_session *s, struct scn_error *err)
     if (scn_estimate_scene(s->scene, &plan, s->width, s->height, s->float_target,
                            SCN_ESTIMATE_GL, &estimate, err) < 0 ||
         scn_budget_check(&estimate, s->memory_budget, s->scene->path, err) < 0) {
+        scn_model_share_free(models);
         scn_plan_free(&plan);
         return -1;
     }
     struct scn_assets assets;
-    if (scn_assets_load(s->scene, &plan, &assets, err) < 0) {
+    int loaded = scn_assets_load_shared(s->scene, &plan, NULL, models, &assets, err);
+    scn_model_share_free(models);
+    if (loaded < 0) {
         scn_plan_free(&plan);
         return -1;
     }
@@ -483,5 +523,7 @@ void scn_session_close(struct scn_session *s)
         scn_effect_path_free(&s->path);
         scn_scene_free(s->scene);
     }
+    if (s->own_models)
+        scn_model_share_free(s->models);
     memset(s, 0, sizeof *s);
 }

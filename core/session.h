@@ -53,6 +53,9 @@ struct scn_session_options {
     /* Decoded image files shared with the other scenes of a batch
      * (texshare.h; NULL: none). */
     struct scn_texshare *texshare;
+    /* Model files imported once for all the scenes of a batch (model.h's
+     * scn_model_share; NULL: each scene imports each of its files once). */
+    struct scn_model_share *model_share;
     /* Effect libraries kept loaded for the other scenes of a batch
      * (plugin_share.h; NULL: none). */
     struct scn_plugin_share *plugin_share;
@@ -74,6 +77,13 @@ struct scn_session {
     bool float_target;
     bool keep_assets;
     FILE *log; /* the options' log, kept for rebuilds */
+    /* Each model file imported once for the scene's objects and role
+     * textures: the batch's share, or the session's own (own_models),
+     * freed once the assets are read; and its counts when the session
+     * began, for -v's line on this scene's imports. */
+    struct scn_model_share *models;
+    bool own_models;
+    struct scn_model_share_counts models_before;
     int width, height;
     double parse_seconds, plan_seconds, assets_seconds, context_seconds, setup_seconds;
 };

@@ -40,6 +40,14 @@
  *   tilt-ppm NX NY             a 4x4 normal map of the one tangent-space
  *                              normal (NX, NY, sqrt(1 - NX^2 - NY^2)), as
  *                              binary PPM (no image library needed)
+ *   textured-gltf files|data   three placements of one textured quad (nodes
+ *                              "left", "middle", "right") and a mesh-less
+ *                              node "joint"; its base colour and normal
+ *                              images as PNG files beside OUT, or as data:
+ *                              URIs (see write_textured)
+ *   textured-glb files|embedded|bomb|truncated|ktx2
+ *                              the same as .glb, the images files, or in
+ *                              its BIN chunk (hostile ones for the checks)
  *   tilt-png NX NY             the same as PNG (zlib only): a scene reads
  *                              it without loading OpenImageIO, which a
  *                              PPM needs (about 0.5 s of dynamic linking)
@@ -144,6 +152,14 @@ struct gltf_extra {
     const char *bin_uri;     /* ... named so in the glTF */
     bool skin;               /* JOINTS_0 and WEIGHTS_0 (joint 0, weight 1), in a second buffer */
     bool glb;                /* a .glb: the buffer in its BIN chunk */
+    /* The material's two images (base colour, normal) embedded rather
+     * than named by color_uri and normal_uri: given as bufferViews of the
+     * buffer with mimeType (glTF 2.0 §3.9.2; with glb, in the BIN chunk),
+     * or with data_uri as data: URIs of that media type (§2.8). */
+    const unsigned char *image[2];
+    size_t image_size[2];
+    const char *image_mime;
+    bool data_uri;
 };
 
 static void put_le32(unsigned char *p, uint32_t v)
@@ -193,7 +209,17 @@ static int write_gltf_extra(const struct model *m, const char *path, const char 
     size_t total = 0;
     for (int k = 0; k < 5; k++)
         total += sizes[k];
-    unsigned char *buf = malloc(total + 1);
+    /* Embedded images as bufferViews go after the mesh's data, each at a
+     * 4-byte boundary (glTF 2.0 §3.6.2.4 asks it of vertex data only;
+     * kept for every view). */
+    bool image_views = x->image[0] && !x->data_uri;
+    size_t image_at[2] = {0, 0}, mesh_total = total;
+    for (int k = 0; image_views && k < 2; k++) {
+        total = (total + 3) & ~(size_t)3;
+        image_at[k] = total;
+        total += x->image_size[k];
+    }
+    unsigned char *buf = calloc(total + 1, 1);
     if (!buf)
         return -1;
     size_t at = 0;
@@ -211,6 +237,9 @@ static int write_gltf_extra(const struct model *m, const char *path, const char 
         memcpy(buf + at, m->t, sizes[3]);
     at += sizes[3];
     memcpy(buf + at, m->idx, sizes[4]);
+    for (int k = 0; image_views && k < 2; k++)
+        memcpy(buf + image_at[k], x->image[k], x->image_size[k]);
+    (void)mesh_total;
     float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (int i = 0; i < m->vc; i++)
         for (int c = 0; c < 3; c++) {
@@ -252,8 +281,24 @@ static int write_gltf_extra(const struct model *m, const char *path, const char 
     if (color_uri)
         fprintf(f, "\"materials\":[{\"name\":\"model\",\"pbrMetallicRoughness\":"
                    "{\"baseColorTexture\":{\"index\":0}},\"normalTexture\":{\"index\":1}}],\n"
-                   "\"textures\":[{\"source\":0},{\"source\":1}],\n"
-                   "\"images\":[{\"uri\":\"%s\"},{\"uri\":\"%s\"}],\n", color_uri, normal_uri);
+                   "\"textures\":[{\"source\":0},{\"source\":1}],\n");
+    int first_image_view = view + 1 + (x->skin ? 2 : 0);
+    if (color_uri && x->image[0] && x->data_uri) {
+        fprintf(f, "\"images\":[");
+        for (int k = 0; k < 2; k++) {
+            fprintf(f, "%s{\"uri\":\"data:%s;base64,", k ? "," : "", x->image_mime);
+            base64(f, x->image[k], x->image_size[k]);
+            fprintf(f, "\"}");
+        }
+        fprintf(f, "],\n");
+    } else if (color_uri && x->image[0]) {
+        fprintf(f, "\"images\":[{\"bufferView\":%d,\"mimeType\":\"%s\"},"
+                   "{\"bufferView\":%d,\"mimeType\":\"%s\"}],\n",
+                first_image_view, x->image_mime, first_image_view + 1, x->image_mime);
+    } else if (color_uri) {
+        fprintf(f, "\"images\":[{\"uri\":\"%s\"},{\"uri\":\"%s\"}],\n", color_uri,
+                normal_uri);
+    }
     fprintf(f, "\"accessors\":[");
     for (int k = 0; k < 4; k++) {
         if (acc[k] < 0)
@@ -287,6 +332,9 @@ static int write_gltf_extra(const struct model *m, const char *path, const char 
         fprintf(f, ",{\"buffer\":1,\"byteOffset\":0,\"byteLength\":%zu},"
                    "{\"buffer\":1,\"byteOffset\":%zu,\"byteLength\":%zu}",
                 (size_t)m->vc * 4, (size_t)m->vc * 4, (size_t)m->vc * 16);
+    for (int k = 0; image_views && k < 2; k++)
+        fprintf(f, ",{\"buffer\":0,\"byteOffset\":%zu,\"byteLength\":%zu}", image_at[k],
+                x->image_size[k]);
     int rc = 0;
     if (x->glb) {
         fprintf(f, "],\n\"buffers\":[{\"byteLength\":%zu}", total);
@@ -486,6 +534,12 @@ static int write_tilt_ppm(double nx, double ny, const char *path)
     return fclose(f) == 0 ? 0 : -1;
 }
 
+static void put_be32_png(unsigned char *p, uint32_t v)
+{
+    for (int k = 0; k < 4; k++)
+        p[k] = (unsigned char)(v >> (24 - 8 * k));
+}
+
 /* One PNG chunk: length, type, data, CRC-32 of type and data (PNG
  * specification, 5.3). */
 static void put_chunk(FILE *f, const char type[4], const unsigned char *data, uint32_t len)
@@ -532,6 +586,152 @@ static int write_tilt_png(double nx, double ny, const char *path)
     return fclose(f) == 0 && ok ? 0 : -1;
 }
 
+/* An 8-bit RGB PNG of w x h pixels (rgb: 3 bytes each, rows top first) in
+ * memory, malloc'd: one IDAT, filter type 0 on every row. */
+static unsigned char *png_bytes(int w, int h, const unsigned char *rgb, size_t *size)
+{
+    size_t row = 1 + 3 * (size_t)w, raw_size = row * (size_t)h;
+    unsigned char *raw = malloc(raw_size);
+    uLongf idat_len = compressBound((uLong)raw_size);
+    unsigned char *idat = malloc(idat_len);
+    char *out = NULL;
+    FILE *f = raw && idat ? open_memstream(&out, size) : NULL;
+    if (!f) {
+        free(raw);
+        free(idat);
+        return NULL;
+    }
+    for (int y = 0; y < h; y++) {
+        raw[row * (size_t)y] = 0;
+        memcpy(raw + row * (size_t)y + 1, rgb + 3 * (size_t)w * (size_t)y, 3 * (size_t)w);
+    }
+    bool ok = compress(idat, &idat_len, raw, (uLong)raw_size) == Z_OK;
+    unsigned char ihdr[13] = {0, 0, 0, 0, 0, 0, 0, 0, 8, 2, 0, 0, 0};
+    for (int k = 0; k < 4; k++) {
+        ihdr[k] = (unsigned char)((uint32_t)w >> (24 - 8 * k));
+        ihdr[4 + k] = (unsigned char)((uint32_t)h >> (24 - 8 * k));
+    }
+    fwrite("\211PNG\r\n\032\n", 1, 8, f);
+    put_chunk(f, "IHDR", ihdr, sizeof ihdr);
+    if (ok)
+        put_chunk(f, "IDAT", idat, (uint32_t)idat_len);
+    put_chunk(f, "IEND", NULL, 0);
+    ok = ok && !ferror(f);
+    free(raw);
+    free(idat);
+    if (fclose(f) != 0 || !ok) {
+        free(out);
+        return NULL;
+    }
+    return (unsigned char *)out;
+}
+
+/* The textured model's two images: an 8x8 base colour of four coloured
+ * quadrants with a diagonal (every orientation mistake shows), and the
+ * 4x4 normal map of one normal tilted along +x (tilt-png 0.5 0). */
+static unsigned char *textured_image(int which, size_t *size)
+{
+    unsigned char rgb[8 * 8 * 3];
+    if (which == 0) {
+        static const unsigned char quadrant[4][3] = {
+            {230, 40, 40}, {40, 200, 60}, {50, 70, 230}, {240, 220, 60}};
+        for (int y = 0; y < 8; y++)
+            for (int x = 0; x < 8; x++) {
+                const unsigned char *c = quadrant[(y >= 4) * 2 + (x >= 4)];
+                for (int k = 0; k < 3; k++)
+                    rgb[3 * (8 * y + x) + k] = x == y ? 255 : c[k];
+            }
+        return png_bytes(8, 8, rgb, size);
+    }
+    double n[3] = {0.5, 0, sqrt(0.75)};
+    for (int i = 0; i < 16; i++)
+        for (int c = 0; c < 3; c++)
+            rgb[3 * i + c] = (unsigned char)lround(255 * (0.5 + 0.5 * n[c]));
+    return png_bytes(4, 4, rgb, size);
+}
+
+/* textured-gltf / textured-glb: three placements of one textured quad mesh
+ * (nodes "left", "middle", "right") and a node "joint" with no mesh; the
+ * images as files beside OUT (OUT's name less its extension, then
+ * "-base.png" and "-normal.png"), as data: URIs, or in the GLB's BIN
+ * chunk. A hostile variant changes the embedded base colour image: "bomb"
+ * (a PNG whose header claims 1000000x1000000 pixels), "truncated" (cut in
+ * the middle of its IDAT), "ktx2" (a KTX2 signature, mimeType image/ktx2). */
+static int write_textured(const char *out, bool glb, const char *how)
+{
+    bool files = strcmp(how, "files") == 0, data = strcmp(how, "data") == 0;
+    bool bomb = strcmp(how, "bomb") == 0, cut = strcmp(how, "truncated") == 0,
+         ktx2 = strcmp(how, "ktx2") == 0;
+    bool embed = glb ? (strcmp(how, "embedded") == 0 || bomb || cut || ktx2) : data;
+    if (!files && !embed)
+        return -2;
+    struct model m;
+    model_alloc(&m, 4, 6, true, false);
+    quad(&m, 0, -1, false);
+    size_t size[2] = {0, 0};
+    unsigned char *image[2] = {textured_image(0, &size[0]), textured_image(1, &size[1])};
+    static const unsigned char ktx2_head[] = {0xAB, 'K', 'T', 'X', ' ', '2', '0', 0xBB,
+                                              '\r', '\n', 0x1A, '\n', 0, 0, 0, 0};
+    int rc = image[0] && image[1] ? 0 : -1;
+    if (rc == 0 && bomb) /* IHDR's width and height, bytes 16..23 */
+        for (int k = 0; k < 2; k++)
+            put_be32_png(image[0] + 16 + 4 * k, 1000000u);
+    if (rc == 0 && bomb) /* the CRC of IHDR, made right again: only the size is hostile */
+        put_be32_png(image[0] + 29, (uint32_t)crc32(crc32(0, Z_NULL, 0), image[0] + 12, 17));
+    if (rc == 0 && cut)
+        size[0] = size[0] / 2;
+    if (rc == 0 && ktx2) {
+        memcpy(image[0], ktx2_head, sizeof ktx2_head < size[0] ? sizeof ktx2_head : size[0]);
+    }
+    char *base = NULL, *normal = NULL;
+    if (rc == 0 && files) {
+        size_t n = strlen(out);
+        const char *dot = strrchr(out, '.');
+        size_t stem = dot ? (size_t)(dot - out) : n;
+        base = malloc(stem + 16);
+        normal = malloc(stem + 16);
+        if (!base || !normal)
+            rc = -1;
+        for (int k = 0; rc == 0 && k < 2; k++) {
+            char *p = k ? normal : base;
+            sprintf(p, "%.*s-%s.png", (int)stem, out, k ? "normal" : "base");
+            FILE *f = fopen(p, "wb");
+            if (!f || fwrite(image[k], 1, size[k], f) != size[k])
+                rc = -1;
+            if (f && fclose(f) != 0)
+                rc = -1;
+        }
+    }
+    if (rc == 0) {
+        struct gltf_extra x = {
+            .nodes = "[{\"name\":\"left\",\"mesh\":0,\"translation\":[-2.5,0,0]},"
+                     "{\"name\":\"middle\",\"mesh\":0},"
+                     "{\"name\":\"right\",\"mesh\":0,\"translation\":[2.5,0,0]},"
+                     "{\"name\":\"joint\",\"translation\":[0,2,0]}]",
+            .scene_nodes = "[0,1,2,3]",
+            .glb = glb,
+        };
+        if (embed) {
+            for (int k = 0; k < 2; k++) {
+                x.image[k] = image[k];
+                x.image_size[k] = size[k];
+            }
+            x.image_mime = ktx2 ? "image/ktx2" : "image/png";
+            x.data_uri = data;
+        }
+        /* The files by the names the glTF gives: beside it. */
+        const char *b = base ? strrchr(base, '/') : NULL, *nm = normal ? strrchr(normal, '/') : NULL;
+        rc = write_gltf_extra(&m, out, files ? (b ? b + 1 : base) : "",
+                              files ? (nm ? nm + 1 : normal) : "", &x);
+    }
+    free(base);
+    free(normal);
+    free(image[0]);
+    free(image[1]);
+    model_free(&m);
+    return rc;
+}
+
 static int usage(void)
 {
     fprintf(stderr, "usage: modelgen NAME OUT [ARGS] (see tools/modelgen.c); modelgen --list\n");
@@ -543,7 +743,7 @@ int main(int argc, char **argv)
     if (argc == 2 && strcmp(argv[1], "--list") == 0) {
         puts("sphere-obj\nknot-gltf\ntangent-gltf\nmirror-gltf\nnan-gltf\nindex-gltf\ndeep-gltf\n"
              "chain-gltf\ncycle-gltf\nskin-gltf\nskin-glb\nrequired-gltf\nextbin-gltf\nhuge-chunk-glb\n"
-             "groups-obj\ntilt-ppm\ntilt-png");
+             "groups-obj\ntilt-ppm\ntilt-png\ntextured-gltf\ntextured-glb");
         return 0;
     }
     if (argc < 3)
@@ -678,6 +878,11 @@ int main(int argc, char **argv)
         rc = f && fwrite(glb, 1, sizeof glb, f) == sizeof glb ? 0 : -1;
         if (f && fclose(f) != 0)
             rc = -1;
+    } else if ((strcmp(name, "textured-gltf") == 0 || strcmp(name, "textured-glb") == 0) &&
+               argc == 4) {
+        rc = write_textured(out, name[9] == 'g' && name[10] == 'l' && name[11] == 'b', argv[3]);
+        if (rc == -2)
+            return usage();
     } else if (strcmp(name, "groups-obj") == 0 && argc == 5) {
         long n = atol(argv[3]);
         const char *kind = argv[4];

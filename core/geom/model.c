@@ -14,6 +14,7 @@
 
 #include "file_read.h"
 #include "model_gltf_check.h"
+#include "model_internal.h"
 #include "model_module.h"
 #include "module_open.h"
 
@@ -44,8 +45,8 @@ static const struct scn_model_module *load_module(struct scn_error *err)
                         "model module", &handle, &entry, err) < 0)
         return NULL;
     const struct scn_model_module *table = ((scn_model_module_entry)entry)();
-    if (!table || table->abi != SCN_MODEL_MODULE_ABI || !table->load || !table->release ||
-        !table->texture) {
+    if (!table || table->abi != SCN_MODEL_MODULE_ABI || !table->open || !table->close ||
+        !table->select || !table->release || !table->texture || !table->name) {
         scn_fail(err, "model module " SCN_MODEL_MODULE_FILE ": ABI %d, expected %d, or an "
                  "incomplete table", table ? table->abi : -1, SCN_MODEL_MODULE_ABI);
         dlclose(handle);
@@ -96,12 +97,9 @@ static int check_file(const char *path, struct scn_gltf_facts *gltf, struct scn_
 
 struct import_job {
     const struct scn_model_module *mod;
-    const char *path, *select;
+    const char *path;
     const struct scn_gltf_facts *gltf;
-    int role; /* -1: load; else texture() for that role */
-    struct scn_model_data *data;
-    char *name;
-    size_t name_size;
+    struct scn_model_import *import;
     char message[600];
     int rc;
 };
@@ -109,13 +107,8 @@ struct import_job {
 static void *import_thread(void *arg)
 {
     struct import_job *j = arg;
-    if (j->role < 0)
-        j->rc = j->mod->load(j->path, j->select, j->gltf->patches, j->gltf->patch_count, j->data,
-                             j->message, sizeof j->message);
-    else
-        j->rc = j->mod->texture(j->path, j->select, j->gltf->patches, j->gltf->patch_count,
-                                (enum scn_model_role)j->role, j->name, j->name_size, j->message,
-                                sizeof j->message);
+    j->rc = j->mod->open(j->path, j->gltf->patches, j->gltf->patch_count, &j->import,
+                         j->message, sizeof j->message);
     return NULL;
 }
 
@@ -380,9 +373,10 @@ static int build(const char *path, const struct scn_model_data *d, uint32_t attr
     return 0;
 }
 
-int scn_model_load(const char *path, const char *select, uint32_t attributes,
-                   enum scn_tangents mode, struct scn_mesh *out, struct scn_model_report *report,
-                   struct scn_error *err)
+/* path imported by the module, after our own checks: the one place the
+ * module's open() runs (model_share.c shares what it gives). */
+int scn_model_import_file(const char *path, const struct scn_model_module **mod_out,
+                          struct scn_model_import **out, struct scn_error *err)
 {
     struct scn_gltf_facts gltf;
     if (check_file(path, &gltf, err) < 0)
@@ -392,63 +386,28 @@ int scn_model_load(const char *path, const char *select, uint32_t attributes,
         scn_gltf_facts_free(&gltf);
         return -1;
     }
-    struct scn_model_data d = {0};
-    struct import_job job = {.mod = mod, .path = path, .select = select, .gltf = &gltf,
-                             .role = -1, .data = &d};
-    int loaded = run_import(&job);
+    struct import_job job = {.mod = mod, .path = path, .gltf = &gltf};
+    int rc = run_import(&job);
     scn_gltf_facts_free(&gltf);
-    if (loaded != 0)
+    if (rc != 0)
         return scn_fail(err, "%s: cannot read the model: %s", path, job.message);
+    *mod_out = mod;
+    *out = job.import;
+    return 0;
+}
+
+int scn_model_build(const char *path, const struct scn_model_data *d, uint32_t attributes,
+                    enum scn_tangents mode, struct scn_mesh *out,
+                    struct scn_model_report *report, struct scn_error *err)
+{
     struct scn_mesh m;
     struct scn_model_report r;
-    int rc = build(path, &d, attributes, mode, &m, &r, err);
-    mod->release(&d);
-    if (rc < 0) {
+    if (build(path, d, attributes, mode, &m, &r, err) < 0) {
         scn_mesh_free(&m);
         return -1;
     }
     *out = m;
     if (report)
         *report = r;
-    return 0;
-}
-
-int scn_model_texture(const char *path, const char *select, const char *role, char **out,
-                      struct scn_error *err)
-{
-    int r = 0;
-    while (scn_model_roles[r] && strcmp(scn_model_roles[r], role) != 0)
-        r++;
-    if (!scn_model_roles[r])
-        return scn_fail(err, "%s: unknown texture role '%s'", path, role);
-    struct scn_gltf_facts gltf;
-    if (check_file(path, &gltf, err) < 0)
-        return -1;
-    const struct scn_model_module *mod = load_module(err);
-    if (!mod) {
-        scn_gltf_facts_free(&gltf);
-        return -1;
-    }
-    char name[PATH_MAX];
-    struct import_job job = {.mod = mod, .path = path, .select = select, .gltf = &gltf,
-                             .role = r, .name = name, .name_size = sizeof name};
-    int rc = run_import(&job);
-    scn_gltf_facts_free(&gltf);
-    if (rc < 0)
-        return scn_fail(err, "%s: cannot read the model: %s", path, job.message);
-    if (rc > 0)
-        return scn_fail(err, "%s: the model's material has no %s texture", path, role);
-    /* Relative to the model's folder, as the file means it. */
-    const char *slash = strrchr(path, '/');
-    int dir_len = slash ? (int)(slash - path) : 0;
-    size_t size = (size_t)dir_len + strlen(name) + 2;
-    char *full = malloc(size);
-    if (!full)
-        return scn_fail(err, "out of memory");
-    if (name[0] == '/' || !slash)
-        snprintf(full, size, "%s", name);
-    else
-        snprintf(full, size, "%.*s/%s", dir_len, path, name);
-    *out = full;
     return 0;
 }

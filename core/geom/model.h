@@ -65,6 +65,28 @@ int scn_model_load(const char *path, const char *select, uint32_t attributes,
 int scn_model_texture(const char *path, const char *select, const char *role, char **out,
                       struct scn_error *err);
 
+/* One import per model file (model_share.c): a share given to the calls
+ * below keeps each file's import, keyed by the file's identity (texshare.h:
+ * resolved path, device, inode, size, modification time), for every later
+ * object and role texture that names the same file, until it is freed; a
+ * scene's session keeps one for the scene, a batch one for all its scenes.
+ * NULL: the call imports the file for itself, as scn_model_load does. */
+struct scn_model_share;
+struct scn_model_share *scn_model_share_new(void);
+void scn_model_share_free(struct scn_model_share *share);
+/* Of the loads and role textures asked of the share (uses): how many
+ * imported their file and how many took an import already made. */
+struct scn_model_share_counts {
+    int uses, imports, shared;
+};
+struct scn_model_share_counts scn_model_share_counts(const struct scn_model_share *share);
+int scn_model_load_shared(struct scn_model_share *share, const char *path, const char *select,
+                          uint32_t attributes, enum scn_tangents mode, struct scn_mesh *out,
+                          struct scn_model_report *report, struct scn_error *err);
+int scn_model_texture_shared(struct scn_model_share *share, const char *path,
+                             const char *select, const char *role, char **out,
+                             struct scn_error *err);
+
 /* model_ply.c: 0 when path's PLY header follows the format's grammar, else
  * -1 with "PATH:LINE: ..." (Assimp 5.2 loops forever on some malformed
  * ones). */

@@ -523,7 +523,76 @@ static void release(struct scn_model_data *data)
     memset(data, 0, sizeof *data);
 }
 
-/* The selected parts of an imported scene (see load()). */
+/* --- one import, asked many times (model_module.h) --------------------- */
+
+struct scn_model_import {
+    const struct aiScene *scene;
+    /* Every node's and mesh's name, for "did you mean": pointers into the
+     * scene's own strings. */
+    const char **names;
+    int name_count, name_capacity;
+};
+
+static void add_name(struct scn_model_import *im, const char *name)
+{
+    if (!name || !*name)
+        return;
+    if (im->name_count == im->name_capacity) {
+        int cap = im->name_capacity ? 2 * im->name_capacity : 16;
+        const char **grown = realloc(im->names, (size_t)cap * sizeof *grown);
+        if (!grown)
+            return; /* only suggestions are lost */
+        im->names = grown;
+        im->name_capacity = cap;
+    }
+    im->names[im->name_count++] = name;
+}
+
+static void add_node_names(struct scn_model_import *im, const struct aiNode *node, int depth)
+{
+    if (depth > MAX_NODE_DEPTH)
+        return;
+    add_name(im, node->mName.data);
+    for (unsigned c = 0; c < node->mNumChildren; c++)
+        add_node_names(im, node->mChildren[c], depth + 1);
+}
+
+static int open_import(const char *path, const struct scn_model_patch *hide, int hide_count,
+                       struct scn_model_import **out, char *message, size_t size)
+{
+    struct scn_model_import *im = calloc(1, sizeof *im);
+    if (!im)
+        return failf(message, size, "out of memory");
+    im->scene = import(path, hide, hide_count, message, size);
+    if (!im->scene) {
+        free(im);
+        return -1;
+    }
+    add_node_names(im, im->scene->mRootNode, 0);
+    for (unsigned m = 0; m < im->scene->mNumMeshes; m++)
+        add_name(im, im->scene->mMeshes[m]->mName.data);
+    *out = im;
+    return 0;
+}
+
+static void close_import(struct scn_model_import *im)
+{
+    if (!im)
+        return;
+    aiReleaseImport(im->scene);
+    free(im->names);
+    free(im);
+}
+
+static const char *import_name(const struct scn_model_import *im, int i)
+{
+    return i >= 0 && i < im->name_count ? im->names[i] : NULL;
+}
+
+/* The selected parts of an imported scene (see select() in
+ * model_module.h). A node found with no mesh under it falls back to the
+ * meshes of that name (glTF files often name a node and its mesh alike),
+ * and only when there are none either is it "no mesh under it". */
 static int select_parts(const struct aiScene *scene, const char *select, struct walk *w,
                         char *message, size_t size)
 {
@@ -532,8 +601,10 @@ static int select_parts(const struct aiScene *scene, const char *select, struct 
     memset(w, 0, sizeof *w);
     w->scene = scene;
     const struct aiNode *start = scene->mRootNode;
+    bool node_found = false;
     if (select) {
         start = find_node(scene->mRootNode, select, &identity, &to_parent, 0);
+        node_found = start != NULL;
         if (!start) {
             start = scene->mRootNode;
             to_parent = identity;
@@ -543,6 +614,10 @@ static int select_parts(const struct aiScene *scene, const char *select, struct 
         to_parent = identity;
     }
     walk_node(w, start, &to_parent, 0);
+    if (node_found && w->count == 0 && !w->out_of_memory && !w->too_deep) {
+        w->mesh_name = select;
+        walk_node(w, scene->mRootNode, &identity, 0);
+    }
     struct scn_model_data d = {w->parts, w->count};
     if (w->out_of_memory || w->too_deep) {
         release(&d);
@@ -551,32 +626,58 @@ static int select_parts(const struct aiScene *scene, const char *select, struct 
     }
     if (w->count == 0) {
         release(&d);
-        if (select)
-            return failf(message, size, "no node or mesh named '%s'", select);
+        if (select && node_found) {
+            failf(message, size, "node '%s' has no mesh under it", select);
+            return SCN_MODEL_NO_MESH_UNDER;
+        }
+        if (select) {
+            failf(message, size, "no node or mesh named '%s'", select);
+            return SCN_MODEL_NO_SUCH_NAME;
+        }
         return failf(message, size, "no triangles in the file");
     }
     return 0;
 }
 
-static int load(const char *path, const char *select, const struct scn_model_patch *hide,
-                int hide_count, struct scn_model_data *out, char *message, size_t size)
+static int select_import(const struct scn_model_import *im, const char *select,
+                         struct scn_model_data *out, char *message, size_t size)
 {
-    const struct aiScene *scene = import(path, hide, hide_count, message, size);
-    if (!scene)
-        return -1;
     struct walk w;
-    int rc = select_parts(scene, select, &w, message, size);
-    aiReleaseImport(scene);
+    int rc = select_parts(im->scene, select, &w, message, size);
     if (rc != 0)
-        return -1;
+        return rc;
     out->parts = w.parts;
     out->part_count = w.count;
     return 0;
 }
 
-static int texture(const char *path, const char *select, const struct scn_model_patch *hide,
-                   int hide_count, enum scn_model_role role, char *out, size_t out_size,
-                   char *message, size_t size)
+/* An embedded texture's bytes: Assimp names it "*N", N its index in
+ * mTextures (glTF 2.0 §3.9: an image given by bufferView, or a data: URI,
+ * §2.8, both of which Assimp's reader decodes into mTextures). Only
+ * "compressed" ones (mHeight 0: the file's own encoded bytes, mWidth of
+ * them) are what glTF gives; decoding is model.c's, through the
+ * project's decoders. */
+static int embedded(const struct aiScene *scene, const char *name,
+                    struct scn_model_texture_ref *out, char *message, size_t size)
+{
+    char *end;
+    unsigned long i = strtoul(name + 1, &end, 10);
+    if (end == name + 1 || *end || i >= scene->mNumTextures || !scene->mTextures ||
+        !scene->mTextures[i])
+        return failf(message, size, "the embedded texture %s is not in the file", name);
+    const struct aiTexture *t = scene->mTextures[i];
+    if (t->mHeight != 0 || !t->pcData || t->mWidth == 0)
+        return failf(message, size, "the embedded texture %s is not an encoded image", name);
+    out->bytes = (const unsigned char *)t->pcData;
+    out->size = t->mWidth;
+    snprintf(out->format, sizeof out->format, "%.*s", (int)sizeof t->achFormatHint,
+             t->achFormatHint);
+    return 0;
+}
+
+static int texture(const struct scn_model_import *im, const char *select,
+                   enum scn_model_role role, struct scn_model_texture_ref *out, char *message,
+                   size_t size)
 {
     /* Where Assimp 5.2 files each glTF 2.0 role (and the classic types
      * OBJ's .mtl and others use), in the order tried. */
@@ -588,42 +689,42 @@ static int texture(const char *path, const char *select, const struct scn_model_
     };
     if ((int)role < 0 || role >= SCN_MODEL_ROLE_COUNT)
         return failf(message, size, "unknown texture role");
-    const struct aiScene *scene = import(path, hide, hide_count, message, size);
-    if (!scene)
-        return -1;
+    const struct aiScene *scene = im->scene;
     struct walk w;
-    if (select_parts(scene, select, &w, message, size) != 0) {
-        aiReleaseImport(scene);
-        return -1;
-    }
+    int selected = select_parts(scene, select, &w, message, size);
+    if (selected != 0)
+        return selected;
     unsigned material = w.parts[0].material;
     struct scn_model_data d = {w.parts, w.count};
     release(&d);
+    memset(out, 0, sizeof *out);
     int rc = 1;
     if (material < scene->mNumMaterials) {
         for (int k = 0; k < 2 && rc == 1; k++) {
             struct aiString name;
             if (aiGetMaterialTexture(scene->mMaterials[material], types[role][k], 0, &name, NULL,
                                      NULL, NULL, NULL, NULL, NULL) == aiReturn_SUCCESS) {
-                if (name.data[0] == '*')
-                    rc = failf(message, size, "the texture is embedded in the file (%s); "
-                               "only textures in files of their own can be named", name.data);
-                else if ((size_t)snprintf(out, out_size, "%s", name.data) >= out_size)
+                if ((size_t)snprintf(out->name, sizeof out->name, "%s", name.data) >=
+                    sizeof out->name)
                     rc = failf(message, size, "the texture's file name is too long");
+                else if (name.data[0] == '*')
+                    rc = embedded(scene, name.data, out, message, size);
                 else
                     rc = 0;
             }
         }
     }
-    aiReleaseImport(scene);
     return rc;
 }
 
 static const struct scn_model_module table = {
     .abi = SCN_MODEL_MODULE_ABI,
-    .load = load,
+    .open = open_import,
+    .close = close_import,
+    .select = select_import,
     .release = release,
     .texture = texture,
+    .name = import_name,
 };
 
 __attribute__((visibility("default"))) const struct scn_model_module *scn_model_module_v1(void)

@@ -26,7 +26,7 @@
 extern "C" {
 #endif
 
-#define SCN_MODEL_MODULE_ABI 2
+#define SCN_MODEL_MODULE_ABI 3
 #define SCN_MODEL_MODULE_FILE "model_assimp.so"
 #define SCN_MODEL_MODULE_SYMBOL "scn_model_module_v1"
 
@@ -72,26 +72,60 @@ enum scn_model_role {
     SCN_MODEL_ROLE_COUNT
 };
 
+/* One imported file, the module's own (Assimp's scene): opened once and
+ * asked for its parts and textures as often as a scene's objects and role
+ * textures name it (model.c shares it, keyed by the file's identity), then
+ * closed. */
+struct scn_model_import;
+
+/* What select() says besides 0: the name is neither a node nor a mesh of
+ * the file, or it is a node with no mesh under it (a joint, a camera). */
+#define SCN_MODEL_NO_SUCH_NAME 2
+#define SCN_MODEL_NO_MESH_UNDER 3
+
+/* A texture the file's material gives for a role: a file of its own
+ * (`name` as written, relative to the model), or the encoded bytes of one
+ * the file embeds (a .glb bufferView image, a data: URI: glTF 2.0 §3.9),
+ * which belong to the import and live until its close(). */
+struct scn_model_texture_ref {
+    char name[4096];          /* the file name; for an embedded one Assimp's "*N" */
+    const unsigned char *bytes; /* NULL: a file of its own */
+    size_t size;
+    char format[16];          /* Assimp's format hint ("png", "jpg", "ktx2", ...) or "" */
+};
+
 struct scn_model_module {
     int abi; /* SCN_MODEL_MODULE_ABI */
 
-    /* Import path; select NULL: every mesh of every node, else the node or
-     * mesh of that name (node names first). *out is set only on success;
-     * on failure -1 and a one-line message. */
-    int (*load)(const char *path, const char *select, const struct scn_model_patch *patches,
-                int patch_count, struct scn_model_data *out, char *message,
-                size_t message_size);
+    /* Import path, hiding the patches' bytes; *out is set only on success;
+     * on failure -1 and a one-line message. Runs Assimp's readers: model.c
+     * calls it on a thread of a known stack. */
+    int (*open)(const char *path, const struct scn_model_patch *patches, int patch_count,
+                struct scn_model_import **out, char *message, size_t message_size);
 
-    /* Everything load() allocated. */
+    /* Everything open() made. */
+    void (*close)(struct scn_model_import *import);
+
+    /* The parts of an import: select NULL: every mesh of every node, else
+     * the node or mesh of that name (node names first). *out is set only
+     * on success (0); else SCN_MODEL_NO_SUCH_NAME, SCN_MODEL_NO_MESH_UNDER
+     * or -1, with a one-line message. */
+    int (*select)(const struct scn_model_import *import, const char *select,
+                  struct scn_model_data *out, char *message, size_t message_size);
+
+    /* Everything select() allocated. */
     void (*release)(struct scn_model_data *data);
 
-    /* The file name the material of the first selected mesh gives for
-     * `role` (as written in the file, relative to it), into out. 0 on
-     * success, 1 when that material has no such texture, -1 on failure
-     * with a message. */
-    int (*texture)(const char *path, const char *select, const struct scn_model_patch *patches,
-                   int patch_count, enum scn_model_role role, char *out, size_t out_size,
-                   char *message, size_t message_size);
+    /* The texture the material of the first selected mesh gives for
+     * `role`, into *out. 0 on success, 1 when that material has no such
+     * texture, else select()'s codes with a message. */
+    int (*texture)(const struct scn_model_import *import, const char *select,
+                   enum scn_model_role role, struct scn_model_texture_ref *out, char *message,
+                   size_t message_size);
+
+    /* The i-th name a select may use (nodes, then meshes), NULL past the
+     * last: for "did you mean". */
+    const char *(*name)(const struct scn_model_import *import, int i);
 };
 
 typedef const struct scn_model_module *(*scn_model_module_entry)(void);

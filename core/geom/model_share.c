@@ -1,0 +1,235 @@
+/* model_share.c -- one import per model file (model.h's scn_model_share):
+ * every mesh object and every role texture of a scene, or of a batch's
+ * scenes, that names a file takes its parts and textures from the one
+ * import the module made of it, instead of importing it again (a scene of
+ * 46 objects and role textures on one 46-node file imported it 240 times).
+ *
+ * A file is the same file when its identity is, as texshare.h tells an
+ * image file: device, inode, size and modification time (nanoseconds),
+ * taken before the import; a file rewritten between two scenes of a batch
+ * is imported again. (Device and inode already name one file however it
+ * is spelt, so no resolved path is kept.) Not thread-safe (one batch's render thread), like texshare.c. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "model_internal.h"
+#include "suggest.h"
+
+struct file_id {
+    dev_t dev;
+    ino_t ino;
+    off_t size;
+    long long mtime_ns;
+};
+
+static int identify(const char *path, struct file_id *id)
+{
+    struct stat st;
+    if (stat(path, &st) != 0)
+        return -1;
+    *id = (struct file_id){st.st_dev, st.st_ino, st.st_size,
+                           (long long)st.st_mtim.tv_sec * 1000000000LL + st.st_mtim.tv_nsec};
+    return 0;
+}
+
+struct shared_import {
+    struct file_id id;
+    const struct scn_model_module *mod;
+    struct scn_model_import *import;
+};
+
+struct scn_model_share {
+    struct shared_import *items;
+    int count, capacity;
+    struct scn_model_share_counts counts;
+};
+
+struct scn_model_share *scn_model_share_new(void)
+{
+    return calloc(1, sizeof(struct scn_model_share));
+}
+
+void scn_model_share_free(struct scn_model_share *share)
+{
+    if (!share)
+        return;
+    for (int i = 0; i < share->count; i++)
+        share->items[i].mod->close(share->items[i].import);
+    free(share->items);
+    free(share);
+}
+
+struct scn_model_share_counts scn_model_share_counts(const struct scn_model_share *share)
+{
+    struct scn_model_share_counts none = {0, 0, 0};
+    return share ? share->counts : none;
+}
+
+static bool same_file(const struct file_id *a, const struct file_id *b)
+{
+    return a->dev == b->dev && a->ino == b->ino && a->size == b->size &&
+           a->mtime_ns == b->mtime_ns;
+}
+
+/* path's import: the share's when it has one of this file, else made (and
+ * kept in the share when there is one: *owned false). A file that cannot
+ * be identified is imported unshared, so its fault is the import's own
+ * message. */
+static int acquire(struct scn_model_share *share, const char *path,
+                   const struct scn_model_module **mod, struct scn_model_import **im, bool *owned,
+                   struct scn_error *err)
+{
+    *owned = true;
+    struct file_id file;
+    bool known = share && identify(path, &file) == 0;
+    if (share)
+        share->counts.uses++;
+    for (int i = 0; known && i < share->count; i++)
+        if (same_file(&share->items[i].id, &file)) {
+            *mod = share->items[i].mod;
+            *im = share->items[i].import;
+            *owned = false;
+            share->counts.shared++;
+            return 0;
+        }
+    int rc = scn_model_import_file(path, mod, im, err);
+    if (rc == 0 && share)
+        share->counts.imports++;
+    if (rc == 0 && known) {
+        if (share->count == share->capacity) {
+            int cap = share->capacity ? 2 * share->capacity : 4;
+            struct shared_import *grown = realloc(share->items, (size_t)cap * sizeof *grown);
+            if (grown) {
+                share->items = grown;
+                share->capacity = cap;
+            }
+        }
+        /* Without room it stays the caller's: only the sharing is lost. */
+        if (share->count < share->capacity) {
+            share->items[share->count++] = (struct shared_import){file, *mod, *im};
+            *owned = false;
+        }
+    }
+    return rc;
+}
+
+static void let_go(const struct scn_model_module *mod, struct scn_model_import *im, bool owned)
+{
+    if (owned)
+        mod->close(im);
+}
+
+/* The module's select() refusal as our message: a name that is not there
+ * gets the nearest of the file's node and mesh names; a node that is
+ * there but places no mesh says so (a joint, a camera, an empty). */
+static int select_failed(const struct scn_model_module *mod, const struct scn_model_import *im,
+                         const char *path, const char *select, int rc, const char *message,
+                         struct scn_error *err)
+{
+    if (rc == SCN_MODEL_NO_MESH_UNDER)
+        return scn_fail(err, "%s: node '%s' has no mesh under it (it is in the file, but "
+                        "neither it nor its children place a mesh)", path, select);
+    if (rc != SCN_MODEL_NO_SUCH_NAME)
+        return scn_fail(err, "%s: cannot read the model: %s", path, message);
+    int n = 0;
+    while (mod->name(im, n))
+        n++;
+    const char **names = malloc((size_t)n * sizeof *names + 1);
+    const char *near = NULL;
+    if (names) {
+        for (int i = 0; i < n; i++)
+            names[i] = mod->name(im, i);
+        near = scn_suggest(select, names, n);
+    }
+    scn_fail(err, "%s: no node or mesh named '%s'%s%s%s", path, select,
+             near ? " (did you mean '" : "", near ? near : "", near ? "'?)" : "");
+    free(names);
+    return -1;
+}
+
+int scn_model_load_shared(struct scn_model_share *share, const char *path, const char *select,
+                          uint32_t attributes, enum scn_tangents mode, struct scn_mesh *out,
+                          struct scn_model_report *report, struct scn_error *err)
+{
+    const struct scn_model_module *mod;
+    struct scn_model_import *im;
+    bool owned;
+    if (acquire(share, path, &mod, &im, &owned, err) < 0)
+        return -1;
+    struct scn_model_data d = {0};
+    char message[600] = "";
+    int rc = mod->select(im, select, &d, message, sizeof message);
+    if (rc != 0) {
+        select_failed(mod, im, path, select, rc, message, err);
+        let_go(mod, im, owned);
+        return -1;
+    }
+    rc = scn_model_build(path, &d, attributes, mode, out, report, err);
+    mod->release(&d);
+    let_go(mod, im, owned);
+    return rc;
+}
+
+int scn_model_load(const char *path, const char *select, uint32_t attributes,
+                   enum scn_tangents mode, struct scn_mesh *out, struct scn_model_report *report,
+                   struct scn_error *err)
+{
+    return scn_model_load_shared(NULL, path, select, attributes, mode, out, report, err);
+}
+
+int scn_model_texture_shared(struct scn_model_share *share, const char *path,
+                             const char *select, const char *role, char **out,
+                             struct scn_error *err)
+{
+    int r = 0;
+    while (scn_model_roles[r] && strcmp(scn_model_roles[r], role) != 0)
+        r++;
+    if (!scn_model_roles[r])
+        return scn_fail(err, "%s: unknown texture role '%s'", path, role);
+    const struct scn_model_module *mod;
+    struct scn_model_import *im;
+    bool owned;
+    if (acquire(share, path, &mod, &im, &owned, err) < 0)
+        return -1;
+    struct scn_model_texture_ref *ref = malloc(sizeof *ref); /* a PATH_MAX name inside */
+    if (!ref) {
+        let_go(mod, im, owned);
+        return scn_fail(err, "out of memory");
+    }
+    char message[600] = "";
+    int rc = mod->texture(im, select, (enum scn_model_role)r, ref, message, sizeof message);
+    if (rc == 0 && ref->bytes)
+        rc = scn_fail(err, "%s: cannot read the model: the texture is embedded in the file "
+                      "(%s); only textures in files of their own can be named", path, ref->name);
+    else if (rc == 1)
+        rc = scn_fail(err, "%s: the model's material has no %s texture", path, role);
+    else if (rc != 0)
+        rc = select_failed(mod, im, path, select, rc, message, err);
+    if (rc == 0) {
+        /* Relative to the model's folder, as the file means it. */
+        const char *name = ref->name;
+        const char *slash = strrchr(path, '/');
+        int dir_len = slash ? (int)(slash - path) : 0;
+        size_t size = (size_t)dir_len + strlen(name) + 2;
+        char *full = malloc(size);
+        if (!full)
+            rc = scn_fail(err, "out of memory");
+        else if (name[0] == '/' || !slash)
+            snprintf(full, size, "%s", name);
+        else
+            snprintf(full, size, "%.*s/%s", dir_len, path, name);
+        if (full)
+            *out = full;
+    }
+    free(ref);
+    let_go(mod, im, owned);
+    return rc;
+}
+
+int scn_model_texture(const char *path, const char *select, const char *role, char **out,
+                      struct scn_error *err)
+{
+    return scn_model_texture_shared(NULL, path, select, role, out, err);
+}
