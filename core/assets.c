@@ -85,6 +85,54 @@ static int read_file(const char *path, struct scn_image *img, struct scn_mips *m
     return 0;
 }
 
+/* A model's embedded image (scene.h: tex->embedded), as read_file reads a
+ * file: the same size limit, the texture cache (keyed by the bytes, as a
+ * file of them is) and, in a batch, the share, keyed by the model file's
+ * identity and the image's name in it (tex->path). */
+static int read_embedded(const struct scn_texture *tex, struct scn_image *img,
+                         struct scn_mips *mips, struct scn_assets *a, struct scn_error *err)
+{
+    if (!mips)
+        return scn_image_read_memory(tex->embedded, tex->embedded_size, tex->path, false,
+                                     SCN_MAX_IMAGE_SIDE, img, err);
+    struct scn_texshare_key key;
+    struct scn_error ignored;
+    bool shareable = a->share && scn_texshare_identify(tex->model_path, &key, &ignored) == 0 &&
+                     strlen(key.path) + strlen(tex->path) + 2 < sizeof key.path;
+    if (shareable) {
+        /* No file is named so: "REALPATH#MODEL: embedded image *N". */
+        size_t n = strlen(key.path);
+        snprintf(key.path + n, sizeof key.path - n, "#%s", tex->path);
+        int found = take_shared(a, &key, img, mips, &a->files_read, &a->files_shared, err);
+        if (found != 0)
+            return found < 0 ? -1 : 0;
+    }
+    enum scn_texcache_outcome outcome;
+    if (scn_texcache_read_memory(tex->embedded, tex->embedded_size, tex->path,
+                                 SCN_MAX_IMAGE_SIDE, img, mips, &outcome, err) < 0)
+        return -1;
+    if (outcome == SCN_TEXCACHE_HIT)
+        a->cache_hits++;
+    else
+        a->cache_misses++;
+    count_cache_notes(a, outcome);
+    struct scn_asset_source *grown =
+        realloc(a->sources, (size_t)(a->source_count + 1) * sizeof *grown);
+    if (grown) {
+        a->sources = grown;
+        a->sources[a->source_count++] = (struct scn_asset_source){
+            .path = tex->path,
+            .decoder = outcome == SCN_TEXCACHE_HIT ? "texture cache" : "libpng",
+        };
+    }
+    if (shareable && scn_texshare_add(a->share, &key, img, mips, err) < 0) {
+        scn_image_free(img);
+        scn_mips_free(mips);
+        return -1;
+    }
+    return 0;
+}
+
 /* What a generated image is made from: a texgen.h generator at a size (0x0
  * its default), or with frame set, the sky baked as a sphere map in that
  * frame. */
@@ -142,6 +190,13 @@ static int load_texture(const struct scene *scene, const struct scn_texture *tex
                         struct scn_error *err)
 {
     char where[4200]; /* for scn_scene_where */
+    if (tex->embedded) {
+        if (read_embedded(tex, img, mips, a, err) < 0)
+            return scn_fail_prefix(err, "%s: textures.%s",
+                                   scn_scene_where(scene, tex->pos, where, sizeof where),
+                                   tex->name);
+        return 0;
+    }
     if (tex->path) {
         if (read_file(tex->path, img, mips, a, err) < 0)
             return scn_fail_prefix(err, "%s: textures.%s",
@@ -475,7 +530,7 @@ int scn_assets_resolve_model_textures(struct scene *scene, const struct scn_plan
         if (!plan->texture_used[t] || !tex->model_path || tex->path)
             continue;
         if (scn_model_texture_shared(models, tex->model_path, tex->model_node, tex->model_role,
-                                     &tex->path, err) < 0)
+                                     &tex->path, &tex->embedded, &tex->embedded_size, err) < 0)
             return scn_fail_prefix(err, "%s: textures.%s",
                                    scn_scene_where(scene, tex->pos, where, sizeof where),
                                    tex->name);

@@ -188,7 +188,15 @@ int scn_estimate_scene(const struct scene *scene, const struct scn_plan *plan, i
             continue;
         const struct scn_texture *tex = &scene->textures[t];
         uint64_t w = 0, h = 0;
-        if (tex->path) {
+        if (tex->embedded) {
+            int iw = 0, ih = 0;
+            struct scn_error ignored;
+            if (scn_image_probe_memory(tex->embedded, tex->embedded_size, tex->path, &iw, &ih,
+                                       &ignored) < 0)
+                iw = ih = 0;
+            w = (uint64_t)iw;
+            h = (uint64_t)ih;
+        } else if (tex->path) {
             probe(tex->path, &w, &h);
         } else if (tex->gen_width > 0 && tex->gen_height > 0) {
             w = (uint64_t)tex->gen_width;

@@ -83,9 +83,14 @@ struct scn_model_share_counts scn_model_share_counts(const struct scn_model_shar
 int scn_model_load_shared(struct scn_model_share *share, const char *path, const char *select,
                           uint32_t attributes, enum scn_tangents mode, struct scn_mesh *out,
                           struct scn_model_report *report, struct scn_error *err);
+/* scn_model_texture through a share; with bytes given, a texture the file
+ * embeds (glTF 2.0 §3.9.2: a bufferView image of a .glb, or a data: URI,
+ * §2.8) is given too: its encoded bytes malloc'd into *bytes and *size,
+ * and *out a name for messages ("MODEL: embedded image *N"), not a file;
+ * without bytes it is refused, as by scn_model_texture. */
 int scn_model_texture_shared(struct scn_model_share *share, const char *path,
                              const char *select, const char *role, char **out,
-                             struct scn_error *err);
+                             unsigned char **bytes, size_t *size, struct scn_error *err);
 
 /* model_ply.c: 0 when path's PLY header follows the format's grammar, else
  * -1 with "PATH:LINE: ..." (Assimp 5.2 loops forever on some malformed

@@ -179,9 +179,31 @@ int scn_model_load(const char *path, const char *select, uint32_t attributes,
     return scn_model_load_shared(NULL, path, select, attributes, mode, out, report, err);
 }
 
+/* An embedded image's bytes, copied (they belong to the import, which a
+ * share may free before the texture is read), and the name it goes by in
+ * messages: "MODEL: embedded image *N". */
+static int take_embedded(const char *path, const struct scn_model_texture_ref *ref, char **out,
+                         unsigned char **bytes, size_t *size, struct scn_error *err)
+{
+    size_t n = strlen(path) + strlen(ref->name) + 32;
+    char *label = malloc(n);
+    unsigned char *copy = malloc(ref->size);
+    if (!label || !copy) {
+        free(label);
+        free(copy);
+        return scn_fail(err, "out of memory");
+    }
+    snprintf(label, n, "%s: embedded image %s", path, ref->name);
+    memcpy(copy, ref->bytes, ref->size);
+    *out = label;
+    *bytes = copy;
+    *size = ref->size;
+    return 0;
+}
+
 int scn_model_texture_shared(struct scn_model_share *share, const char *path,
                              const char *select, const char *role, char **out,
-                             struct scn_error *err)
+                             unsigned char **bytes, size_t *byte_count, struct scn_error *err)
 {
     int r = 0;
     while (scn_model_roles[r] && strcmp(scn_model_roles[r], role) != 0)
@@ -200,14 +222,17 @@ int scn_model_texture_shared(struct scn_model_share *share, const char *path,
     }
     char message[600] = "";
     int rc = mod->texture(im, select, (enum scn_model_role)r, ref, message, sizeof message);
-    if (rc == 0 && ref->bytes)
+    bool embedded = rc == 0 && ref->bytes;
+    if (embedded && !bytes)
         rc = scn_fail(err, "%s: cannot read the model: the texture is embedded in the file "
                       "(%s); only textures in files of their own can be named", path, ref->name);
+    else if (embedded)
+        rc = take_embedded(path, ref, out, bytes, byte_count, err);
     else if (rc == 1)
         rc = scn_fail(err, "%s: the model's material has no %s texture", path, role);
     else if (rc != 0)
         rc = select_failed(mod, im, path, select, rc, message, err);
-    if (rc == 0) {
+    if (rc == 0 && !embedded) {
         /* Relative to the model's folder, as the file means it. */
         const char *name = ref->name;
         const char *slash = strrchr(path, '/');
@@ -231,5 +256,5 @@ int scn_model_texture_shared(struct scn_model_share *share, const char *path,
 int scn_model_texture(const char *path, const char *select, const char *role, char **out,
                       struct scn_error *err)
 {
-    return scn_model_texture_shared(NULL, path, select, role, out, err);
+    return scn_model_texture_shared(NULL, path, select, role, out, NULL, NULL, err);
 }

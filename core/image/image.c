@@ -175,12 +175,9 @@ static uint32_t be32(const unsigned char *p)
  * at the first bad CRC of a critical chunk only. *is_png tells whether the
  * file starts with the signature; files that do not are left to
  * OpenImageIO. */
-static int check_png(const char *path, bool *is_png, struct scn_error *err)
+static int check_png_stream(FILE *f, const char *path, bool *is_png, struct scn_error *err)
 {
     *is_png = false;
-    FILE *f = scn_file_open_regular(path, err);
-    if (!f)
-        return -1;
     unsigned char head[8], buf[1 << 16];
     int rc = 0;
     if (fread(head, 1, 8, f) != 8 || !scn_png_has_signature(head, 8))
@@ -232,6 +229,16 @@ static int check_png(const char *path, bool *is_png, struct scn_error *err)
             goto done;
     }
 done:
+    return rc;
+}
+
+static int check_png(const char *path, bool *is_png, struct scn_error *err)
+{
+    *is_png = false;
+    FILE *f = scn_file_open_regular(path, err);
+    if (!f)
+        return -1;
+    int rc = check_png_stream(f, path, is_png, err);
     fclose(f);
     return rc;
 }
@@ -429,6 +436,79 @@ int scn_image_read(const char *path, bool as_float, int max_side, struct scn_ima
     /* A decoder's warnings about an image it read whole are dropped: the
      * image is accepted, and stderr keeps to our own messages. */
     *img = out;
+    return 0;
+}
+
+/* --- images held in memory (a model's embedded ones) --------------------
+ *
+ * The same checks and decoder as a PNG file: the bytes are read through a
+ * stream on the memory (fmemopen), so check_png_stream and png_decode.c
+ * see what they would see in a file of those bytes. Formats named by
+ * their signature so that a refusal says what the image is. */
+static bool starts_with(const unsigned char *b, size_t n, const void *magic, size_t m)
+{
+    return n >= m && memcmp(b, magic, m) == 0;
+}
+
+static int memory_not_png(const unsigned char *b, size_t n, const char *name,
+                          struct scn_error *err)
+{
+    static const unsigned char ktx2[12] = {0xAB, 'K', 'T', 'X', ' ', '2', '0', 0xBB,
+                                           '\r', '\n', 0x1A, '\n'};
+    if (starts_with(b, n, ktx2, sizeof ktx2))
+        return scn_fail(err, "%s: a KTX2 image (KHR_texture_basisu), which is not supported: "
+                        "only PNG", name);
+    if (starts_with(b, n, "sB", 2))
+        return scn_fail(err, "%s: a Basis Universal image, which is not supported: only PNG",
+                        name);
+    if (starts_with(b, n, "\xFF\xD8\xFF", 3))
+        return scn_fail(err, "%s: a JPEG image, which is decoded only from a file of its own "
+                        "for now: only PNG in memory", name);
+    return scn_fail(err, "%s: not a PNG image (glTF 2.0 §3.9.2 allows image/png and "
+                    "image/jpeg)", name);
+}
+
+int scn_image_read_memory(const void *bytes, size_t size, const char *name, bool as_float,
+                          int max_side, struct scn_image *img, struct scn_error *err)
+{
+    if (!name)
+        name = "image";
+    if (!img)
+        return scn_fail(err, "%s: no image to read into", name);
+    if (!bytes || size == 0)
+        return scn_fail(err, "%s: empty image", name);
+    if (max_side <= 0 || max_side > SCN_IMAGE_MAX_SIDE)
+        max_side = SCN_IMAGE_MAX_SIDE;
+    if (!scn_png_has_signature(bytes, size))
+        return memory_not_png(bytes, size, name, err);
+    /* "rb": fmemopen never writes through its (non-const) pointer. */
+    FILE *f = fmemopen((void *)(uintptr_t)bytes, size, "rb");
+    if (!f)
+        return scn_fail(err, "%s: out of memory", name);
+    bool is_png;
+    int rc = check_png_stream(f, name, &is_png, err);
+    if (rc == 0 && fseek(f, 0, SEEK_SET) != 0)
+        rc = scn_fail(err, "%s: cannot read the image", name);
+    if (rc == 0)
+        rc = scn_png_decode(f, name, as_float, max_side, img, err);
+    fclose(f);
+    return rc;
+}
+
+int scn_image_probe_memory(const void *bytes, size_t size, const char *name, int *width,
+                           int *height, struct scn_error *err)
+{
+    const unsigned char *head = bytes;
+    if (!name)
+        name = "image";
+    if (!bytes || !scn_png_has_signature(head, size))
+        return memory_not_png(head, bytes ? size : 0, name, err);
+    bool ok = size >= 24 && be32(head + 8) == 13 && memcmp(head + 12, "IHDR", 4) == 0;
+    uint32_t w = ok ? be32(head + 16) : 0, h = ok ? be32(head + 20) : 0;
+    if (!ok || w < 1 || w > 0x7fffffffu || h < 1 || h > 0x7fffffffu)
+        return scn_fail(err, "%s: corrupt PNG (no valid IHDR chunk)", name);
+    *width = (int)w;
+    *height = (int)h;
     return 0;
 }
 

@@ -40,6 +40,18 @@ int scn_image_read(const char *path, bool as_float, int max_side, struct scn_ima
  * leaves to OpenImageIO, else "OpenImageIO". */
 const char *scn_image_decoder_name(const char *path);
 
+/* scn_image_read of an image held in memory (a model's embedded image:
+ * glTF 2.0 §3.9.2's bufferView, or a data: URI), named `name` in
+ * messages: a PNG through the same checks and decoder as a PNG file
+ * (png_decode.h); KTX2, Basis Universal and, for now, JPEG are refused by
+ * name, anything else as not a PNG. */
+int scn_image_read_memory(const void *bytes, size_t size, const char *name, bool as_float,
+                          int max_side, struct scn_image *img, struct scn_error *err);
+/* Its width and height from its header, as scn_image_probe (and refusing
+ * what scn_image_read_memory refuses). */
+int scn_image_probe_memory(const void *bytes, size_t size, const char *name, int *width,
+                           int *height, struct scn_error *err);
+
 /* The width and height of the image in `path`, from its header (the pixels
  * are not decoded; a damaged file may still fail scn_image_read). */
 int scn_image_probe(const char *path, int *width, int *height, struct scn_error *err);

@@ -303,6 +303,49 @@ int scn_texcache_read(const char *path, int max_side, struct scn_image *img,
     return 0;
 }
 
+int scn_texcache_read_memory(const void *bytes, size_t byte_count, const char *name,
+                             int max_side, struct scn_image *img, struct scn_mips *mips,
+                             enum scn_texcache_outcome *outcome, struct scn_error *err)
+{
+    enum scn_texcache_outcome dummy;
+    if (!outcome)
+        outcome = &dummy;
+    *outcome = SCN_TEXCACHE_OFF;
+    memset(mips, 0, sizeof *mips);
+    if (max_side <= 0 || max_side > SCN_IMAGE_MAX_SIDE)
+        max_side = SCN_IMAGE_MAX_SIDE;
+    /* The key a file of these bytes has (hash_source): the same image
+     * embedded in a model or in a file of its own is one entry. */
+    struct scn_hash64 h;
+    scn_hash64_begin(&h);
+    scn_hash64_add(&h, bytes, byte_count);
+    uint64_t size = h.total, hash = scn_hash64_end(&h);
+    struct scn_texcache_place place;
+    char entry[PATH_MAX + 64];
+    enum found found = FOUND_NONE;
+    bool cached = bytes && byte_count && scn_texcache_place(&place) == SCN_TEXCACHE_USE_ON;
+    if (cached) {
+        snprintf(entry, sizeof entry, "%s/%016" PRIx64 "-%" PRIu64 ".tex", place.dir, hash, size);
+        struct entry_key key = {size, hash, NULL, 0};
+        found = read_entry(entry, &key, max_side, img, mips);
+        if (found == FOUND_HIT) {
+            *outcome = SCN_TEXCACHE_HIT;
+            return 0;
+        }
+    }
+    if (scn_image_read_memory(bytes, byte_count, name, false, max_side, img, err) < 0)
+        return -1;
+    if (scn_mips_build(img, mips, err) < 0) {
+        scn_image_free(img);
+        return -1;
+    }
+    /* The bytes are ours and unchanged: no second hash, as for a file. */
+    if (cached)
+        *outcome = miss_outcome(
+            found, write_entry(&place, entry, &(struct entry_key){size, hash, NULL, 0}, img, mips));
+    return 0;
+}
+
 /* A generated image's key as bytes, in a fixed layout: the tag, the
  * generator's name and its terminating zero, width, height, the parameter
  * count and the parameters' bytes (bit for bit: -0.0 is not 0.0), the

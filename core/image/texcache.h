@@ -83,6 +83,13 @@ int scn_texcache_read(const char *path, int max_side, struct scn_image *img,
                       struct scn_mips *mips, enum scn_texcache_outcome *outcome,
                       struct scn_error *err);
 
+/* The same for an image held in memory (a model's embedded one,
+ * image.h's scn_image_read_memory), name for messages: keyed by its bytes
+ * exactly as a file holding them would be. */
+int scn_texcache_read_memory(const void *bytes, size_t size, const char *name, int max_side,
+                             struct scn_image *img, struct scn_mips *mips,
+                             enum scn_texcache_outcome *outcome, struct scn_error *err);
+
 /* A generated image's key (see the rule above). */
 #define SCN_TEXCACHE_MAX_PARAMS 16
 struct scn_texcache_gen_key {

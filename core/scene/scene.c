@@ -50,6 +50,7 @@ void scn_scene_free(struct scene *s)
         free(s->textures[i].model_path);
         free(s->textures[i].model_node);
         free(s->textures[i].model_role);
+        free(s->textures[i].embedded);
     }
     free(s->textures);
     for (int i = 0; i < s->environment_count; i++) {

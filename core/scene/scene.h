@@ -82,6 +82,11 @@ struct scn_texture {
     char *model_path; /* "model": the model file (joined), or NULL */
     char *model_node; /* "node": a node or mesh of it, or NULL */
     char *model_role; /* "role": model.h's scn_model_roles */
+    /* A model's texture that the file embeds: its encoded bytes (path is
+     * then only its name in messages, "MODEL: embedded image *N"); NULL
+     * for every other texture. */
+    unsigned char *embedded;
+    size_t embedded_size;
     char *generator; /* "bricks", "bricks_normal", ... or NULL */
     int gen_width, gen_height; /* generated size; 0 = the generator's default */
     enum scn_filter filter;

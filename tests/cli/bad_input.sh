@@ -50,10 +50,12 @@ mkfifo "$W/fifo.json" "$W/fifo.png"
 cp "$W/real.png" "$W/tex_7.png"
 # Models (tools/modelgen.c): the torus knot, cut short; a glTF with a NaN
 # position; a .glb whose header promises more than the file has; three nodes
-# placing one quad and a "joint" with no mesh (textured-gltf).
+# placing one quad and a "joint" with no mesh (textured-gltf); a .glb whose
+# embedded base colour PNG is cut in its IDAT.
 gen=$build/bin/modelgen
 "$gen" knot-gltf "$W/knot.gltf" && "$gen" nan-gltf "$W/mesh_nan.gltf" &&
-    "$gen" textured-gltf "$W/mesh_nodes.gltf" files ||
+    "$gen" textured-gltf "$W/mesh_nodes.gltf" files &&
+    "$gen" textured-glb "$W/mesh_cut_image.glb" truncated ||
     { echo "bad_input: modelgen failed"; exit 1; }
 head -c 3000 "$W/knot.gltf" > "$W/mesh_truncated.gltf"
 printf 'glTF\002\000\000\000\377\377\377\177JSON' > "$W/mesh_corrupt.glb"

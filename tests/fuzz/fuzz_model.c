@@ -10,7 +10,11 @@
  * "no crash, no leak, no undefined behaviour", every call keeps model.h's
  * contract: 0 with a mesh whose indices are in range and whose numbers are
  * finite, or -1 with the mesh untouched and a one-line message naming the
- * file.
+ * file. The load goes through a share (model_share.c), and the model's
+ * base colour texture is then asked of the same share, as a scene's role
+ * texture is: a file name, or an embedded image's bytes (a .glb
+ * bufferView or a data: URI), or a one-line refusal naming the file.
+ * (Decoding those bytes is fuzz_png's: png_decode.c, the same decoder.)
  */
 #include <math.h>
 #include <stdint.h>
@@ -65,7 +69,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         struct scn_mesh mesh = {.vertex_count = 7};
         struct scn_error err;
         memset(&err, 0, sizeof err);
-        int rc = scn_model_load(path, NULL, attrs, SCN_TANGENTS_PER_VERTEX, &mesh, NULL, &err);
+        struct scn_model_share *share = scn_model_share_new();
+        require(share != NULL, "out of memory", path);
+        int rc = scn_model_load_shared(share, path, NULL, attrs, SCN_TANGENTS_PER_VERTEX, &mesh,
+                                       NULL, &err);
         if (rc == 0) {
             check_mesh(&mesh, attrs, path);
             scn_mesh_free(&mesh);
@@ -81,6 +88,22 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             require(strchr(err.message, '\n') == NULL && strchr(err.message, '\r') == NULL,
                     "message spans lines", err.message);
         }
+        char *name = NULL;
+        unsigned char *bytes = NULL;
+        size_t n = 0;
+        memset(&err, 0, sizeof err);
+        if (scn_model_texture_shared(share, path, NULL, "base_color", &name, &bytes, &n, &err) ==
+            0) {
+            require(name != NULL, "a texture without a name", path);
+            require(!bytes || n > 0, "embedded bytes without a size", path);
+        } else {
+            require(err.message[0] != '\0' && strstr(err.message, path) != NULL,
+                    "texture failure without a message naming the file", err.message);
+            require(strchr(err.message, '\n') == NULL, "message spans lines", err.message);
+        }
+        free(name);
+        free(bytes);
+        scn_model_share_free(share);
         unlink(path);
     }
     return 0;
