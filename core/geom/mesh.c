@@ -493,6 +493,26 @@ void scn_mesh_free(struct scn_mesh *mesh)
 
 /* Allocate the arrays of m for vc vertices and ic indices; normals, uvs and
  * tangents only where asked. On failure everything is freed. */
+/* The attribute bits a generator was asked for, checked ("WHAT: unknown
+ * attribute bits 0x..."), and what it must build for them: tangents need
+ * normals and uvs, so those are built when tangents are asked and dropped
+ * afterwards if they were not. */
+struct wanted {
+    int tangents, normals, uvs;
+};
+
+static int check_attributes(const char *what, uint32_t attributes, struct wanted *w,
+                            struct scn_error *err)
+{
+    if (attributes & ~(uint32_t)KNOWN_ATTRIBUTES)
+        return scn_fail(err, "%s: unknown attribute bits 0x%x", what,
+                        (unsigned)(attributes & ~(uint32_t)KNOWN_ATTRIBUTES));
+    w->tangents = (attributes & SCN_MESH_TANGENTS) != 0;
+    w->normals = w->tangents || (attributes & SCN_MESH_NORMALS);
+    w->uvs = w->tangents || (attributes & SCN_MESH_UVS);
+    return 0;
+}
+
 static int alloc_mesh(struct scn_mesh *m, size_t vc, size_t ic, int normals, int uvs,
                       int tangents, const char *what, struct scn_error *err)
 {
@@ -547,15 +567,10 @@ int scn_mesh_sphere(struct scn_mesh *mesh, int slices, int stacks, double radius
     if (!isfinite(radius) || radius < SPHERE_MIN_RADIUS || radius > SPHERE_MAX_RADIUS)
         return scn_fail(err, "sphere: radius %g out of range [%g, %g]", radius,
                         SPHERE_MIN_RADIUS, SPHERE_MAX_RADIUS);
-    if (attributes & ~(uint32_t)KNOWN_ATTRIBUTES)
-        return scn_fail(err, "sphere: unknown attribute bits 0x%x",
-                        (unsigned)(attributes & ~(uint32_t)KNOWN_ATTRIBUTES));
-
-    /* Tangents need normals and uvs; they are built and dropped afterwards
-     * if not asked for. */
-    int want_t = (attributes & SCN_MESH_TANGENTS) != 0;
-    int want_n = want_t || (attributes & SCN_MESH_NORMALS);
-    int want_uv = want_t || (attributes & SCN_MESH_UVS);
+    struct wanted w;
+    if (check_attributes("sphere", attributes, &w, err) != 0)
+        return -1;
+    int want_t = w.tangents, want_n = w.normals, want_uv = w.uvs;
     size_t cols = (size_t)slices + 1, rows = (size_t)stacks + 1;
     /* Two triangles per cell, one in each pole band (the other would have
      * two corners at the pole: zero area). */
@@ -676,12 +691,10 @@ int scn_mesh_triangles(struct scn_mesh *mesh, int count, const double (*position
                         (unsigned)(UINT32_MAX / 3));
     if (!positions)
         return scn_fail(err, "triangles: no positions");
-    if (attributes & ~(uint32_t)KNOWN_ATTRIBUTES)
-        return scn_fail(err, "triangles: unknown attribute bits 0x%x",
-                        (unsigned)(attributes & ~(uint32_t)KNOWN_ATTRIBUTES));
-    int want_t = (attributes & SCN_MESH_TANGENTS) != 0;
-    int want_n = want_t || (attributes & SCN_MESH_NORMALS);
-    int want_uv = want_t || (attributes & SCN_MESH_UVS);
+    struct wanted w;
+    if (check_attributes("triangles", attributes, &w, err) != 0)
+        return -1;
+    int want_t = w.tangents, want_n = w.normals, want_uv = w.uvs;
     size_t vc = 3 * (size_t)count;
 
     for (size_t v = 0; v < vc; v++) {
@@ -797,9 +810,9 @@ int scn_mesh_water(struct scn_mesh *mesh, int res_x, int res_z, uint32_t attribu
         res_z > SCN_MAX_WATER_RESOLUTION)
         return scn_fail(err, "water: resolution %dx%d out of range [1, %d]", res_x, res_z,
                         SCN_MAX_WATER_RESOLUTION);
-    if (attributes & ~(uint32_t)KNOWN_ATTRIBUTES)
-        return scn_fail(err, "water: unknown attribute bits 0x%x",
-                        (unsigned)(attributes & ~(uint32_t)KNOWN_ATTRIBUTES));
+    struct wanted unused; /* water builds exactly what is asked (its own frames) */
+    if (check_attributes("water", attributes, &unused, err) != 0)
+        return -1;
     size_t cols = (size_t)res_x + 1, rows = (size_t)res_z + 1;
     struct scn_mesh m;
     if (alloc_mesh(&m, cols * rows, 6 * (size_t)res_x * (size_t)res_z,

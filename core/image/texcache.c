@@ -257,17 +257,27 @@ static enum scn_texcache_outcome miss_outcome(enum found found,
     return found == FOUND_DISTRUSTED ? SCN_TEXCACHE_DISTRUSTED : stored;
 }
 
+/* What both reads do first: an outcome to write to (the caller's, else
+ * *dummy), set to OFF; no levels yet; the side limit made the real one. */
+static enum scn_texcache_outcome *begin_read(enum scn_texcache_outcome *outcome,
+                                             enum scn_texcache_outcome *dummy,
+                                             struct scn_mips *mips, int *max_side)
+{
+    if (!outcome)
+        outcome = dummy;
+    *outcome = SCN_TEXCACHE_OFF;
+    memset(mips, 0, sizeof *mips);
+    if (*max_side <= 0 || *max_side > SCN_IMAGE_MAX_SIDE)
+        *max_side = SCN_IMAGE_MAX_SIDE;
+    return outcome;
+}
+
 int scn_texcache_read(const char *path, int max_side, struct scn_image *img,
                       struct scn_mips *mips, enum scn_texcache_outcome *outcome,
                       struct scn_error *err)
 {
     enum scn_texcache_outcome dummy;
-    if (!outcome)
-        outcome = &dummy;
-    *outcome = SCN_TEXCACHE_OFF;
-    memset(mips, 0, sizeof *mips);
-    if (max_side <= 0 || max_side > SCN_IMAGE_MAX_SIDE)
-        max_side = SCN_IMAGE_MAX_SIDE;
+    outcome = begin_read(outcome, &dummy, mips, &max_side);
     struct scn_texcache_place place;
     char entry[PATH_MAX + 64];
     uint64_t size = 0, hash = 0;
@@ -308,12 +318,7 @@ int scn_texcache_read_memory(const void *bytes, size_t byte_count, const char *n
                              enum scn_texcache_outcome *outcome, struct scn_error *err)
 {
     enum scn_texcache_outcome dummy;
-    if (!outcome)
-        outcome = &dummy;
-    *outcome = SCN_TEXCACHE_OFF;
-    memset(mips, 0, sizeof *mips);
-    if (max_side <= 0 || max_side > SCN_IMAGE_MAX_SIDE)
-        max_side = SCN_IMAGE_MAX_SIDE;
+    outcome = begin_read(outcome, &dummy, mips, &max_side);
     /* The key a file of these bytes has (hash_source): the same image
      * embedded in a model or in a file of its own is one entry. */
     struct scn_hash64 h;
