@@ -181,6 +181,36 @@ static uint32_t mesh_attributes(uint32_t fx)
            (fx & FX_ATTR_TANGENT ? SCN_MESH_TANGENTS : 0);
 }
 
+/* Does object o's material sample a texture: its own, or a texture bound
+ * to one of its effect's parameters? (An environment is looked up by
+ * direction, not uv.) */
+static bool samples_texture(const struct scene *scene, const struct scn_plan *plan, int o)
+{
+    int m = scene->objects[o].material;
+    if (scene->materials[m].texture >= 0)
+        return true;
+    const struct scn_material_plan *mp = &plan->materials[m];
+    if (mp->effect < 0)
+        return false;
+    for (uint32_t i = 0; i < plan->effects[mp->effect].fx.param_count; i++)
+        if (mp->params[i].texture >= 0)
+            return true;
+    return false;
+}
+
+/* What object o's model is read with: the effect's attributes, except that
+ * uvs an effect reads only to sample textures are asked "if the file has
+ * them" where the material binds no texture (the uv-less teapot drawn with
+ * untextured phong: any uv samples the same 1x1 white). Tangents keep
+ * their uvs: a frame from no uvs is none. */
+static uint32_t model_attributes(const struct scene *scene, const struct scn_plan *plan, int o)
+{
+    uint32_t a = mesh_attributes(plan->object_attributes[o]);
+    if ((a & SCN_MESH_UVS) && !(a & SCN_MESH_TANGENTS) && !samples_texture(scene, plan, o))
+        a = (a & ~SCN_MESH_UVS) | SCN_MODEL_UVS_IF_ANY;
+    return a;
+}
+
 static bool same_model(const struct scn_object *a, const struct scn_object *b)
 {
     if (a->type != SCN_OBJECT_MESH || b->type != SCN_OBJECT_MESH ||
@@ -198,7 +228,9 @@ static uint32_t shared_attributes(const struct scene *scene, const struct scn_pl
     uint32_t attrs = 0;
     for (int j = 0; j < scene->object_count; j++)
         if (same_model(&scene->objects[o], &scene->objects[j]))
-            attrs |= mesh_attributes(plan->object_attributes[j]);
+            attrs |= model_attributes(scene, plan, j);
+    if (attrs & SCN_MESH_UVS)
+        attrs &= ~SCN_MODEL_UVS_IF_ANY;
     return attrs;
 }
 
@@ -230,6 +262,8 @@ static int model_assets(const struct scene *scene, const struct scn_plan *plan,
         if (!same_model(&scene->objects[o], &scene->objects[j]))
             continue;
         uint32_t own = mesh_attributes(plan->object_attributes[j]);
+        /* The shared read's uvs, the file's or (0, 0), to every object
+         * whose effect reads them. */
         rc = scn_mesh_copy(&all, own, &a->models[j], err);
         struct scn_model_report *r = &a->model_reports[j];
         *r = report;
@@ -372,8 +406,8 @@ int scn_assets_check_files(const struct scene *scene, const struct scn_plan *pla
             continue;
         struct scn_mesh mesh = { 0 };
         struct scn_model_report report;
-        int rc = load_model(scene, plan, o, mesh_attributes(plan->object_attributes[o]), &mesh,
-                            &report, err);
+        int rc = load_model(scene, plan, o, model_attributes(scene, plan, o), &mesh, &report,
+                            err);
         scn_mesh_free(&mesh);
         if (rc < 0)
             return -1;
@@ -451,6 +485,9 @@ void scn_assets_describe_models(const struct scn_assets *assets, const struct sc
                 scn_model_source_name(r->uvs), scn_model_source_name(r->tangents));
         if (r->seam_splits)
             fprintf(out, " (%u vertices split at mirror seams)", r->seam_splits);
+        if (r->smoothing_mixed && r->normals != SCN_MODEL_NOT_NEEDED)
+            fprintf(out, " (the OBJ's smoothing groups are mixed: smoothed all over, not "
+                    "per group)");
         fputc('\n', out);
     }
 }

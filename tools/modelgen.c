@@ -37,6 +37,17 @@
  *                              is OUT with .bin for .gltf, a file of its own
  *   huge-chunk-glb             300 bytes whose JSON chunk says 0xfffffff0
  *   groups-obj N o|g|usemtl    N triangles, each after its own statement
+ *   strip-ply strips|faces|binary
+ *                              a bumpy 6x10 grid without normals as one PLY
+ *                              `tristrips` (rows joined by -1; binary: uint
+ *                              indices, restarts all-ones) or as faces
+ *   strip-gltf strip|fan|list-strip|list-fan
+ *                              a bumpy ribbon as TRIANGLE_STRIP (mode 5), a
+ *                              dome as TRIANGLE_FAN (6), or either's
+ *                              triangles as TRIANGLES (4); no normals
+ *   cube-obj vn|none|smooth|nouv
+ *                              the cube [-1,1]^3 with 8 shared positions:
+ *                              flat vn, no vn, no vn in 's 1', no vt or vn
  *   tilt-ppm NX NY             a 4x4 normal map of the one tangent-space
  *                              normal (NX, NY, sqrt(1 - NX^2 - NY^2)), as
  *                              binary PPM (no image library needed)
@@ -144,6 +155,7 @@ struct gltf_extra {
     const char *bin_uri;     /* ... named so in the glTF */
     bool skin;               /* JOINTS_0 and WEIGHTS_0 (joint 0, weight 1), in a second buffer */
     bool glb;                /* a .glb: the buffer in its BIN chunk */
+    int mode;                /* the primitive's mode (0: 4, triangles) */
 };
 
 static void put_le32(unsigned char *p, uint32_t v)
@@ -247,7 +259,7 @@ static int write_gltf_extra(const struct model *m, const char *path, const char 
      * 1 of buffer 1. */
     if (x->skin)
         fprintf(f, ",\"JOINTS_0\":%d,\"WEIGHTS_0\":%d", view + 1, view + 2);
-    fprintf(f, "},\"indices\":%d,\"mode\":4%s}]}],\n", acc[4],
+    fprintf(f, "},\"indices\":%d,\"mode\":%d%s}]}],\n", acc[4], x->mode ? x->mode : 4,
             color_uri ? ",\"material\":0" : "");
     if (color_uri)
         fprintf(f, "\"materials\":[{\"name\":\"model\",\"pbrMetallicRoughness\":"
@@ -472,6 +484,222 @@ static void triangle(struct model *m)
     }
 }
 
+/* --- strips and fans, and the same triangles as a list ------------------- */
+
+/* The height of the bumpy surfaces below: curved, so that computed normals
+ * differ from vertex to vertex and a triangle wound the wrong way shows. */
+static float bump_z(double x, double y)
+{
+    return (float)(0.25 * sin(2.0 * x) * cos(1.5 * y));
+}
+
+/* The grid [-1,1]^2 of ROWS x COLS cells, vertex (r, c) at r * (COLS+1) + c,
+ * facing +z; no normals, uvs from x and y. */
+#define GRID_ROWS 6
+#define GRID_COLS 10
+static void grid(struct model *m, int ic)
+{
+    int vc = (GRID_ROWS + 1) * (GRID_COLS + 1);
+    model_alloc(m, vc, ic, false, false);
+    for (int r = 0; r <= GRID_ROWS; r++)
+        for (int c = 0; c <= GRID_COLS; c++) {
+            int v = r * (GRID_COLS + 1) + c;
+            double x = -1 + 2.0 * c / GRID_COLS, y = -1 + 2.0 * r / GRID_ROWS;
+            m->p[3 * v] = (float)x;
+            m->p[3 * v + 1] = (float)y;
+            m->p[3 * v + 2] = bump_z(x, y);
+            m->uv[2 * v] = (float)(0.5 * (x + 1));
+            m->uv[2 * v + 1] = (float)(0.5 * (y + 1));
+        }
+}
+
+/* Row r of the grid as a strip: top and bottom vertices alternating, the
+ * first triangle (top0, bottom0, top1) counter-clockwise from +z. */
+static int grid_strip(int r, uint32_t *out)
+{
+    int n = 0;
+    for (int c = 0; c <= GRID_COLS; c++) {
+        out[n++] = (uint32_t)((r + 1) * (GRID_COLS + 1) + c);
+        out[n++] = (uint32_t)(r * (GRID_COLS + 1) + c);
+    }
+    return n;
+}
+
+/* A strip's triangles as a list, by glTF 2.0 §3.7.2.1 (triangle i is v_i,
+ * v_{i+(1+i%2)}, v_{i+(2-i%2)}), written independently of the readers. */
+static int strip_to_list(const uint32_t *s, int n, uint32_t *out)
+{
+    int k = 0;
+    for (int i = 0; i + 2 < n; i++) {
+        out[k++] = s[i];
+        out[k++] = s[i + 1 + i % 2];
+        out[k++] = s[i + 2 - i % 2];
+    }
+    return k;
+}
+
+/* VARIANT strips: one `tristrips` instance, the rows joined by -1 (as
+ * igea.ply); faces: the same triangles as a face list; binary: the strips
+ * in binary_little_endian with an unsigned index type (all-ones restarts). */
+static int write_strip_ply(const char *path, const char *variant)
+{
+    struct model m;
+    memset(&m, 0, sizeof m);
+    grid(&m, 0);
+    bool faces = strcmp(variant, "faces") == 0, binary = strcmp(variant, "binary") == 0;
+    if (!faces && !binary && strcmp(variant, "strips") != 0)
+        return 2;
+    FILE *f = fopen(path, binary ? "wb" : "w");
+    if (!f)
+        return 1;
+    uint32_t strip[2 * (GRID_COLS + 1)], list[6 * GRID_COLS];
+    int per_row = 2 * (GRID_COLS + 1), tris = GRID_ROWS * 2 * GRID_COLS;
+    fprintf(f, "ply\nformat %s 1.0\ncomment written by tools/modelgen.c\n"
+               "element vertex %d\nproperty float x\nproperty float y\nproperty float z\n",
+            binary ? "binary_little_endian" : "ascii", m.vc);
+    if (faces)
+        fprintf(f, "element face %d\nproperty list uchar int vertex_indices\n", tris);
+    else
+        fprintf(f, "element tristrips 1\nproperty list int %s vertex_indices\n",
+                binary ? "uint" : "int");
+    fprintf(f, "end_header\n");
+    for (int v = 0; v < m.vc; v++) {
+        if (binary)
+            fwrite(&m.p[3 * v], sizeof(float), 3, f); /* little-endian hosts only */
+        else
+            fprintf(f, "%.9g %.9g %.9g\n", m.p[3 * v], m.p[3 * v + 1], m.p[3 * v + 2]);
+    }
+    int32_t total = GRID_ROWS * per_row + GRID_ROWS - 1;
+    if (!faces) {
+        if (binary)
+            fwrite(&total, 4, 1, f);
+        else
+            fprintf(f, "%d", total);
+    }
+    for (int r = 0; r < GRID_ROWS; r++) {
+        int n = grid_strip(r, strip);
+        if (faces) {
+            int k = strip_to_list(strip, n, list);
+            for (int t = 0; t < k; t += 3)
+                fprintf(f, "3 %u %u %u\n", list[t], list[t + 1], list[t + 2]);
+            continue;
+        }
+        uint32_t restart = 0xffffffffu;
+        if (r > 0) {
+            if (binary)
+                fwrite(&restart, 4, 1, f);
+            else
+                fprintf(f, " -1");
+        }
+        for (int i = 0; i < n; i++) {
+            if (binary)
+                fwrite(&strip[i], 4, 1, f);
+            else
+                fprintf(f, " %u", strip[i]);
+        }
+    }
+    if (!faces && !binary)
+        fprintf(f, "\n");
+    model_free(&m);
+    return fclose(f) == 0 ? 0 : 1;
+}
+
+/* VARIANT strip: the grid's middle row as one TRIANGLE_STRIP (mode 5);
+ * fan: a dome of FAN_SIDES triangles round its apex as one TRIANGLE_FAN
+ * (mode 6: triangle i is v_{i+1}, v_{i+2}, v_0, §3.7.2.1); list-strip and
+ * list-fan: the same triangles as TRIANGLES (mode 4). */
+#define FAN_SIDES 12
+static int write_strip_gltf(const char *path, const char *variant)
+{
+    struct model m;
+    memset(&m, 0, sizeof m);
+    bool fan = strstr(variant, "fan") != NULL, list = strncmp(variant, "list-", 5) == 0;
+    if (strcmp(variant + (list ? 5 : 0), fan ? "fan" : "strip") != 0)
+        return 2;
+    uint32_t packed[2 * (GRID_COLS + 1) + FAN_SIDES + 2];
+    int n = 0;
+    if (fan) {
+        model_alloc(&m, FAN_SIDES + 1, 0, false, false);
+        m.p[2] = 0.5f; /* the apex, vertex 0 */
+        m.uv[0] = m.uv[1] = 0.5f;
+        for (int k = 0; k < FAN_SIDES; k++) {
+            double a = 2 * M_PI * k / FAN_SIDES;
+            m.p[3 * (k + 1)] = (float)cos(a);
+            m.p[3 * (k + 1) + 1] = (float)sin(a);
+            m.uv[2 * (k + 1)] = (float)(0.5 + 0.5 * cos(a));
+            m.uv[2 * (k + 1) + 1] = (float)(0.5 + 0.5 * sin(a));
+        }
+        packed[n++] = 0;
+        for (int k = 0; k <= FAN_SIDES; k++)
+            packed[n++] = (uint32_t)(k % FAN_SIDES + 1);
+    } else {
+        grid(&m, 0);
+        n = grid_strip(GRID_ROWS / 2, packed);
+    }
+    uint32_t tri[3 * (2 * (GRID_COLS + 1) + FAN_SIDES)];
+    int k = 0;
+    if (fan)
+        for (int i = 0; i + 2 < n; i++) {
+            tri[k++] = packed[i + 1];
+            tri[k++] = packed[i + 2];
+            tri[k++] = packed[0];
+        }
+    else
+        k = strip_to_list(packed, n, tri);
+    free(m.idx);
+    m.ic = list ? k : n;
+    m.idx = malloc((size_t)m.ic * sizeof *m.idx + 1);
+    if (!m.idx)
+        return 1;
+    memcpy(m.idx, list ? tri : packed, (size_t)m.ic * sizeof *m.idx);
+    struct gltf_extra x = {.mode = list ? 4 : fan ? 6 : 5};
+    int rc = write_gltf_extra(&m, path, NULL, NULL, &x);
+    model_free(&m);
+    return rc == 0 ? 0 : 1;
+}
+
+/* The cube [-1,1]^3 as modelling tools write OBJ: 8 shared positions, 4 uvs,
+ * faces of 4 corners. VARIANT vn: with the 6 face normals (flat); none:
+ * without vn; smooth: without vn, in smoothing group 1; nouv: neither vt nor
+ * vn. */
+static int write_cube_obj(const char *path, const char *variant)
+{
+    static const int face[6][4] = {{1, 2, 4, 3}, {5, 7, 8, 6}, {1, 5, 6, 2},
+                                   {3, 4, 8, 7}, {1, 3, 7, 5}, {2, 6, 8, 4}};
+    static const int normal[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0},
+                                     {0, 1, 0},  {0, 0, -1}, {0, 0, 1}};
+    bool vn = strcmp(variant, "vn") == 0, nouv = strcmp(variant, "nouv") == 0;
+    bool smooth = strcmp(variant, "smooth") == 0;
+    if (!vn && !nouv && !smooth && strcmp(variant, "none") != 0)
+        return 2;
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return 1;
+    fprintf(f, "# written by tools/modelgen.c\no cube\n");
+    /* Vertex i (1-based) at x = bit 2, y = bit 1, z = bit 0 of i - 1. */
+    for (int i = 0; i < 8; i++)
+        fprintf(f, "v %d %d %d\n", i & 4 ? 1 : -1, i & 2 ? 1 : -1, i & 1 ? 1 : -1);
+    if (!nouv)
+        fprintf(f, "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n");
+    for (int k = 0; vn && k < 6; k++)
+        fprintf(f, "vn %d %d %d\n", normal[k][0], normal[k][1], normal[k][2]);
+    if (smooth)
+        fprintf(f, "s 1\n");
+    for (int k = 0; k < 6; k++) {
+        fprintf(f, "f");
+        for (int c = 0; c < 4; c++) {
+            if (vn)
+                fprintf(f, " %d/%d/%d", face[k][c], c + 1, k + 1);
+            else if (nouv)
+                fprintf(f, " %d", face[k][c]);
+            else
+                fprintf(f, " %d/%d", face[k][c], c + 1);
+        }
+        fprintf(f, "\n");
+    }
+    return fclose(f) == 0 ? 0 : 1;
+}
+
 /* A normal map stores n as rgb = (n + 1) / 2 (docs/spec.md §3.1). */
 static int write_tilt_ppm(double nx, double ny, const char *path)
 {
@@ -543,7 +771,7 @@ int main(int argc, char **argv)
     if (argc == 2 && strcmp(argv[1], "--list") == 0) {
         puts("sphere-obj\nknot-gltf\ntangent-gltf\nmirror-gltf\nnan-gltf\nindex-gltf\ndeep-gltf\n"
              "chain-gltf\ncycle-gltf\nskin-gltf\nskin-glb\nrequired-gltf\nextbin-gltf\nhuge-chunk-glb\n"
-             "groups-obj\ntilt-ppm\ntilt-png");
+             "groups-obj\ntilt-ppm\ntilt-png\nstrip-ply\nstrip-gltf\ncube-obj");
         return 0;
     }
     if (argc < 3)
@@ -552,6 +780,12 @@ int main(int argc, char **argv)
     struct model m;
     memset(&m, 0, sizeof m);
     int rc;
+    if (strcmp(name, "strip-ply") == 0 && argc == 4)
+        return write_strip_ply(out, argv[3]);
+    if (strcmp(name, "strip-gltf") == 0 && argc == 4)
+        return write_strip_gltf(out, argv[3]);
+    if (strcmp(name, "cube-obj") == 0 && argc == 4)
+        return write_cube_obj(out, argv[3]);
     if (strcmp(name, "sphere-obj") == 0 && (argc == 5 || argc == 6)) {
         int slices = atoi(argv[3]), stacks = atoi(argv[4]);
         if (slices < 3 || stacks < 2 || slices > 4096 || stacks > 4096)

@@ -69,17 +69,32 @@ static bool has_extension(const char *path, const char *ext)
  * structure our own bounded readers accept: model_ply.c's header grammar,
  * model_obj_check.c's counts, model_gltf_check.c's JSON, GLB and node
  * checks (which also give the bytes to hide from Assimp, *gltf). */
-static int check_file(const char *path, struct scn_gltf_facts *gltf, struct scn_error *err)
+struct file_facts {
+    struct scn_gltf_facts gltf;
+    bool obj, ply_strips;
+    struct scn_model_obj_counts counts; /* OBJ only */
+};
+
+static int check_file(const char *path, struct file_facts *facts, struct scn_error *err)
 {
-    memset(gltf, 0, sizeof *gltf);
+    memset(facts, 0, sizeof *facts);
     if (scn_file_check_regular(path, err) < 0)
         return -1;
     static const char *const exts[] = {".obj", ".ply", ".gltf", ".glb"};
-    for (size_t i = 0; i < sizeof exts / sizeof exts[0]; i++)
-        if (has_extension(path, exts[i]))
-            return i == 0   ? scn_model_check_obj(path, NULL, err)
-                   : i == 1 ? scn_model_check_ply_header(path, err)
-                            : scn_gltf_check(path, gltf, err);
+    for (size_t i = 0; i < sizeof exts / sizeof exts[0]; i++) {
+        if (!has_extension(path, exts[i]))
+            continue;
+        facts->obj = i == 0;
+        if (i == 0)
+            return scn_model_check_obj(path, &facts->counts, err);
+        if (i == 1) {
+            if (scn_model_check_ply_header(path, err) < 0)
+                return -1;
+            facts->ply_strips = scn_model_ply_has_strips(path);
+            return 0;
+        }
+        return scn_gltf_check(path, &facts->gltf, err);
+    }
     return scn_fail(err, "%s: unsupported model format (expected .obj, .ply, .gltf or .glb)",
                     path);
 }
@@ -98,7 +113,8 @@ struct import_job {
     const struct scn_model_module *mod;
     const char *path, *select;
     const struct scn_gltf_facts *gltf;
-    int role; /* -1: load; else texture() for that role */
+    unsigned flags; /* load()'s */
+    int role;       /* -1: load; else texture() for that role */
     struct scn_model_data *data;
     char *name;
     size_t name_size;
@@ -110,8 +126,8 @@ static void *import_thread(void *arg)
 {
     struct import_job *j = arg;
     if (j->role < 0)
-        j->rc = j->mod->load(j->path, j->select, j->gltf->patches, j->gltf->patch_count, j->data,
-                             j->message, sizeof j->message);
+        j->rc = j->mod->load(j->path, j->select, j->gltf->patches, j->gltf->patch_count,
+                             j->flags, j->data, j->message, sizeof j->message);
     else
         j->rc = j->mod->texture(j->path, j->select, j->gltf->patches, j->gltf->patch_count,
                                 (enum scn_model_role)j->role, j->name, j->name_size, j->message,
@@ -146,6 +162,19 @@ static bool finite_all(const float *v, size_t n, double bound)
         if (!(fabs((double)v[i]) <= bound))
             return false;
     return true;
+}
+
+/* "mesh 'M' of node 'N'" (whichever the file names), else "mesh I". */
+static const char *part_name(const struct scn_model_data *d, int i, char *buf, size_t size)
+{
+    const struct scn_model_part *p = &d->parts[i];
+    if (p->mesh_name[0] && p->node_name[0] && strcmp(p->mesh_name, p->node_name) != 0)
+        snprintf(buf, size, "mesh '%s' of node '%s'", p->mesh_name, p->node_name);
+    else if (p->mesh_name[0] || p->node_name[0])
+        snprintf(buf, size, "mesh '%s'", p->mesh_name[0] ? p->mesh_name : p->node_name);
+    else
+        snprintf(buf, size, "mesh %d", i);
+    return buf;
 }
 
 static int check_parts(const char *path, const struct scn_model_data *d, uint32_t *vertices,
@@ -249,9 +278,9 @@ static int place_part(const char *path, int index, const struct scn_model_part *
                 q[c] *= sign;
             store_unit(q, &m->normals[3 * (base + v)]);
         }
-        if (keep_uvs && p->uvs) {
-            m->uvs[2 * (base + v)] = p->uvs[2 * v];
-            m->uvs[2 * (base + v) + 1] = p->uvs[2 * v + 1];
+        if (keep_uvs) { /* without uvs (SCN_MODEL_UVS_IF_ANY): (0, 0) */
+            m->uvs[2 * (base + v)] = p->uvs ? p->uvs[2 * v] : 0;
+            m->uvs[2 * (base + v) + 1] = p->uvs ? p->uvs[2 * v + 1] : 0;
         }
         if (keep_tangents && p->tangents) {
             apply3(a, &p->tangents[4 * v], q);
@@ -264,10 +293,19 @@ static int place_part(const char *path, int index, const struct scn_model_part *
         m->indices[at + k + 1] = base + p->indices[k + (det < 0 ? 2 : 1)];
         m->indices[at + k + 2] = base + p->indices[k + (det < 0 ? 1 : 2)];
     }
-    if (keep_normals && !p->normals)
+    /* Computed from the placed positions with the file's winding: under a
+     * mirroring M each face's cross product turns round (the angles do
+     * not change), so the result is the outward normal negated; negating
+     * it gives what the re-wound triangles above would give, and the
+     * tangents computed from these normals get their handedness right. */
+    if (keep_normals && !p->normals) {
+        float *n = m->normals + 3 * (size_t)base;
         scn_mesh_angle_weighted_normals(m->positions + 3 * (size_t)base, p->vertex_count,
-                                        p->indices, p->index_count,
-                                        m->normals + 3 * (size_t)base);
+                                        p->indices, p->index_count, n);
+        if (det < 0)
+            for (size_t i = 0; i < 3 * (size_t)p->vertex_count; i++)
+                n[i] = -n[i];
+    }
     return 0;
 }
 
@@ -280,8 +318,9 @@ static enum scn_model_source source(bool wanted, int given, int parts)
 
 const char *scn_model_source_name(enum scn_model_source s)
 {
-    static const char *const names[] = {"not needed", "supplied", "computed",
-                                        "supplied by some meshes, computed for the rest"};
+    static const char *const names[] = {
+        "not needed", "supplied", "computed", "supplied by some meshes, computed for the rest",
+        "absent: (0, 0), no texture is sampled", "flat (per face: no smoothing group)"};
     return names[s];
 }
 
@@ -323,9 +362,11 @@ static int fill_tangents(const struct scn_model_data *d, enum scn_tangents mode,
     return 0;
 }
 
+/* flat: the module made flat normals for the parts without them (an OBJ
+ * with no vn at all, so every part's are). */
 static int build(const char *path, const struct scn_model_data *d, uint32_t attributes,
-                 enum scn_tangents mode, struct scn_mesh *m, struct scn_model_report *report,
-                 struct scn_error *err)
+                 bool flat, enum scn_tangents mode, struct scn_mesh *m,
+                 struct scn_model_report *report, struct scn_error *err)
 {
     uint32_t vc = 0, ic = 0;
     memset(m, 0, sizeof *m);
@@ -333,16 +374,23 @@ static int build(const char *path, const struct scn_model_data *d, uint32_t attr
         return -1;
     bool want_tangents = attributes & SCN_MESH_TANGENTS;
     bool want_normals = want_tangents || (attributes & SCN_MESH_NORMALS);
-    bool want_uvs = want_tangents || (attributes & SCN_MESH_UVS);
+    bool need_uvs = want_tangents || (attributes & SCN_MESH_UVS);
+    bool want_uvs = need_uvs || (attributes & SCN_MODEL_UVS_IF_ANY);
     int normals = 0, uvs = 0, tangents = 0;
     for (int i = 0; i < d->part_count; i++) {
         normals += d->parts[i].normals != NULL;
         uvs += d->parts[i].uvs != NULL;
         tangents += d->parts[i].tangents != NULL;
     }
-    if (want_uvs && uvs < d->part_count)
-        return scn_fail(err, "%s: %s texture coordinates, which the material's effect needs",
-                        path, uvs == 0 ? "the model has no" : "some of the model's meshes have no");
+    if (need_uvs && uvs < d->part_count) {
+        int i = 0;
+        while (d->parts[i].uvs)
+            i++;
+        char name[200];
+        return scn_fail(err, "%s: %s has no texture coordinates, which the material's %s "
+                        "needs", path, part_name(d, i, name, sizeof name),
+                        want_tangents ? "normal map" : "texture");
+    }
     m->vertex_count = vc;
     m->index_count = ic;
     m->positions = malloc((size_t)vc * 3 * sizeof(float));
@@ -373,8 +421,11 @@ static int build(const char *path, const struct scn_model_data *d, uint32_t attr
         .vertices = m->vertex_count,
         .seam_splits = splits,
         .triangles = ic / 3,
-        .normals = source(want_normals, normals, d->part_count),
-        .uvs = want_uvs ? SCN_MODEL_SUPPLIED : SCN_MODEL_NOT_NEEDED,
+        .normals = flat && want_normals ? SCN_MODEL_FLAT
+                                        : source(want_normals, normals, d->part_count),
+        .uvs = !want_uvs ? SCN_MODEL_NOT_NEEDED
+               : uvs == 0 ? SCN_MODEL_ZERO
+                          : uvs == d->part_count ? SCN_MODEL_SUPPLIED : SCN_MODEL_MIXED,
         .tangents = source(want_tangents, tangents, d->part_count),
     };
     return 0;
@@ -384,25 +435,48 @@ int scn_model_load(const char *path, const char *select, uint32_t attributes,
                    enum scn_tangents mode, struct scn_mesh *out, struct scn_model_report *report,
                    struct scn_error *err)
 {
-    struct scn_gltf_facts gltf;
-    if (check_file(path, &gltf, err) < 0)
+    struct file_facts facts;
+    if (check_file(path, &facts, err) < 0)
         return -1;
-    const struct scn_model_module *mod = load_module(err);
-    if (!mod) {
-        scn_gltf_facts_free(&gltf);
-        return -1;
-    }
     struct scn_model_data d = {0};
-    struct import_job job = {.mod = mod, .path = path, .select = select, .gltf = &gltf,
-                             .role = -1, .data = &d};
-    int loaded = run_import(&job);
-    scn_gltf_facts_free(&gltf);
-    if (loaded != 0)
-        return scn_fail(err, "%s: cannot read the model: %s", path, job.message);
+    const struct scn_model_module *mod = NULL;
+    /* An OBJ without normals is flat unless a smoothing group asks for
+     * smooth ones (the OBJ format's 's'; Assimp's reader ignores it). A
+     * file mixing groups, or with 's off' faces beside smoothed ones, is
+     * smoothed all over for now (model.h's report says so in -v). */
+    const struct scn_model_obj_counts *c = &facts.counts;
+    bool flat = facts.obj && c->normals == 0 && c->smooth_faces == 0;
+    if (facts.ply_strips) {
+        /* Strips: our own reading (model_ply_read.c), no module. */
+        if (select) {
+            return scn_fail(err, "%s: a PLY file has no nodes or named meshes to select '%s' "
+                            "from", path, select);
+        }
+        if (scn_model_read_ply(path, &d, err) < 0)
+            return -1;
+    } else {
+        mod = load_module(err);
+        if (!mod) {
+            scn_gltf_facts_free(&facts.gltf);
+            return -1;
+        }
+        struct import_job job = {.mod = mod, .path = path, .select = select, .gltf = &facts.gltf,
+                                 .flags = flat ? SCN_MODEL_LOAD_FLAT_NORMALS : 0, .role = -1,
+                                 .data = &d};
+        int loaded = run_import(&job);
+        scn_gltf_facts_free(&facts.gltf);
+        if (loaded != 0)
+            return scn_fail(err, "%s: cannot read the model: %s", path, job.message);
+    }
     struct scn_mesh m;
     struct scn_model_report r;
-    int rc = build(path, &d, attributes, mode, &m, &r, err);
-    mod->release(&d);
+    int rc = build(path, &d, attributes, flat, mode, &m, &r, err);
+    r.smoothing_mixed = facts.obj && c->normals == 0 && c->smooth_faces > 0 &&
+                        (c->flat_faces > 0 || c->several_groups);
+    if (mod)
+        mod->release(&d);
+    else
+        scn_model_free_own(&d);
     if (rc < 0) {
         scn_mesh_free(&m);
         return -1;
@@ -421,19 +495,19 @@ int scn_model_texture(const char *path, const char *select, const char *role, ch
         r++;
     if (!scn_model_roles[r])
         return scn_fail(err, "%s: unknown texture role '%s'", path, role);
-    struct scn_gltf_facts gltf;
-    if (check_file(path, &gltf, err) < 0)
+    struct file_facts facts;
+    if (check_file(path, &facts, err) < 0)
         return -1;
     const struct scn_model_module *mod = load_module(err);
     if (!mod) {
-        scn_gltf_facts_free(&gltf);
+        scn_gltf_facts_free(&facts.gltf);
         return -1;
     }
     char name[PATH_MAX];
-    struct import_job job = {.mod = mod, .path = path, .select = select, .gltf = &gltf,
+    struct import_job job = {.mod = mod, .path = path, .select = select, .gltf = &facts.gltf,
                              .role = r, .name = name, .name_size = sizeof name};
     int rc = run_import(&job);
-    scn_gltf_facts_free(&gltf);
+    scn_gltf_facts_free(&facts.gltf);
     if (rc < 0)
         return scn_fail(err, "%s: cannot read the model: %s", path, job.message);
     if (rc > 0)

@@ -38,13 +38,24 @@ enum scn_model_source {
     SCN_MODEL_SUPPLIED,       /* every mesh of the file gave it */
     SCN_MODEL_COMPUTED,       /* no mesh gave it */
     SCN_MODEL_MIXED,          /* some gave it, the rest computed */
+    SCN_MODEL_ZERO,           /* uvs the file lacks where no texture is sampled: (0, 0) */
+    SCN_MODEL_FLAT,           /* normals: each face's own (an OBJ without vn and without
+                                 smoothing groups, as OBJ viewers draw it) */
 };
 struct scn_model_report {
     int parts;                 /* meshes placed by the file's nodes */
     uint32_t vertices, triangles;
     uint32_t seam_splits; /* vertices copied at mirror seams (mesh_seams.c) */
     enum scn_model_source normals, uvs, tangents;
+    bool smoothing_mixed; /* an OBJ without vn mixing smoothing groups (or 's off' faces
+                             with smoothed ones): smoothed all over, not per group */
 };
+
+/* An attribute bit beside mesh.h's SCN_MESH_*: uvs if the file has them,
+ * else (0, 0) -- for an effect that reads uvs only to sample textures,
+ * where the object's material binds none (assets.c), so any uv draws the
+ * same picture. SCN_MESH_UVS (uvs truly needed) wins over it. */
+#define SCN_MODEL_UVS_IF_ANY (1u << 8)
 
 /* The module folder (NULL: SCENE_MODULE_DIR). */
 void scn_model_set_module_dir(const char *dir);
@@ -77,6 +88,11 @@ int scn_model_check_ply_header(const char *path, struct scn_error *err);
 #define SCN_MODEL_MAX_OBJ_MATERIALS 4096u
 struct scn_model_obj_counts {
     unsigned long objects, groups, materials; /* 'o', 'g', 'usemtl' statements */
+    unsigned long normals;                    /* 'vn' statements */
+    /* 'f' statements outside any smoothing group (no 's' before them, or
+     * 's 0' / 's off') and inside one; several: more than one group number. */
+    unsigned long flat_faces, smooth_faces;
+    bool several_groups;
 };
 int scn_model_check_obj(const char *path, struct scn_model_obj_counts *counts,
                         struct scn_error *err);
@@ -92,6 +108,14 @@ struct scn_model_cost {
     uint64_t vertices, indices;
 };
 void scn_model_estimate(const char *path, struct scn_model_cost *out);
+
+/* model_ply_read.c: whether path's PLY header has a `tristrips` element,
+ * and our own reading of such a file into one part (identity transform),
+ * freed by scn_model_free_own (Assimp 5.2 reads strips as one triangle). */
+struct scn_model_data;
+bool scn_model_ply_has_strips(const char *path);
+int scn_model_read_ply(const char *path, struct scn_model_data *out, struct scn_error *err);
+void scn_model_free_own(struct scn_model_data *data);
 
 /* "supplied", "computed", ... for -v. */
 const char *scn_model_source_name(enum scn_model_source s);

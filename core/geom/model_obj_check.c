@@ -19,6 +19,7 @@
 #include "model.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "file_read.h"
@@ -41,7 +42,9 @@ int scn_model_check_obj(const char *path, struct scn_model_obj_counts *counts,
      * line is looked at (a statement's keyword is at its start). */
     char buf[256];
     unsigned long line = 0, objects = 0, groups = 0, materials = 0;
-    bool at_start = true;
+    unsigned long normals = 0, flat_faces = 0, smooth_faces = 0;
+    long group = 0, first_group = 0; /* 0: smoothing off */
+    bool at_start = true, several = false;
     int rc = 0;
     while (fgets(buf, sizeof buf, f)) {
         bool starts_line = at_start;
@@ -57,6 +60,19 @@ int scn_model_check_obj(const char *path, struct scn_model_obj_counts *counts,
             break;
         }
         groups += starts(s, "g");
+        /* Smoothing groups (the OBJ format description, "s group_number":
+         * 0 or off turns smoothing off; faces before any 's' are in none). */
+        if (s[0] == 's' && (s[1] == ' ' || s[1] == '\t')) {
+            const char *g = s + 2 + strspn(s + 2, " \t");
+            group = strncmp(g, "off", 3) == 0 ? 0 : strtol(g, NULL, 10);
+            if (group != 0 && first_group != 0 && group != first_group)
+                several = true;
+            if (group != 0 && first_group == 0)
+                first_group = group;
+        }
+        normals += starts(s, "vn") && (s[2] == ' ' || s[2] == '\t');
+        if (s[0] == 'f' && (s[1] == ' ' || s[1] == '\t'))
+            *(group != 0 ? &smooth_faces : &flat_faces) += 1;
         if (starts(s, "usemtl") && ++materials > SCN_MODEL_MAX_OBJ_MATERIALS) {
             rc = scn_fail(err, "%s:%lu: more than %u 'usemtl' statements (each can cost Assimp's "
                           "OBJ reader a material of ~36 KB and a mesh)",
@@ -68,6 +84,7 @@ int scn_model_check_obj(const char *path, struct scn_model_obj_counts *counts,
         rc = scn_fail(err, "%s: cannot read the model", path);
     fclose(f);
     if (counts)
-        *counts = (struct scn_model_obj_counts){objects, groups, materials};
+        *counts = (struct scn_model_obj_counts){objects, groups, materials, normals,
+                                                flat_faces, smooth_faces, several};
     return rc;
 }

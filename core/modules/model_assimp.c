@@ -7,9 +7,12 @@
  * dropped: we draw triangles), JoinIdenticalVertices (OBJ gives one vertex
  * per face corner; seams, where one position has two uvs, stay split) and
  * ValidateDataStructure (Assimp's own check of what its importer built).
- * Deliberately NOT GenNormals / GenSmoothNormals / CalcTangentSpace: the
- * attributes the file lacks are computed by model.c, and only when an
- * effect needs them, by the same methods as the built-in meshes.
+ * Deliberately NOT GenSmoothNormals / CalcTangentSpace: the attributes the
+ * file lacks are computed by model.c, and only when an effect needs them,
+ * by the same methods as the built-in meshes. GenNormals (flat) only when
+ * model.c asks (SCN_MODEL_LOAD_FLAT_NORMALS): flat normals must be made
+ * before JoinIdenticalVertices, which would otherwise join a cube's
+ * corners across its faces.
  *
  * Assimp's log is process-wide: one stream is attached on first use whose
  * callback keeps the last error or warning line, so nothing reaches stderr
@@ -288,7 +291,7 @@ static void io_close(struct aiFileIO *io, struct aiFile *file)
 }
 
 static const struct aiScene *import(const char *path, const struct scn_model_patch *hide,
-                                    int hide_count, char *message, size_t size)
+                                    int hide_count, unsigned flags, char *message, size_t size)
 {
     struct stat st;
     patches = hide;
@@ -323,9 +326,14 @@ static const struct aiScene *import(const char *path, const struct scn_model_pat
         aiReleaseImport(scene);
         return NULL;
     }
+    /* GenNormals (flat: each face's own normal on its corners) runs after
+     * Triangulate and before JoinIdenticalVertices in Assimp's fixed order
+     * of steps, and only on meshes without normals (model_module.h). */
     if (scene)
-        scene = aiApplyPostProcessing(scene, aiProcess_Triangulate | aiProcess_SortByPType |
-                                                 aiProcess_JoinIdenticalVertices);
+        scene = aiApplyPostProcessing(
+            scene, aiProcess_Triangulate | aiProcess_SortByPType |
+                       aiProcess_JoinIdenticalVertices |
+                       (flags & SCN_MODEL_LOAD_FLAT_NORMALS ? aiProcess_GenNormals : 0));
     if (failed_check[0]) {
         if (scene)
             aiReleaseImport(scene);
@@ -452,7 +460,8 @@ static int copy_mesh(const struct aiMesh *m, struct scn_model_part *p)
     return 0;
 }
 
-static void add_part(struct walk *w, const struct aiMesh *m, const struct aiMatrix4x4 *to_model)
+static void add_part(struct walk *w, const struct aiNode *node, const struct aiMesh *m,
+                     const struct aiMatrix4x4 *to_model)
 {
     if (w->count == w->capacity) {
         int cap = w->capacity ? 2 * w->capacity : 8;
@@ -468,6 +477,11 @@ static void add_part(struct walk *w, const struct aiMesh *m, const struct aiMatr
     memset(p, 0, sizeof *p);
     w->count++;
     to_column_major(to_model, p->transform);
+    /* Cut to fit: the names are for messages. */
+    snprintf(p->node_name, sizeof p->node_name, "%.*s", (int)sizeof p->node_name - 1,
+             node->mName.data);
+    snprintf(p->mesh_name, sizeof p->mesh_name, "%.*s", (int)sizeof p->mesh_name - 1,
+             m->mName.data);
     if (copy_mesh(m, p) != 0)
         w->out_of_memory = true;
 }
@@ -488,7 +502,7 @@ static void walk_node(struct walk *w, const struct aiNode *node, const struct ai
         const struct aiMesh *m = w->scene->mMeshes[node->mMeshes[i]];
         if (w->mesh_name && strcmp(m->mName.data, w->mesh_name) != 0)
             continue;
-        add_part(w, m, &to_model);
+        add_part(w, node, m, &to_model);
     }
     for (unsigned c = 0; c < node->mNumChildren && !w->out_of_memory && !w->too_deep; c++)
         walk_node(w, node->mChildren[c], &to_model, depth + 1);
@@ -559,9 +573,10 @@ static int select_parts(const struct aiScene *scene, const char *select, struct 
 }
 
 static int load(const char *path, const char *select, const struct scn_model_patch *hide,
-                int hide_count, struct scn_model_data *out, char *message, size_t size)
+                int hide_count, unsigned flags, struct scn_model_data *out, char *message,
+                size_t size)
 {
-    const struct aiScene *scene = import(path, hide, hide_count, message, size);
+    const struct aiScene *scene = import(path, hide, hide_count, flags, message, size);
     if (!scene)
         return -1;
     struct walk w;
@@ -588,7 +603,7 @@ static int texture(const char *path, const char *select, const struct scn_model_
     };
     if ((int)role < 0 || role >= SCN_MODEL_ROLE_COUNT)
         return failf(message, size, "unknown texture role");
-    const struct aiScene *scene = import(path, hide, hide_count, message, size);
+    const struct aiScene *scene = import(path, hide, hide_count, 0, message, size);
     if (!scene)
         return -1;
     struct walk w;

@@ -26,7 +26,7 @@
 extern "C" {
 #endif
 
-#define SCN_MODEL_MODULE_ABI 2
+#define SCN_MODEL_MODULE_ABI 3
 #define SCN_MODEL_MODULE_FILE "model_assimp.so"
 #define SCN_MODEL_MODULE_SYMBOL "scn_model_module_v1"
 
@@ -47,6 +47,8 @@ struct scn_model_part {
                               file's bitangent (glTF's TANGENT.w) */
     uint32_t *indices;     /* index_count; NOT range-checked here */
     unsigned material;     /* the file's material index */
+    char node_name[64];    /* the node placing it and the mesh's own name, cut */
+    char mesh_name[64];    /* to fit, for messages ("" when the file has none) */
 };
 
 /* Bytes of the model file that the module serves as '_' whatever the file
@@ -61,6 +63,16 @@ struct scn_model_patch {
 struct scn_model_data {
     struct scn_model_part *parts;
     int part_count;
+};
+
+/* load()'s flags. */
+enum {
+    /* Meshes that give no normals get flat ones, each face's own, before
+     * vertices are joined (Assimp's GenNormals: the corners of a face are
+     * still vertices of their own then), so a hard edge stays hard. For
+     * OBJ only (whose reader gives each face corner its own vertex); model.c
+     * asks for it when no smoothing group ('s') asks for smooth normals. */
+    SCN_MODEL_LOAD_FLAT_NORMALS = 1u << 0,
 };
 
 /* The texture roles a scene may name (scene format: textures "model"). */
@@ -79,7 +91,7 @@ struct scn_model_module {
      * mesh of that name (node names first). *out is set only on success;
      * on failure -1 and a one-line message. */
     int (*load)(const char *path, const char *select, const struct scn_model_patch *patches,
-                int patch_count, struct scn_model_data *out, char *message,
+                int patch_count, unsigned flags, struct scn_model_data *out, char *message,
                 size_t message_size);
 
     /* Everything load() allocated. */

@@ -7,8 +7,9 @@
 #     tessellation. Floor 45 dB. Measured (OSMesa/llvmpipe): 63.5 dB (one
 #     silhouette pixel rasterised from another side). The mistakes it must
 #     catch score far below: v flipped 22.0 dB, u shifted a quarter slice
-#     26.2 dB, the sphere 1% larger 28.7 dB. The same OBJ without normals
-#     (computed, angle-weighted) must pass the same floor: measured 62.2 dB.
+#     26.2 dB, the sphere 1% larger 28.7 dB. The same OBJ without normals,
+#     in smoothing group 1 (computed, angle-weighted) must pass the same
+#     floor: measured 62.2 dB.
 # (2) tangent.gltf, a quad whose TANGENT (+y) is not the one its uvs give
 #     (+x), under a normal map of one normal tilted along T: it must draw as
 #     the built-in quad whose u runs along +y (computed T = +y; measured
@@ -74,6 +75,11 @@ verbose_has() { # scene out text: a -v line of `render scene out`, with the comm
 # --- (1) the OBJ sphere against the built-in one
 "$gen" sphere-obj "$tmp/sphere.obj" 48 24 && "$gen" sphere-obj "$tmp/flat.obj" 48 24 -flat ||
     die "modelgen sphere-obj failed"
+# Without vn an OBJ is flat unless a smoothing group asks for smooth normals
+# (the OBJ format's 's'; tests/cli/model_honesty.sh): in group 1 here, so
+# the computed normals are the smooth, angle-weighted ones.
+{ echo "s 1"; cat "$tmp/flat.obj"; } >"$tmp/flat_s1.obj" && mv "$tmp/flat_s1.obj" "$tmp/flat.obj" ||
+    die "cannot put flat.obj in a smoothing group"
 cat >"$tmp/sphere.json" <<'JSON'
 {
   "camera": { "position": [0, 0.8, 3.2], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 45 },

@@ -195,7 +195,8 @@ static void test_load_obj(void **state)
     /* Tangents: normals computed (+z), uvs supplied, T = +x, w = +1. */
     assert_int_equal(scn_model_load(in_dir("square.obj"), NULL, SCN_MESH_TANGENTS,
                                     SCN_TANGENTS_PER_VERTEX, &m, &r, &err), 0);
-    assert_int_equal(r.normals, SCN_MODEL_COMPUTED);
+    /* No vn and no smoothing group: flat, per face (the OBJ format). */
+    assert_int_equal(r.normals, SCN_MODEL_FLAT);
     assert_int_equal(r.uvs, SCN_MODEL_SUPPLIED);
     assert_int_equal(r.tangents, SCN_MODEL_COMPUTED);
     for (uint32_t v = 0; v < m.vertex_count; v++) {
@@ -204,6 +205,28 @@ static void test_load_obj(void **state)
         assert_float_equal(m.tangents[4 * v + 3], 1, 0);
     }
     scn_mesh_free(&m);
+    /* In a smoothing group: ours, angle-weighted over the joined vertices. */
+    char smooth[256];
+    snprintf(smooth, sizeof smooth, "s 1\n%s", square_obj);
+    scratch_write_text(in_dir("smooth.obj"), smooth);
+    assert_int_equal(scn_model_load(in_dir("smooth.obj"), NULL, SCN_MESH_NORMALS,
+                                    SCN_TANGENTS_PER_VERTEX, &m, &r, &err), 0);
+    assert_int_equal(r.normals, SCN_MODEL_COMPUTED);
+    assert_int_equal(m.vertex_count, 4);
+    scn_mesh_free(&m);
+    /* uvs only if there: none in the file, (0, 0) and said so. */
+    scratch_write_text(in_dir("nouv.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    assert_int_equal(scn_model_load(in_dir("nouv.obj"), NULL,
+                                    SCN_MESH_NORMALS | SCN_MODEL_UVS_IF_ANY,
+                                    SCN_TANGENTS_PER_VERTEX, &m, &r, &err), 0);
+    assert_int_equal(r.uvs, SCN_MODEL_ZERO);
+    assert_non_null(m.uvs);
+    for (uint32_t v = 0; v < 2 * m.vertex_count; v++)
+        assert_float_equal(m.uvs[v], 0, 0);
+    scn_mesh_free(&m);
+    assert_int_equal(scn_model_load(in_dir("nouv.obj"), NULL, SCN_MESH_UVS,
+                                    SCN_TANGENTS_PER_VERTEX, &m, &r, &err), -1);
+    assert_non_null(strstr(err.message, "mesh 'defaultobject' has no texture coordinates"));
 }
 
 static void test_load_errors(void **state)
