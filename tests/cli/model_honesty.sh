@@ -1,0 +1,172 @@
+#!/bin/sh
+# model_honesty.sh -- model files drawn as their authors mean them, each held
+# against "the same surface written two ways renders the same", on models
+# tools/modelgen.c writes here (no downloaded files):
+#
+# (1) Strips and fans. A bumpy grid without normals as one PLY `tristrips`
+#     element (rows joined by the restart index -1; ASCII, and binary with
+#     unsigned indices whose all-ones is the restart) against the same
+#     triangles as a face list: byte-identical renders, the same triangle
+#     count in -v. Assimp 5.2 kept one triangle of the strips (and wound it
+#     the wrong way): 8.6 dB against the faces; our reader (model_ply_read.c) alternates the winding
+#     as glTF 2.0 §3.7.2.1 and GL_TRIANGLE_STRIP do (the alternation the
+#     other way round: 9.1 dB). glTF modes 5
+#     (TRIANGLE_STRIP) and 6 (TRIANGLE_FAN) against the same triangles as
+#     mode 4: the strip byte-identical; the fan at most 1/255 apart at any
+#     pixel (Assimp starts each fan triangle at v_0, §3.7.2.1 at v_{i+1}:
+#     the same triangle, interpolated from another corner; measured one
+#     pixel 1/255 apart, 91.5 dB).
+# (2) An OBJ cube of 8 shared positions without vn renders exactly as the
+#     same cube with its 6 flat vn (the OBJ format description: faces
+#     outside a smoothing group are not smoothed; normals made before the
+#     corners are joined), and in `s 1` it is smooth: it must differ (below
+#     40 dB; measured 29.7 dB). -v says which. Without the flat normals
+#     (joined first, as before) the cube scores 29.7 dB against its vn twin.
+# (3) A cube without vt is drawn by untextured phong (uvs (0, 0), said in
+#     -v) exactly as the cube with vt; with a texture it is refused with the
+#     mesh named (tests/bad_input/table has that row too).
+# (4) The knot without normals, mirrored by its glTF node (scale
+#     (-1.3, 0.8, 1)), bump-mapped (computed normals and tangents), against
+#     the plain knot mirrored by the scene: floor 40 dB (mesh.sh (6) holds the
+#     knot with its own normals to the same); measured 70.6 dB, and 13.1 dB
+#     with the computed normals left pointing inward.
+. "$(dirname "$0")/prelude.sh"
+gen=$build/bin/modelgen
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/model_honesty.XXXXXX") || exit 1
+trap 'rm -rf "$tmp"' EXIT INT TERM
+[ -x "$gen" ] || { echo "model_honesty: no $gen (run make)"; exit 1; }
+die() { echo "model_honesty: $*"; exit 1; }
+
+render() { # scene out [options]
+    s=$1 o=$2
+    shift 2
+    "$bin" render "$tmp/$s" -o "$tmp/$o" -v "$@" 2>"$tmp/$o.log" ||
+        die "render $s failed: $(cat "$tmp/$o.log")"
+}
+psnr() {
+    "$bin" compare "$tmp/$1" "$tmp/$2" 2>&1 | sed -n 's/.*PSNR \([^ ]*\) .*/\1/p'
+}
+same() { # A B WHAT: byte-identical pictures
+    if cmp -s "$tmp/$1" "$tmp/$2"; then ok "$3: identical"; else bad "$3: $(psnr "$1" "$2") dB apart"; fi
+}
+within() { # A B MAX WHAT: no pixel more than MAX/255 apart
+    if "$bin" compare "$tmp/$1" "$tmp/$2" --warn "$3/255" --fraction 0 >/dev/null; then
+        ok "$4: within $3/255 ($(psnr "$1" "$2") dB)"
+    else
+        bad "$4: more than $3/255 apart ($(psnr "$1" "$2") dB)"
+    fi
+}
+above() {
+    p=$(psnr "$1" "$2")
+    [ -n "$p" ] || die "cannot compare $1 and $2"
+    if [ "$p" = inf ] || awk -v p="$p" -v f="$3" 'BEGIN { exit !(p >= f) }'; then
+        ok "$4: $p dB >= $3"
+    else
+        bad "$4: $p dB, below the floor of $3 dB"
+    fi
+}
+below() {
+    p=$(psnr "$1" "$2")
+    if [ -n "$p" ] && [ "$p" != inf ] && awk -v p="$p" -v f="$3" 'BEGIN { exit !(p < f) }'; then
+        ok "$4: $p dB < $3"
+    else
+        bad "$4: ${p:-no} dB, expected below $3 dB"
+    fi
+}
+says() { # out text
+    grep -F "$2" "$tmp/$1.log" | grep -q '^scene render: ' && ok "-v of $1 says: $2" ||
+        bad "-v of $1 does not say: $2"
+}
+scene_of() { # template file out
+    sed "s#FILE#$2#" "$tmp/$1" >"$tmp/$3" || die "cannot write $3"
+}
+
+# --- (1) strips and fans
+for v in strips faces binary; do "$gen" strip-ply "$tmp/$v.ply" $v || die "modelgen strip-ply $v"; done
+for v in strip list-strip fan list-fan; do
+    "$gen" strip-gltf "$tmp/$v.gltf" $v || die "modelgen strip-gltf $v"
+done
+cat >"$tmp/grid.tmpl" <<'JSON'
+{ "camera": { "position": [0.6, -1.5, 2.6], "look_at": [0, 0, 0], "up": [0, 0, 1], "fov": 50 },
+  "image": { "width": 128, "height": 128 },
+  "lights": [ { "position": [-3, -4, 5] } ],
+  "materials": { "m": { "diffuse": [0.8, 0.8, 0.8], "specular": [0.4, 0.4, 0.4], "shininess": 20 } },
+  "objects": [ { "type": "mesh", "file": "FILE", "material": "m" } ] }
+JSON
+for f in strips.ply faces.ply binary.ply strip.gltf list-strip.gltf fan.gltf list-fan.gltf; do
+    scene_of grid.tmpl "$f" "$f.json"
+    render "$f.json" "$f.png"
+done
+same faces.ply.png strips.ply.png "PLY tristrips (-1 restarts) vs the same faces"
+same faces.ply.png binary.ply.png "binary PLY tristrips (uint, all-ones restarts) vs the same faces"
+says strips.ply.png "77 vertices, 120 triangles; normals computed"
+says faces.ply.png "77 vertices, 120 triangles; normals computed"
+same list-strip.gltf.png strip.gltf.png "glTF TRIANGLE_STRIP (mode 5) vs the same TRIANGLES"
+within list-fan.gltf.png fan.gltf.png 1 "glTF TRIANGLE_FAN (mode 6) vs the same TRIANGLES"
+says strip.gltf.png "22 vertices, 20 triangles"
+says fan.gltf.png "13 vertices, 12 triangles"
+
+# --- (2) an OBJ cube without vn: flat, unless in a smoothing group
+for v in vn none smooth nouv; do "$gen" cube-obj "$tmp/cube_$v.obj" $v || die "modelgen cube-obj $v"; done
+cat >"$tmp/cube.tmpl" <<'JSON'
+{ "camera": { "position": [2.5, 1.9, 3.2], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 45 },
+  "image": { "width": 128, "height": 128 },
+  "lights": [ { "position": [-3, 5, 4] } ],
+  "textures": { "grid": { "generate": "uvgrid" } },
+  "materials": { "m": { "diffuse": [0.8, 0.8, 0.8], "specular": [0.4, 0.4, 0.4], "shininess": 20 } },
+  "objects": [ { "type": "mesh", "file": "FILE", "material": "m" } ] }
+JSON
+for v in vn none smooth nouv; do
+    scene_of cube.tmpl "cube_$v.obj" "cube_$v.json"
+    render "cube_$v.json" "cube_$v.png"
+done
+same cube_vn.png cube_none.png "OBJ cube without vn vs the same cube with flat vn"
+says cube_none.png "normals flat (per face: no smoothing group)"
+below cube_vn.png cube_smooth.png 40 "control: the cube without vn in 's 1' is smooth"
+says cube_smooth.png "normals computed"
+
+# --- (3) no uvs: drawn where no texture is sampled, refused where one is
+same cube_none.png cube_nouv.png "uv-less OBJ cube, untextured phong, vs the cube with vt"
+says cube_nouv.png "uvs absent: (0, 0), no texture is sampled"
+if "$bin" render "$tmp/cube_nouv.json" -o "$tmp/x.png" --set materials.m.texture=grid \
+    2>"$tmp/err.log"; then
+    bad "a textured material on a uv-less OBJ was drawn"
+elif grep -q "cube_nouv.obj: mesh 'cube' has no texture coordinates, which the material's texture needs" \
+    "$tmp/err.log" && [ "$(wc -l <"$tmp/err.log")" -eq 1 ]; then
+    ok "a textured material on a uv-less OBJ: $(cat "$tmp/err.log")"
+else
+    bad "a textured material on a uv-less OBJ: $(cat "$tmp/err.log")"
+fi
+
+# --- (4) computed normals and tangents under a mirroring node
+mkdir -p "$tmp/models" "$tmp/textures" || die "cannot make folders"
+"$gen" knot-gltf "$tmp/models/knot.gltf" || die "modelgen knot-gltf failed"
+cp "$root/scenes/textures/bumps_normal.png" "$tmp/textures/" || die "no scenes/textures (run make)"
+sed 's/"attributes":{"POSITION":0,"NORMAL":1,/"attributes":{"POSITION":0,/' \
+    "$tmp/models/knot.gltf" >"$tmp/models/bare.gltf"
+sed 's/"nodes":\[{"name":"model","mesh":0}\]/"nodes":[{"name":"model","mesh":0,"scale":[-1.3,0.8,1],"translation":[0.3,0,0]}]/' \
+    "$tmp/models/bare.gltf" >"$tmp/models/bare_node.gltf"
+grep -q '"translation":\[0.3,0,0\]' "$tmp/models/bare_node.gltf" &&
+    ! grep -q '"NORMAL"' "$tmp/models/bare_node.gltf" || die "the knot was not rewritten"
+cat >"$tmp/knot.tmpl" <<'JSON'
+{
+  "camera": { "position": [0, 0.5, 3.5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 40 },
+  "image": { "width": 96, "height": 96 },
+  "lights": [ { "position": [-4, 5, 6] } ],
+  "textures": { "n": "textures/bumps_normal.png" },
+  "materials": { "m": { "diffuse": [0.8, 0.6, 0.4], "specular": [0.3, 0.3, 0.3], "shininess": 20,
+                        "effect": { "name": "bump", "normal_map": "n" } } },
+  "objects": [ { "type": "mesh", "file": "FILE", "material": "m" } ]
+}
+JSON
+scene_of knot.tmpl models/bare_node.gltf node.json
+scene_of knot.tmpl 'models/bare.gltf", "position": [0.3, 0, 0], "scale": [-1.3, 0.8, 1], "x": "' \
+    scaled.json
+sed -i 's/, "x": ""//' "$tmp/scaled.json"
+render node.json node.png
+render scaled.json scaled.png
+says node.png "normals computed, uvs supplied, tangents computed"
+above node.png scaled.png 40 "knot without normals mirrored by its node = mirrored by the scene"
+
+[ "$failures" -eq 0 ] || exit 1
+echo "model_honesty: strips, fans, flat OBJ normals, uv-less meshes and mirrored nodes drawn as meant"
