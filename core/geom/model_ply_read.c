@@ -280,7 +280,7 @@ int scn_model_read_ply(const char *path, struct scn_model_data *out, struct scn_
     int count = 0, rc = -1;
     enum ply_format format;
     if (!el || !part) {
-        scn_fail(err, "out of memory");
+        scn_fail(err, "%s: out of memory", path);
         goto done;
     }
     if (read_header(path, f, el, &count, &format, err) < 0)
@@ -319,7 +319,7 @@ int scn_model_read_ply(const char *path, struct scn_model_data *out, struct scn_
                 part->uvs = malloc((size_t)e->count * 2 * sizeof(float) + 1);
             if (!part->positions || (nx >= 0 && ny >= 0 && nz >= 0 && !part->normals) ||
                 (pu >= 0 && pv >= 0 && !part->uvs)) {
-                scn_fail(err, "out of memory");
+                scn_fail(err, "%s: out of memory", path);
                 goto done;
             }
         }
@@ -392,8 +392,10 @@ int scn_model_read_ply(const char *path, struct scn_model_data *out, struct scn_
             goto done;
         }
         if (t.too_many || t.no_memory) {
-            scn_fail(err, t.no_memory ? "out of memory" : "%s: more than %u indices", path,
-                     SCN_MODEL_MAX_INDICES);
+            if (t.no_memory)
+                scn_fail(err, "%s: out of memory", path);
+            else
+                scn_fail(err, "%s: more than %u indices", path, SCN_MODEL_MAX_INDICES);
             goto done;
         }
     }

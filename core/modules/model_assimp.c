@@ -153,12 +153,22 @@ static int failf(char *message, size_t size, const char *fmt, ...)
  * crashes releasing the scene (measured on an OBJ of lines only). */
 static int check_raw(const struct aiScene *scene, char *message, size_t size)
 {
-    bool polygons = false;
+    unsigned types = 0;
     for (unsigned m = 0; m < scene->mNumMeshes; m++)
-        polygons = polygons || (scene->mMeshes[m]->mPrimitiveTypes &
-                                (aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON));
-    if (!polygons)
-        return failf(message, size, "no triangles in the file");
+        types |= scene->mMeshes[m]->mPrimitiveTypes;
+    /* Points and lines are refused by name rather than drawn: the effects
+     * shade surfaces (a normal, a light), which a point or a line has not.
+     * Assimp reads glTF's LINE_LOOP and LINE_STRIP (modes 2, 3) as lines. */
+    if (!(types & (aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON)))
+        return failf(message, size, "no triangles in the file%s%s%s%s",
+                     types ? ": only " : "", types & aiPrimitiveType_POINT ? "points" : "",
+                     (types & aiPrimitiveType_POINT) && (types & aiPrimitiveType_LINE) ? " and "
+                                                                                         : "",
+                     types & aiPrimitiveType_LINE
+                         ? "lines (glTF modes 1-3: lines, line loops, line strips; OBJ 'l'), "
+                           "which are not drawn: meshes are drawn as triangles only"
+                     : types ? ", which are not drawn: meshes are drawn as triangles only"
+                             : "");
     for (unsigned m = 0; m < scene->mNumMeshes; m++) {
         const struct aiMesh *mesh = scene->mMeshes[m];
         for (unsigned v = 0; v < mesh->mNumVertices; v++) {

@@ -16,6 +16,8 @@
 #     pixel (Assimp starts each fan triangle at v_0, §3.7.2.1 at v_{i+1}:
 #     the same triangle, interpolated from another corner; measured one
 #     pixel 1/255 apart, 91.5 dB).
+#     A glTF LINE_STRIP is refused in one line naming the lines (points,
+#     lines, loops and strips are not drawn: the effects shade surfaces).
 # (2) An OBJ cube of 8 shared positions without vn renders exactly as the
 #     same cube with its 6 flat vn (the OBJ format description: faces
 #     outside a smoothing group are not smoothed; normals made before the
@@ -105,6 +107,20 @@ same list-strip.gltf.png strip.gltf.png "glTF TRIANGLE_STRIP (mode 5) vs the sam
 within list-fan.gltf.png fan.gltf.png 1 "glTF TRIANGLE_FAN (mode 6) vs the same TRIANGLES"
 says strip.gltf.png "22 vertices, 20 triangles"
 says fan.gltf.png "13 vertices, 12 triangles"
+
+# Lines are refused in one line naming them (drawn as triangles only): a
+# glTF LINE_STRIP (mode 3), the ribbon's indices read as a line.
+sed 's/"mode":5/"mode":3/' "$tmp/strip.gltf" >"$tmp/lines.gltf" && grep -q '"mode":3' "$tmp/lines.gltf" ||
+    die "cannot write lines.gltf"
+scene_of grid.tmpl lines.gltf lines.json
+if "$bin" render "$tmp/lines.json" -o "$tmp/x.png" 2>"$tmp/err.log"; then
+    bad "a glTF of lines only was drawn"
+elif grep -q "lines.gltf: cannot read the model: no triangles in the file: only lines (glTF modes 1-3" \
+    "$tmp/err.log" && [ "$(wc -l <"$tmp/err.log")" -eq 1 ]; then
+    ok "a glTF LINE_STRIP is refused by name: $(sed 's/.*cannot read/cannot read/' "$tmp/err.log")"
+else
+    bad "a glTF LINE_STRIP: $(cat "$tmp/err.log")"
+fi
 
 # --- (2) an OBJ cube without vn: flat, unless in a smoothing group
 for v in vn none smooth nouv; do "$gen" cube-obj "$tmp/cube_$v.obj" $v || die "modelgen cube-obj $v"; done
