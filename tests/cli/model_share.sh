@@ -18,6 +18,13 @@
 #     many give the same meshes): byte-identical to the scene drawn from a
 #     copy of the file per object and texture (five files, five imports),
 #     and to both scenes of the batch.
+# (6) With i24-load's readings (the merge of both): a PLY with tristrips
+#     (our own reader, no module import until a role texture is asked) and
+#     an OBJ without vn (imported with flat normals) each named twice, as
+#     "F" and "./F": 2 imports for 4 uses, the -v lines of both objects
+#     say 120 triangles / flat, and the picture is byte-identical to the
+#     scene drawn from a copy of each file per object; the strips PLY's
+#     role texture, asked through the same share, is Assimp's answer.
 . "$(dirname "$0")/prelude.sh"
 gen=$build/bin/modelgen
 [ -x "$gen" ] || { echo "model_share: no $gen (run make)"; exit 1; }
@@ -94,4 +101,43 @@ cmp -s "$T/one.png" "$T/copies.png" && cmp -s "$T/one.png" "$T/b/one.png" &&
     cmp -s "$T/one.png" "$T/b/two.png" &&
     ok "(5) the picture is byte-identical with one import, five, and in a batch" ||
     bad "(5) the pictures differ: $("$bin" compare "$T/one.png" "$T/copies.png" 2>&1)"
+"$gen" strip-ply "$T/s.ply" strips && "$gen" cube-obj "$T/c.obj" none ||
+    { echo "model_share: modelgen strip-ply/cube-obj failed"; exit 1; }
+cp "$T/s.ply" "$T/s2.ply" && cp "$T/c.obj" "$T/c2.obj"
+read_scene() { # PLY0 PLY1 OBJ0 OBJ1 > json
+    cat <<JSON
+{
+  "camera": { "position": [0, 1, 6], "look_at": [0, 0, 0] },
+  "image": { "width": 64, "height": 48 },
+  "lights": [ { "position": [2, 3, 5] } ],
+  "textures": { "t": { "model": "$1", "role": "base_color" } },
+  "materials": { "m": { "diffuse": [1, 0.8, 0.6] } },
+  "objects": [
+    { "type": "mesh", "file": "$1", "material": "m", "position": [-1.5, 0, 0] },
+    { "type": "mesh", "file": "$2", "material": "m", "position": [1.5, 0, 0] },
+    { "type": "mesh", "file": "$3", "material": "m", "position": [-1.5, 0, -2] },
+    { "type": "mesh", "file": "$4", "material": "m", "position": [1.5, 0, -2] }
+  ]
+}
+JSON
+}
+read_scene s.ply ./s.ply c.obj ./c.obj > "$T/reads.json"
+read_scene s.ply s2.ply c.obj c2.obj > "$T/reads_copies.json"
+"$bin" render "$T/reads.json" -o "$T/reads.png" -v 2>"$T/reads.log" ||
+    bad "(6) render: $(cat "$T/reads.log")"
+[ "$(imports "$T/reads.log")" = "model imports: 2 for 4 uses (2 shared)" ] &&
+    [ "$(grep -c 's\.ply: 1 mesh, 77 vertices, 120 triangles' "$T/reads.log")" -eq 2 ] &&
+    [ "$(grep -c 'c\.obj: .*normals flat' "$T/reads.log")" -eq 2 ] &&
+    ok "(6) a strips PLY and a flat OBJ, each named twice: 2 imports, both read as their own" ||
+    bad "(6) $(imports "$T/reads.log"); $(grep 'object' "$T/reads.log")"
+"$bin" render "$T/reads_copies.json" -o "$T/reads_copies.png" 2>"$T/reads_copies.log" ||
+    bad "(6) copies: $(cat "$T/reads_copies.log")"
+cmp -s "$T/reads.png" "$T/reads_copies.png" &&
+    ok "(6) byte-identical to a copy of each file per object" ||
+    bad "(6) the pictures differ: $("$bin" compare "$T/reads.png" "$T/reads_copies.png" 2>&1)"
+"$bin" render "$T/reads.json" -o "$T/x.png" --set materials.m.texture=t 2>"$T/tex.log" &&
+    bad "(6) a base_color texture of a PLY without one was drawn"
+grep -q "s.ply: the model's material has no base_color texture" "$T/tex.log" &&
+    ok "(6) the strips PLY's role texture: the module's answer, through the share" ||
+    bad "(6) texture: $(cat "$T/tex.log")"
 [ "$failures" -eq 0 ]
