@@ -36,8 +36,7 @@ static int identify(const char *path, struct file_id *id)
 
 struct shared_import {
     struct file_id id;
-    const struct scn_model_module *mod;
-    struct scn_model_import *import;
+    struct scn_model_file file;
 };
 
 struct scn_model_share {
@@ -56,7 +55,7 @@ void scn_model_share_free(struct scn_model_share *share)
     if (!share)
         return;
     for (int i = 0; i < share->count; i++)
-        share->items[i].mod->close(share->items[i].import);
+        scn_model_file_close(&share->items[i].file);
     free(share->items);
     free(share);
 }
@@ -73,28 +72,29 @@ static bool same_file(const struct file_id *a, const struct file_id *b)
            a->mtime_ns == b->mtime_ns;
 }
 
-/* path's import: the share's when it has one of this file, else made (and
- * kept in the share when there is one: *owned false). A file that cannot
- * be identified is imported unshared, so its fault is the import's own
- * message. */
+/* path's import: the share's when it has one of this file, else made into
+ * *local (and moved into the share when there is one: *owned false); *f
+ * points at whichever holds it, until the share is next asked. A file
+ * that cannot be identified is imported unshared, so its fault is the
+ * import's own message. */
 static int acquire(struct scn_model_share *share, const char *path,
-                   const struct scn_model_module **mod, struct scn_model_import **im, bool *owned,
+                   struct scn_model_file *local, struct scn_model_file **f, bool *owned,
                    struct scn_error *err)
 {
     *owned = true;
+    *f = local;
     struct file_id file;
     bool known = share && identify(path, &file) == 0;
     if (share)
         share->counts.uses++;
     for (int i = 0; known && i < share->count; i++)
         if (same_file(&share->items[i].id, &file)) {
-            *mod = share->items[i].mod;
-            *im = share->items[i].import;
+            *f = &share->items[i].file;
             *owned = false;
             share->counts.shared++;
             return 0;
         }
-    int rc = scn_model_import_file(path, mod, im, err);
+    int rc = scn_model_open_file(path, local, err);
     if (rc == 0 && share)
         share->counts.imports++;
     if (rc == 0 && known) {
@@ -108,17 +108,18 @@ static int acquire(struct scn_model_share *share, const char *path,
         }
         /* Without room it stays the caller's: only the sharing is lost. */
         if (share->count < share->capacity) {
-            share->items[share->count++] = (struct shared_import){file, *mod, *im};
+            share->items[share->count] = (struct shared_import){file, *local};
+            *f = &share->items[share->count++].file;
             *owned = false;
         }
     }
     return rc;
 }
 
-static void let_go(const struct scn_model_module *mod, struct scn_model_import *im, bool owned)
+static void let_go(struct scn_model_file *f, bool owned)
 {
     if (owned)
-        mod->close(im);
+        scn_model_file_close(f);
 }
 
 /* The module's select() refusal as our message: a name that is not there
@@ -153,22 +154,32 @@ int scn_model_load_shared(struct scn_model_share *share, const char *path, const
                           uint32_t attributes, enum scn_tangents mode, struct scn_mesh *out,
                           struct scn_model_report *report, struct scn_error *err)
 {
-    const struct scn_model_module *mod;
-    struct scn_model_import *im;
+    struct scn_model_file local, *f;
     bool owned;
-    if (acquire(share, path, &mod, &im, &owned, err) < 0)
+    if (acquire(share, path, &local, &f, &owned, err) < 0)
         return -1;
+    int rc;
+    if (f->has_own) {
+        /* Our own reader's parts (a strips PLY): one part, no names. */
+        if (select)
+            rc = scn_fail(err, "%s: a PLY file has no nodes or named meshes to select '%s' "
+                          "from", path, select);
+        else
+            rc = scn_model_build(path, &f->own, f, attributes, mode, out, report, err);
+        let_go(f, owned);
+        return rc;
+    }
     struct scn_model_data d = {0};
     char message[600] = "";
-    int rc = mod->select(im, select, &d, message, sizeof message);
+    rc = f->mod->select(f->import, select, &d, message, sizeof message);
     if (rc != 0) {
-        select_failed(mod, im, path, select, rc, message, err);
-        let_go(mod, im, owned);
+        select_failed(f->mod, f->import, path, select, rc, message, err);
+        let_go(f, owned);
         return -1;
     }
-    rc = scn_model_build(path, &d, attributes, mode, out, report, err);
-    mod->release(&d);
-    let_go(mod, im, owned);
+    rc = scn_model_build(path, &d, f, attributes, mode, out, report, err);
+    f->mod->release(&d);
+    let_go(f, owned);
     return rc;
 }
 
@@ -210,14 +221,21 @@ int scn_model_texture_shared(struct scn_model_share *share, const char *path,
         r++;
     if (!scn_model_roles[r])
         return scn_fail(err, "%s: unknown texture role '%s'", path, role);
-    const struct scn_model_module *mod;
-    struct scn_model_import *im;
+    struct scn_model_file local, *f;
     bool owned;
-    if (acquire(share, path, &mod, &im, &owned, err) < 0)
+    if (acquire(share, path, &local, &f, &owned, err) < 0)
         return -1;
+    /* A strips PLY's materials are Assimp's reading (ours reads geometry
+     * only): the module's import, made now and kept with the file. */
+    if (scn_model_file_open_module(path, f, err) < 0) {
+        let_go(f, owned);
+        return -1;
+    }
+    const struct scn_model_module *mod = f->mod;
+    struct scn_model_import *im = f->import;
     struct scn_model_texture_ref *ref = malloc(sizeof *ref); /* a PATH_MAX name inside */
     if (!ref) {
-        let_go(mod, im, owned);
+        let_go(f, owned);
         return scn_fail(err, "out of memory");
     }
     char message[600] = "";
@@ -249,7 +267,7 @@ int scn_model_texture_shared(struct scn_model_share *share, const char *path,
             *out = full;
     }
     free(ref);
-    let_go(mod, im, owned);
+    let_go(f, owned);
     return rc;
 }
 

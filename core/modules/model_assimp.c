@@ -7,9 +7,12 @@
  * dropped: we draw triangles), JoinIdenticalVertices (OBJ gives one vertex
  * per face corner; seams, where one position has two uvs, stay split) and
  * ValidateDataStructure (Assimp's own check of what its importer built).
- * Deliberately NOT GenNormals / GenSmoothNormals / CalcTangentSpace: the
- * attributes the file lacks are computed by model.c, and only when an
- * effect needs them, by the same methods as the built-in meshes.
+ * Deliberately NOT GenSmoothNormals / CalcTangentSpace: the attributes the
+ * file lacks are computed by model.c, and only when an effect needs them,
+ * by the same methods as the built-in meshes. GenNormals (flat) only when
+ * model.c asks (SCN_MODEL_OPEN_FLAT_NORMALS): flat normals must be made
+ * before JoinIdenticalVertices, which would otherwise join a cube's
+ * corners across its faces.
  *
  * Assimp's log is process-wide: one stream is attached on first use whose
  * callback keeps the last error or warning line, so nothing reaches stderr
@@ -150,12 +153,22 @@ static int failf(char *message, size_t size, const char *fmt, ...)
  * crashes releasing the scene (measured on an OBJ of lines only). */
 static int check_raw(const struct aiScene *scene, char *message, size_t size)
 {
-    bool polygons = false;
+    unsigned types = 0;
     for (unsigned m = 0; m < scene->mNumMeshes; m++)
-        polygons = polygons || (scene->mMeshes[m]->mPrimitiveTypes &
-                                (aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON));
-    if (!polygons)
-        return failf(message, size, "no triangles in the file");
+        types |= scene->mMeshes[m]->mPrimitiveTypes;
+    /* Points and lines are refused by name rather than drawn: the effects
+     * shade surfaces (a normal, a light), which a point or a line has not.
+     * Assimp reads glTF's LINE_LOOP and LINE_STRIP (modes 2, 3) as lines. */
+    if (!(types & (aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON)))
+        return failf(message, size, "no triangles in the file%s%s%s%s",
+                     types ? ": only " : "", types & aiPrimitiveType_POINT ? "points" : "",
+                     (types & aiPrimitiveType_POINT) && (types & aiPrimitiveType_LINE) ? " and "
+                                                                                         : "",
+                     types & aiPrimitiveType_LINE
+                         ? "lines (glTF modes 1-3: lines, line loops, line strips; OBJ 'l'), "
+                           "which are not drawn: meshes are drawn as triangles only"
+                     : types ? ", which are not drawn: meshes are drawn as triangles only"
+                             : "");
     for (unsigned m = 0; m < scene->mNumMeshes; m++) {
         const struct aiMesh *mesh = scene->mMeshes[m];
         for (unsigned v = 0; v < mesh->mNumVertices; v++) {
@@ -288,7 +301,7 @@ static void io_close(struct aiFileIO *io, struct aiFile *file)
 }
 
 static const struct aiScene *import(const char *path, const struct scn_model_patch *hide,
-                                    int hide_count, char *message, size_t size)
+                                    int hide_count, unsigned flags, char *message, size_t size)
 {
     struct stat st;
     patches = hide;
@@ -323,9 +336,14 @@ static const struct aiScene *import(const char *path, const struct scn_model_pat
         aiReleaseImport(scene);
         return NULL;
     }
+    /* GenNormals (flat: each face's own normal on its corners) runs after
+     * Triangulate and before JoinIdenticalVertices in Assimp's fixed order
+     * of steps, and only on meshes without normals (model_module.h). */
     if (scene)
-        scene = aiApplyPostProcessing(scene, aiProcess_Triangulate | aiProcess_SortByPType |
-                                                 aiProcess_JoinIdenticalVertices);
+        scene = aiApplyPostProcessing(
+            scene, aiProcess_Triangulate | aiProcess_SortByPType |
+                       aiProcess_JoinIdenticalVertices |
+                       (flags & SCN_MODEL_OPEN_FLAT_NORMALS ? aiProcess_GenNormals : 0));
     if (failed_check[0]) {
         if (scene)
             aiReleaseImport(scene);
@@ -452,7 +470,8 @@ static int copy_mesh(const struct aiMesh *m, struct scn_model_part *p)
     return 0;
 }
 
-static void add_part(struct walk *w, const struct aiMesh *m, const struct aiMatrix4x4 *to_model)
+static void add_part(struct walk *w, const struct aiNode *node, const struct aiMesh *m,
+                     const struct aiMatrix4x4 *to_model)
 {
     if (w->count == w->capacity) {
         int cap = w->capacity ? 2 * w->capacity : 8;
@@ -468,6 +487,11 @@ static void add_part(struct walk *w, const struct aiMesh *m, const struct aiMatr
     memset(p, 0, sizeof *p);
     w->count++;
     to_column_major(to_model, p->transform);
+    /* Cut to fit: the names are for messages. */
+    snprintf(p->node_name, sizeof p->node_name, "%.*s", (int)sizeof p->node_name - 1,
+             node->mName.data);
+    snprintf(p->mesh_name, sizeof p->mesh_name, "%.*s", (int)sizeof p->mesh_name - 1,
+             m->mName.data);
     if (copy_mesh(m, p) != 0)
         w->out_of_memory = true;
 }
@@ -488,7 +512,7 @@ static void walk_node(struct walk *w, const struct aiNode *node, const struct ai
         const struct aiMesh *m = w->scene->mMeshes[node->mMeshes[i]];
         if (w->mesh_name && strcmp(m->mName.data, w->mesh_name) != 0)
             continue;
-        add_part(w, m, &to_model);
+        add_part(w, node, m, &to_model);
     }
     for (unsigned c = 0; c < node->mNumChildren && !w->out_of_memory && !w->too_deep; c++)
         walk_node(w, node->mChildren[c], &to_model, depth + 1);
@@ -558,12 +582,13 @@ static void add_node_names(struct scn_model_import *im, const struct aiNode *nod
 }
 
 static int open_import(const char *path, const struct scn_model_patch *hide, int hide_count,
-                       struct scn_model_import **out, char *message, size_t size)
+                       unsigned flags, struct scn_model_import **out, char *message,
+                       size_t size)
 {
     struct scn_model_import *im = calloc(1, sizeof *im);
     if (!im)
         return failf(message, size, "out of memory");
-    im->scene = import(path, hide, hide_count, message, size);
+    im->scene = import(path, hide, hide_count, flags, message, size);
     if (!im->scene) {
         free(im);
         return -1;
