@@ -40,6 +40,26 @@ static void count_cache_notes(struct scn_assets *a, enum scn_texcache_outcome ou
     a->cache_too_large += outcome == SCN_TEXCACHE_TOO_LARGE;
 }
 
+/* A texture read's bookkeeping for -v: a cache hit or miss (and the
+ * cache's notes), and the file with the decoder that read it. Only -v
+ * reads the list, so a failed allocation just leaves the file out of it
+ * rather than failing the render. */
+static void note_read(struct scn_assets *a, enum scn_texcache_outcome outcome, const char *path,
+                      const char *decoder)
+{
+    if (outcome == SCN_TEXCACHE_HIT)
+        a->cache_hits++;
+    else
+        a->cache_misses++;
+    count_cache_notes(a, outcome);
+    struct scn_asset_source *grown =
+        realloc(a->sources, (size_t)(a->source_count + 1) * sizeof *grown);
+    if (grown) {
+        a->sources = grown;
+        a->sources[a->source_count++] = (struct scn_asset_source){.path = path, .decoder = decoder};
+    }
+}
+
 /* An image file: with its mip levels through the texture cache when mips
  * is given (counted in a), else decoded alone (scene check). */
 static int read_file(const char *path, struct scn_image *img, struct scn_mips *mips,
@@ -60,23 +80,8 @@ static int read_file(const char *path, struct scn_image *img, struct scn_mips *m
     enum scn_texcache_outcome outcome;
     if (scn_texcache_read(path, SCN_MAX_IMAGE_SIDE, img, mips, &outcome, err) < 0)
         return -1;
-    if (outcome == SCN_TEXCACHE_HIT)
-        a->cache_hits++;
-    else
-        a->cache_misses++;
-    count_cache_notes(a, outcome);
-    /* Only -v reads the list, so a failed allocation just leaves the file
-     * out of it rather than failing the render. */
-    struct scn_asset_source *grown =
-        realloc(a->sources, (size_t)(a->source_count + 1) * sizeof *grown);
-    if (grown) {
-        a->sources = grown;
-        a->sources[a->source_count++] = (struct scn_asset_source){
-            .path = path,
-            .decoder = outcome == SCN_TEXCACHE_HIT ? "texture cache"
-                                                   : scn_image_decoder_name(path),
-        };
-    }
+    note_read(a, outcome, path,
+              outcome == SCN_TEXCACHE_HIT ? "texture cache" : scn_image_decoder_name(path));
     if (shareable && scn_texshare_add(a->share, &key, img, mips, err) < 0) {
         scn_image_free(img);
         scn_mips_free(mips);
@@ -111,20 +116,7 @@ static int read_embedded(const struct scn_texture *tex, struct scn_image *img,
     if (scn_texcache_read_memory(tex->embedded, tex->embedded_size, tex->path,
                                  SCN_MAX_IMAGE_SIDE, img, mips, &outcome, err) < 0)
         return -1;
-    if (outcome == SCN_TEXCACHE_HIT)
-        a->cache_hits++;
-    else
-        a->cache_misses++;
-    count_cache_notes(a, outcome);
-    struct scn_asset_source *grown =
-        realloc(a->sources, (size_t)(a->source_count + 1) * sizeof *grown);
-    if (grown) {
-        a->sources = grown;
-        a->sources[a->source_count++] = (struct scn_asset_source){
-            .path = tex->path,
-            .decoder = outcome == SCN_TEXCACHE_HIT ? "texture cache" : "libpng",
-        };
-    }
+    note_read(a, outcome, tex->path, outcome == SCN_TEXCACHE_HIT ? "texture cache" : "libpng");
     if (shareable && scn_texshare_add(a->share, &key, img, mips, err) < 0) {
         scn_image_free(img);
         scn_mips_free(mips);

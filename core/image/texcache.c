@@ -257,6 +257,17 @@ static enum scn_texcache_outcome miss_outcome(enum found found,
     return found == FOUND_DISTRUSTED ? SCN_TEXCACHE_DISTRUSTED : stored;
 }
 
+/* The entry of an image file's bytes (their size and hash) in the cache
+ * folder: its name into entry, and whether it holds the image. */
+static enum found look_up(const struct scn_texcache_place *place, uint64_t size, uint64_t hash,
+                          int max_side, struct scn_image *img, struct scn_mips *mips,
+                          char *entry, size_t entry_size)
+{
+    snprintf(entry, entry_size, "%s/%016" PRIx64 "-%" PRIu64 ".tex", place->dir, hash, size);
+    struct entry_key key = {size, hash, NULL, 0};
+    return read_entry(entry, &key, max_side, img, mips);
+}
+
 /* What both reads do first: an outcome to write to (the caller's, else
  * *dummy), set to OFF; no levels yet; the side limit made the real one. */
 static enum scn_texcache_outcome *begin_read(enum scn_texcache_outcome *outcome,
@@ -284,14 +295,10 @@ int scn_texcache_read(const char *path, int max_side, struct scn_image *img,
     enum found found = FOUND_NONE;
     bool cached = scn_texcache_place(&place) == SCN_TEXCACHE_USE_ON &&
                   hash_source(path, &size, &hash);
-    if (cached) {
-        snprintf(entry, sizeof entry, "%s/%016" PRIx64 "-%" PRIu64 ".tex", place.dir, hash, size);
-        struct entry_key key = {size, hash, NULL, 0};
-        found = read_entry(entry, &key, max_side, img, mips);
-        if (found == FOUND_HIT) {
-            *outcome = SCN_TEXCACHE_HIT;
-            return 0;
-        }
+    if (cached && (found = look_up(&place, size, hash, max_side, img, mips, entry,
+                                   sizeof entry)) == FOUND_HIT) {
+        *outcome = SCN_TEXCACHE_HIT;
+        return 0;
     }
     if (scn_image_read(path, false, max_side, img, err) < 0)
         return -1;
@@ -329,14 +336,10 @@ int scn_texcache_read_memory(const void *bytes, size_t byte_count, const char *n
     char entry[PATH_MAX + 64];
     enum found found = FOUND_NONE;
     bool cached = bytes && byte_count && scn_texcache_place(&place) == SCN_TEXCACHE_USE_ON;
-    if (cached) {
-        snprintf(entry, sizeof entry, "%s/%016" PRIx64 "-%" PRIu64 ".tex", place.dir, hash, size);
-        struct entry_key key = {size, hash, NULL, 0};
-        found = read_entry(entry, &key, max_side, img, mips);
-        if (found == FOUND_HIT) {
-            *outcome = SCN_TEXCACHE_HIT;
-            return 0;
-        }
+    if (cached && (found = look_up(&place, size, hash, max_side, img, mips, entry,
+                                   sizeof entry)) == FOUND_HIT) {
+        *outcome = SCN_TEXCACHE_HIT;
+        return 0;
     }
     if (scn_image_read_memory(bytes, byte_count, name, false, max_side, img, err) < 0)
         return -1;
