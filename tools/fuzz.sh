@@ -105,6 +105,10 @@ done
 # --sheet`; the first byte of a fuzz_image input picks the extension
 # (index << 1, tests/fuzz/fuzz_image.c's table) and float or 8-bit.
 bin=build/bin/scene
+# The seed renders keep out of the user's ~/.cache: no texture cache (they
+# use none) and Mesa's shader cache in the fuzz build folder.
+SCENE_TEXTURE_CACHE=off MESA_SHADER_CACHE_DIR="$B/mesa-shader-cache"
+export SCENE_TEXTURE_CACHE MESA_SHADER_CACHE_DIR
 if [ -x "$bin" ]; then
     "$bin" render tests/bad_input/base.json --size 12x8 -o "$B/seed.png" >/dev/null
     i=0
