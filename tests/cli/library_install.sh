@@ -80,7 +80,7 @@ san=""
 if readelf -d "$solib" | grep -q 'NEEDED.*libasan'; then
     san="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
 fi
-mkdir -p "$tmp/src" "$tmp/elsewhere/bin" "$tmp/work" "$tmp/copy/textures"
+mkdir -p "$tmp/src" "$tmp/elsewhere/bin" "$tmp/run" "$tmp/copy/textures"
 cat > "$tmp/src/mine.c" <<'EOF'
 /* mine SCENE WIDTH HEIGHT OUT.png: one frame of SCENE at its own time. */
 #include <stdio.h>
@@ -134,18 +134,18 @@ fi
     bad "scene render: $(cat "$tmp/ref.log")"
 # Outside the prefix, so "<exe>/../lib/scene" is $tmp/elsewhere/lib/scene,
 # which does not exist: the library must go by its own place.
-cd "$tmp/work" || exit 1
-if LD_DEBUG=files "$tmp/elsewhere/bin/mine" "$tmp/copy/earth.json" 160 120 "$tmp/work/mine.png" \
+cd "$tmp/run" || exit 1
+if LD_DEBUG=files "$tmp/elsewhere/bin/mine" "$tmp/copy/earth.json" 160 120 "$tmp/run/mine.png" \
        >"$tmp/mine.log" 2>&1; then
     ok "mine renders a copy of earth.json from another folder, no environment"
 else
     bad "mine failed: $(grep -v 'file=\|calling\|symbol\|binding\|^ *[0-9]*:	*$' "$tmp/mine.log" | tail -5)"
 fi
 cd "$root" || exit 1
-if cmp -s "$tmp/ref.png" "$tmp/work/mine.png"; then
+if cmp -s "$tmp/ref.png" "$tmp/run/mine.png"; then
     ok "mine's PNG is byte-identical to scene render's ($(wc -c < "$tmp/ref.png") bytes, 160x120)"
 else
-    bad "mine's PNG differs from scene render's: $("$bin" compare "$tmp/ref.png" "$tmp/work/mine.png" 2>&1)"
+    bad "mine's PNG differs from scene render's: $("$bin" compare "$tmp/ref.png" "$tmp/run/mine.png" 2>&1)"
 fi
 # What the loader opened: libscene from the prefix at start-up, the
 # backend, the phong effect (the earth's) from the prefix's lib/scene.

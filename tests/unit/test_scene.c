@@ -308,7 +308,7 @@ static void test_triangle_defaults(void **state)
     scn_scene_free(s);
 }
 
-/* The staff pool's squares (staff-scenes.md): corner c, edges a and b, and
+/* The staff pool's squares (docs/spec.md §1): corner c, edges a and b, and
  * the normal the staff gave each. */
 struct staff_quad {
     double c[3], a[3], b[3], n[3];
