@@ -20,6 +20,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -240,6 +241,15 @@ int scn_triangle_tangent(const double p1[3], const double p2[3], const double p3
 
 /* The mesh a tangent pass can work on: a known mode, positions, normals
  * and uvs, whole triangles, every index inside the vertex array. */
+/* Triangle idx analysed into ti; whether it has a tangent frame to add
+ * (zero-area triangles and those with degenerate uvs have none). */
+static bool triangle_has_tangent(const struct scn_mesh *m, const uint32_t idx[3],
+                                 struct tri_info *ti)
+{
+    analyse_mesh_triangle(m, idx, ti);
+    return ti->has_tangent;
+}
+
 static int check_tangent_input(const struct scn_mesh *m, enum scn_tangents mode,
                                struct scn_error *err)
 {
@@ -324,8 +334,7 @@ static void store_face_frames(const struct scn_mesh *m, float *tangents)
     for (uint32_t i = 0; i < m->index_count; i += 3) {
         const uint32_t *idx = m->indices + i;
         struct tri_info ti;
-        analyse_mesh_triangle(m, idx, &ti);
-        if (!ti.has_tangent)
+        if (!triangle_has_tangent(m, idx, &ti))
             continue;
         double vdir[3] = {-ti.bitangent[0], -ti.bitangent[1], -ti.bitangent[2]};
         for (int k = 0; k < 3; k++) {
@@ -349,8 +358,7 @@ static void sum_vertex_frames(const struct scn_mesh *m, float *tangents, float *
     for (uint32_t i = 0; i < m->index_count; i += 3) {
         const uint32_t *idx = m->indices + i;
         struct tri_info ti;
-        analyse_mesh_triangle(m, idx, &ti);
-        if (!ti.has_tangent)
+        if (!triangle_has_tangent(m, idx, &ti))
             continue;
         for (int k = 0; k < 3; k++) {
             size_t v = idx[k];

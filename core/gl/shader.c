@@ -5,6 +5,7 @@
 #include "shader.h"
 
 #include <errno.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,17 +18,35 @@
 #include "shader_source.h"
 #include "uniform_snapshot.h"
 
+/* Did a compile (a shader) or a link (a program) fail? Then log holds the
+ * driver's log, NUL-terminated (empty when it gave none). The same steps
+ * for either kind of object, with GL's two sets of calls. */
+static bool failed_with_log(GLuint object, bool is_program, char *log, size_t size)
+{
+    GLint ok = 0;
+    if (is_program)
+        glGetProgramiv(object, GL_LINK_STATUS, &ok);
+    else
+        glGetShaderiv(object, GL_COMPILE_STATUS, &ok);
+    if (ok)
+        return false;
+    log[0] = '\0';
+    if (is_program)
+        glGetProgramInfoLog(object, (GLsizei)size, NULL, log);
+    else
+        glGetShaderInfoLog(object, (GLsizei)size, NULL, log);
+    log[size - 1] = '\0';
+    return true;
+}
+
 static unsigned int compile_stage(GLenum stage, const char *source,
                                   const struct scn_shader_files *files, struct scn_error *err)
 {
     GLuint shader = glCreateShader(stage);
     glShaderSource(shader, 1, &source, NULL);
     glCompileShader(shader);
-    GLint ok = 0;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[4096] = "";
-        glGetShaderInfoLog(shader, sizeof log, NULL, log);
+    char log[4096];
+    if (failed_with_log(shader, false, log, sizeof log)) {
         scn_shader_map_log(log, files, err);
         glDeleteShader(shader);
         return 0;
@@ -48,11 +67,8 @@ static int link_stages(const GLuint shaders[2], const char *effect_dir, const ch
     glBindAttribLocation(prog, FX_LOCATION_UV, "a_uv");
     glBindAttribLocation(prog, FX_LOCATION_TANGENT, "a_tangent");
     glLinkProgram(prog);
-    GLint ok = 0;
-    glGetProgramiv(prog, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[4096] = "";
-        glGetProgramInfoLog(prog, sizeof log, NULL, log);
+    char log[4096];
+    if (failed_with_log(prog, true, log, sizeof log)) {
         char *nl = strchr(log, '\n');
         if (nl)
             *nl = '\0';
@@ -62,6 +78,21 @@ static int link_stages(const GLuint shaders[2], const char *effect_dir, const ch
     }
     *program = prog;
     return 0;
+}
+
+/* Link the two stages when both compiled (rc 0), then let them go either
+ * way: a linked program keeps what it needs of them. Returns rc, or
+ * link_stages's result. */
+static int link_compiled(GLuint shaders[2], int rc, const char *effect_dir,
+                         const char *vertex_file, const char *fragment_file, GLuint *program,
+                         struct scn_error *err)
+{
+    if (rc == 0)
+        rc = link_stages(shaders, effect_dir, vertex_file, fragment_file, program, err);
+    for (int s = 0; s < 2; s++)
+        if (shaders[s])
+            glDeleteShader(shaders[s]);
+    return rc;
 }
 
 int scn_shader_build(const char *effect_dir, const char *snippet_dir, const char *vertex_file,
@@ -89,11 +120,7 @@ int scn_shader_build(const char *effect_dir, const char *snippet_dir, const char
         free(src);
     }
     GLuint prog = 0;
-    if (rc == 0)
-        rc = link_stages(shaders, effect_dir, vertex_file, fragment_file, &prog, err);
-    for (int s = 0; s < 2; s++)
-        if (shaders[s])
-            glDeleteShader(shaders[s]);
+    rc = link_compiled(shaders, rc, effect_dir, vertex_file, fragment_file, &prog, err);
     if (rc != 0) {
         scn_shader_files_free(&local);
         return -1;
@@ -124,11 +151,7 @@ static int link_and_keep(struct scn_program_share *share, char *const sources[2]
             rc = -1;
     }
     GLuint prog = 0;
-    if (rc == 0)
-        rc = link_stages(shaders, effect_dir, vertex_file, fragment_file, &prog, err);
-    for (int s = 0; s < 2; s++)
-        if (shaders[s])
-            glDeleteShader(shaders[s]);
+    rc = link_compiled(shaders, rc, effect_dir, vertex_file, fragment_file, &prog, err);
     if (rc < 0)
         return -1;
     struct scn_uniform_snapshot *snapshot = NULL;
