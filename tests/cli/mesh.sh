@@ -35,19 +35,8 @@ trap 'rm -rf "$tmp"' EXIT INT TERM
 [ -x "$gen" ] || { echo "mesh: no $gen (run make)"; exit 1; }
 
 die() { echo "mesh: $*"; exit 1; }
-# Every render runs with -v, its lines kept in OUT.log for verbose_has: the
-# picture and what -v says come from one process (a render's picture does
-# not depend on -v).
-render() { # scene out [options]
-    s=$1 o=$2
-    shift 2
-    "$bin" render "$tmp/$s" -o "$tmp/$o" -v "$@" 2>"$tmp/$o.log" ||
-        die "render $s failed: $(cat "$tmp/$o.log")"
-}
-# psnr A B: the PSNR in dB `scene compare` prints ("inf" for identical).
-psnr() {
-    "$bin" compare "$tmp/$1" "$tmp/$2" 2>&1 | sed -n 's/.*PSNR \([^ ]*\) .*/\1/p'
-}
+# render SCENE OUT [options] (-v kept in OUT.log) and psnr A B.
+. "$(dirname "$0")/support/render.sh"
 # above A B FLOOR WHAT / below A B CEILING WHAT
 above() {
     p=$(psnr "$1" "$2")

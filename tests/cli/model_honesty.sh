@@ -39,15 +39,8 @@ trap 'rm -rf "$tmp"' EXIT INT TERM
 [ -x "$gen" ] || { echo "model_honesty: no $gen (run make)"; exit 1; }
 die() { echo "model_honesty: $*"; exit 1; }
 
-render() { # scene out [options]
-    s=$1 o=$2
-    shift 2
-    "$bin" render "$tmp/$s" -o "$tmp/$o" -v "$@" 2>"$tmp/$o.log" ||
-        die "render $s failed: $(cat "$tmp/$o.log")"
-}
-psnr() {
-    "$bin" compare "$tmp/$1" "$tmp/$2" 2>&1 | sed -n 's/.*PSNR \([^ ]*\) .*/\1/p'
-}
+# render SCENE OUT [options] (-v kept in OUT.log) and psnr A B.
+. "$(dirname "$0")/support/render.sh"
 same() { # A B WHAT: byte-identical pictures
     if cmp -s "$tmp/$1" "$tmp/$2"; then ok "$3: identical"; else bad "$3: $(psnr "$1" "$2") dB apart"; fi
 }

@@ -4,6 +4,15 @@
 #ifndef SCN_TEST_SCRATCH_H
 #define SCN_TEST_SCRATCH_H
 
+#include <stddef.h>
+
+/* Makes a new folder $TMPDIR/TAG.XXXXXX (else under /tmp) into dir, of
+ * size bytes; 0, or -1 when it cannot (a setup can report that). */
+int scratch_make_dir(char *dir, size_t size, const char *tag);
+
+/* "DIR/NAME" in a buffer of its own, valid until the next call. */
+const char *scratch_join(const char *dir, const char *name);
+
 /* Removes dir and everything below it (files and folders, links not
  * followed). Returns rmdir's result for dir itself: 0, or -1 when it could
  * not be removed (a teardown can report that). */

@@ -24,9 +24,7 @@
 static int make_dir(void **state)
 {
     static char dir[256];
-    const char *tmp = getenv("TMPDIR");
-    snprintf(dir, sizeof dir, "%s/test_files.XXXXXX", tmp && *tmp ? tmp : "/tmp");
-    if (!mkdtemp(dir))
+    if (scratch_make_dir(dir, sizeof dir, "test_files") != 0)
         return -1;
     *state = dir;
     return 0;

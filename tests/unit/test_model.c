@@ -26,9 +26,7 @@ static char dir[256];
 static int make_dir(void **state)
 {
     (void)state;
-    const char *tmp = getenv("TMPDIR");
-    snprintf(dir, sizeof dir, "%s/test_model.XXXXXX", tmp && *tmp ? tmp : "/tmp");
-    return mkdtemp(dir) ? 0 : -1;
+    return scratch_make_dir(dir, sizeof dir, "test_model");
 }
 
 static int remove_dir(void **state)
@@ -39,9 +37,7 @@ static int remove_dir(void **state)
 
 static const char *in_dir(const char *name)
 {
-    static char path[512];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    return path;
+    return scratch_join(dir, name);
 }
 
 /* A corner at the origin: the three unit squares in the planes x = 0,

@@ -22,9 +22,7 @@ static char dir[256];
 static int make_dir(void **state)
 {
     (void)state;
-    const char *tmp = getenv("TMPDIR");
-    snprintf(dir, sizeof dir, "%s/test_model_gltf_check.XXXXXX", tmp && *tmp ? tmp : "/tmp");
-    return mkdtemp(dir) ? 0 : -1;
+    return scratch_make_dir(dir, sizeof dir, "test_model_gltf_check");
 }
 
 static int remove_dir(void **state)
@@ -35,9 +33,7 @@ static int remove_dir(void **state)
 
 static const char *in_dir(const char *name)
 {
-    static char path[512];
-    snprintf(path, sizeof path, "%s/%s", dir, name);
-    return path;
+    return scratch_join(dir, name);
 }
 
 /* --- the scanner -------------------------------------------------------- */

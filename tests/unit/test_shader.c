@@ -14,6 +14,7 @@
 #include <cmocka.h>
 
 #include "shader_source.h"
+#include "scratch.h"
 
 /* The encoding of shader_source.c: line L of file i is (i + 1) * 2^21 + L. */
 #define STRIDE (1 << 21)
@@ -39,9 +40,7 @@ static int make_dirs(void **state)
     struct dirs *d = calloc(1, sizeof *d);
     if (!d)
         return -1;
-    const char *tmp = getenv("TMPDIR");
-    snprintf(d->root, sizeof d->root, "%s/test_shader.XXXXXX", tmp && *tmp ? tmp : "/tmp");
-    if (!mkdtemp(d->root))
+    if (scratch_make_dir(d->root, sizeof d->root, "test_shader") != 0)
         return -1;
     snprintf(d->effect, sizeof d->effect, "%s/effect", d->root);
     snprintf(d->snippets, sizeof d->snippets, "%s/glsl", d->root);
