@@ -263,6 +263,8 @@ static bool same_model(const struct scn_object *a, const struct scn_object *b)
     if (a->type != SCN_OBJECT_MESH || b->type != SCN_OBJECT_MESH ||
         strcmp(a->model_path, b->model_path) != 0)
         return false;
+    if (a->model_material != b->model_material)
+        return false;
     if (!a->model_select || !b->model_select)
         return !a->model_select && !b->model_select;
     return strcmp(a->model_select, b->model_select) == 0;
@@ -287,8 +289,9 @@ static int load_model(const struct scene *scene, struct scn_model_share *share, 
 {
     char where[4200]; /* for scn_scene_where */
     const struct scn_object *o = &scene->objects[index];
-    if (scn_model_load_shared(share, o->model_path, o->model_select, attributes,
-                              scene->quality.tangents, mesh, report, err) < 0)
+    if (scn_model_load_material_shared(share, o->model_path, o->model_select, o->model_material,
+                                       attributes, scene->quality.tangents, mesh, report,
+                                       err) < 0)
         return scn_fail_prefix(err, "%s: objects[%d].file",
                                scn_scene_where(scene, o->pos, where, sizeof where), index);
     return 0;
@@ -558,8 +561,15 @@ int scn_assets_resolve_model_textures(struct scene *scene, const struct scn_plan
         struct scn_texture *tex = &scene->textures[t];
         if (!plan->texture_used[t] || !tex->model_path || tex->path)
             continue;
-        if (scn_model_texture_shared(models, tex->model_path, tex->model_node, tex->model_role,
-                                     &tex->path, &tex->embedded, &tex->embedded_size, err) < 0)
+        int rc = tex->model_material >= 0
+                     ? scn_model_material_texture_shared(models, tex->model_path,
+                                                         tex->model_material, tex->model_role,
+                                                         &tex->path, &tex->embedded,
+                                                         &tex->embedded_size, err)
+                     : scn_model_texture_shared(models, tex->model_path, tex->model_node,
+                                                tex->model_role, &tex->path, &tex->embedded,
+                                                &tex->embedded_size, err);
+        if (rc < 0)
             return scn_fail_prefix(err, "%s: textures.%s",
                                    scn_scene_where(scene, tex->pos, where, sizeof where),
                                    tex->name);

@@ -13,6 +13,7 @@
 #include "gl.h"
 #include "image.h"
 #include "quality.h"
+#include "model_materials.h"
 #include "module_open.h"
 #include "shader.h"
 #include "texcache.h"
@@ -145,8 +146,12 @@ int scn_session_prepare(struct scn_session *s, const struct scn_session_options 
         return scn_fail(err, "out of memory");
     }
     s->models_before = scn_model_share_counts(s->models);
-    /* A texture by role imports its model: within the budget too. */
-    if (scn_plan_build(s->scene, &s->path, &s->plan, err) < 0 ||
+    /* A mesh without a material takes its file's: read before the plan,
+     * which loads the effects those materials name. A texture by role
+     * imports its model: within the budget too. */
+    uint64_t model_budget = o->memory_limit ? o->memory_limit : scn_memory_default_budget();
+    if (scn_scene_use_model_materials(s->scene, s->models, model_budget, o->log, err) < 0 ||
+        scn_plan_build(s->scene, &s->path, &s->plan, err) < 0 ||
         scn_budget_check_model_textures(s->scene, &s->plan,
                                         o->memory_limit ? o->memory_limit
                                                         : scn_memory_default_budget(),
@@ -159,6 +164,7 @@ int scn_session_prepare(struct scn_session *s, const struct scn_session_options 
     if (o->verbose && o->log) {
         scn_quality_describe(&s->scene->quality, o->log);
         scn_plan_describe(&s->plan, s->scene, o->log);
+        scn_model_materials_describe(s->scene, o->log);
     }
     /* Before any asset is read or mesh built: a scene that cannot fit is
      * refused here, with the estimate, rather than by the allocator (or
@@ -414,8 +420,15 @@ int scn_session_reload_scene(struct scn_session *s, const struct scn_session_opt
     struct scene *scene;
     if (scn_session_load_scene(o, &scene, err) < 0)
         return -1;
+    struct scn_model_share *models = scn_model_share_new();
+    if (!models) {
+        scn_scene_free(scene);
+        return scn_fail(err, "out of memory");
+    }
+    int expanded = scn_scene_use_model_materials(scene, models, s->memory_budget, s->log, err);
+    scn_model_share_free(models);
     struct scn_plan plan;
-    if (scn_plan_build(scene, &s->path, &plan, err) < 0) {
+    if (expanded < 0 || scn_plan_build(scene, &s->path, &plan, err) < 0) {
         scn_scene_free(scene);
         return -1;
     }

@@ -25,6 +25,7 @@
 
 #include "error.h"
 #include "mesh.h"
+#include "model_module.h"
 #include "scene.h"
 
 /* More vertices or indices than this in one model are refused (the GL
@@ -102,6 +103,35 @@ int scn_model_load_shared(struct scn_model_share *share, const char *path, const
 int scn_model_texture_shared(struct scn_model_share *share, const char *path,
                              const char *select, const char *role, char **out,
                              unsigned char **bytes, size_t *size, struct scn_error *err);
+
+/* scn_model_load_shared keeping only the parts drawn with the file's
+ * material `material` (a part's index; -1: every part). */
+int scn_model_load_material_shared(struct scn_model_share *share, const char *path,
+                                   const char *select, int material, uint32_t attributes,
+                                   enum scn_tangents mode, struct scn_mesh *out,
+                                   struct scn_model_report *report, struct scn_error *err);
+
+/* The file's materials that the selected parts are drawn with (select as
+ * for scn_model_load), each once, in the order the parts first use them,
+ * as data (model_module.h). Freed with scn_model_material_list_free. */
+struct scn_model_material_entry {
+    unsigned index; /* the material's index in the file */
+    struct scn_model_material material;
+};
+struct scn_model_material_list {
+    struct scn_model_material_entry *items;
+    int count;
+};
+int scn_model_materials_shared(struct scn_model_share *share, const char *path,
+                               const char *select, struct scn_model_material_list *out,
+                               struct scn_error *err);
+void scn_model_material_list_free(struct scn_model_material_list *list);
+
+/* scn_model_texture_shared for the file's material of index `material`. */
+int scn_model_material_texture_shared(struct scn_model_share *share, const char *path,
+                                      int material, const char *role, char **out,
+                                      unsigned char **bytes, size_t *byte_count,
+                                      struct scn_error *err);
 
 /* model_ply.c: 0 when path's PLY header follows the format's grammar, else
  * -1 with "PATH:LINE: ..." (Assimp 5.2 loops forever on some malformed

@@ -150,22 +150,45 @@ static int select_failed(const struct scn_model_module *mod, const struct scn_mo
     return -1;
 }
 
-int scn_model_load_shared(struct scn_model_share *share, const char *path, const char *select,
-                          uint32_t attributes, enum scn_tangents mode, struct scn_mesh *out,
-                          struct scn_model_report *report, struct scn_error *err)
+/* The parts of d drawn with the file's material `material` (-1: all),
+ * into *kept: a view sharing d's arrays (freed with d, not with it). */
+static int keep_material(const struct scn_model_data *d, int material,
+                         struct scn_model_data *kept, struct scn_error *err)
+{
+    *kept = *d;
+    if (material < 0)
+        return 0;
+    kept->parts = malloc(((size_t)d->part_count + 1) * sizeof *kept->parts);
+    if (!kept->parts)
+        return scn_fail(err, "out of memory");
+    kept->part_count = 0;
+    for (int i = 0; i < d->part_count; i++)
+        if (d->parts[i].material == (unsigned)material)
+            kept->parts[kept->part_count++] = d->parts[i];
+    return 0;
+}
+
+int scn_model_load_material_shared(struct scn_model_share *share, const char *path,
+                                   const char *select, int material, uint32_t attributes,
+                                   enum scn_tangents mode, struct scn_mesh *out,
+                                   struct scn_model_report *report, struct scn_error *err)
 {
     struct scn_model_file local, *f;
     bool owned;
     if (acquire(share, path, &local, &f, &owned, err) < 0)
         return -1;
     int rc;
+    struct scn_model_data kept;
     if (f->has_own) {
         /* Our own reader's parts (a strips PLY): one part, no names. */
         if (select)
             rc = scn_fail(err, "%s: a PLY file has no nodes or named meshes to select '%s' "
                           "from", path, select);
-        else
-            rc = scn_model_build(path, &f->own, f, attributes, mode, out, report, err);
+        else if ((rc = keep_material(&f->own, material, &kept, err)) == 0) {
+            rc = scn_model_build(path, &kept, f, attributes, mode, out, report, err);
+            if (kept.parts != f->own.parts)
+                free(kept.parts);
+        }
         let_go(f, owned);
         return rc;
     }
@@ -177,10 +200,81 @@ int scn_model_load_shared(struct scn_model_share *share, const char *path, const
         let_go(f, owned);
         return -1;
     }
-    rc = scn_model_build(path, &d, f, attributes, mode, out, report, err);
+    if ((rc = keep_material(&d, material, &kept, err)) == 0) {
+        rc = scn_model_build(path, &kept, f, attributes, mode, out, report, err);
+        if (kept.parts != d.parts)
+            free(kept.parts);
+    }
     f->mod->release(&d);
     let_go(f, owned);
     return rc;
+}
+
+int scn_model_load_shared(struct scn_model_share *share, const char *path, const char *select,
+                          uint32_t attributes, enum scn_tangents mode, struct scn_mesh *out,
+                          struct scn_model_report *report, struct scn_error *err)
+{
+    return scn_model_load_material_shared(share, path, select, -1, attributes, mode, out,
+                                          report, err);
+}
+
+void scn_model_material_list_free(struct scn_model_material_list *list)
+{
+    free(list->items);
+    memset(list, 0, sizeof *list);
+}
+
+int scn_model_materials_shared(struct scn_model_share *share, const char *path,
+                               const char *select, struct scn_model_material_list *out,
+                               struct scn_error *err)
+{
+    struct scn_model_file local, *f;
+    bool owned;
+    if (acquire(share, path, &local, &f, &owned, err) < 0)
+        return -1;
+    /* A strips PLY's materials are Assimp's reading (ours reads geometry
+     * only): the module's import, made now and kept with the file. */
+    if (scn_model_file_open_module(path, f, err) < 0) {
+        let_go(f, owned);
+        return -1;
+    }
+    struct scn_model_data d = {0};
+    char message[600] = "";
+    int rc = f->has_own ? 0 : f->mod->select(f->import, select, &d, message, sizeof message);
+    if (rc != 0) {
+        select_failed(f->mod, f->import, path, select, rc, message, err);
+        let_go(f, owned);
+        return -1;
+    }
+    const struct scn_model_data *parts = f->has_own ? &f->own : &d;
+    struct scn_model_material_list list = {0};
+    list.items = calloc((size_t)parts->part_count + 1, sizeof *list.items);
+    if (!list.items)
+        rc = scn_fail(err, "out of memory");
+    /* Each material once, in the order the parts first use it. */
+    for (int i = 0; rc == 0 && i < parts->part_count; i++) {
+        unsigned m = parts->parts[i].material;
+        int seen = 0;
+        for (int j = 0; j < list.count && !seen; j++)
+            seen = list.items[j].index == m;
+        if (seen)
+            continue;
+        struct scn_model_material_entry *e = &list.items[list.count];
+        e->index = m;
+        if (f->mod->material(f->import, m, &e->material, message, sizeof message) != 0)
+            rc = scn_fail(err, "%s: cannot read the model: %s", path, message);
+        else
+            list.count++;
+    }
+    if (!f->has_own)
+        f->mod->release(&d);
+    let_go(f, owned);
+    if (rc != 0) {
+        scn_model_material_list_free(&list);
+        return -1;
+    }
+    *out = list;
+    return 0;
 }
 
 int scn_model_load(const char *path, const char *select, uint32_t attributes,
@@ -212,9 +306,11 @@ static int take_embedded(const char *path, const struct scn_model_texture_ref *r
     return 0;
 }
 
-int scn_model_texture_shared(struct scn_model_share *share, const char *path,
-                             const char *select, const char *role, char **out,
-                             unsigned char **bytes, size_t *byte_count, struct scn_error *err)
+/* A role texture of the selection's first material, or (material >= 0)
+ * of the file's material of that index. */
+static int role_texture(struct scn_model_share *share, const char *path, const char *select,
+                        int material, const char *role, char **out, unsigned char **bytes,
+                        size_t *byte_count, struct scn_error *err)
 {
     int r = 0;
     while (scn_model_roles[r] && strcmp(scn_model_roles[r], role) != 0)
@@ -239,7 +335,11 @@ int scn_model_texture_shared(struct scn_model_share *share, const char *path,
         return scn_fail(err, "out of memory");
     }
     char message[600] = "";
-    int rc = mod->texture(im, select, (enum scn_model_role)r, ref, message, sizeof message);
+    int rc = material >= 0 ? mod->material_texture(im, (unsigned)material,
+                                                   (enum scn_model_role)r, ref, message,
+                                                   sizeof message)
+                           : mod->texture(im, select, (enum scn_model_role)r, ref, message,
+                                          sizeof message);
     bool embedded = rc == 0 && ref->bytes;
     if (embedded && !bytes)
         rc = scn_fail(err, "%s: cannot read the model: the texture is embedded in the file "
@@ -248,6 +348,8 @@ int scn_model_texture_shared(struct scn_model_share *share, const char *path,
         rc = take_embedded(path, ref, out, bytes, byte_count, err);
     else if (rc == 1)
         rc = scn_fail(err, "%s: the model's material has no %s texture", path, role);
+    else if (rc != 0 && material >= 0)
+        rc = scn_fail(err, "%s: cannot read the model: %s", path, message);
     else if (rc != 0)
         rc = select_failed(mod, im, path, select, rc, message, err);
     if (rc == 0 && !embedded) {
@@ -269,6 +371,21 @@ int scn_model_texture_shared(struct scn_model_share *share, const char *path,
     free(ref);
     let_go(f, owned);
     return rc;
+}
+
+int scn_model_texture_shared(struct scn_model_share *share, const char *path,
+                             const char *select, const char *role, char **out,
+                             unsigned char **bytes, size_t *byte_count, struct scn_error *err)
+{
+    return role_texture(share, path, select, -1, role, out, bytes, byte_count, err);
+}
+
+int scn_model_material_texture_shared(struct scn_model_share *share, const char *path,
+                                      int material, const char *role, char **out,
+                                      unsigned char **bytes, size_t *byte_count,
+                                      struct scn_error *err)
+{
+    return role_texture(share, path, NULL, material, role, out, bytes, byte_count, err);
 }
 
 int scn_model_texture(const char *path, const char *select, const char *role, char **out,

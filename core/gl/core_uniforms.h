@@ -28,6 +28,11 @@
     X(material_shininess, "float", "Phong exponent")                                      \
     X(material_ior, "float", "the material's refraction index")                           \
     X(scene_ior, "float", "the scene's refraction index")                                 \
+    X(material_emission, "vec3", "the material's emission, added after the texture")       \
+    X(material_alpha, "float", "the material's alpha (opacity)")                          \
+    X(alpha_mode, "int", "0 opaque, 1 mask, 2 blend (scene-format.md alpha_mode)")         \
+    X(alpha_cutoff, "float", "alpha_mode mask: the least alpha drawn")                    \
+    X(double_sided, "bool/int", "light a back face with the reversed normal")             \
     X(texture, "sampler2D", "the material's texture, unit 0")                             \
     X(has_texture, "bool/int", "whether the material names a texture")                    \
     X(time, "float", "scene time, seconds")                                               \

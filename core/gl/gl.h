@@ -31,6 +31,7 @@
     X(void, ClearStencil, (GLint s))                                                 \
     X(void, DepthFunc, (GLenum func))                                                \
     X(void, DepthMask, (GLboolean flag))                                             \
+    X(void, BlendFuncSeparate, (GLenum sc, GLenum dc, GLenum sa, GLenum da))         \
     X(void, DepthRange, (GLdouble n, GLdouble f))                                    \
     X(void, ColorMask, (GLboolean r, GLboolean g, GLboolean b, GLboolean a))         \
     X(void, Finish, (void))                                                          \
@@ -197,6 +198,7 @@ int scn_gl_check(const char *what, struct scn_error *err);
 #define glClearStencil scn_gl.ClearStencil
 #define glDepthFunc scn_gl.DepthFunc
 #define glDepthMask scn_gl.DepthMask
+#define glBlendFuncSeparate scn_gl.BlendFuncSeparate
 #define glDepthRange scn_gl.DepthRange
 #define glColorMask scn_gl.ColorMask
 #define glFinish scn_gl.Finish

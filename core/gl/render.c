@@ -150,8 +150,9 @@ int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
     r->env_maps = calloc((size_t)scene->environment_count + 1, sizeof *r->env_maps);
     r->meshes = calloc((size_t)scene->object_count + 1, sizeof *r->meshes);
     r->draw_order = calloc((size_t)scene->object_count + 1, sizeof *r->draw_order);
+    r->blend_order = calloc((size_t)scene->object_count + 1, sizeof *r->blend_order);
     if (!r->textures || !r->latlong || !r->latlong_gradients || !r->env_sphere || !r->env_cube ||
-        !r->env_maps || !r->meshes || !r->draw_order) {
+        !r->env_maps || !r->meshes || !r->draw_order || !r->blend_order) {
         scn_renderer_destroy(r);
         return scn_fail(err, "out of memory");
     }
@@ -177,7 +178,8 @@ int scn_renderer_create(const struct scene *scene, const struct scn_plan *plan,
                                                           : r->filter.filter;
             rc = scn_texture_upload_2d(&assets->textures[t],
                                        assets->texture_mips ? &assets->texture_mips[t] : NULL,
-                                       f, &r->filter, &r->textures[t], err);
+                                       f, scene->textures[t].wrap_s, scene->textures[t].wrap_t,
+                                       &r->filter, &r->textures[t], err);
             if (rc == 0)
                 rc = scn_sampler_create_latlong(f, r->filter.anisotropy,
                                                 assets->textures[t].height, &r->latlong[t], err);
@@ -282,6 +284,7 @@ void scn_renderer_destroy(struct scn_renderer *r)
     free(r->env_maps);
     free(r->meshes);
     free(r->draw_order);
+    free(r->blend_order);
     free(r);
 }
 

@@ -341,7 +341,12 @@ static void unbind_samplers(int top)
 /* One effect's objects among order[0..count) (object indices, drawn in
  * that order): the meshes with its normal program, or (impostor) the
  * impostor spheres with its SCN_SPHERE_IMPOSTOR program. */
-static void draw_objects(struct scn_renderer *r, int e, bool impostor, double t,
+static bool blended(const struct scene *s, int o)
+{
+    return s->materials[s->objects[o].material].alpha_mode == SCN_ALPHA_BLEND;
+}
+
+static void draw_objects(struct scn_renderer *r, int e, bool impostor, bool blend, double t,
                          const int *order, int count)
 {
     const struct scene *s = r->scene;
@@ -362,7 +367,7 @@ static void draw_objects(struct scn_renderer *r, int e, bool impostor, double t,
         if (r->plan->materials[m].effect != e)
             continue;
         struct gpu_mesh *gm = &r->meshes[o];
-        if (gm->impostor != impostor)
+        if (gm->impostor != impostor || blended(s, o) != blend)
             continue;
         if (obj->type == SCN_OBJECT_WATER)
             scn_render_update_water(r, obj, gm, t);
@@ -378,6 +383,15 @@ static void draw_objects(struct scn_renderer *r, int e, bool impostor, double t,
                 glUniform1f(u->material_ior, (float)mat->ior);
             if (u->has_texture >= 0)
                 glUniform1i(u->has_texture, mat->texture >= 0);
+            uniform_vec3(u->material_emission, mat->emission);
+            if (u->material_alpha >= 0)
+                glUniform1f(u->material_alpha, (float)mat->alpha);
+            if (u->alpha_mode >= 0)
+                glUniform1i(u->alpha_mode, (int)mat->alpha_mode);
+            if (u->alpha_cutoff >= 0)
+                glUniform1f(u->alpha_cutoff, (float)mat->alpha_cutoff);
+            if (u->double_sided >= 0)
+                glUniform1i(u->double_sided, mat->sides == SCN_SIDES_TWO);
             glActiveTexture(GL_TEXTURE0);
             glBindTexture(GL_TEXTURE_2D, mat->texture >= 0 ? r->textures[mat->texture] : r->white);
             bind_params(r, plugin, gp, r->plan->materials[m].params);
@@ -409,8 +423,18 @@ static void draw_objects(struct scn_renderer *r, int e, bool impostor, double t,
             glVertexAttrib4f(FX_LOCATION_UV, 0, 0, 0, 1);
         if (!gm->cpu.tangents)
             glVertexAttrib4f(FX_LOCATION_TANGENT, 1, 0, 0, 1);
-        bool cull = !impostor && obj->type == SCN_OBJECT_SPHERE &&
-                    sphere_cull_safe(r, mv, obj->radius);
+        enum scn_sides sides = s->materials[m].sides;
+        bool cull = !impostor && ((obj->type == SCN_OBJECT_SPHERE &&
+                                   sphere_cull_safe(r, mv, obj->radius)) ||
+                                  sides == SCN_SIDES_ONE);
+        /* A material that says which side is which (double_sided given)
+         * needs the true front: gl_FrontFacing picks the normal of a
+         * two-sided one, culling drops a one-sided one's backs. The mesh
+         * winds counter-clockwise seen from its front (model.c flips the
+         * parts a mirroring node placed); a mirroring model-view turns
+         * that around on screen. */
+        if (!impostor && sides != SCN_SIDES_AS_BEFORE)
+            glFrontFace(det3(mv) < 0 ? GL_CW : GL_CCW);
         if (cull) {
             /* The sphere mesh winds counter-clockwise seen from outside; a
              * mirroring model-view turns that around on screen. */
@@ -419,10 +443,10 @@ static void draw_objects(struct scn_renderer *r, int e, bool impostor, double t,
             glFrontFace(det3(mv) < 0 ? GL_CW : GL_CCW);
         }
         glDrawElements(GL_TRIANGLES, gm->index_count, GL_UNSIGNED_INT, NULL);
-        if (cull) {
+        if (cull)
             glDisable(GL_CULL_FACE);
+        if (!impostor)
             glFrontFace(GL_CCW);
-        }
     }
     glBindVertexArray(0);
     /* Later passes (other effects, the background's environments) sample
@@ -469,6 +493,50 @@ static void sort_near_first(struct scn_renderer *r)
     }
 }
 
+/* The objects of alpha_mode blend, after everything opaque and the
+ * background: farthest first (their boxes' nearest points; per object,
+ * not per triangle, so objects that interleave in depth, or one object's
+ * own overlapping faces, blend in an order that can be wrong: the usual
+ * limit of sorted blending, scene-format.md), each over what is drawn
+ * ("over", Porter and Duff 1984: c = a src + (1 - a) dst), testing depth
+ * against the opaque surfaces without writing it. */
+static void draw_blended(struct scn_renderer *r, double t)
+{
+    const struct scene *s = r->scene;
+    int n = 0;
+    for (int o = 0; o < s->object_count; o++)
+        if (blended(s, o) &&
+            r->plan->materials[s->objects[o].material].effect != r->plan->background_effect)
+            r->blend_order[n++] = o;
+    if (n == 0)
+        return;
+    /* Farthest first: an insertion sort, stable (ties in scene order). */
+    for (int i = 1; i < n; i++) {
+        int o = r->blend_order[i];
+        double d = box_distance(r, o);
+        int j = i;
+        while (j > 0 && box_distance(r, r->blend_order[j - 1]) < d) {
+            r->blend_order[j] = r->blend_order[j - 1];
+            j--;
+        }
+        r->blend_order[j] = o;
+    }
+    glEnable(GL_BLEND);
+    /* The colour "over"; the alpha channel likewise, so that a stored
+     * alpha is the coverage of everything drawn. */
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    for (int i = 0; i < n; i++) {
+        int o = r->blend_order[i];
+        int e = r->plan->materials[s->objects[o].material].effect;
+        draw_objects(r, e, false, true, t, &r->blend_order[i], 1);
+        if (r->effect_impostor[e])
+            draw_objects(r, e, true, true, t, &r->blend_order[i], 1);
+    }
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+}
+
 int scn_renderer_draw(struct scn_renderer *r, double t, const struct scn_camera *camera,
                       struct scn_error *err)
 {
@@ -504,9 +572,9 @@ int scn_renderer_draw(struct scn_renderer *r, double t, const struct scn_camera 
             while (j < n && r->plan->materials[s->objects[r->draw_order[j]].material].effect == e)
                 j++;
             if (e != r->plan->background_effect) {
-                draw_objects(r, e, false, t, r->draw_order + i, j - i);
+                draw_objects(r, e, false, false, t, r->draw_order + i, j - i);
                 if (r->effect_impostor[e])
-                    draw_objects(r, e, true, t, r->draw_order + i, j - i);
+                    draw_objects(r, e, true, false, t, r->draw_order + i, j - i);
             }
             i = j;
         }
@@ -514,13 +582,14 @@ int scn_renderer_draw(struct scn_renderer *r, double t, const struct scn_camera 
         /* Effect by effect, in the order their objects first appear. */
         for (int e = 0; e < r->plan->effect_count; e++)
             if (e != r->plan->background_effect) {
-                draw_objects(r, e, false, t, r->draw_order, s->object_count);
+                draw_objects(r, e, false, false, t, r->draw_order, s->object_count);
                 if (r->effect_impostor[e])
-                    draw_objects(r, e, true, t, r->draw_order, s->object_count);
+                    draw_objects(r, e, true, false, t, r->draw_order, s->object_count);
             }
     }
     if (r->plan->background_effect >= 0)
         draw_background(r, t);
+    draw_blended(r, t);
     glUseProgram(0);
     if (r->samples) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, r->msaa_fbo);

@@ -116,6 +116,7 @@ struct scn_renderer {
     GLuint white;        /* bound for materials without a texture */
     struct gpu_mesh *meshes; /* per object */
     int *draw_order;         /* object indices: scene order, or nearest first (early_depth) */
+    int *blend_order;        /* the alpha_mode blend objects, farthest first (render_draw.c) */
     GLuint fbo, color, depth;           /* resolved target */
     GLuint msaa_fbo, msaa_color, msaa_depth;
     int samples;

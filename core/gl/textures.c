@@ -127,12 +127,22 @@ static int make_texture(GLenum target, const struct scn_image *images,
     return scn_gl_check(what, err);
 }
 
-int scn_texture_upload_2d(const struct scn_image *img, const struct scn_mips *mips,
-                          enum scn_filter filter, const struct scn_quality *q, GLuint *out,
-                          struct scn_error *err)
+static GLint gl_wrap(enum scn_wrap w)
 {
-    return make_texture(GL_TEXTURE_2D, img, mips, 1, true, GL_REPEAT, filter ? filter : q->filter,
-                        q->anisotropy, "texture upload", out, err);
+    return w == SCN_WRAP_CLAMP ? GL_CLAMP_TO_EDGE : w == SCN_WRAP_MIRROR ? GL_MIRRORED_REPEAT
+                                                                         : GL_REPEAT;
+}
+
+int scn_texture_upload_2d(const struct scn_image *img, const struct scn_mips *mips,
+                          enum scn_filter filter, enum scn_wrap wrap_s, enum scn_wrap wrap_t,
+                          const struct scn_quality *q, GLuint *out, struct scn_error *err)
+{
+    if (make_texture(GL_TEXTURE_2D, img, mips, 1, true, gl_wrap(wrap_s),
+                     filter ? filter : q->filter, q->anisotropy, "texture upload", out, err) < 0)
+        return -1;
+    /* t may differ from s (glTF samplers give each its own). */
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(wrap_t));
+    return scn_gl_check("texture upload", err);
 }
 
 int scn_texture_upload_spheremap(const struct scn_image *img, const struct scn_mips *mips,

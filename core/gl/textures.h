@@ -16,10 +16,12 @@
 /* mips: an image's levels below level 0 made on the CPU (mipmap.h), or
  * NULL (or count 0): then glGenerateMipmap makes the chain. */
 
-/* A material's texture: repeat wrapping; filter (SCN_FILTER_DEFAULT: the
- * quality's) with the quality's anisotropy. */
+/* A material's texture: wrapping as given (the texture's wrap_s and
+ * wrap_t); filter (SCN_FILTER_DEFAULT: the quality's) with the quality's
+ * anisotropy. */
 int scn_texture_upload_2d(const struct scn_image *img, const struct scn_mips *mips,
-                          enum scn_filter filter, const struct scn_quality *q, unsigned int *out,
+                          enum scn_filter filter, enum scn_wrap wrap_s, enum scn_wrap wrap_t,
+                          const struct scn_quality *q, unsigned int *out,
                           struct scn_error *err);
 
 /* A sphere map: clamped to the edge (the disc never reaches the border). */

@@ -26,6 +26,7 @@
 #include <assimp/cfileio.h>
 #include <assimp/cimport.h>
 #include <assimp/config.h>
+#include <assimp/GltfMaterial.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -700,46 +701,177 @@ static int embedded(const struct aiScene *scene, const char *name,
     return 0;
 }
 
+/* Where Assimp 5.2 files each glTF 2.0 role (and the classic types OBJ's
+ * .mtl and others use), in the order tried. */
+static const enum aiTextureType role_types[SCN_MODEL_ROLE_COUNT][2] = {
+    [SCN_MODEL_ROLE_BASE_COLOR] = {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE},
+    [SCN_MODEL_ROLE_NORMAL] = {aiTextureType_NORMALS, aiTextureType_NORMAL_CAMERA},
+    [SCN_MODEL_ROLE_EMISSIVE] = {aiTextureType_EMISSIVE, aiTextureType_EMISSION_COLOR},
+    [SCN_MODEL_ROLE_OCCLUSION] = {aiTextureType_LIGHTMAP, aiTextureType_AMBIENT_OCCLUSION},
+};
+
+/* The first texture type of role that material has, or aiTextureType_NONE. */
+static enum aiTextureType role_type(const struct aiMaterial *mat, enum scn_model_role role)
+{
+    for (int k = 0; k < 2; k++)
+        if (aiGetMaterialTextureCount(mat, role_types[role][k]) > 0)
+            return role_types[role][k];
+    return aiTextureType_NONE;
+}
+
+/* The texture material gives for role: 0, 1 when it has none, -1 with a
+ * message. */
+static int material_texture_ref(const struct aiScene *scene, unsigned material,
+                                enum scn_model_role role, struct scn_model_texture_ref *out,
+                                char *message, size_t size)
+{
+    if ((int)role < 0 || role >= SCN_MODEL_ROLE_COUNT)
+        return failf(message, size, "unknown texture role");
+    memset(out, 0, sizeof *out);
+    if (material >= scene->mNumMaterials)
+        return 1;
+    enum aiTextureType type = role_type(scene->mMaterials[material], role);
+    struct aiString name;
+    if (type == aiTextureType_NONE ||
+        aiGetMaterialTexture(scene->mMaterials[material], type, 0, &name, NULL, NULL, NULL,
+                             NULL, NULL, NULL) != aiReturn_SUCCESS)
+        return 1;
+    if ((size_t)snprintf(out->name, sizeof out->name, "%s", name.data) >= sizeof out->name)
+        return failf(message, size, "the texture's file name is too long");
+    if (name.data[0] == '*')
+        return embedded(scene, name.data, out, message, size);
+    return 0;
+}
+
 static int texture(const struct scn_model_import *im, const char *select,
                    enum scn_model_role role, struct scn_model_texture_ref *out, char *message,
                    size_t size)
 {
-    /* Where Assimp 5.2 files each glTF 2.0 role (and the classic types
-     * OBJ's .mtl and others use), in the order tried. */
-    static const enum aiTextureType types[SCN_MODEL_ROLE_COUNT][2] = {
-        [SCN_MODEL_ROLE_BASE_COLOR] = {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE},
-        [SCN_MODEL_ROLE_NORMAL] = {aiTextureType_NORMALS, aiTextureType_NORMAL_CAMERA},
-        [SCN_MODEL_ROLE_EMISSIVE] = {aiTextureType_EMISSIVE, aiTextureType_EMISSION_COLOR},
-        [SCN_MODEL_ROLE_OCCLUSION] = {aiTextureType_LIGHTMAP, aiTextureType_AMBIENT_OCCLUSION},
-    };
-    if ((int)role < 0 || role >= SCN_MODEL_ROLE_COUNT)
-        return failf(message, size, "unknown texture role");
-    const struct aiScene *scene = im->scene;
     struct walk w;
-    int selected = select_parts(scene, select, &w, message, size);
+    int selected = select_parts(im->scene, select, &w, message, size);
     if (selected != 0)
         return selected;
     unsigned material = w.parts[0].material;
     struct scn_model_data d = {w.parts, w.count};
     release(&d);
+    return material_texture_ref(im->scene, material, role, out, message, size);
+}
+
+static int material_texture(const struct scn_model_import *im, unsigned index,
+                            enum scn_model_role role, struct scn_model_texture_ref *out,
+                            char *message, size_t size)
+{
+    if (index >= im->scene->mNumMaterials)
+        return failf(message, size, "no material %u in the file", index);
+    return material_texture_ref(im->scene, index, role, out, message, size);
+}
+
+static enum scn_model_wrap wrap_of(int mode)
+{
+    return mode == aiTextureMapMode_Clamp    ? SCN_MODEL_WRAP_CLAMP
+           : mode == aiTextureMapMode_Mirror ? SCN_MODEL_WRAP_MIRROR
+                                             : SCN_MODEL_WRAP_REPEAT;
+}
+
+/* A float property, or def when the material has none. */
+static float float_key(const struct aiMaterial *mat, const char *key, unsigned type,
+                       unsigned index, float def)
+{
+    ai_real v;
+    return aiGetMaterialFloatArray(mat, key, type, index, &v, NULL) == aiReturn_SUCCESS
+               ? (float)v
+               : def;
+}
+
+/* A colour property into rgba (alpha untouched when the file gives 3);
+ * false when the material has none. */
+static bool color_key(const struct aiMaterial *mat, const char *key, unsigned type,
+                      unsigned index, float rgba[4])
+{
+    struct aiColor4D c;
+    if (aiGetMaterialColor(mat, key, type, index, &c) != aiReturn_SUCCESS)
+        return false;
+    rgba[0] = (float)c.r;
+    rgba[1] = (float)c.g;
+    rgba[2] = (float)c.b;
+    rgba[3] = (float)c.a;
+    return true;
+}
+
+static int material(const struct scn_model_import *im, unsigned index,
+                    struct scn_model_material *out, char *message, size_t size)
+{
+    const struct aiScene *scene = im->scene;
+    if (index >= scene->mNumMaterials)
+        return failf(message, size, "no material %u in the file", index);
+    const struct aiMaterial *mat = scene->mMaterials[index];
     memset(out, 0, sizeof *out);
-    int rc = 1;
-    if (material < scene->mNumMaterials) {
-        for (int k = 0; k < 2 && rc == 1; k++) {
-            struct aiString name;
-            if (aiGetMaterialTexture(scene->mMaterials[material], types[role][k], 0, &name, NULL,
-                                     NULL, NULL, NULL, NULL, NULL) == aiReturn_SUCCESS) {
-                if ((size_t)snprintf(out->name, sizeof out->name, "%s", name.data) >=
-                    sizeof out->name)
-                    rc = failf(message, size, "the texture's file name is too long");
-                else if (name.data[0] == '*')
-                    rc = embedded(scene, name.data, out, message, size);
-                else
-                    rc = 0;
-            }
+    struct aiString name;
+    if (aiGetMaterialString(mat, AI_MATKEY_NAME, &name) == aiReturn_SUCCESS)
+        snprintf(out->name, sizeof out->name, "%.*s", (int)sizeof out->name - 1, name.data);
+    /* glTF 2.0 §5.19's defaults: white, fully metallic and rough. */
+    float rgba[4] = {1, 1, 1, 1};
+    out->metal_rough = aiGetMaterialFloatArray(mat, AI_MATKEY_METALLIC_FACTOR, &(ai_real){0},
+                                               NULL) == aiReturn_SUCCESS;
+    if (out->metal_rough) {
+        color_key(mat, AI_MATKEY_BASE_COLOR, rgba);
+        out->metallic = float_key(mat, AI_MATKEY_METALLIC_FACTOR, 1.0f);
+        out->roughness = float_key(mat, AI_MATKEY_ROUGHNESS_FACTOR, 1.0f);
+    } else {
+        /* .mtl: Kd (Assimp's default diffuse is 0.6 grey without one: the
+         * .mtl format's own default is 0.8, MTL spec "Kd"), d as alpha. */
+        rgba[0] = rgba[1] = rgba[2] = 0.8f;
+        color_key(mat, AI_MATKEY_COLOR_DIFFUSE, rgba);
+        rgba[3] = float_key(mat, AI_MATKEY_OPACITY, 1.0f);
+        float c[4] = {0, 0, 0, 1};
+        if ((out->has_ambient = color_key(mat, AI_MATKEY_COLOR_AMBIENT, c)))
+            memcpy(out->ambient, c, sizeof out->ambient);
+        if ((out->has_specular = color_key(mat, AI_MATKEY_COLOR_SPECULAR, c))) {
+            memcpy(out->specular, c, sizeof out->specular);
+            out->shininess = float_key(mat, AI_MATKEY_SHININESS, 0.0f);
         }
     }
-    return rc;
+    memcpy(out->base_color, rgba, sizeof out->base_color);
+    float e[4] = {0, 0, 0, 1};
+    color_key(mat, AI_MATKEY_COLOR_EMISSIVE, e);
+    /* KHR_materials_emissive_strength scales the factor. */
+    float strength = float_key(mat, AI_MATKEY_EMISSIVE_INTENSITY, 1.0f);
+    for (int c = 0; c < 3; c++)
+        out->emissive[c] = e[c] * strength;
+    out->alpha_cutoff = float_key(mat, AI_MATKEY_GLTF_ALPHACUTOFF, 0.5f);
+    struct aiString mode;
+    if (aiGetMaterialString(mat, AI_MATKEY_GLTF_ALPHAMODE, &mode) == aiReturn_SUCCESS)
+        out->alpha_mode = strcmp(mode.data, "MASK") == 0    ? SCN_MODEL_ALPHA_MASK
+                          : strcmp(mode.data, "BLEND") == 0 ? SCN_MODEL_ALPHA_BLEND
+                                                            : SCN_MODEL_ALPHA_OPAQUE;
+    else if (!out->metal_rough && rgba[3] < 1.0f)
+        out->alpha_mode = SCN_MODEL_ALPHA_BLEND; /* .mtl d below 1: see-through */
+    int two = 0;
+    out->double_sided = aiGetMaterialIntegerArray(mat, AI_MATKEY_TWOSIDED, &two, NULL) ==
+                            aiReturn_SUCCESS && two != 0;
+    out->normal_scale = 1.0f;
+    for (int r = 0; r < SCN_MODEL_ROLE_COUNT; r++) {
+        enum aiTextureType type = role_type(mat, (enum scn_model_role)r);
+        if (type == aiTextureType_NONE)
+            continue;
+        struct scn_model_texture_use *u = &out->textures[r];
+        u->present = true;
+        int uv = 0, ms = aiTextureMapMode_Wrap, mt = aiTextureMapMode_Wrap;
+        aiGetMaterialIntegerArray(mat, AI_MATKEY_UVWSRC(type, 0), &uv, NULL);
+        aiGetMaterialIntegerArray(mat, AI_MATKEY_MAPPINGMODE_U(type, 0), &ms, NULL);
+        aiGetMaterialIntegerArray(mat, AI_MATKEY_MAPPINGMODE_V(type, 0), &mt, NULL);
+        u->uv_set = uv > 0 ? (unsigned)uv : 0;
+        u->wrap_s = wrap_of(ms);
+        u->wrap_t = wrap_of(mt);
+        struct aiUVTransform t;
+        u->transformed = aiGetMaterialUVTransform(mat, AI_MATKEY_UVTRANSFORM(type, 0), &t) ==
+                         aiReturn_SUCCESS;
+        if (r == SCN_MODEL_ROLE_NORMAL)
+            /* glTF's normalTexture.scale: Assimp 5.2 keeps it as the
+             * texture's blend factor. */
+            out->normal_scale = float_key(mat, AI_MATKEY_GLTF_TEXTURE_SCALE(type, 0), 1.0f);
+    }
+    return 0;
 }
 
 static const struct scn_model_module table = {
@@ -749,6 +881,8 @@ static const struct scn_model_module table = {
     .select = select_import,
     .release = release,
     .texture = texture,
+    .material = material,
+    .material_texture = material_texture,
     .name = import_name,
 };
 

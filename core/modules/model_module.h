@@ -19,6 +19,7 @@
 #ifndef SCN_MODEL_MODULE_H
 #define SCN_MODEL_MODULE_H
 
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -26,7 +27,7 @@
 extern "C" {
 #endif
 
-#define SCN_MODEL_MODULE_ABI 4
+#define SCN_MODEL_MODULE_ABI 5
 #define SCN_MODEL_MODULE_FILE "model_assimp.so"
 #define SCN_MODEL_MODULE_SYMBOL "scn_model_module_v1"
 
@@ -106,6 +107,45 @@ struct scn_model_texture_ref {
     char format[16];          /* Assimp's format hint ("png", "jpg", "ktx2", ...) or "" */
 };
 
+/* How a material's alpha is used (glTF 2.0 §3.9.4, material.alphaMode). */
+enum scn_model_alpha { SCN_MODEL_ALPHA_OPAQUE = 0, SCN_MODEL_ALPHA_MASK, SCN_MODEL_ALPHA_BLEND };
+
+/* Texture coordinates outside [0, 1] (glTF 2.0 §5.26 sampler.wrapS/T,
+ * Assimp's aiTextureMapMode). */
+enum scn_model_wrap { SCN_MODEL_WRAP_REPEAT = 0, SCN_MODEL_WRAP_CLAMP, SCN_MODEL_WRAP_MIRROR };
+
+/* What a material gives for one texture role besides the image. */
+struct scn_model_texture_use {
+    bool present;
+    unsigned uv_set;                 /* texCoord: 0 or 1 (TEXCOORD_n) */
+    enum scn_model_wrap wrap_s, wrap_t;
+    bool transformed;                /* KHR_texture_transform on it (not applied) */
+};
+
+/* One material of the file as data, copied out of Assimp's property
+ * list. glTF's metallic-roughness values where the file is glTF
+ * (metal_rough true); OBJ's .mtl (and other classic formats) give diffuse,
+ * specular and shininess instead, which Assimp also files under the
+ * classic keys for glTF (the base colour as the diffuse). Colours linear
+ * as the file writes them. */
+struct scn_model_material {
+    char name[64];                   /* cut to fit; "" when the file has none */
+    bool metal_rough;                /* the file gave metallicFactor (glTF) */
+    float base_color[4];             /* glTF baseColorFactor, or .mtl Kd and d */
+    float metallic, roughness;       /* glTF factors (defaults 1, 1) */
+    float ambient[3];                /* .mtl Ka; has_ambient false: none given */
+    bool has_ambient;
+    float specular[3], shininess;    /* .mtl Ks and Ns; has_specular false: none */
+    bool has_specular;
+    float emissive[3];               /* glTF emissiveFactor or .mtl Ke, times
+                                        KHR_materials_emissive_strength */
+    float normal_scale;              /* glTF normalTexture.scale (default 1) */
+    enum scn_model_alpha alpha_mode;
+    float alpha_cutoff;              /* MASK's cutoff (default 0.5) */
+    bool double_sided;
+    struct scn_model_texture_use textures[SCN_MODEL_ROLE_COUNT];
+};
+
 struct scn_model_module {
     int abi; /* SCN_MODEL_MODULE_ABI */
 
@@ -137,6 +177,16 @@ struct scn_model_module {
     int (*texture)(const struct scn_model_import *import, const char *select,
                    enum scn_model_role role, struct scn_model_texture_ref *out, char *message,
                    size_t message_size);
+
+    /* The file's material `index` (a part's `material`) into *out: 0, or
+     * -1 with a message when there is no such material. */
+    int (*material)(const struct scn_model_import *import, unsigned index,
+                    struct scn_model_material *out, char *message, size_t message_size);
+
+    /* texture() for the file's material `index` instead of a selection. */
+    int (*material_texture)(const struct scn_model_import *import, unsigned index,
+                            enum scn_model_role role, struct scn_model_texture_ref *out,
+                            char *message, size_t message_size);
 
     /* The i-th name a select may use (nodes, then meshes), NULL past the
      * last: for "did you mean". */

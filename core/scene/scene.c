@@ -64,6 +64,8 @@ void scn_scene_free(struct scene *s)
     free(s->environments);
     for (int i = 0; i < s->material_count; i++) {
         free(s->materials[i].name);
+        free(s->materials[i].model_path);
+        free(s->materials[i].model_material_name);
         free_effect_ref(&s->materials[i].effect);
     }
     free(s->materials);

@@ -72,6 +72,10 @@ enum scn_filter {
     SCN_FILTER_ANISOTROPIC,   /* trilinear + quality.anisotropy */
 };
 
+/* A texture's coordinates outside [0, 1] (GL_REPEAT, GL_CLAMP_TO_EDGE,
+ * GL_MIRRORED_REPEAT; glTF 2.0's sampler wrapS/wrapT). */
+enum scn_wrap { SCN_WRAP_REPEAT = 0, SCN_WRAP_CLAMP, SCN_WRAP_MIRROR };
+
 /* A texture: an image file (path resolved against the scene's folder), a
  * texture generated in memory by the core's generator (see texgen.h), or
  * the texture a model file's material gives for a role (its path found by
@@ -87,9 +91,14 @@ struct scn_texture {
      * for every other texture. */
     unsigned char *embedded;
     size_t embedded_size;
+    /* A model's texture by the file's material (a mesh object that names
+     * no material: scn_scene_use_model_materials), not by node: the
+     * material's index in the file; -1 otherwise. */
+    int model_material;
     char *generator; /* "bricks", "bricks_normal", ... or NULL */
     int gen_width, gen_height; /* generated size; 0 = the generator's default */
     enum scn_filter filter;
+    enum scn_wrap wrap_s, wrap_t; /* outside [0, 1]: default repeat */
     struct scn_pos pos;
 };
 
@@ -141,12 +150,34 @@ struct scn_effect_ref {
     struct scn_pos pos; /* of the effect's name (or the material) */
 };
 
+/* How a material's alpha (its "alpha" times the texture's) is used: not
+ * at all, as a cut-out below alpha_cutoff, or blended over what is behind
+ * (glTF 2.0 §3.9.4's three modes). */
+enum scn_alpha_mode { SCN_ALPHA_OPAQUE = 0, SCN_ALPHA_MASK, SCN_ALPHA_BLEND };
+/* Which faces are drawn and how their backs are lit. AS_BEFORE: both,
+ * each lit with its front normal (every scene before the key existed: the
+ * course scenes' triangles agree on no winding); ONE: back faces culled;
+ * TWO: both, a back face lit with the reversed normal (glTF's
+ * doubleSided). */
+enum scn_sides { SCN_SIDES_AS_BEFORE = 0, SCN_SIDES_ONE, SCN_SIDES_TWO };
+
 struct scn_material {
     char *name;
     double ambient[3], diffuse[3], specular[3]; /* GL defaults .2 .8 0 */
     double shininess;  /* [0, 128]; default 0 */
     double ior;        /* refraction index; default 1 */
     int texture;       /* index into scene.textures, -1 if none */
+    double emission[3]; /* added after the texture; default 0 */
+    double alpha;       /* opacity, times the texture's alpha; default 1 */
+    enum scn_alpha_mode alpha_mode;
+    double alpha_cutoff; /* SCN_ALPHA_MASK: drawn where alpha >= it; default 0.5 */
+    enum scn_sides sides;
+    /* Made from a model file's material (scn_scene_use_model_materials):
+     * the file and the material's index and name there, for -v; NULL for
+     * the scene's own materials. */
+    char *model_path;
+    int model_material;
+    char *model_material_name;
     struct scn_effect_ref effect;
     struct scn_pos pos;
 };
@@ -191,6 +222,12 @@ struct scn_object {
     char *model_path;   /* joined to the scene's folder */
     char *model_select; /* "node": a node or mesh name in the file, or NULL */
     double rotation[3];
+    /* No "material": drawn with the file's own (material is -1 until
+     * scn_scene_use_model_materials gives each of the file's materials
+     * an object of its own, each with model_material its index in the
+     * file; -1: every part, the object's material for all). */
+    bool file_materials;
+    int model_material;
 };
 
 /* How the water's normals are found. analytic and finite_difference: per

@@ -223,6 +223,7 @@ static int check_texture(const struct scn_check *c, const struct scn_doc_node *n
     char sub[SCN_CHECK_PATH_SIZE];
     const char *s;
     t->pos = scn_chk_pos(n);
+    t->model_material = -1;
     if (n->type != SCN_DOC_MAP) {
         if (scn_doc_kind(n) != SCN_KIND_STRING)
             return scn_chk_fail(c, n, false, path,
@@ -281,6 +282,12 @@ static int check_texture(const struct scn_check *c, const struct scn_doc_node *n
         return -1;
     if (given)
         t->filter = (enum scn_filter)(SCN_FILTER_NEAREST + f);
+    int ws = 0, wt = 0;
+    if (scn_chk_key(c, n, path, S, "wrap_s", &ws) < 0 ||
+        scn_chk_key(c, n, path, S, "wrap_t", &wt) < 0)
+        return -1;
+    t->wrap_s = (enum scn_wrap)ws;
+    t->wrap_t = (enum scn_wrap)wt;
     return 0;
 }
 
@@ -445,15 +452,24 @@ static int check_material(const struct scn_check *c, const struct scn_doc_node *
     const char *texture;
     m->pos = scn_chk_pos(n);
     m->texture = -1;
-    int given;
+    m->model_material = -1;
+    int given, alpha_mode = 0, sides;
+    bool two_sided = false;
     if (scn_chk_section_keys(c, n, path, S) != 0 ||
         scn_chk_key(c, n, path, S, "ambient", m->ambient) < 0 ||
         scn_chk_key(c, n, path, S, "diffuse", m->diffuse) < 0 ||
         scn_chk_key(c, n, path, S, "specular", m->specular) < 0 ||
         scn_chk_key(c, n, path, S, "shininess", &m->shininess) < 0 ||
         scn_chk_key(c, n, path, S, "ior", &m->ior) < 0 ||
+        scn_chk_key(c, n, path, S, "emission", m->emission) < 0 ||
+        scn_chk_key(c, n, path, S, "alpha", &m->alpha) < 0 ||
+        scn_chk_key(c, n, path, S, "alpha_mode", &alpha_mode) < 0 ||
+        scn_chk_key(c, n, path, S, "alpha_cutoff", &m->alpha_cutoff) < 0 ||
+        (sides = scn_chk_key(c, n, path, S, "double_sided", &two_sided)) < 0 ||
         (given = scn_chk_key(c, n, path, S, "texture", &texture)) < 0)
         return -1;
+    m->alpha_mode = (enum scn_alpha_mode)alpha_mode;
+    m->sides = !sides ? SCN_SIDES_AS_BEFORE : two_sided ? SCN_SIDES_TWO : SCN_SIDES_ONE;
     if (given && (m->texture = scn_chk_names_find(textures, texture)) < 0) {
         scn_chk_path_key(sub, path, "texture");
         return scn_chk_unknown_name(c, scn_doc_get(n, "texture"), sub, "texture", texture,

@@ -313,10 +313,18 @@ static int check_object(const struct scn_check *c, const struct scn_doc_node *n,
         return -1;
 
     const char *s;
+    int given;
+    o->model_material = -1;
     if (scn_chk_key(c, n, path, common, "name", &s) < 0 ||
-        scn_chk_key(c, n, path, common, "material", &s) < 0)
+        (given = scn_chk_key(c, n, path, common, "material", &s)) < 0)
         return -1;
-    if ((o->material = scn_chk_names_find(materials, s)) < 0) {
+    /* A mesh without one is drawn with its file's materials (each gets an
+     * object of its own once the file is read: model_materials.c). */
+    if (!given && strcmp(S->name, "mesh") == 0)
+        o->file_materials = true;
+    else if (!given)
+        return scn_chk_fail(c, n, false, path, "missing required key 'material'");
+    else if ((o->material = scn_chk_names_find(materials, s)) < 0) {
         char sub[SCN_CHECK_PATH_SIZE];
         scn_chk_path_key(sub, path, "material");
         return scn_chk_unknown_name(c, scn_doc_get(n, "material"), sub, "material", s,

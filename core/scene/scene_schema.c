@@ -11,6 +11,8 @@
 
 const char *const scn_schema_filter_names[] = {"nearest", "bilinear", "trilinear",
                                                "anisotropic", NULL};
+const char *const scn_schema_wrap_names[] = {"repeat", "clamp", "mirror", NULL};
+const char *const scn_schema_alpha_mode_names[] = {"opaque", "mask", "blend", NULL};
 
 #define COUNT(a) ((int)(sizeof(a) / sizeof((a)[0])))
 #define SECTION_KEYS(k) .keys = (k), .key_count = COUNT(k)
@@ -144,6 +146,12 @@ static const struct scn_key texture_keys[] = {
      .doc = "with generate: the generated height"},
     {.name = "filter", .type = SCN_KEY_ENUM, .names = scn_schema_filter_names,
      .default_text = "quality.filter", .doc = "this texture's filtering"},
+    {.name = "wrap_s", .type = SCN_KEY_ENUM, .names = scn_schema_wrap_names,
+     .default_text = "repeat",
+     .doc = "u outside [0, 1]: repeat, clamp to the edge, or mirrored repeat (GL_REPEAT, "
+            "GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT)"},
+    {.name = "wrap_t", .type = SCN_KEY_ENUM, .names = scn_schema_wrap_names,
+     .default_text = "repeat", .doc = "v outside [0, 1], as wrap_s"},
     {.name = "model", .type = SCN_KEY_STRING,
      .doc = "a model file (OBJ, PLY, glTF): the texture is the image its material names "
             "for role, relative to the model (not one embedded in a .glb)"},
@@ -214,6 +222,22 @@ static const struct scn_key material_keys[] = {
      .doc = "the refraction index (fresnel and the effects that refract)"},
     {.name = "texture", .type = SCN_KEY_NAME, .refers = "textures", .default_text = "none",
      .doc = "a texture modulating the diffuse colour"},
+    {.name = "emission", .type = SCN_KEY_COLOR, DFLT(0, 0, 0),
+     .doc = "light the surface gives off itself, added after the texture (glTF's "
+            "emissiveFactor; phong and bump)"},
+    {.name = "alpha", .type = SCN_KEY_NUMBER, .range = SCN_RANGE_CLOSED, .min = 0, .max = 1,
+     DFLT(1), .doc = "the opacity, times the texture's alpha; used by alpha_mode mask and blend"},
+    {.name = "alpha_mode", .type = SCN_KEY_ENUM, .names = scn_schema_alpha_mode_names,
+     .default_text = "opaque",
+     .doc = "opaque: alpha unused; mask: drawn only where alpha >= alpha_cutoff; blend: "
+            "alpha over what is behind, drawn after everything opaque, farthest object first "
+            "(glTF 2.0 alphaMode; phong and bump)"},
+    {.name = "alpha_cutoff", .type = SCN_KEY_NUMBER, .range = SCN_RANGE_CLOSED, .min = 0,
+     .max = 1, DFLT(0.5), .doc = "with alpha_mode mask: the least alpha drawn"},
+    {.name = "double_sided", .type = SCN_KEY_BOOL,
+     .default_text = "both sides drawn, lit as the front",
+     .doc = "true: both sides, a back face lit with the reversed normal; false: back faces "
+            "not drawn (glTF 2.0 doubleSided; phong and bump)"},
     {.name = "effect", .type = SCN_KEY_OTHER,
      .shape = "an effect name, or a mapping (section effect)", .default_text = "phong",
      .doc = "the effect that draws the surfaces of this material"},
@@ -245,8 +269,9 @@ static const struct scn_key object_common_keys[] = {
      .doc = "the object type; the keys it takes are its section's"},
     {.name = "name", .type = SCN_KEY_STRING, .max = SCN_CHECK_MAX_NAME, .default_text = "none",
      .doc = "a label for people; not used by the renderer"},
-    {.name = "material", .type = SCN_KEY_NAME, .refers = "materials", .required = true,
-     .doc = "the material it is drawn with"},
+    {.name = "material", .type = SCN_KEY_NAME, .refers = "materials",
+     .default_text = "required; a mesh: the model file's own",
+     .doc = "the material it is drawn with (for a mesh it replaces the file's materials)"},
 };
 
 const struct scn_section scn_schema_object_common = {

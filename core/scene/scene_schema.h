@@ -79,6 +79,8 @@ struct scn_section {
  * "anisotropic": SCN_FILTER_NEAREST + i (the quality knob's and the
  * scene key's enum alike). */
 extern const char *const scn_schema_filter_names[];
+extern const char *const scn_schema_wrap_names[];
+extern const char *const scn_schema_alpha_mode_names[];
 
 extern const struct scn_section scn_schema_top;
 extern const struct scn_section scn_schema_camera;

@@ -48,6 +48,11 @@ uniform vec3 u_material_diffuse;
 uniform vec3 u_material_specular;
 uniform float u_material_shininess;
 uniform sampler2D u_texture;     // the diffuse map b
+uniform vec3 u_material_emission; // added after the texture (phong.frag's rule)
+uniform float u_material_alpha;  // the material's opacity, times the texture's alpha
+uniform int u_alpha_mode;        // 0 opaque, 1 mask, 2 blend (phong.frag's rule)
+uniform float u_alpha_cutoff;    // mask: the least alpha drawn
+uniform bool u_double_sided;     // a back face lit with the reversed normal
 uniform sampler2D normal_map;    // parameter: tangent-space normals, 0.5 + 0.5 n
 uniform bool flip_green;         // parameter: DirectX-convention map
 uniform float strength;          // parameter: scales the map's x, y
@@ -66,7 +71,13 @@ layout(location = 0) out vec4 frag_color;
 
 void main()
 {
-    vec3 b = texture(u_texture, v_uv).rgb;
+    vec4 texel = texture(u_texture, v_uv);
+    vec3 b = texel.rgb;
+    // Alpha and emission as phong.frag (scene-format.md alpha_mode,
+    // emission; glTF 2.0 §3.9.3-4).
+    float material_alpha = u_material_alpha * texel.a;
+    if (u_alpha_mode == 1 && material_alpha < u_alpha_cutoff)
+        discard;
 
     // The perturbed normal, tangent space: decode 2c - 1.
     vec3 n = texture(normal_map, v_uv).rgb * 2.0 - 1.0;
@@ -80,6 +91,13 @@ void main()
     // (0.5, 0.5, 0.5) decodes to the zero vector, and filtering between
     // opposite normals can too: fall back to the unperturbed normal.
     vec3 N = scn_safe_normalize(n, vec3(0.0, 0.0, 1.0));
+    // The back of a double-sided surface (glTF 2.0 §3.9.5: lit with the
+    // reversed normal and tangent frame): in tangent space the reversed
+    // frame's normal is -z, and the map's tilt turns with it, so the whole
+    // perturbed normal is negated -- while L and V, made against the front
+    // frame in bump.vert, stay as they are.
+    if (u_double_sided && !gl_FrontFacing)
+        N = -N;
 
     vec3 color = u_ambient * u_material_ambient * b;    // v_a b
     if (u_light_count > 0) {
@@ -92,11 +110,14 @@ void main()
         // L.z is the cosine between the light and the GEOMETRIC normal
         // (0, 0, 1); behind or in the plane of the real surface (up to the
         // rounding gate) the ramp is 0 and only the ambient term is left.
+        // On the back of a double-sided surface its geometric normal is -z.
+        float lz = u_double_sided && !gl_FrontFacing ? -L.z : L.z;
         float ramp = self_shadow > 0.0
-                         ? (L.z > v_light_gate ? clamp(L.z * self_shadow, 0.0, 1.0) : 0.0)
+                         ? (lz > v_light_gate ? clamp(lz * self_shadow, 0.0, 1.0) : 0.0)
                          : 1.0;
         color += ramp * u_light_color * u_material_diffuse * b * terms.x;  // s v_d b
         color += ramp * u_light_color * u_material_specular * terms.y;     // s v_s
     }
-    frag_color = vec4(color * attenuation, 1.0);
+    color += u_material_emission;
+    frag_color = vec4(color * attenuation, u_alpha_mode == 2 ? material_alpha : 1.0);
 }

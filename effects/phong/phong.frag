@@ -14,6 +14,25 @@
 //
 //   c = min(min(ambient + diffuse, 1) * b + min(specular, 1), 1) * a
 //
+// The material's emission e (scene-format.md "emission"; glTF 2.0's
+// emissiveFactor, §3.9.3, which the base colour texture does not multiply)
+// is added after the texture, before the last clamp:
+//
+//   c = min(lit * b + secondary + e, 1) * a
+//
+// (lit and secondary as in the two formulas above). Alpha
+// (scene-format.md alpha_mode; glTF 2.0 §3.9.4): alpha = the material's
+// alpha times the texture's. mask: the fragment is discarded where alpha <
+// u_alpha_cutoff, else drawn opaque; blend: written as the output alpha,
+// which the core blends "over" what is behind; opaque: output alpha 1
+// whatever the texture holds.
+//
+// Sides (scene-format.md double_sided; glTF 2.0 §3.9.5): on a double-sided
+// material a back face (gl_FrontFacing false; the core sets the winding
+// that says which side is the front) is lit with the reversed normal -N,
+// as a front would be. Per pixel only: with per-vertex lighting both sides
+// keep the front's Gouraud colour (a documented limit).
+//
 // Per pixel (the default), N, L, V are the interpolated normal, the unit
 // vectors to the light and to the eye, and R = reflect(-L, N) (Phong
 // 1975). With quality.lighting = per_vertex the lit colour is fixed-
@@ -30,7 +49,9 @@
 //                   colour and (separate_specular) clamped specular
 // Uniforms (core): u_light_position (eye space), u_light_color, u_light_count,
 //   u_ambient (the scene's ambient light), u_material_* , u_texture.
-// Output: linear RGB, alpha 1.
+//   u_material_emission, u_material_alpha, u_alpha_mode, u_alpha_cutoff,
+//   u_double_sided (above).
+// Output: linear RGB; alpha 1, or with alpha_mode blend the material's alpha.
 //
 // With SCN_SPHERE_IMPOSTOR 1 (the core's second program for spheres, see
 // effect.h's FX_FLAG_SPHERE_IMPOSTOR) the fragment lies on the sphere's
@@ -83,6 +104,11 @@ uniform vec3 u_material_diffuse;
 uniform vec3 u_material_specular;
 uniform float u_material_shininess;
 uniform sampler2D u_texture;     // the material's texture, or 1x1 white
+uniform vec3 u_material_emission; // added after the texture (above)
+uniform float u_material_alpha;  // the material's opacity, times the texture's alpha
+uniform int u_alpha_mode;        // 0 opaque, 1 mask, 2 blend
+uniform float u_alpha_cutoff;    // mask: the least alpha drawn
+uniform bool u_double_sided;     // a back face lit with the reversed normal
 uniform float attenuation;       // parameter: docs/spec.md §4's a, 1 = none
 uniform bool separate_specular;  // parameter: GL_SEPARATE_SPECULAR_COLOR
 
@@ -115,14 +141,21 @@ void main()
     // Explicit gradients: the seam-free ones of scn_impostor_uv_analytic,
     // kept within one hemisphere at the poles (no bleed across them).
     scn_impostor_limit_footprint(vec2(textureSize(u_texture, 0)), duv_dx, duv_dy);
-    vec3 b = textureGrad(u_texture, uv, duv_dx, duv_dy).rgb;
+    vec4 texel = textureGrad(u_texture, uv, duv_dx, duv_dy);
 #else
     vec3 position_eye = v_position_eye;   // eye space
     // Eye space: interpolated, or on water shaded per pixel the height
     // field's exact normal where this pixel's ray meets it (water.glsl).
     vec3 normal_eye = scn_water_normal_eye(u_normal_matrix, v_position_object, v_normal_eye);
-    vec3 b = texture(u_texture, v_uv).rgb;
+    vec4 texel = texture(u_texture, v_uv);
+    // Eye space still: the back of a double-sided surface faces the other way.
+    if (u_double_sided && !gl_FrontFacing)
+        normal_eye = -normal_eye;
 #endif
+    vec3 b = texel.rgb;
+    float material_alpha = u_material_alpha * texel.a;
+    if (u_alpha_mode == 1 && material_alpha < u_alpha_cutoff)
+        discard;
 #if SCN_LIGHTING_PER_VERTEX && !SCN_SPHERE_IMPOSTOR
     // GL's lit colours, clamped at the vertices and interpolated.
     vec3 primary = v_primary, secondary = v_secondary;
@@ -147,9 +180,9 @@ void main()
 #endif
     // GL_MODULATE, then GL's colour sum (the secondary colour added and the
     // sum clamped; a no-op without separate_specular).
-    vec3 color = min(primary * b + secondary, 1.0);
-    frag_color = vec4(color * attenuation, 1.0);
+    vec3 color = min(primary * b + secondary + u_material_emission, 1.0);
+    frag_color = vec4(color * attenuation, u_alpha_mode == 2 ? material_alpha : 1.0);
 #if SCN_SPHERE_IMPOSTOR
-    frag_color.a = alpha;
+    frag_color.a *= alpha;
 #endif
 }
