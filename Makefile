@@ -286,10 +286,10 @@ $(B)/obj/tools/%.o: tools/%.c
 # --- the model generator and the models it makes (tools/modelgen.c)
 MODELGEN := $(B)/bin/modelgen
 MODELS := scenes/models/knot.gltf
-$(MODELGEN): $(B)/obj/tools/modelgen.o
+$(MODELGEN): $(B)/obj/tools/modelgen.o $(B)/obj/tools/modelgen_materials.o
 	@mkdir -p $(dir $@) $(B)/obj
 	@echo "  LINK    $@"
-	$(Q)$(CC) $(LDFLAGS_ALL) -o $@ $< -lz -lm
+	$(Q)$(CC) $(LDFLAGS_ALL) -o $@ $^ -lz -lm
 models: $(MODELS)
 ifeq ($(SANITIZE),1)
 scenes/models/%.gltf: | $(MODELGEN)

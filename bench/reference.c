@@ -15,6 +15,7 @@
 
 #include "libscene.h"
 #include "reference_shade.h"
+#include "vec3.h"
 
 #define REF_PI 3.14159265358979323846
 #define REF_MAX_THREADS 64
@@ -392,6 +393,13 @@ static int context_setup(struct ref_context *c, const struct scene *scene,
         } else if (obj->type == SCN_OBJECT_MESH) {
             c->skip[o] = 1;
             note_unsupported(info, "mesh (model file)");
+        } else if (scene->materials[obj->material].alpha_mode != SCN_ALPHA_OPAQUE ||
+                   scene->materials[obj->material].sides != SCN_SIDES_AS_BEFORE ||
+                   scn_max_abs3(scene->materials[obj->material].emission) > 0) {
+            /* The twins shade one opaque front: a material asking for
+             * more is left out and named, never drawn as if it did not. */
+            c->skip[o] = 1;
+            note_unsupported(info, "alpha_mode, double_sided or emission (material)");
         } else if (!rm->reference) {
             char what[128];
             int e = plan->materials[obj->material].effect;

@@ -25,9 +25,10 @@ static double shininess_of_roughness(double roughness)
     return n < 1 ? 1 : n > 128 ? 128 : n;
 }
 
+/* v within [lo, hi]; NaN (a value the file cannot mean) as lo. */
 static double clamp_to(double v, double lo, double hi)
 {
-    return v < lo ? lo : v > hi ? hi : v;
+    return !(v >= lo) ? lo : v > hi ? hi : v;
 }
 
 /* "A#N", a material's name: the model file's name and the material's

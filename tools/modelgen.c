@@ -59,6 +59,13 @@
  *   textured-glb files|embedded|bomb|truncated|ktx2
  *                              the same as .glb, the images files, or in
  *                              its BIN chunk (hostile ones for the checks)
+ *   materials-gltf [split]     six quads in a row, one material each, as the
+ *   materials-glb [split]      primitives of one mesh (split: six meshes and
+ *                              nodes named as the materials): glTF
+ *                              metallic-roughness, alpha mask and blend,
+ *                              double-sided, emissive; the cut-out's RGBA
+ *                              image a data: URI (.gltf) or in the BIN chunk
+ *                              (modelgen_materials.c lists the values)
  *   tilt-png NX NY             the same as PNG (zlib only): a scene reads
  *                              it without loading OpenImageIO, which a
  *                              PPM needs (about 0.5 s of dynamic linking)
@@ -73,6 +80,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <zlib.h>
+
+#include "modelgen.h"
 
 
 #ifndef M_PI
@@ -139,7 +148,7 @@ static int write_obj(const struct model *m, const char *path)
     return fclose(f) == 0 ? 0 : -1;
 }
 
-static void base64(FILE *f, const unsigned char *b, size_t n)
+void modelgen_base64(FILE *f, const unsigned char *b, size_t n)
 {
     static const char abc[] =
         "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -182,8 +191,8 @@ static void put_le32(unsigned char *p, uint32_t v)
 
 /* The GLB container (glTF 2.0 §4.4) of json and bin, each padded to 4
  * bytes (JSON with spaces, BIN with zeros). */
-static int write_glb(const char *path, const char *json, size_t json_len,
-                     const unsigned char *bin, size_t bin_len)
+int modelgen_write_glb(const char *path, const char *json, size_t json_len,
+                       const unsigned char *bin, size_t bin_len)
 {
     size_t jp = (json_len + 3) & ~(size_t)3, bp = (bin_len + 3) & ~(size_t)3;
     unsigned char head[20], chunk[8];
@@ -299,7 +308,7 @@ static int write_gltf_extra(const struct model *m, const char *path, const char 
         fprintf(f, "\"images\":[");
         for (int k = 0; k < 2; k++) {
             fprintf(f, "%s{\"uri\":\"data:%s;base64,", k ? "," : "", x->image_mime);
-            base64(f, x->image[k], x->image_size[k]);
+            modelgen_base64(f, x->image[k], x->image_size[k]);
             fprintf(f, "\"}");
         }
         fprintf(f, "],\n");
@@ -360,7 +369,7 @@ static int write_gltf_extra(const struct model *m, const char *path, const char 
     } else {
         fprintf(f, "],\n\"buffers\":[{\"byteLength\":%zu,\"uri\":\"data:application/octet-stream;"
                    "base64,", total);
-        base64(f, buf, total);
+        modelgen_base64(f, buf, total);
         fprintf(f, "\"}");
     }
     if (x->skin) {
@@ -376,7 +385,7 @@ static int write_gltf_extra(const struct model *m, const char *path, const char 
             memcpy(sb + (size_t)m->vc * 4 + (size_t)i * 16, &one, 4);
         fprintf(f, ",{\"byteLength\":%zu,\"uri\":\"data:application/octet-stream;base64,",
                 skin_size);
-        base64(f, sb, skin_size);
+        modelgen_base64(f, sb, skin_size);
         fprintf(f, "\"}");
         free(sb);
     }
@@ -384,7 +393,7 @@ static int write_gltf_extra(const struct model *m, const char *path, const char 
     if (fclose(f) != 0)
         rc = -1;
     if (x->glb && rc == 0)
-        rc = write_glb(path, json, json_len, buf, total);
+        rc = modelgen_write_glb(path, json, json_len, buf, total);
     free(json);
     free(buf);
     return rc;
@@ -816,9 +825,9 @@ static int write_tilt_png(double nx, double ny, const char *path)
 
 /* An 8-bit RGB PNG of w x h pixels (rgb: 3 bytes each, rows top first) in
  * memory, malloc'd: one IDAT, filter type 0 on every row. */
-static unsigned char *png_bytes(int w, int h, const unsigned char *rgb, size_t *size)
+unsigned char *modelgen_png(int w, int h, int channels, const unsigned char *px, size_t *size)
 {
-    size_t row = 1 + 3 * (size_t)w, raw_size = row * (size_t)h;
+    size_t row = 1 + (size_t)channels * (size_t)w, raw_size = row * (size_t)h;
     unsigned char *raw = malloc(raw_size);
     uLongf idat_len = compressBound((uLong)raw_size);
     unsigned char *idat = malloc(idat_len);
@@ -831,10 +840,12 @@ static unsigned char *png_bytes(int w, int h, const unsigned char *rgb, size_t *
     }
     for (int y = 0; y < h; y++) {
         raw[row * (size_t)y] = 0;
-        memcpy(raw + row * (size_t)y + 1, rgb + 3 * (size_t)w * (size_t)y, 3 * (size_t)w);
+        memcpy(raw + row * (size_t)y + 1, px + (size_t)channels * (size_t)w * (size_t)y,
+               (size_t)channels * (size_t)w);
     }
     bool ok = compress(idat, &idat_len, raw, (uLong)raw_size) == Z_OK;
-    unsigned char ihdr[13] = {0, 0, 0, 0, 0, 0, 0, 0, 8, 2, 0, 0, 0};
+    /* Colour type 2 (RGB) or 6 (RGBA), 8 bits (PNG specification, 11.2.2). */
+    unsigned char ihdr[13] = {0, 0, 0, 0, 0, 0, 0, 0, 8, channels == 4 ? 6 : 2, 0, 0, 0};
     for (int k = 0; k < 4; k++) {
         ihdr[k] = (unsigned char)((uint32_t)w >> (24 - 8 * k));
         ihdr[4 + k] = (unsigned char)((uint32_t)h >> (24 - 8 * k));
@@ -869,13 +880,13 @@ static unsigned char *textured_image(int which, size_t *size)
                 for (int k = 0; k < 3; k++)
                     rgb[3 * (8 * y + x) + k] = x == y ? 255 : c[k];
             }
-        return png_bytes(8, 8, rgb, size);
+        return modelgen_png(8, 8, 3, rgb, size);
     }
     double n[3] = {0.5, 0, sqrt(0.75)};
     for (int i = 0; i < 16; i++)
         for (int c = 0; c < 3; c++)
             rgb[3 * i + c] = (unsigned char)lround(255 * (0.5 + 0.5 * n[c]));
-    return png_bytes(4, 4, rgb, size);
+    return modelgen_png(4, 4, 3, rgb, size);
 }
 
 /* textured-gltf / textured-glb: three placements of one textured quad mesh
@@ -1118,6 +1129,9 @@ int main(int argc, char **argv)
         rc = write_textured(out, name[9] == 'g' && name[10] == 'l' && name[11] == 'b', argv[3]);
         if (rc == -2)
             return usage();
+    } else if ((strcmp(name, "materials-gltf") == 0 || strcmp(name, "materials-glb") == 0) &&
+               (argc == 3 || (argc == 4 && strcmp(argv[3], "split") == 0))) {
+        rc = modelgen_write_materials(out, strcmp(name, "materials-glb") == 0, argc == 4);
     } else if (strcmp(name, "groups-obj") == 0 && argc == 5) {
         long n = atol(argv[3]);
         const char *kind = argv[4];

@@ -467,7 +467,14 @@ int scn_model_open_file(const char *path, struct scn_model_file *out, struct scn
     } else {
         rc = open_module(path, &facts.gltf, f.flat ? SCN_MODEL_OPEN_FLAT_NORMALS : 0, &f, err);
     }
+    /* Kept with the import: model_share.c scales each material's emissive
+     * factor by it. */
+    f.emissive_strength = facts.gltf.emissive_strength;
+    f.emissive_strength_count = facts.gltf.emissive_strength_count;
+    facts.gltf.emissive_strength = NULL;
     scn_gltf_facts_free(&facts.gltf);
+    if (rc < 0)
+        free(f.emissive_strength);
     if (rc < 0)
         return -1;
     *out = f;
@@ -495,6 +502,7 @@ void scn_model_file_close(struct scn_model_file *f)
         f->mod->close(f->import);
     if (f->has_own)
         scn_model_free_own(&f->own);
+    free(f->emissive_strength);
     memset(f, 0, sizeof *f);
 }
 

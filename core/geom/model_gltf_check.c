@@ -13,6 +13,7 @@
 
 #include <fcntl.h>
 #include <limits.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -86,6 +87,12 @@ struct primitive {
 struct ref {
     uint64_t primitive, accessor; /* an attribute or morph target of a primitive */
 };
+/* What we read of a material ourselves: KHR_materials_emissive_strength,
+ * which Assimp 5.2 does not. NaN (list_at's all-ones bytes) when the
+ * material gives none. */
+struct material {
+    double strength;
+};
 
 /* A growable array of one of the above. */
 struct list {
@@ -106,6 +113,7 @@ struct ctx {
     bool has_version;
     uint64_t scene;
     struct list nodes, edges, roots, accessors, views, buffers, images, primitives, refs, patches;
+    struct list materials;
     uint32_t seen[SCN_GLTF_MAX_JSON_DEPTH]; /* members read, per open object */
 };
 
@@ -341,6 +349,27 @@ static int visit(const struct scn_json_value *v, void *user)
     if (d == 1) {
         if (key_is(&f[0], "scene"))
             c->scene = as_index(c, v);
+        return 0;
+    }
+    /* materials[i].extensions.KHR_materials_emissive_strength
+     * .emissiveStrength: a number >= 0 (the extension's schema). */
+    if (d == 5 && key_is(&f[0], "materials") && !f[1].object && key_is(&f[2], "extensions") &&
+        key_is(&f[3], "KHR_materials_emissive_strength") && key_is(&f[4], "emissiveStrength")) {
+        char num[64];
+        char *end;
+        if (v->token != SCN_JSON_NUMBER || v->size >= sizeof num)
+            return fail_at(c, v->at, "materials[%llu]: emissiveStrength must be a number",
+                           (unsigned long long)f[1].index);
+        memcpy(num, c->text + v->at, v->size);
+        num[v->size] = 0;
+        double x = strtod(num, &end);
+        if (*end || !(x >= 0) || !isfinite(x))
+            return fail_at(c, v->at, "materials[%llu]: emissiveStrength must be a finite "
+                           "number >= 0, got %s", (unsigned long long)f[1].index, num);
+        struct material *m = list_at(&c->materials, f[1].index, c);
+        if (!m)
+            return -1;
+        m->strength = x;
         return 0;
     }
     if (d == 2) {
@@ -784,6 +813,7 @@ int scn_gltf_check(const char *path, struct scn_gltf_facts *out, struct scn_erro
     list_init(&c.primitives, sizeof(struct primitive));
     list_init(&c.refs, sizeof(struct ref));
     list_init(&c.patches, sizeof(struct scn_model_patch));
+    list_init(&c.materials, sizeof(struct material));
 
     int rc = 0;
     struct scn_glb_layout glb = {0};
@@ -834,8 +864,20 @@ int scn_gltf_check(const char *path, struct scn_gltf_facts *out, struct scn_erro
     free(c.images.items);
     free(c.primitives.items);
     free(c.refs.items);
+    if (rc == 0 && c.materials.count > 0) {
+        out->emissive_strength = malloc(c.materials.count * sizeof *out->emissive_strength);
+        if (!out->emissive_strength)
+            rc = scn_fail(err, "%s: out of memory", path);
+        for (size_t i = 0; rc == 0 && i < c.materials.count; i++) {
+            const struct material *m = (const struct material *)c.materials.items + i;
+            out->emissive_strength[i] = isnan(m->strength) ? 1.0 : m->strength;
+        }
+        out->emissive_strength_count = (int)c.materials.count;
+    }
+    free(c.materials.items);
     if (rc != 0) {
         free(c.patches.items);
+        free(out->emissive_strength);
         memset(out, 0, sizeof *out);
         return -1;
     }
@@ -847,5 +889,6 @@ int scn_gltf_check(const char *path, struct scn_gltf_facts *out, struct scn_erro
 void scn_gltf_facts_free(struct scn_gltf_facts *facts)
 {
     free(facts->patches);
+    free(facts->emissive_strength);
     memset(facts, 0, sizeof *facts);
 }

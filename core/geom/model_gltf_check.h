@@ -57,6 +57,11 @@ struct scn_gltf_facts {
     /* Bytes of the file that the model module serves as '_' (model_module.h). */
     struct scn_model_patch *patches;
     int patch_count;
+    /* Per material (up to the last that gives one; 1 for those that do
+     * not): KHR_materials_emissive_strength's emissiveStrength, which
+     * Assimp 5.2 ignores. NULL when no material gives it. */
+    double *emissive_strength;
+    int emissive_strength_count;
 };
 
 /* Check path (a .gltf or .glb, told apart by its first bytes) as above.

@@ -19,6 +19,9 @@ struct scn_model_file {
     bool flat;            /* an OBJ without vn or smoothing groups: the import
                              was made with SCN_MODEL_OPEN_FLAT_NORMALS */
     bool smoothing_mixed; /* model.h's report */
+    /* model_gltf_check.h's emissive strengths, per material (NULL: none). */
+    double *emissive_strength;
+    int emissive_strength_count;
 };
 
 /* path through our checks (model.h) and the module's open(), on the

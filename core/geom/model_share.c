@@ -261,10 +261,16 @@ int scn_model_materials_shared(struct scn_model_share *share, const char *path,
             continue;
         struct scn_model_material_entry *e = &list.items[list.count];
         e->index = m;
-        if (f->mod->material(f->import, m, &e->material, message, sizeof message) != 0)
+        if (f->mod->material(f->import, m, &e->material, message, sizeof message) != 0) {
             rc = scn_fail(err, "%s: cannot read the model: %s", path, message);
-        else
+        } else {
+            /* KHR_materials_emissive_strength, as our own reading of the
+             * file found it (model_gltf_check.h). */
+            if (f->emissive_strength && m < (unsigned)f->emissive_strength_count)
+                for (int k = 0; k < 3; k++)
+                    e->material.emissive[k] *= (float)f->emissive_strength[m];
             list.count++;
+        }
     }
     if (!f->has_own)
         f->mod->release(&d);

@@ -834,10 +834,10 @@ static int material(const struct scn_model_import *im, unsigned index,
     memcpy(out->base_color, rgba, sizeof out->base_color);
     float e[4] = {0, 0, 0, 1};
     color_key(mat, AI_MATKEY_COLOR_EMISSIVE, e);
-    /* KHR_materials_emissive_strength scales the factor. */
-    float strength = float_key(mat, AI_MATKEY_EMISSIVE_INTENSITY, 1.0f);
+    /* The factor as written: KHR_materials_emissive_strength, which
+     * Assimp 5.2 does not read, is applied by model.c's own reading. */
     for (int c = 0; c < 3; c++)
-        out->emissive[c] = e[c] * strength;
+        out->emissive[c] = e[c];
     out->alpha_cutoff = float_key(mat, AI_MATKEY_GLTF_ALPHACUTOFF, 0.5f);
     struct aiString mode;
     if (aiGetMaterialString(mat, AI_MATKEY_GLTF_ALPHAMODE, &mode) == aiReturn_SUCCESS)

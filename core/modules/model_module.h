@@ -137,8 +137,8 @@ struct scn_model_material {
     bool has_ambient;
     float specular[3], shininess;    /* .mtl Ks and Ns; has_specular false: none */
     bool has_specular;
-    float emissive[3];               /* glTF emissiveFactor or .mtl Ke, times
-                                        KHR_materials_emissive_strength */
+    float emissive[3];               /* glTF emissiveFactor or .mtl Ke, as written
+                                        (model.c applies KHR_materials_emissive_strength) */
     float normal_scale;              /* glTF normalTexture.scale (default 1) */
     enum scn_model_alpha alpha_mode;
     float alpha_cutoff;              /* MASK's cutoff (default 0.5) */
