@@ -285,7 +285,7 @@ $(B)/obj/tools/%.o: tools/%.c
 
 # --- the model generator and the models it makes (tools/modelgen.c)
 MODELGEN := $(B)/bin/modelgen
-MODELS := scenes/models/knot.gltf
+MODELS := scenes/models/knot.gltf scenes/models/materials.glb
 $(MODELGEN): $(B)/obj/tools/modelgen.o $(B)/obj/tools/modelgen_materials.o
 	@mkdir -p $(dir $@) $(B)/obj
 	@echo "  LINK    $@"
@@ -299,6 +299,14 @@ endif
 	@mkdir -p $(dir $@)
 	@echo "  MODELGEN $@"
 	$(Q)$(MODELGEN) $*-gltf $@
+ifeq ($(SANITIZE),1)
+scenes/models/%.glb: | $(MODELGEN)
+else
+scenes/models/%.glb: $(MODELGEN)
+endif
+	@mkdir -p $(dir $@)
+	@echo "  MODELGEN $@"
+	$(Q)$(MODELGEN) $*-glb $@
 
 textures: $(TEXTURES)
 # The sanitizer build reuses the normal build's textures (same bytes) rather

@@ -145,6 +145,30 @@ static void note_unused(FILE *log, const char *path, const struct scn_model_mate
     }
 }
 
+/* One note per extension the file uses that its materials are not drawn
+ * with: the material extensions Assimp reads but phong and bump cannot
+ * show (drawn from their metallic-roughness values), and any other we do
+ * not know. KHR_materials_emissive_strength is drawn; KHR_texture_transform
+ * and KHR_mesh_quantization are refused before (model_gltf_check.c). Once
+ * per file and scene (the first object naming it). */
+static void note_extensions(FILE *log, const char *path, const char *used)
+{
+    static const char *const drawn[] = {"KHR_materials_emissive_strength", NULL};
+    if (!log || !*used)
+        return;
+    char names[512];
+    snprintf(names, sizeof names, "%s", used);
+    for (char *save = NULL, *name = strtok_r(names, ",", &save); name;
+         name = strtok_r(NULL, ",", &save)) {
+        bool is_drawn = false;
+        for (int i = 0; drawn[i]; i++)
+            is_drawn = is_drawn || strcmp(drawn[i], name) == 0;
+        if (!is_drawn)
+            fprintf(log, "%s: note: the file uses the glTF extension %s, which is not drawn "
+                    "(its materials are drawn from their core glTF values)\n", path, name);
+    }
+}
+
 /* The scene material for file material e of model path: one already made
  * for it, else a new one; its index, or -1 (out of memory). */
 static int file_material(struct scene *s, const char *path,
@@ -290,6 +314,13 @@ int scn_scene_use_model_materials(struct scene *s, struct scn_model_share *model
                                  scn_scene_where(s, obj->pos, where, sizeof where), o);
             break;
         }
+        /* The file's extensions, once per file (the first object naming it). */
+        bool noted = false;
+        for (int j = 0; j < count && !noted; j++)
+            noted = objects[j].model_material >= 0 && objects[j].model_path &&
+                    strcmp(objects[j].model_path, obj->model_path) == 0;
+        if (!noted)
+            note_extensions(log, obj->model_path, list.extensions_used);
         for (int i = 0; i < list.count && rc == 0; i++) {
             int mi = file_material(s, obj->model_path, &list.items[i], obj->pos, log);
             struct scn_object *copy =

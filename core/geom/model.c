@@ -471,6 +471,7 @@ int scn_model_open_file(const char *path, struct scn_model_file *out, struct scn
      * factor by it. */
     f.emissive_strength = facts.gltf.emissive_strength;
     f.emissive_strength_count = facts.gltf.emissive_strength_count;
+    memcpy(f.extensions_used, facts.gltf.extensions_used, sizeof f.extensions_used);
     facts.gltf.emissive_strength = NULL;
     scn_gltf_facts_free(&facts.gltf);
     if (rc < 0)

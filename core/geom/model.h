@@ -121,6 +121,7 @@ struct scn_model_material_entry {
 struct scn_model_material_list {
     struct scn_model_material_entry *items;
     int count;
+    char extensions_used[512]; /* a glTF's extensionsUsed, comma-separated, or "" */
 };
 int scn_model_materials_shared(struct scn_model_share *share, const char *path,
                                const char *select, struct scn_model_material_list *out,

@@ -114,6 +114,7 @@ struct ctx {
     uint64_t scene;
     struct list nodes, edges, roots, accessors, views, buffers, images, primitives, refs, patches;
     struct list materials;
+    char used[SCN_GLTF_USED_SIZE]; /* extensionsUsed, comma-separated */
     uint32_t seen[SCN_GLTF_MAX_JSON_DEPTH]; /* members read, per open object */
 };
 
@@ -373,6 +374,22 @@ static int visit(const struct scn_json_value *v, void *user)
         return 0;
     }
     if (d == 2) {
+        if (key_is(&f[0], "extensionsUsed") && !f[1].object && v->token == SCN_JSON_STRING) {
+            /* Kept for the notes on what a file's materials use that is
+             * not drawn (model_materials.c); the names are glTF
+             * identifiers: anything else is shown as '?'. */
+            char name[96];
+            size_t n, used = strlen(c->used);
+            if (scn_json_decode_string(c->text, v->at, v->size, name, sizeof name, &n) &&
+                used + n + 2 < sizeof c->used) {
+                for (char *p = name; *p; p++)
+                    if (!(*p == '_' || (*p >= 'A' && *p <= 'Z') || (*p >= 'a' && *p <= 'z') ||
+                          (*p >= '0' && *p <= '9')))
+                        *p = '?';
+                snprintf(c->used + used, sizeof c->used - used, "%s%s", used ? "," : "", name);
+            }
+            return 0;
+        }
         if (key_is(&f[0], "extensionsRequired") && !f[1].object)
             return extension_required(c, v);
         if (key_is(&f[0], "asset") && v->token == SCN_JSON_STRING &&
@@ -883,6 +900,7 @@ int scn_gltf_check(const char *path, struct scn_gltf_facts *out, struct scn_erro
     }
     out->patches = c.patches.items;
     out->patch_count = (int)c.patches.count;
+    memcpy(out->extensions_used, c.used, sizeof out->extensions_used);
     return 0;
 }
 

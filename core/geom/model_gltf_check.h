@@ -40,6 +40,8 @@
 #define SCN_GLTF_MAX_JSON_DEPTH 64
 /* The same limit as the node walk in model_assimp.c. */
 #define SCN_GLTF_MAX_NODE_DEPTH 256
+/* Bytes kept of a file's extensionsUsed names (more are dropped). */
+#define SCN_GLTF_USED_SIZE 512
 
 struct scn_gltf_facts {
     /* Bytes the reader holds: the file, the external and embedded buffers
@@ -62,6 +64,8 @@ struct scn_gltf_facts {
      * Assimp 5.2 ignores. NULL when no material gives it. */
     double *emissive_strength;
     int emissive_strength_count;
+    /* extensionsUsed, comma-separated ("" when none). */
+    char extensions_used[SCN_GLTF_USED_SIZE];
 };
 
 /* Check path (a .gltf or .glb, told apart by its first bytes) as above.

@@ -4,6 +4,7 @@
 #define SCN_MODEL_INTERNAL_H
 
 #include "model.h"
+#include "model_gltf_check.h"
 #include "model_module.h"
 
 /* One model file as read: the module's import of it, or, for a PLY with
@@ -22,6 +23,7 @@ struct scn_model_file {
     /* model_gltf_check.h's emissive strengths, per material (NULL: none). */
     double *emissive_strength;
     int emissive_strength_count;
+    char extensions_used[SCN_GLTF_USED_SIZE]; /* model_gltf_check.h's */
 };
 
 /* path through our checks (model.h) and the module's open(), on the

@@ -272,6 +272,7 @@ int scn_model_materials_shared(struct scn_model_share *share, const char *path,
             list.count++;
         }
     }
+    snprintf(list.extensions_used, sizeof list.extensions_used, "%s", f->extensions_used);
     if (!f->has_own)
         f->mod->release(&d);
     let_go(f, owned);

@@ -35,7 +35,8 @@
 #     each identity sample level 0 (a clamped u's derivatives are the
 #     unclamped ones: minified, the two would pick different levels).
 # (7) -v names each file material and what it was made into; the
-#     occlusion texture phong cannot draw gets its note.
+#     occlusion texture phong cannot draw gets its note, and so does a
+#     material extension the file uses (once per file).
 . "$(dirname "$0")/prelude.sh"
 gen=$build/bin/modelgen
 [ -x "$gen" ] || { echo "model_materials: no $gen (run make)"; exit 1; }
@@ -283,13 +284,29 @@ wrap_scene clamp 1 2 nearest > "$tmp/clamp.json"
 wrap_scene repeat 0.999 0.999 nearest > "$tmp/clamp_ref.json"
 wrap_scene repeat 1 2 nearest > "$tmp/repeat.json"
 
-set -- mask mask_opaque mask_ref blend blend_ref1 blend_ref0 front back back_one back_unset \
+# (7) an extension the file uses that is not drawn: one note per file.
+sed 's/"extensionsUsed":\["KHR_materials_emissive_strength"\]/"extensionsUsed":["KHR_materials_emissive_strength","KHR_materials_sheen"]/' \
+    "$tmp/mat.gltf" > "$tmp/sheen.gltf"
+grep -q KHR_materials_sheen "$tmp/sheen.gltf" || die "the extension was not written into sheen.gltf"
+printf '{ %s,\n  "objects": [ { "type": "mesh", "file": "sheen.gltf" },\n%s\n  ] }\n' "$camera" \
+    '    { "type": "mesh", "file": "sheen.gltf", "position": [0, 0, -2] }' > "$tmp/sheen.json"
+
+set -- sheen mask mask_opaque mask_ref blend blend_ref1 blend_ref0 front back back_one back_unset \
     front_two back_two empty mtl_file mtl_written mirror mirror_ref clamp clamp_ref repeat
 files=""
 for n in "$@"; do files="$files $tmp/$n.json"; done
 # shellcheck disable=SC2086 # the scene list, split on purpose
 "$bin" render $files -o "$tmp/out/" 2>"$tmp/batch2.log" ||
     die "the second batch failed: $(cat "$tmp/batch2.log")"
+
+n=$(grep -c "sheen.gltf: note: the file uses the glTF extension KHR_materials_sheen, which is not drawn" \
+    "$tmp/batch2.log")
+if [ "$n" = 1 ]; then
+    ok "(7) an extension used and not drawn: one note for the file's two objects"
+else
+    bad "(7) $n notes on KHR_materials_sheen, expected 1:"
+    sed 's/^/    | /' "$tmp/batch2.log" | head -n 8
+fi
 
 c=$(compare out/mask.png out/mask_ref.png)
 p=$(psnr_of "$c")
