@@ -160,9 +160,11 @@ if [ -x "$gen" ]; then
     }
     "$gen" sphere-obj "$B/seed_model.obj" 8 4 && seed_model 0 "$B/seed_model.obj"
     "$gen" sphere-obj "$B/seed_model.obj" 6 3 -flat && seed_model 0 "$B/seed_model.obj"
-    for m in tangent mirror nan index; do
+    for m in tangent mirror nan index materials; do
         "$gen" "$m-gltf" "$B/seed_model.gltf" && seed_model 2 "$B/seed_model.gltf"
     done
+    "$gen" materials-glb "$B/seed_model.glb" && seed_model 3 "$B/seed_model.glb"
+    rm -f "$B/seed_model.glb"
     for f in tests/bad_input/mesh_*.obj; do seed_model 0 "$f"; done
     for f in tests/bad_input/mesh_*.ply; do seed_model 1 "$f"; done
     rm -f "$B/seed_model.obj" "$B/seed_model.gltf"

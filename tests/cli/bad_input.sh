@@ -58,6 +58,12 @@ gen=$build/bin/modelgen
     "$gen" textured-glb "$W/mesh_cut_image.glb" truncated ||
     { echo "bad_input: modelgen failed"; exit 1; }
 head -c 3000 "$W/knot.gltf" > "$W/mesh_truncated.gltf"
+# A material's KHR_materials_emissive_strength below 0 (our own reading of
+# it, model_gltf_check.c, refuses it with its place).
+"$gen" materials-gltf "$W/mesh_materials.gltf" || { echo "bad_input: modelgen failed"; exit 1; }
+sed 's/"emissiveStrength":2/"emissiveStrength":-1/' "$W/mesh_materials.gltf" > "$W/mesh_emissive.gltf"
+grep -q '"emissiveStrength":-1' "$W/mesh_emissive.gltf" ||
+    { echo "bad_input: the emissive strength was not replaced"; exit 1; }
 printf 'glTF\002\000\000\000\377\377\377\177JSON' > "$W/mesh_corrupt.glb"
 mkfifo "$W/mesh_fifo.obj"
 # A glTF whose buffer is a FIFO (read, it would wait for a writer forever),

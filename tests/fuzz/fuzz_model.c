@@ -13,7 +13,9 @@
  * file. The load goes through a share (model_share.c), and the model's
  * base colour texture is then asked of the same share, as a scene's role
  * texture is: a file name, or an embedded image's bytes (a .glb
- * bufferView or a data: URI), or a one-line refusal naming the file.
+ * bufferView or a data: URI), or a one-line refusal naming the file; and
+ * the file's materials as data, each once, with each one's base colour
+ * texture by material (model_materials.c's questions).
  * (Decoding those bytes is fuzz_png's: png_decode.c, the same decoder.)
  */
 #include <math.h>
@@ -103,6 +105,40 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
         free(name);
         free(bytes);
+        /* The file's materials, as a mesh without a material asks for them
+         * (model_materials.c): each once, each with its role textures. */
+        struct scn_model_material_list list;
+        memset(&err, 0, sizeof err);
+        if (scn_model_materials_shared(share, path, NULL, &list, &err) == 0) {
+            require(list.count > 0, "a model with parts but no material entry", path);
+            for (int i = 0; i < list.count; i++) {
+                for (int j = 0; j < i; j++)
+                    require(list.items[j].index != list.items[i].index,
+                            "a material listed twice", path);
+                require(memchr(list.items[i].material.name, 0,
+                               sizeof list.items[i].material.name) != NULL,
+                        "a material name not terminated", path);
+                name = NULL;
+                bytes = NULL;
+                memset(&err, 0, sizeof err);
+                if (scn_model_material_texture_shared(share, path, (int)list.items[i].index,
+                                                      "base_color", &name, &bytes, &n,
+                                                      &err) == 0)
+                    require(name != NULL && (!bytes || n > 0), "a material's texture", path);
+                else
+                    require(err.message[0] != '\0' && strstr(err.message, path) != NULL &&
+                                strchr(err.message, '\n') == NULL,
+                            "material texture failure without one line naming the file",
+                            err.message);
+                free(name);
+                free(bytes);
+            }
+            scn_model_material_list_free(&list);
+        } else {
+            require(err.message[0] != '\0' && strstr(err.message, path) != NULL &&
+                        strchr(err.message, '\n') == NULL,
+                    "materials failure without one line naming the file", err.message);
+        }
         scn_model_share_free(share);
         unlink(path);
     }
