@@ -90,15 +90,32 @@ mkdir "$W/fifofx"
 cp -R "$build/lib/scene/effects/phong" "$W/fifofx/phong"
 rm -f "$W/fifofx/phong/phong.glsl"
 mkfifo "$W/fifofx/phong/phong.glsl"
+# Past the clock tick of the setup's last write (see state()).
+sleep 0.02
 
-# The state of every file of the inputs' and the output's folders (names,
-# sizes, checksums): a case must leave it as it found it. Every name is
-# listed: a regular file's by cksum (checksum, size, name), anything else's
-# (folders, FIFOs) by find. This runs twice for most of the ~300 runs, so it
-# is kept to few processes (one find, one cksum, one sort). Called only as
-# $(state), whose subshell keeps the cd.
+# The state of every name under the inputs' and the output's folders, a
+# case must leave it as it found it: a regular file's name, size, inode
+# number, mtime and ctime (to the nanosecond), anything else's (folders,
+# FIFOs) type and name. This is as strong as the checksum it replaces for
+# what it must catch, a write: every change of a file's bytes (write(2),
+# a truncation, O_TRUNC, a store through mmap) sets its mtime and ctime to
+# the current time, a file replaced by another (a rename over it, or an
+# unlink and a new file, which may get the old inode number) has the new
+# file's ctime, and no process can set a ctime back (utimensat(2) restores
+# an mtime, never a ctime). Only a change within one clock tick of the
+# previous one could keep the same time: Linux 6.13+ (multigrain timestamps
+# on ext4, xfs, btrfs, tmpfs) gives a changed file a fine-grained time
+# once its time was read, as find reads it here, and for older kernels,
+# whose tick is at most 10 ms, the setup's last write is followed by a
+# wait of 20 ms (below) before the first state is taken. It is stricter
+# where it differs: bytes rewritten the same still count as a change.
+# About 7 ms a call instead of the checksums' ~20 ms (a find, a cksum of
+# every file and a sort), and it runs after each of ~350 runs. No sort:
+# find lists a folder in its readdir order, the same each time while its
+# names stay the same (and a changed name is a change anyway). Called only
+# as $(state), whose subshell keeps the cd.
 state() {
-    cd "$T" && find in out ! -type f -print -o -type f -exec cksum {} + | LC_ALL=C sort
+    cd "$T" && find in out -type f -printf '%p %s %i %T@ %C@\n' -o -printf '%y %p\n'
 }
 
 # 0 when $1 matches the pattern $2, in which only '*' is special. Most
