@@ -29,9 +29,25 @@ rm -rf "$out/batch"
 mkdir -p "$out/batch"
 # shellcheck disable=SC2086 # the list is split on purpose (no spaces in names)
 "$bin" render $scenes -q -o "$out/batch/" 2>"$out/batch.log"
+# The last run's images, differences and sheets, removed in one process
+# rather than two for each scene (a process start costs ~5 ms here).
+rm -f "$out"/*.actual.png "$out"/*.diff.png "$out"/*.sheet.png
 for scene in $scenes; do
     [ -f "$scene" ] || continue
-    name=$(echo "$scene" | sed 's|/|_|g; s|\.json$||; s|\.ya*ml$||')
+    # Its name: the path with / as _ and without .json, .yaml or .yml; and
+    # the batch's (the file name without its extension). In the shell, not
+    # by sed and basename: three processes and two subshells a scene.
+    base=${scene##*/}
+    base=${base%.*}
+    name="" rest=$scene
+    while :; do
+        case $rest in
+        */*) name=$name${rest%%/*}_ rest=${rest#*/} ;;
+        *) break ;;
+        esac
+    done
+    name=$name$rest
+    case $name in *.json) name=${name%.json} ;; *.yaml) name=${name%.yaml} ;; *.yml) name=${name%.yml} ;; esac
     golden="tests/goldens/$name.png"
     if [ ! -f "$golden" ]; then
         echo "snapshot $scene: FAIL: no golden $golden; make it with: make goldens SCENE=$scene" \
@@ -40,8 +56,7 @@ for scene in $scenes; do
         continue
     fi
     actual="$out/$name.actual.png"
-    rm -f "$actual"
-    if ! mv "$out/batch/$(basename "$scene" | sed 's|\.[^.]*$||').png" "$actual" 2>/dev/null; then
+    if ! mv "$out/batch/$base.png" "$actual" 2>/dev/null; then
         echo "snapshot $scene: render failed: $(grep -F "$scene" "$out/batch.log")"
         fail=$((fail + 1))
         continue
@@ -49,7 +64,6 @@ for scene in $scenes; do
     # The difference and the sheet are written only for a failure (a second
     # compare, with the same result): encoding the two PNGs took twice
     # the comparison's own time (0.13 of 0.2 s CPU a scene).
-    rm -f "$out/$name.diff.png" "$out/$name.sheet.png"
     if result=$("$bin" compare "$golden" "$actual"); then
         echo "snapshot $scene: $result"
         pass=$((pass + 1))
