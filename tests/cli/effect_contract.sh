@@ -81,6 +81,58 @@ refused() {
     fi
 }
 
+# refuse NAME LINE WHAT: the same, but for all such scenes at once at the
+# end (refused_all): one batch render and one check of them all instead of
+# two processes each (a process that loads Mesa costs ~0.14 s CPU here).
+# Both must exit 1 with exactly each scene's line, in order, then "N of N
+# scenes failed", and the render must write no image: with several scenes
+# each rendered or checked as if alone (scene render --help, scene check
+# --help; checked for check below, for render by render_batch.sh), that is
+# each scene's refusal and nothing more. The single-scene path keeps a case
+# (intfloat, through refused). If the batch is not so, each scene is taken
+# alone through refused, which names the culprit.
+batch_names="" batch_n=0
+: >"$tmp/lines"
+: >"$tmp/whats"
+refuse() {
+    batch_names="$batch_names $1"
+    batch_n=$((batch_n + 1))
+    printf '%s\n' "$2" >>"$tmp/lines"
+    printf '%s\n' "$3" >>"$tmp/whats"
+}
+refused_all() {
+    set --
+    for n in $batch_names; do set -- "$@" "$tmp/$n.json"; done
+    mkdir "$tmp/batch"
+    "$bin" render "$@" --effects "$fx" -q -o "$tmp/batch/" >"$tmp/r.log" 2>&1
+    rrc=$?
+    "$bin" check "$@" --effects "$fx" >"$tmp/c.log" 2>&1
+    crc=$?
+    want_r="" want_c=""
+    while IFS= read -r l; do
+        want_r="${want_r}scene render: $l
+"
+        want_c="${want_c}scene check: $l
+"
+    done <"$tmp/lines"
+    want_r="${want_r}scene render: $batch_n of $batch_n scenes failed"
+    want_c="${want_c}scene check: $batch_n of $batch_n scenes failed"
+    if [ $rrc -eq 1 ] && [ $crc -eq 1 ] && [ "$(cat "$tmp/r.log")" = "$want_r" ] &&
+       [ "$(cat "$tmp/c.log")" = "$want_c" ] && [ -z "$(ls -A "$tmp/batch")" ]; then
+        while IFS= read -r l <&3 && IFS= read -r w <&4; do
+            ok "$w: render and check exit 1 with: $l (in a batch of $batch_n)"
+        done 3<"$tmp/lines" 4<"$tmp/whats"
+    else
+        bad "the batch of $batch_n refused scenes: render exit $rrc: $(cat "$tmp/r.log") / check exit $crc: $(cat "$tmp/c.log")"
+        # shellcheck disable=SC2086 # the names are split on purpose
+        set -- $batch_names
+        while IFS= read -r l <&3 && IFS= read -r w <&4; do
+            refused "$1" "$l" "$w"
+            shift
+        done 3<"$tmp/lines" 4<"$tmp/whats"
+    fi
+}
+
 # --- a parameter declared int whose uniform is float
 make_effect intfloat '{ .name = "bands", .type = FX_PARAM_INT, .def = {4}, .min = 1, .max = 16,
     .doc = "colour bands" }' 0 'uniform float bands;
@@ -97,7 +149,7 @@ uniform int bandz;
 layout(location = 0) out vec4 frag_color;
 void main() { frag_color = vec4(vec3(float(bandz) / 16.0), 1.0); }'
 scene misspelt
-refused misspelt "effect 'misspelt': parameter 'bands' has no uniform in the GLSL (misspelt?): declare 'uniform int bands;'" \
+refuse misspelt "effect 'misspelt': parameter 'bands' has no uniform in the GLSL (misspelt?): declare 'uniform int bands;'" \
     "a misspelt uniform"
 
 # --- the same in an effect with a bind callback, which gets every value
@@ -123,7 +175,7 @@ make_effect envnone '{ .name = "env", .type = FX_PARAM_ENVIRONMENT, .env_kinds =
 layout(location = 0) out vec4 frag_color;
 void main() { frag_color = vec4(vec3(float(environment_kind)), 1.0); }'
 scene envnone
-refused envnone "effect 'envnone': parameter 'env' has no uniform in the GLSL (misspelt?): declare one of 'sampler2D env_spheremap', 'samplerCube env_cube', 'int env_kind', 'mat3 env_from_eye'" \
+refuse envnone "effect 'envnone': parameter 'env' has no uniform in the GLSL (misspelt?): declare one of 'sampler2D env_spheremap', 'samplerCube env_cube', 'int env_kind', 'mat3 env_from_eye'" \
     "an environment parameter with none of its uniforms"
 
 # --- a colour parameter whose uniform is a vec4
@@ -132,7 +184,7 @@ make_effect colorvec4 '{ .name = "tint", .type = FX_PARAM_COLOR, .def = {1, 1, 1
 layout(location = 0) out vec4 frag_color;
 void main() { frag_color = tint; }'
 scene colorvec4
-refused colorvec4 "effect 'colorvec4': parameter 'tint' is declared color but its uniform is vec4 (expected vec3)" \
+refuse colorvec4 "effect 'colorvec4': parameter 'tint' is declared color but its uniform is vec4 (expected vec3)" \
     "colour parameter, vec4 uniform"
 
 # --- an array where one value is set
@@ -141,7 +193,7 @@ make_effect floatarray '{ .name = "gain", .type = FX_PARAM_FLOAT, .def = {1}, .m
 layout(location = 0) out vec4 frag_color;
 void main() { frag_color = vec4(vec3(gain[0] + gain[1]), 1.0); }'
 scene floatarray
-refused floatarray "effect 'floatarray': parameter 'gain' is declared float but its uniform is float[2] (expected float)" \
+refuse floatarray "effect 'floatarray': parameter 'gain' is declared float but its uniform is float[2] (expected float)" \
     "float parameter, float[2] uniform"
 
 # --- an environment's X_kind of the wrong type
@@ -150,7 +202,7 @@ make_effect envkind '{ .name = "env", .type = FX_PARAM_ENVIRONMENT, .env_kinds =
 layout(location = 0) out vec4 frag_color;
 void main() { frag_color = vec4(vec3(env_kind / 3.0), 1.0); }'
 scene envkind
-refused envkind "effect 'envkind': parameter 'env' is declared environment but its uniform 'env_kind' is float (expected int)" \
+refuse envkind "effect 'envkind': parameter 'env' is declared environment but its uniform 'env_kind' is float (expected int)" \
     "environment parameter, float X_kind"
 
 # --- a core uniform of the wrong type
@@ -160,7 +212,7 @@ uniform float gain;
 layout(location = 0) out vec4 frag_color;
 void main() { frag_color = vec4(vec3(gain * float(u_time)), 1.0); }'
 scene coretime
-refused coretime "effect 'coretime': core uniform 'u_time' is int but the core sets it as float (core/gl/core_uniforms.h)" \
+refuse coretime "effect 'coretime': core uniform 'u_time' is int but the core sets it as float (core/gl/core_uniforms.h)" \
     "core uniform u_time declared int"
 
 # --- a GLSL syntax error: check compiles too, so it refuses as render does
@@ -173,7 +225,7 @@ scene syntax
 line=$(sed -e 's/^scene render: //' "$tmp/r.log")
 case $line in
 "effect 'syntax': $fx/syntax/syntax.frag:3:"*": error: "*)
-    refused syntax "$line" "a GLSL syntax error" ;;
+    refuse syntax "$line" "a GLSL syntax error" ;;
 *) bad "a GLSL syntax error: render said: $line" ;;
 esac
 
@@ -250,8 +302,11 @@ else
     bad "variant: check without impostors: $(cat "$tmp/c.log")"
 fi
 scene variant '"sphere_impostor": true'
-refused variant "effect 'variant' (sphere impostor program): parameter 'gain' is declared float but its uniform is int (expected float)" \
+mv "$tmp/variant.json" "$tmp/variant_impostor.json"
+refuse variant_impostor "effect 'variant' (sphere impostor program): parameter 'gain' is declared float but its uniform is int (expected float)" \
     "a mismatch in the impostor program only"
+
+refused_all
 
 # --- no false alarms: every in-tree scene checks with no message at all,
 # and the pool's other variants (per-vertex lighting, each preset) too.
