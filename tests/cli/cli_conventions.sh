@@ -63,6 +63,8 @@ for c in $commands; do
     # Each option of the help, in every form, parses: followed by --help it
     # ends in that help, exit 0.
     accepted=0
+    help=$(cat "$tmp/help.$c"; echo x)
+    help=${help%x}
     while read -r long short metavar; do
         forms=""
         if [ "$metavar" = "-" ]; then
@@ -77,11 +79,15 @@ for c in $commands; do
         IFS='|'
         for form in $forms; do
             IFS=$old_ifs
+            # Its stdout held by the shell, with an "x" after it so that no
+            # trailing newline is lost: compared with the help as cmp would,
+            # without a cmp and a cat for each of ~160 forms.
             # shellcheck disable=SC2086 # the form is split on purpose
-            run "$c" $form --help
+            out=$("$bin" "$c" $form --help 2>"$tmp/err"; echo "x$?")
+            rc=${out##*x} out=${out%x*}
             # --version, first, answers itself; every other option goes on to --help.
-            [ "$long" = --version ] && cp "$tmp/help.$c" "$tmp/out"
-            if [ "$rc" -ne 0 ] || ! cmp -s "$tmp/out" "$tmp/help.$c"; then
+            [ "$long" = --version ] && out=$help
+            if [ "$rc" -ne 0 ] || [ "$out" != "$help" ]; then
                 bad "$c $form: refused (exit $rc: $(cat "$tmp/err")) though --help lists it"
             fi
             accepted=$((accepted + 1))
@@ -95,12 +101,18 @@ for c in $commands; do
     ok "$c: the $accepted forms of the options its --help lists are accepted"
     # Every option some other command takes, and this one's help does not
     # list, is refused.
+    # (Its own options' lines and the message matched by the shell, not by
+    # a grep and a cat for each of ~300 options.)
     refused=0
+    own=$(cat "$tmp/options.$c")
     while read -r long short metavar; do
-        grep -q -- "^$long " "$tmp/options.$c" && continue
-        run "$c" "$long" x
-        if [ "$rc" -ne 2 ] || [ "$(cat "$tmp/err")" != "scene $c: unknown option '$long' (see scene $c --help)" ]; then
-            bad "$c $long: exit $rc, '$(cat "$tmp/err")' (not in its --help: expected exit 2)"
+        case "
+$own" in *"
+$long "*) continue ;; esac
+        err=$("$bin" "$c" "$long" x 2>&1 >"$tmp/out")
+        rc=$?
+        if [ "$rc" -ne 2 ] || [ "$err" != "scene $c: unknown option '$long' (see scene $c --help)" ]; then
+            bad "$c $long: exit $rc, '$err' (not in its --help: expected exit 2)"
         fi
         refused=$((refused + 1))
     done < "$tmp/all"
