@@ -35,14 +35,29 @@ for dir in tests/fuzz/regressions/*/; do
         fail=1
         continue
     fi
+    # All of a target's inputs in one process (replay_main.c runs each in
+    # turn, as libFuzzer replays a corpus; a sanitizer report or an abort
+    # for any of them fails the run, a leak is reported at its exit): five
+    # processes instead of ~50, each ~65 ms of CPU for the sanitizer
+    # runtime and the modules it loads. When it fails, each input is
+    # replayed alone, to name the culprit and to show its own report.
+    if "$replay/$target" "$@" >"$T/run.log" 2>&1; then
+        for input in "$@"; do
+            total=$((total + 1))
+            echo "ok   $target ${input##*/}"
+        done
+        continue
+    fi
+    echo "FAIL $target: the $# inputs together:"
+    sed 's/^/    | /' "$T/run.log" | head -n 30
+    fail=1
     for input in "$@"; do
         total=$((total + 1))
         if "$replay/$target" "$input" >"$T/run.log" 2>&1; then
-            echo "ok   $target $(basename "$input")"
+            echo "ok   $target ${input##*/} (alone)"
         else
-            echo "FAIL $target $input:"
+            echo "FAIL $target $input (alone):"
             sed 's/^/    | /' "$T/run.log" | head -n 30
-            fail=1
         fi
     done
 done
