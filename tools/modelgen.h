@@ -17,7 +17,8 @@ int modelgen_write_glb(const char *path, const char *json, size_t json_len,
  * rows top first, malloc'd with its size; NULL when out of memory. */
 unsigned char *modelgen_png(int w, int h, int channels, const unsigned char *px, size_t *size);
 
-/* materials-gltf / materials-glb (modelgen_materials.c): 0, -1 failed. */
-int modelgen_write_materials(const char *out, int glb, int split);
+/* materials-gltf / materials-glb [split|occlusion] (modelgen_materials.c):
+ * 0, or -1 failed. */
+int modelgen_write_materials(const char *out, int glb, int split, int occlusion);
 
 #endif /* MODELGEN_H */

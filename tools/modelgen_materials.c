@@ -16,8 +16,9 @@
  *   3 leaf    (0.2, 0.7, 0.2, 1), metallic 0, roughness 0.6, doubleSided
  *   4 lamp    (0, 0, 0, 1), metallic 0, roughness 1, emissiveFactor
  *             (0.5, 0.25, 0.125) with KHR_materials_emissive_strength 2
- *             (so (1, 0.5, 0.25)), and an occlusionTexture (the cut-out's
- *             image), which phong cannot draw (a note, never silence)
+ *             (so (1, 0.5, 0.25)); with the variant occlusion also an
+ *             occlusionTexture (the cut-out's image), which phong cannot
+ *             draw (a note, never silence)
  *   5 glass   (0.2, 0.4, 1, 0.4), metallic 0, roughness 0.1, alphaMode BLEND
  *
  * The image is a data: URI in a .gltf and a bufferView in a .glb's BIN
@@ -85,6 +86,7 @@ static unsigned char *cutout_png(size_t *size)
     return modelgen_png(4, 4, 4, px, size);
 }
 
+/* A format: %s is the lamp's occlusionTexture member, or "". */
 static const char *const materials_json =
     "\"materials\":["
     "{\"name\":\"paint\",\"pbrMetallicRoughness\":{\"baseColorFactor\":[0.8,0.2,0.1,1],"
@@ -97,7 +99,7 @@ static const char *const materials_json =
     "\"metallicFactor\":0,\"roughnessFactor\":0.6},\"doubleSided\":true},"
     "{\"name\":\"lamp\",\"pbrMetallicRoughness\":{\"baseColorFactor\":[0,0,0,1],"
     "\"metallicFactor\":0,\"roughnessFactor\":1},\"emissiveFactor\":[0.5,0.25,0.125],"
-    "\"occlusionTexture\":{\"index\":0},"
+    "%s"
     "\"extensions\":{\"KHR_materials_emissive_strength\":{\"emissiveStrength\":2}}},"
     "{\"name\":\"glass\",\"pbrMetallicRoughness\":{\"baseColorFactor\":[0.2,0.4,1,0.4],"
     "\"metallicFactor\":0,\"roughnessFactor\":0.1},\"alphaMode\":\"BLEND\"}],"
@@ -107,7 +109,7 @@ static const char *const materials_json =
 
 static const char *const names[QUADS] = {"paint", "gold", "cutout", "leaf", "lamp", "glass"};
 
-int modelgen_write_materials(const char *out, int glb, int split)
+int modelgen_write_materials(const char *out, int glb, int split, int occlusion)
 {
     size_t png_size;
     unsigned char *png = cutout_png(&png_size);
@@ -145,7 +147,7 @@ int modelgen_write_materials(const char *out, int glb, int split)
                     k ? "," : "", 4 * k, 4 * k + 1, 4 * k + 2, 4 * k + 3, k);
         fprintf(f, "]}],");
     }
-    fputs(materials_json, f);
+    fprintf(f, materials_json, occlusion ? "\"occlusionTexture\":{\"index\":0}," : "");
     if (glb)
         fprintf(f, "\"images\":[{\"bufferView\":%d,\"mimeType\":\"image/png\"}],", 4 * QUADS);
     else {

@@ -43,7 +43,7 @@ gen=$build/bin/modelgen
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/model_materials.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT INT TERM
 die() { echo "model_materials: $*"; exit 1; }
-{ "$gen" materials-gltf "$tmp/mat.gltf" && "$gen" materials-glb "$tmp/mat.glb" &&
+{ "$gen" materials-gltf "$tmp/mat.gltf" occlusion && "$gen" materials-glb "$tmp/mat.glb" occlusion &&
   "$gen" materials-gltf "$tmp/split.gltf" split; } || die "modelgen failed"
 
 # compare A B: `scene compare`'s line; psnr_of LINE, max_of LINE.
