@@ -250,9 +250,19 @@ static bool samples_texture(const struct scene *scene, const struct scn_plan *pl
  * them" where the material binds no texture (the uv-less teapot drawn with
  * untextured phong: any uv samples the same 1x1 white). Tangents keep
  * their uvs: a frame from no uvs is none. */
+/* The mesh attributes object o's effect reads, and vertex colours for an
+ * object drawn with its file's material (glTF 2.0 §3.9.2: COLOR_0
+ * multiplies the base colour; the scene's materials keep the pictures
+ * they always drew). */
+static uint32_t object_attributes(const struct scene *scene, const struct scn_plan *plan, int o)
+{
+    return mesh_attributes(plan->object_attributes[o]) |
+           (scene->objects[o].model_material >= 0 ? SCN_MESH_COLORS : 0);
+}
+
 static uint32_t model_attributes(const struct scene *scene, const struct scn_plan *plan, int o)
 {
-    uint32_t a = mesh_attributes(plan->object_attributes[o]);
+    uint32_t a = object_attributes(scene, plan, o);
     if ((a & SCN_MESH_UVS) && !(a & SCN_MESH_TANGENTS) && !samples_texture(scene, plan, o))
         a = (a & ~SCN_MESH_UVS) | SCN_MODEL_UVS_IF_ANY;
     return a;
@@ -312,7 +322,7 @@ static int model_assets(const struct scene *scene, const struct scn_plan *plan,
     for (int j = o; j < scene->object_count && rc == 0; j++) {
         if (!same_model(&scene->objects[o], &scene->objects[j]))
             continue;
-        uint32_t own = mesh_attributes(plan->object_attributes[j]);
+        uint32_t own = object_attributes(scene, plan, j);
         /* The shared read's uvs, the file's or (0, 0), to every object
          * whose effect reads them. */
         rc = scn_mesh_copy(&all, own, &a->models[j], err);
@@ -544,6 +554,8 @@ void scn_assets_describe_models(const struct scn_assets *assets, const struct sc
                 obj->model_select ? obj->model_select : "", r->parts, r->parts == 1 ? "" : "es",
                 r->vertices, r->triangles, scn_model_source_name(r->normals),
                 scn_model_source_name(r->uvs), scn_model_source_name(r->tangents));
+        if (r->colors != SCN_MODEL_NOT_NEEDED)
+            fprintf(out, ", vertex colours %s", scn_model_source_name(r->colors));
         if (r->seam_splits)
             fprintf(out, " (%u vertices split at mirror seams)", r->seam_splits);
         if (r->smoothing_mixed && r->normals != SCN_MODEL_NOT_NEEDED)

@@ -81,9 +81,13 @@ static void object_mesh(const struct scene *scene, const struct scn_plan *plan, 
          * or as nothing: loading it fails next with its own message. */
         struct scn_model_cost cost;
         scn_model_estimate(o->model_path, &cost);
-        *bytes = add(cost.reader_bytes, cost.vertices ? mesh_bytes(cost.vertices, cost.indices,
-                                                                   attrs)
-                                                      : 0);
+        /* Vertex colours (4 floats) where the file's materials draw it
+         * and the file may give them. */
+        uint64_t colors = o->model_material >= 0 ? mul(cost.vertices, 4 * sizeof(float)) : 0;
+        *bytes = add(add(cost.reader_bytes, cost.vertices ? mesh_bytes(cost.vertices, cost.indices,
+                                                                       attrs)
+                                                          : 0),
+                     colors);
         *scratch = attrs & FX_ATTR_TANGENT ? mul(cost.vertices, TANGENT_SCRATCH_PER_VERTEX) : 0;
         return;
     }

@@ -55,6 +55,10 @@
  *        FX_CAP_WATER_PER_PIXEL. A plugin built against 1.1 or 1.0 (its
  *        abi_minor below FX_ABI_MINOR_CAPABILITIES) keeps getting the
  *        per-pixel water program it got before, as if it declared it.
+ *   1.4  FX_LOCATION_COLOR: the core feeds attribute location 4 with the
+ *        vertex colour of a model drawn with its file's materials, and
+ *        with constant white everywhere else; nothing to declare, and a
+ *        plugin that never reads it draws as before.
  */
 #ifndef FX_EFFECT_H
 #define FX_EFFECT_H
@@ -67,7 +71,7 @@ extern "C" {
 #endif
 
 #define FX_ABI_MAJOR 1
-#define FX_ABI_MINOR 3
+#define FX_ABI_MINOR 4
 /* The first minor whose `flags` declare FX_CAP_WATER_PER_PIXEL. */
 #define FX_ABI_MINOR_CAPABILITIES 3
 /* The exported entry point; the digit is FX_ABI_MAJOR. */
@@ -87,6 +91,10 @@ enum fx_attribute_location {
     FX_LOCATION_NORMAL = 1,   /* vec3, object space, unit length */
     FX_LOCATION_UV = 2,       /* vec2, texture space, v = 0 at the bottom row */
     FX_LOCATION_TANGENT = 3,  /* vec4, object space xyz + handedness w */
+    /* ABI 1.4: vec4 RGBA, the vertex colour of a model drawn with its
+     * file's materials (glTF's COLOR_0, which multiplies the base colour),
+     * else constant white (1, 1, 1, 1): always fed, never declared. */
+    FX_LOCATION_COLOR = 4,
 };
 
 /* Which vertex attributes an effect needs; the core builds only these. */

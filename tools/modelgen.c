@@ -59,12 +59,15 @@
  *   textured-glb files|embedded|bomb|truncated|ktx2
  *                              the same as .glb, the images files, or in
  *                              its BIN chunk (hostile ones for the checks)
- *   materials-gltf [split|occlusion]
+ *   materials-gltf [split|occlusion|colors|colortexture]
  *   materials-glb [split|occlusion]
  *                              six quads in a row, one material each, as the
  *                              primitives of one mesh (split: six meshes and
  *                              nodes named as the materials; occlusion: the
- *                              lamp has an occlusion texture too): glTF
+ *                              lamp has an occlusion texture too; colors:
+ *                              the paint quad has a constant COLOR_0;
+ *                              colortexture: instead a 1x1 base colour
+ *                              texture of that colour): glTF
  *                              metallic-roughness, alpha mask and blend,
  *                              double-sided, emissive; the cut-out's RGBA
  *                              image a data: URI (.gltf) or in the BIN chunk
@@ -1133,11 +1136,11 @@ int main(int argc, char **argv)
         if (rc == -2)
             return usage();
     } else if ((strcmp(name, "materials-gltf") == 0 || strcmp(name, "materials-glb") == 0) &&
-               (argc == 3 || (argc == 4 && (strcmp(argv[3], "split") == 0 ||
-                                            strcmp(argv[3], "occlusion") == 0)))) {
+               (argc == 3 || argc == 4)) {
         rc = modelgen_write_materials(out, strcmp(name, "materials-glb") == 0,
-                                      argc == 4 && strcmp(argv[3], "split") == 0,
-                                      argc == 4 && strcmp(argv[3], "occlusion") == 0);
+                                      argc == 4 ? argv[3] : NULL);
+        if (rc == -2)
+            return usage();
     } else if (strcmp(name, "groups-obj") == 0 && argc == 5) {
         long n = atol(argv[3]);
         const char *kind = argv[4];

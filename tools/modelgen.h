@@ -17,8 +17,9 @@ int modelgen_write_glb(const char *path, const char *json, size_t json_len,
  * rows top first, malloc'd with its size; NULL when out of memory. */
 unsigned char *modelgen_png(int w, int h, int channels, const unsigned char *px, size_t *size);
 
-/* materials-gltf / materials-glb [split|occlusion] (modelgen_materials.c):
- * 0, or -1 failed. */
-int modelgen_write_materials(const char *out, int glb, int split, int occlusion);
+/* materials-gltf / materials-glb [VARIANT] (modelgen_materials.c; variant
+ * NULL, "split", "occlusion", "colors" or "colortexture"): 0, -1 failed,
+ * -2 a variant it does not make. */
+int modelgen_write_materials(const char *out, int glb, const char *variant);
 
 #endif /* MODELGEN_H */

@@ -22,7 +22,11 @@
  *   5 glass   (0.2, 0.4, 1, 0.4), metallic 0, roughness 0.1, alphaMode BLEND
  *
  * The image is a data: URI in a .gltf and a bufferView in a .glb's BIN
- * chunk (§3.9.2, §4.4). Values a test needs are in
+ * chunk (§3.9.2, §4.4). Variants: occlusion (above); colors (.gltf only):
+ * the paint quad's four vertices have COLOR_0 (0.2, 0.4, 0.8, 1) (51, 102,
+ * 204 of 255), float VEC4; colortexture (.gltf only): instead the paint
+ * material has a 1x1 base colour texture of that colour. glTF 2.0 §3.9.2
+ * multiplies factor, texture and COLOR_0 alike, so the two draw the same. Values a test needs are in
  * tests/cli/model_materials.sh too, written out independently. */
 #include <stdbool.h>
 #include <stdint.h>
@@ -104,16 +108,30 @@ static const char *const materials_json =
     "{\"name\":\"glass\",\"pbrMetallicRoughness\":{\"baseColorFactor\":[0.2,0.4,1,0.4],"
     "\"metallicFactor\":0,\"roughnessFactor\":0.1},\"alphaMode\":\"BLEND\"}],"
     /* 33071 CLAMP_TO_EDGE, 33648 MIRRORED_REPEAT (§5.26). */
-    "\"samplers\":[{\"wrapS\":33071,\"wrapT\":33648}],"
-    "\"textures\":[{\"sampler\":0,\"source\":0}],";
+    "\"samplers\":[{\"wrapS\":33071,\"wrapT\":33648}],";
 
 static const char *const names[QUADS] = {"paint", "gold", "cutout", "leaf", "lamp", "glass"};
 
-int modelgen_write_materials(const char *out, int glb, int split, int occlusion)
+/* The paint quad's constant colour, as a 1x1 PNG. */
+static unsigned char *color_png(size_t *size)
 {
+    static const unsigned char px[3] = {51, 102, 204};
+    return modelgen_png(1, 1, 3, px, size);
+}
+
+int modelgen_write_materials(const char *out, int glb, const char *variant)
+{
+    bool split = variant && strcmp(variant, "split") == 0;
+    bool occlusion = variant && strcmp(variant, "occlusion") == 0;
+    bool colors = variant && strcmp(variant, "colors") == 0;
+    bool colortexture = variant && strcmp(variant, "colortexture") == 0;
+    if ((variant && !split && !occlusion && !colors && !colortexture) ||
+        (glb && (colors || colortexture)))
+        return -2;
     size_t png_size;
     unsigned char *png = cutout_png(&png_size);
-    size_t quads = (size_t)QUADS * QUAD_BYTES, total = quads + png_size;
+    /* colors: 4 RGBA floats after the quads (64 bytes, bufferView 24). */
+    size_t quads = (size_t)QUADS * QUAD_BYTES + (colors ? 64 : 0), total = quads + png_size;
     unsigned char *bin = png ? malloc(total) : NULL;
     char *json = NULL;
     size_t json_len = 0;
@@ -125,6 +143,11 @@ int modelgen_write_materials(const char *out, int glb, int split, int occlusion)
     }
     for (int k = 0; k < QUADS; k++)
         quad_data(k, bin + (size_t)k * QUAD_BYTES);
+    for (int i = 0; colors && i < 4; i++) {
+        static const float rgba[4] = {51.0f / 255, 102.0f / 255, 204.0f / 255, 1};
+        for (int c = 0; c < 4; c++)
+            put_f32(bin + (size_t)QUADS * QUAD_BYTES + 16 * i + 4 * c, rgba[c]);
+    }
     memcpy(bin + quads, png, png_size);
     fprintf(f, "{\"asset\":{\"version\":\"2.0\",\"generator\":\"tools/modelgen_materials.c\"},"
                "\"extensionsUsed\":[\"KHR_materials_emissive_strength\"],\"scene\":0,");
@@ -142,17 +165,47 @@ int modelgen_write_materials(const char *out, int glb, int split, int occlusion)
         fprintf(f, "\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"name\":\"panels\",\"mesh\":0}],"
                    "\"meshes\":[{\"name\":\"panels\",\"primitives\":[");
         for (int k = 0; k < QUADS; k++)
-            fprintf(f, "%s{\"attributes\":{\"POSITION\":%d,\"NORMAL\":%d,\"TEXCOORD_0\":%d},"
+            fprintf(f, "%s{\"attributes\":{\"POSITION\":%d,\"NORMAL\":%d,\"TEXCOORD_0\":%d%s},"
                        "\"indices\":%d,\"material\":%d}",
-                    k ? "," : "", 4 * k, 4 * k + 1, 4 * k + 2, 4 * k + 3, k);
+                    k ? "," : "", 4 * k, 4 * k + 1, 4 * k + 2,
+                    colors && k == 0 ? ",\"COLOR_0\":24" : "", 4 * k + 3, k);
         fprintf(f, "]}],");
     }
-    fprintf(f, materials_json, occlusion ? "\"occlusionTexture\":{\"index\":0}," : "");
+    const char *materials = materials_json;
+    char *swapped = NULL;
+    if (colortexture) {
+        /* The paint material with the colour's texture (texture 1). */
+        const char *paint = "\"baseColorFactor\":[0.8,0.2,0.1,1],";
+        const char *at = strstr(materials_json, paint);
+        size_t n = strlen(materials_json) + 64;
+        swapped = at ? malloc(n) : NULL;
+        if (swapped) {
+            snprintf(swapped, n, "%.*s\"baseColorFactor\":[0.8,0.2,0.1,1],"
+                     "\"baseColorTexture\":{\"index\":1},%s",
+                     (int)(at - materials_json), materials_json, at + strlen(paint));
+            materials = swapped;
+        }
+    }
+    fprintf(f, materials, occlusion ? "\"occlusionTexture\":{\"index\":0}," : "");
+    free(swapped);
+    if (colortexture)
+        fprintf(f, "\"textures\":[{\"sampler\":0,\"source\":0},{\"source\":1}],");
+    else
+        fprintf(f, "\"textures\":[{\"sampler\":0,\"source\":0}],");
     if (glb)
         fprintf(f, "\"images\":[{\"bufferView\":%d,\"mimeType\":\"image/png\"}],", 4 * QUADS);
     else {
         fprintf(f, "\"images\":[{\"uri\":\"data:image/png;base64,");
         modelgen_base64(f, png, png_size);
+        if (colortexture) {
+            size_t cs;
+            unsigned char *cp = color_png(&cs);
+            if (cp) {
+                fprintf(f, "\"},{\"uri\":\"data:image/png;base64,");
+                modelgen_base64(f, cp, cs);
+                free(cp);
+            }
+        }
         fprintf(f, "\"}],");
     }
     fprintf(f, "\"accessors\":[");
@@ -166,6 +219,8 @@ int modelgen_write_materials(const char *out, int glb, int split, int occlusion)
                 k ? "," : "", 4 * k, (double)(cx - 1), (double)(cx + 1), 4 * k + 1,
                 4 * k + 2, 4 * k + 3);
     }
+    if (colors)
+        fprintf(f, ",{\"bufferView\":24,\"componentType\":5126,\"count\":4,\"type\":\"VEC4\"}");
     fprintf(f, "],\"bufferViews\":[");
     static const int view_size[4] = {48, 48, 32, 24};
     for (int k = 0, at = 0; k < QUADS; k++)
@@ -175,6 +230,9 @@ int modelgen_write_materials(const char *out, int glb, int split, int occlusion)
                     v == 3 ? ",\"target\":34963" : ",\"target\":34962");
             at += view_size[v];
         }
+    if (colors)
+        fprintf(f, ",{\"buffer\":0,\"byteOffset\":%d,\"byteLength\":64,\"target\":34962}",
+                QUADS * QUAD_BYTES);
     if (glb)
         fprintf(f, ",{\"buffer\":0,\"byteOffset\":%zu,\"byteLength\":%zu}", quads, png_size);
     fprintf(f, "],\"buffers\":[{\"byteLength\":%zu", glb ? total : quads);

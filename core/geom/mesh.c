@@ -495,6 +495,7 @@ void scn_mesh_free(struct scn_mesh *mesh)
     free(mesh->normals);
     free(mesh->uvs);
     free(mesh->tangents);
+    free(mesh->colors);
     free(mesh->indices);
     memset(mesh, 0, sizeof *mesh);
 }

@@ -18,6 +18,9 @@
 #define SCN_MESH_NORMALS (1u << 0)
 #define SCN_MESH_UVS (1u << 1)
 #define SCN_MESH_TANGENTS (1u << 2)
+/* Vertex colours where the mesh has them (a model file's COLOR_0); a mesh
+ * without them draws with constant white (render_meshes.c). */
+#define SCN_MESH_COLORS (1u << 3)
 
 struct scn_mesh {
     uint32_t vertex_count;
@@ -26,6 +29,7 @@ struct scn_mesh {
     float *normals;       /* 3 * vertex_count or NULL */
     float *uvs;           /* 2 * vertex_count or NULL */
     float *tangents;      /* 4 * vertex_count or NULL: xyz + handedness w */
+    float *colors;        /* 4 * vertex_count or NULL: RGBA in [0, 1] */
     uint32_t *indices;    /* index_count */
     /* Water only: per vertex and wave, the time-independent factors of the
      * height (amplitude * exp(-falloff r), sin and cos of frequency * r, the

@@ -246,9 +246,17 @@ static void store_unit(const double v[3], float *out)
  * normals by M^-T, tangents by M (w flipped with a mirroring M, whose
  * cross(N, T) turns round), triangles re-wound when M mirrors so they stay
  * counter-clockwise from the front. */
+/* A colour component as the file gives it, within [0, 1] (glTF 2.0
+ * §3.7.2.1: COLOR_0 is normalized; NaN, which no file can mean, as 0). */
+static float unit_interval(float x)
+{
+    return !(x >= 0) ? 0.0f : x > 1 ? 1.0f : x;
+}
+
 static int place_part(const char *path, int index, const struct scn_model_part *p,
                       struct scn_mesh *m, uint32_t base, uint32_t at, bool keep_normals,
-                      bool keep_uvs, bool keep_tangents, struct scn_error *err)
+                      bool keep_uvs, bool keep_tangents, bool keep_colors,
+                      struct scn_error *err)
 {
     const double *t = p->transform;
     double a[3][3], cof[3][3];
@@ -275,6 +283,10 @@ static int place_part(const char *path, int index, const struct scn_model_part *
             m->uvs[2 * (base + v)] = p->uvs ? p->uvs[2 * v] : 0;
             m->uvs[2 * (base + v) + 1] = p->uvs ? p->uvs[2 * v + 1] : 0;
         }
+        if (keep_colors) /* a part without colours: white, which changes nothing */
+            for (int c = 0; c < 4; c++)
+                m->colors[4 * (base + v) + c] = p->colors ? unit_interval(p->colors[4 * v + c])
+                                                          : 1.0f;
         if (keep_tangents && p->tangents) {
             apply3(a, &p->tangents[4 * v], q);
             store_unit(q, &m->tangents[4 * (base + v)]);
@@ -313,7 +325,8 @@ const char *scn_model_source_name(enum scn_model_source s)
 {
     static const char *const names[] = {
         "not needed", "supplied", "computed", "supplied by some meshes, computed for the rest",
-        "absent: (0, 0), no texture is sampled", "flat (per face: no smoothing group)"};
+        "absent: (0, 0), no texture is sampled", "flat (per face: no smoothing group)",
+        "none in the file (white)", "supplied by some meshes, white for the rest"};
     return names[s];
 }
 
@@ -369,12 +382,15 @@ static int build(const char *path, const struct scn_model_data *d, uint32_t attr
     bool want_normals = want_tangents || (attributes & SCN_MESH_NORMALS);
     bool need_uvs = want_tangents || (attributes & SCN_MESH_UVS);
     bool want_uvs = need_uvs || (attributes & SCN_MODEL_UVS_IF_ANY);
-    int normals = 0, uvs = 0, tangents = 0;
+    int normals = 0, uvs = 0, tangents = 0, colors = 0;
     for (int i = 0; i < d->part_count; i++) {
         normals += d->parts[i].normals != NULL;
         uvs += d->parts[i].uvs != NULL;
         tangents += d->parts[i].tangents != NULL;
+        colors += d->parts[i].colors != NULL;
     }
+    /* Only where the file gives some: a mesh without draws white. */
+    bool want_colors = (attributes & SCN_MESH_COLORS) && colors > 0;
     if (need_uvs && uvs < d->part_count) {
         int i = 0;
         while (d->parts[i].uvs)
@@ -394,13 +410,16 @@ static int build(const char *path, const struct scn_model_data *d, uint32_t attr
         m->uvs = malloc((size_t)vc * 2 * sizeof(float));
     if (want_tangents)
         m->tangents = calloc((size_t)vc * 4, sizeof(float));
+    if (want_colors)
+        m->colors = malloc((size_t)vc * 4 * sizeof(float));
     if (!m->positions || !m->indices || (want_normals && !m->normals) ||
-        (want_uvs && !m->uvs) || (want_tangents && !m->tangents))
+        (want_uvs && !m->uvs) || (want_tangents && !m->tangents) ||
+        (want_colors && !m->colors))
         return scn_fail(err, "%s: out of memory for %u vertices", path, vc);
     uint32_t base = 0, at = 0;
     for (int i = 0; i < d->part_count; i++) {
         if (place_part(path, i, &d->parts[i], m, base, at, want_normals, want_uvs,
-                       want_tangents, err) < 0)
+                       want_tangents, want_colors, err) < 0)
             return -1;
         base += d->parts[i].vertex_count;
         at += d->parts[i].index_count;
@@ -420,6 +439,9 @@ static int build(const char *path, const struct scn_model_data *d, uint32_t attr
                : uvs == 0 ? SCN_MODEL_ZERO
                           : uvs == d->part_count ? SCN_MODEL_SUPPLIED : SCN_MODEL_MIXED,
         .tangents = source(want_tangents, tangents, d->part_count),
+        .colors = !(attributes & SCN_MESH_COLORS) ? SCN_MODEL_NOT_NEEDED
+                  : colors == 0 ? SCN_MODEL_ABSENT
+                  : colors == d->part_count ? SCN_MODEL_SUPPLIED : SCN_MODEL_MIXED_WHITE,
     };
     return 0;
 }

@@ -42,12 +42,14 @@ enum scn_model_source {
     SCN_MODEL_ZERO,           /* uvs the file lacks where no texture is sampled: (0, 0) */
     SCN_MODEL_FLAT,           /* normals: each face's own (an OBJ without vn and without
                                  smoothing groups, as OBJ viewers draw it) */
+    SCN_MODEL_ABSENT,         /* colours: the file has none; drawn white */
+    SCN_MODEL_MIXED_WHITE,    /* colours: some meshes give them, the rest white */
 };
 struct scn_model_report {
     int parts;                 /* meshes placed by the file's nodes */
     uint32_t vertices, triangles;
     uint32_t seam_splits; /* vertices copied at mirror seams (mesh_seams.c) */
-    enum scn_model_source normals, uvs, tangents;
+    enum scn_model_source normals, uvs, tangents, colors;
     bool smoothing_mixed; /* an OBJ without vn mixing smoothing groups (or 's off' faces
                              with smoothed ones): smoothed all over, not per group */
 };

@@ -423,6 +423,8 @@ static void draw_objects(struct scn_renderer *r, int e, bool impostor, bool blen
             glVertexAttrib4f(FX_LOCATION_UV, 0, 0, 0, 1);
         if (!gm->cpu.tangents)
             glVertexAttrib4f(FX_LOCATION_TANGENT, 1, 0, 0, 1);
+        if (!gm->cpu.colors) /* white: multiplies nothing */
+            glVertexAttrib4f(FX_LOCATION_COLOR, 1, 1, 1, 1);
         enum scn_sides sides = s->materials[m].sides;
         bool cull = !impostor && ((obj->type == SCN_OBJECT_SPHERE &&
                                    sphere_cull_safe(r, mv, obj->radius)) ||

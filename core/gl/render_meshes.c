@@ -23,7 +23,7 @@ static void upload_mesh(struct gpu_mesh *gm, bool dynamic)
     const struct scn_mesh *m = &gm->cpu;
     glGenVertexArrays(1, &gm->vao);
     glBindVertexArray(gm->vao);
-    glGenBuffers(4, gm->buffers);
+    glGenBuffers(5, gm->buffers);
     upload_attribute(gm->buffers[0], FX_LOCATION_POSITION, 3, m->positions, m->vertex_count,
                      dynamic);
     if (m->normals)
@@ -34,6 +34,8 @@ static void upload_mesh(struct gpu_mesh *gm, bool dynamic)
     if (m->tangents)
         upload_attribute(gm->buffers[3], FX_LOCATION_TANGENT, 4, m->tangents, m->vertex_count,
                          dynamic);
+    if (m->colors)
+        upload_attribute(gm->buffers[4], FX_LOCATION_COLOR, 4, m->colors, m->vertex_count, false);
     glGenBuffers(1, &gm->index_buffer);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gm->index_buffer);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)((size_t)m->index_count * sizeof(uint32_t)),
@@ -171,7 +173,9 @@ int scn_render_build_mesh(struct scn_renderer *r, int index, struct scn_error *e
     case SCN_OBJECT_MESH:
         /* A copy: the assets may be freed once the GPU has everything,
          * while gm->cpu lives as long as the renderer. */
-        rc = scn_mesh_copy(&r->assets->models[index], attrs, &gm->cpu, err);
+        /* Its vertex colours too where assets.c read them (an object
+         * drawn with its file's material). */
+        rc = scn_mesh_copy(&r->assets->models[index], attrs | SCN_MESH_COLORS, &gm->cpu, err);
         attrs &= ~SCN_MESH_TANGENTS; /* supplied or computed by model.c already */
         scn_mat4_translate_rotate_scale(o->position, o->rotation, o->scale, gm->model);
         break;
@@ -195,7 +199,7 @@ void scn_render_free_mesh(struct gpu_mesh *gm)
 {
     if (gm->vao) {
         glDeleteVertexArrays(1, &gm->vao);
-        glDeleteBuffers(4, gm->buffers);
+        glDeleteBuffers(5, gm->buffers);
         glDeleteBuffers(1, &gm->index_buffer);
     }
     scn_mesh_free(&gm->cpu);

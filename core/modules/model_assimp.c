@@ -416,6 +416,7 @@ static void free_part(struct scn_model_part *p)
     free(p->normals);
     free(p->uvs);
     free(p->tangents);
+    free(p->colors);
     free(p->indices);
     memset(p, 0, sizeof *p);
 }
@@ -442,6 +443,18 @@ static int copy_mesh(const struct aiMesh *m, struct scn_model_part *p)
                 p->indices[k++] = m->mFaces[f].mIndices[c];
     if (m->mNormals && !(p->normals = copy_vec3(m->mNormals, m->mNumVertices)))
         return -1;
+    /* The first vertex colour set (glTF's COLOR_0, RGB given alpha 1; a
+     * PLY's red, green, blue, alpha). */
+    if (m->mColors[0]) {
+        if (!(p->colors = malloc((size_t)m->mNumVertices * 4 * sizeof *p->colors + 1)))
+            return -1;
+        for (unsigned i = 0; i < m->mNumVertices; i++) {
+            p->colors[4 * i] = (float)m->mColors[0][i].r;
+            p->colors[4 * i + 1] = (float)m->mColors[0][i].g;
+            p->colors[4 * i + 2] = (float)m->mColors[0][i].b;
+            p->colors[4 * i + 3] = (float)m->mColors[0][i].a;
+        }
+    }
     if (m->mTextureCoords[0]) {
         if (!(p->uvs = malloc((size_t)m->mNumVertices * 2 * sizeof *p->uvs + 1)))
             return -1;

@@ -46,6 +46,7 @@ struct scn_model_part {
     float *tangents;       /* 4 per vertex or NULL: xyz along increasing u,
                               w = +1 or -1 so that w * cross(N, T) is the
                               file's bitangent (glTF's TANGENT.w) */
+    float *colors;         /* 4 per vertex (COLOR_0 as Assimp gives it: RGBA) or NULL */
     uint32_t *indices;     /* index_count; NOT range-checked here */
     unsigned material;     /* the file's material index */
     char node_name[64];    /* the node placing it and the mesh's own name, cut */

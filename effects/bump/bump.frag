@@ -38,6 +38,7 @@
 in vec3 v_light_tangent;
 in vec3 v_view_tangent;
 in vec2 v_uv;
+in vec4 v_color;                 // the vertex colour (white unless a model gives one)
 in float v_light_gate;
 
 uniform vec3 u_light_color;
@@ -71,7 +72,7 @@ layout(location = 0) out vec4 frag_color;
 
 void main()
 {
-    vec4 texel = texture(u_texture, v_uv);
+    vec4 texel = texture(u_texture, v_uv) * v_color; // glTF: factor x texture x COLOR_0
     vec3 b = texel.rgb;
     // Alpha and emission as phong.frag (scene-format.md alpha_mode,
     // emission; glTF 2.0 §3.9.3-4).

@@ -33,6 +33,9 @@ layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
 layout(location = 3) in vec4 a_tangent;
+// RGBA: a model's vertex colour under its file's material, else white
+// (effect.h, FX_LOCATION_COLOR).
+layout(location = 4) in vec4 a_color;
 
 uniform mat4 u_model_view;
 uniform mat4 u_projection;
@@ -42,6 +45,7 @@ uniform vec3 u_light_position;   // eye space
 out vec3 v_light_tangent;
 out vec3 v_view_tangent;
 out vec2 v_uv;
+out vec4 v_color;              // the vertex colour, interpolated
 out float v_light_gate;
 
 // A unit vector perpendicular to the unit vector n (any one): n crossed
@@ -94,6 +98,7 @@ void main()
     v_light_tangent = vec3(dot(light_eye, T), dot(light_eye, B), dot(light_eye, N));
     v_view_tangent = vec3(dot(view_eye, T), dot(view_eye, B), dot(view_eye, N));
     v_uv = a_uv;
+    v_color = a_color;
     // The smallest cosine between a normal and the light that counts as
     // facing it (phong.glsl's rounding margin), from the eye-space
     // magnitudes; a cosine is the same in tangent space.

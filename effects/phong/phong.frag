@@ -45,6 +45,9 @@
 //   v_position_eye  eye space
 //   v_normal_eye    eye space, interpolated (renormalised here)
 //   v_uv            texture space, v = 0 at the bottom row
+//   v_color         RGBA vertex colour: a model's COLOR_0 under its file's
+//                   material, else white; it multiplies the texture's b
+//                   and alpha (glTF 2.0 §3.9.2: factor x texture x COLOR_0)
 //   v_primary, v_secondary  per-vertex lighting only: GL's clamped lit
 //                   colour and (separate_specular) clamped specular
 // Uniforms (core): u_light_position (eye space), u_light_color, u_light_count,
@@ -92,6 +95,7 @@ in vec2 v_uv;
 in vec3 v_primary;
 in vec3 v_secondary;
 in vec3 v_position_object;       // object space: on per-pixel water, water.glsl's normal
+in vec4 v_color;                 // the vertex colour (white unless a model gives one)
 uniform mat3 u_normal_matrix;    // object -> eye, for normals (water.glsl)
 #endif
 
@@ -147,7 +151,9 @@ void main()
     // Eye space: interpolated, or on water shaded per pixel the height
     // field's exact normal where this pixel's ray meets it (water.glsl).
     vec3 normal_eye = scn_water_normal_eye(u_normal_matrix, v_position_object, v_normal_eye);
-    vec4 texel = texture(u_texture, v_uv);
+    // glTF 2.0 §3.9.2: the base colour is the factor times the texture
+    // times COLOR_0; here the vertex colour joins the texture's b.
+    vec4 texel = texture(u_texture, v_uv) * v_color;
     // Eye space still: the back of a double-sided surface faces the other way.
     if (u_double_sided && !gl_FrontFacing)
         normal_eye = -normal_eye;

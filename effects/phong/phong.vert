@@ -36,6 +36,9 @@
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
+// RGBA: a model's vertex colour under its file's material (glTF COLOR_0),
+// else the core's constant white (effect.h, FX_LOCATION_COLOR).
+layout(location = 4) in vec4 a_color;
 
 uniform mat4 u_model_view;
 uniform mat4 u_projection;
@@ -76,9 +79,11 @@ out vec2 v_uv;
 out vec3 v_primary;
 out vec3 v_secondary;
 out vec3 v_position_object;   // object space, for water.glsl's per-pixel water normal
+out vec4 v_color;             // the vertex colour, interpolated
 
 void main()
 {
+    v_color = a_color;
     vec4 position_eye = u_model_view * vec4(a_position, 1.0);
     v_position_eye = position_eye.xyz;
     // Normals transform with the inverse transpose so they stay

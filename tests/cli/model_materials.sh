@@ -34,6 +34,10 @@
 #     A 16x16 texture over 48 pixels, magnified, so that both sides of
 #     each identity sample level 0 (a clamped u's derivatives are the
 #     unclamped ones: minified, the two would pick different levels).
+# (8) vertex colours: a constant COLOR_0 draws as a 1x1 base colour
+#     texture of that colour (glTF 2.0 §3.9.2 multiplies them alike):
+#     byte-identical; the same file under a scene material (no vertex
+#     colours: its pictures stay as they were) must differ (control).
 # (7) -v names each file material and what it was made into; the
 #     occlusion texture phong cannot draw gets its note, and so does a
 #     material extension the file uses (once per file).
@@ -291,7 +295,25 @@ grep -q KHR_materials_sheen "$tmp/sheen.gltf" || die "the extension was not writ
 printf '{ %s,\n  "objects": [ { "type": "mesh", "file": "sheen.gltf" },\n%s\n  ] }\n' "$camera" \
     '    { "type": "mesh", "file": "sheen.gltf", "position": [0, 0, -2] }' > "$tmp/sheen.json"
 
-set -- sheen mask mask_opaque mask_ref blend blend_ref1 blend_ref0 front back back_one back_unset \
+# --- (8) vertex colours: COLOR_0 == a base colour texture of that colour
+# glTF 2.0 §3.9.2: the base colour is factor x texture x COLOR_0, so the
+# paint quad with a constant COLOR_0 (51, 102, 204)/255 draws as the same
+# quad with a 1x1 texture of it; a scene material (which keeps the
+# pictures it always drew: no vertex colours) must not (control).
+"$gen" materials-gltf "$tmp/colors.gltf" colors && "$gen" materials-gltf "$tmp/colortex.gltf" colortexture ||
+    die "modelgen failed (colours)"
+colour_scene() { # MODEL OBJECT_EXTRA
+    printf '{ "camera": { "position": [-6.25, 0, 4], "look_at": [-6.25, 0, 0] },
+  "image": { "width": 48, "height": 48 }, "lights": [ { "position": [-5, 2, 4] } ],
+  "materials": { %s },
+  "objects": [ { "type": "mesh", "file": "%s"%s } ] }\n' \
+        "$(material paint 0.8 0.2 0.1 1 0 0.5 ', "double_sided": false')" "$1" "$2"
+}
+colour_scene colors.gltf '' > "$tmp/colors.json"
+colour_scene colortex.gltf '' > "$tmp/colortex.json"
+colour_scene colors.gltf ', "node": "panels", "material": "paint"' > "$tmp/colors_scene.json"
+
+set -- colors colortex colors_scene sheen mask mask_opaque mask_ref blend blend_ref1 blend_ref0 front back back_one back_unset \
     front_two back_two empty mtl_file mtl_written mirror mirror_ref clamp clamp_ref repeat
 files=""
 for n in "$@"; do files="$files $tmp/$n.json"; done
@@ -307,6 +329,13 @@ else
     bad "(7) $n notes on KHR_materials_sheen, expected 1:"
     sed 's/^/    | /' "$tmp/batch2.log" | head -n 8
 fi
+
+c=$(compare out/colors.png out/colortex.png)
+case $c in identical*) ok "(8) COLOR_0 == a base colour texture of the same colour (byte-identical)" ;;
+*) bad "(8) vertex colours against the texture: $c" ;; esac
+c=$(compare out/colors.png out/colors_scene.png)
+case $c in identical*) bad "(8) control: the scene's material drew the vertex colours too (or the file's ignored them)" ;;
+*) xfail "(8) control: the scene's material, no vertex colours, differs ($(psnr_of "$c") dB)" ;; esac
 
 c=$(compare out/mask.png out/mask_ref.png)
 p=$(psnr_of "$c")
