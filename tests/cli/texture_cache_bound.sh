@@ -21,9 +21,26 @@ render_size() { # SIZE OUT [ENV...]: the generated planet at SIZE, 64x48 pixels
     env "$@" "$bin" render tests/scenes/earth_generated.json --size 64x48 \
         --set "textures.earth.width=${size%x*}" --set "textures.earth.height=${size#*x}" -o "$out"
 }
+# The cache-off images, and the earth's (below), by one batch: one process
+# instead of eleven, each size a copy of the scene with the planet's size
+# written in (what the --set of render_size says); an image of the batch
+# is byte for byte the scene's render alone (tests/cli/render_batch.sh),
+# and the generated planets, each of its own size, share nothing.
+mkdir "$tmp/off"
+off_scenes=
 for s in $sizes; do
-    render_size "$s" "$tmp/off-$s.png" SCENE_TEXTURE_CACHE=off || bad "$s: render with the cache off failed"
+    sed "s|\"generate\": \"planet\"|\"generate\": \"planet\", \"width\": ${s%x*}, \"height\": ${s#*x}|" \
+        tests/scenes/earth_generated.json >"$tmp/off/off-$s.json"
+    off_scenes="$off_scenes $tmp/off/off-$s.json"
 done
+grep -q '"width": 12, "height": 6' "$tmp/off/off-12x6.json" || bad "could not write the planet's size in"
+# shellcheck disable=SC2086 # the list is split on purpose (no blank in $tmp)
+SCENE_TEXTURE_CACHE=off "$bin" render $off_scenes scenes/earth.json --size 64x48 -q -o "$tmp/off/" ||
+    bad "the renders with the cache off failed"
+for s in $sizes; do
+    mv "$tmp/off/off-$s.png" "$tmp/off-$s.png" || bad "$s: no render with the cache off"
+done
+mv "$tmp/off/earth.png" "$tmp/earth-off.png" || bad "earth: no render with the cache off"
 cache="$tmp/shared"
 bound=8K
 # LOOP ORDER: renders every size in that order, each compared with its
@@ -63,8 +80,6 @@ else
 fi
 # An image over a quarter of the bound: rendered, not kept, said under -v.
 big="$tmp/big"
-SCENE_TEXTURE_CACHE=off "$bin" render scenes/earth.json --size 64x48 -o "$tmp/earth-off.png" ||
-    bad "earth: render with the cache off failed"
 SCENE_TEXTURE_CACHE=$big SCENE_TEXTURE_CACHE_MAX=16M "$bin" render -v scenes/earth.json --size 64x48 \
     -o "$tmp/earth-big.png" 2>"$tmp/big.log" || bad "earth with a 16M bound: render failed"
 if grep -q "^scene render: texture cache: 1 images not kept: larger than 4.00 MiB, a quarter of SCENE_TEXTURE_CACHE_MAX$" "$tmp/big.log" &&
