@@ -12,15 +12,66 @@
 . "$(dirname "$0")/prelude.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-cache="$tmp/cache"
+# The image files' cache is the default folder under XDG_CACHE_HOME, for
+# the renders that run with SCENE_TEXTURE_CACHE unset (in_cache): their
+# -v lines name the folder, so they check the default too.
+cache="$tmp/xdg/scene/textures"
+in_cache() { env -u SCENE_TEXTURE_CACHE XDG_CACHE_HOME="$tmp/xdg" "$bin" "$@"; }
 identical() { case "$("$bin" compare "$1" "$2" 2>&1)" in identical*) return 0 ;; esac; return 1; }
+# The scenes in $tmp/scenes: the generated ones (below) at a fraction of
+# their default sizes, written into copies of the scenes (the planet
+# 256x128, the sky 64 texels a side, and the water's again with the
+# camera moved): what is under test -- the key, the store, the hit, the
+# checks -- is the same at any size, and at the defaults these renders
+# spent most of this test's time generating (about 1 s a process). Written
+# in rather than --set so that the renders of different sizes go into one
+# batch (an image of a batch is byte for byte the scene's render alone:
+# tests/cli/render_batch.sh); every render of a generated scene below uses
+# these same copies, so that its cache entries are the ones checked.
+mkdir "$tmp/scenes"
+planet=$tmp/scenes/earth_generated.json water=$tmp/scenes/fresnel_water.json
+moved=$tmp/scenes/moved.json
+sed 's|"generate": "planet"|"generate": "planet", "width": 256, "height": 128|' \
+    tests/scenes/earth_generated.json >"$planet"
+sed '1s|^{|{ "quality": { "environment_size": 64 },|' tests/scenes/fresnel_water.json >"$water"
+# Another camera: its own baked sphere map.
+sed 's|"position": \[0, 1.6, 7\]|"position": [1.5, 2.5, 6]|' "$water" >"$moved"
+if ! grep -q '"width": 256, "height": 128' "$planet" || ! grep -q '"environment_size": 64' "$water" ||
+   ! grep -q '"position": \[1.5, 2.5, 6\]' "$moved"; then
+    bad "could not write the copies of the scenes"
+fi
+# vsection LOG N: the -v lines of a batch's Nth scene (each begins with its
+# "quality:" line).
+vsection() { awk -v n="$2" '/^scene render: quality: / { k++ } k == n' "$1"; }
+# Every cache-off image by one batch (one process instead of six). It is
+# also the check of off (below): run with HOME and XDG_CACHE_HOME pointing
+# nowhere, it must write nothing anywhere and say so.
+mkdir "$tmp/off"
+HOME="$tmp/home" XDG_CACHE_HOME= SCENE_TEXTURE_CACHE=off "$bin" render -v -q scenes/earth.json \
+    scenes/pool.json "$planet" "$water" "$moved" -o "$tmp/off/" 2>"$tmp/off.log" ||
+    bad "the renders with the cache off failed: $(tail -3 "$tmp/off.log")"
+for n in earth pool earth_generated fresnel_water moved; do
+    mv "$tmp/off/$n.png" "$tmp/$n-off.png" || bad "$n: no render with the cache off"
+done
+# Cold, then warm: earth and pool by one batch each (the warm one a second
+# process, as a later render is), each scene's -v lines its own.
+for run in cold warm; do
+    mkdir "$tmp/$run"
+    in_cache render -v -q scenes/earth.json scenes/pool.json \
+        -o "$tmp/$run/" 2>"$tmp/$run.log" || bad "$run render failed: $(tail -3 "$tmp/$run.log")"
+    vsection "$tmp/$run.log" 1 >"$tmp/earth-$run.log"
+    vsection "$tmp/$run.log" 2 >"$tmp/pool-$run.log"
+    for s in earth pool; do mv "$tmp/$run/$s.png" "$tmp/$s-$run.png" || bad "$s: no $run render"; done
+    # Unset, the cache is the default folder.
+    if [ "$run" = warm ]; then
+        :
+    elif [ -n "$(ls "$tmp/xdg/scene/textures/" 2>/dev/null)" ]; then
+        ok "unset: the cache is \$XDG_CACHE_HOME/scene/textures"
+    else
+        bad "no entry under \$XDG_CACHE_HOME"
+    fi
+done
 for s in earth pool; do
-    SCENE_TEXTURE_CACHE=off "$bin" render scenes/$s.json -o "$tmp/$s-off.png" ||
-        bad "$s: render with the cache off failed"
-    SCENE_TEXTURE_CACHE=$cache "$bin" render -v scenes/$s.json -o "$tmp/$s-cold.png" \
-        2>"$tmp/$s-cold.log" || bad "$s: cold render failed: $(tail -3 "$tmp/$s-cold.log")"
-    SCENE_TEXTURE_CACHE=$cache "$bin" render -v scenes/$s.json -o "$tmp/$s-warm.png" \
-        2>"$tmp/$s-warm.log" || bad "$s: warm render failed: $(tail -3 "$tmp/$s-warm.log")"
     if grep -q "^scene render: texture cache: 0 of [1-9][0-9]* image files from $cache$" "$tmp/$s-cold.log" &&
        grep -q "^scene render: texture cache: \([1-9][0-9]*\) of \1 image files from $cache$" "$tmp/$s-warm.log" &&
        grep -q "^scene render: assets: .* (image module not loaded[,)]" "$tmp/$s-warm.log"; then
@@ -38,7 +89,7 @@ done
 for e in "$cache"/*.tex; do
     printf 'X' | dd of="$e" bs=1 seek=$(($(wc -c <"$e") - 1)) conv=notrunc 2>/dev/null
 done
-SCENE_TEXTURE_CACHE=$cache "$bin" render -v scenes/earth.json -o "$tmp/earth-damaged.png" \
+in_cache render -v scenes/earth.json -o "$tmp/earth-damaged.png" \
     2>"$tmp/damaged.log" || bad "render over a damaged cache failed"
 if grep -q "^scene render: texture cache: 0 of 1 image files" "$tmp/damaged.log" &&
    identical "$tmp/earth-off.png" "$tmp/earth-damaged.png"; then
@@ -46,29 +97,24 @@ if grep -q "^scene render: texture cache: 0 of 1 image files" "$tmp/damaged.log"
 else
     bad "damaged entry: $(grep 'texture cache' "$tmp/damaged.log")"
 fi
-SCENE_TEXTURE_CACHE=$cache "$bin" render -v scenes/earth.json -o "$tmp/earth-again.png" \
+in_cache render -v scenes/earth.json -o "$tmp/earth-again.png" \
     2>"$tmp/again.log"
 grep -q "^scene render: texture cache: 1 of 1 image files" "$tmp/again.log" &&
     ok "the damaged entry was rewritten" || bad "not rewritten: $(grep 'texture cache' "$tmp/again.log")"
 # Generated images: the planet texture, and the sky baked as the water's
-# sphere map for the camera plus its six cube faces.
-# Generated at a fraction of their default sizes (the planet 256x128, the
-# sky 64 texels a side): what is under test -- the key, the store, the hit,
-# the checks -- is the same at any size, and at the defaults these renders
-# spent most of this test's time generating (about 1 s a process).
+# sphere map for the camera plus its six cube faces (the copies above).
 gen="$tmp/gen"
-small_planet="--set textures.earth.width=256 --set textures.earth.height=128"
-small_sky="--set quality.environment_size=64"
-for s in tests/scenes/earth_generated tests/scenes/fresnel_water; do
-    n=${s##*/}
-    case $n in earth_generated) small=$small_planet ;; *) small=$small_sky ;; esac
-    # shellcheck disable=SC2086 # $small is several words on purpose
-    SCENE_TEXTURE_CACHE=off "$bin" render $s.json $small -o "$tmp/$n-off.png" || bad "$n: render, cache off"
-    for run in cold warm; do
-        # shellcheck disable=SC2086
-        SCENE_TEXTURE_CACHE=$gen "$bin" render -v $s.json $small -o "$tmp/$n-$run.png" \
-            2>"$tmp/$n-$run.log" || bad "$n: $run render failed: $(tail -3 "$tmp/$n-$run.log")"
+for run in cold warm; do
+    mkdir "$tmp/gen-$run"
+    SCENE_TEXTURE_CACHE=$gen "$bin" render -v -q "$planet" "$water" -o "$tmp/gen-$run/" \
+        2>"$tmp/gen-$run.log" || bad "generated: $run render failed: $(tail -3 "$tmp/gen-$run.log")"
+    vsection "$tmp/gen-$run.log" 1 >"$tmp/earth_generated-$run.log"
+    vsection "$tmp/gen-$run.log" 2 >"$tmp/fresnel_water-$run.log"
+    for n in earth_generated fresnel_water; do
+        mv "$tmp/gen-$run/$n.png" "$tmp/$n-$run.png" || bad "$n: no $run render"
     done
+done
+for n in earth_generated fresnel_water; do
     if grep -q "^scene render: texture cache: 0 of [1-9][0-9]* generated images from $gen$" "$tmp/$n-cold.log" &&
        grep -q "^scene render: texture cache: \([1-9][0-9]*\) of \1 generated images from $gen$" "$tmp/$n-warm.log"; then
         ok "$n: generated images stored on first use, all taken from the cache on the second"
@@ -86,13 +132,8 @@ grep -q "^scene render: texture cache: 7 of 7 generated images" "$tmp/fresnel_wa
     bad "fresnel_water: not the 7 generated images expected: $(grep 'texture cache' "$tmp/fresnel_water-warm.log")"
 # Another camera, another frame: the baked sphere map misses, the cube faces
 # (in the world's frame) hit.
-moved="--set camera.position=[1.5,2.5,6]"
-# shellcheck disable=SC2086
-SCENE_TEXTURE_CACHE=off "$bin" render tests/scenes/fresnel_water.json $small_sky $moved -o "$tmp/moved-off.png" ||
-    bad "moved camera: render, cache off"
-# shellcheck disable=SC2086 # $moved is two words on purpose
-SCENE_TEXTURE_CACHE=$gen "$bin" render -v tests/scenes/fresnel_water.json $small_sky $moved \
-    -o "$tmp/moved.png" 2>"$tmp/moved.log" || bad "moved camera: render failed"
+SCENE_TEXTURE_CACHE=$gen "$bin" render -v "$moved" -o "$tmp/moved.png" 2>"$tmp/moved.log" ||
+    bad "moved camera: render failed"
 if grep -q "^scene render: texture cache: 6 of 7 generated images from $gen$" "$tmp/moved.log" &&
    identical "$tmp/moved-off.png" "$tmp/moved.png" && ! identical "$tmp/moved.png" "$tmp/fresnel_water-warm.png"; then
     ok "another camera: its own sphere map baked (6 of 7 from the cache), as without the cache"
@@ -104,8 +145,8 @@ for e in "$gen"/*planet.gen; do
     printf 'X' | dd of="$e" bs=1 seek=$(($(wc -c <"$e") - 1)) conv=notrunc 2>/dev/null
 done
 for run in damaged again; do
-    SCENE_TEXTURE_CACHE=$gen "$bin" render -v tests/scenes/earth_generated.json $small_planet \
-        -o "$tmp/gen-$run.png" 2>"$tmp/gen-$run.log" || bad "generated, $run: render failed"
+    SCENE_TEXTURE_CACHE=$gen "$bin" render -v "$planet" -o "$tmp/gen-$run.png" \
+        2>"$tmp/gen-$run.log" || bad "generated, $run: render failed"
 done
 if grep -q "^scene render: texture cache: 0 of 1 generated images" "$tmp/gen-damaged.log" &&
    grep -q "^scene render: texture cache: 1 of 1 generated images" "$tmp/gen-again.log" &&
@@ -121,26 +162,20 @@ for e in "$gen"/*planet.gen; do
     key_size=$(od -An -t d4 -j 44 -N 4 "$e" | tr -d ' ')
     printf 'Y' | dd of="$e" bs=1 seek=$((64 + key_size - 1)) conv=notrunc 2>/dev/null
 done
-SCENE_TEXTURE_CACHE=$gen "$bin" render -v tests/scenes/earth_generated.json $small_planet \
-    -o "$tmp/gen-other-build.png" 2>"$tmp/gen-other-build.log" || bad "other build-id: render failed"
+SCENE_TEXTURE_CACHE=$gen "$bin" render -v "$planet" -o "$tmp/gen-other-build.png" \
+    2>"$tmp/gen-other-build.log" || bad "other build-id: render failed"
 if grep -q "^scene render: texture cache: 0 of 1 generated images" "$tmp/gen-other-build.log" &&
    identical "$tmp/earth_generated-off.png" "$tmp/gen-other-build.png"; then
     ok "an entry with another build's id is not used: the texture is made again"
 else
     bad "other build-id: $(grep 'texture cache' "$tmp/gen-other-build.log")"
 fi
-# Off: nothing written anywhere, a line says so.
-HOME="$tmp/home" XDG_CACHE_HOME= SCENE_TEXTURE_CACHE=off "$bin" render -v scenes/earth.json \
-    -o "$tmp/earth-off2.png" 2>"$tmp/off.log"
-if [ ! -e "$tmp/home" ] && grep -q "^scene render: texture cache: off" "$tmp/off.log"; then
+# Off (the cache-off batch above): nothing written anywhere, a line says
+# so, for every scene.
+if [ ! -e "$tmp/home" ] && [ "$(grep -c "^scene render: texture cache: off" "$tmp/off.log")" -eq 5 ]; then
     ok "SCENE_TEXTURE_CACHE=off writes no cache"
 else
     bad "off: $(grep 'texture cache' "$tmp/off.log"); $(ls -R "$tmp/home" 2>&1 | head -3)"
 fi
-# Unset: the default folder under XDG_CACHE_HOME.
-mkdir "$tmp/xdg"
-env -u SCENE_TEXTURE_CACHE XDG_CACHE_HOME="$tmp/xdg" "$bin" render scenes/earth.json \
-    -o "$tmp/earth-xdg.png" && [ -n "$(ls "$tmp/xdg/scene/textures/" 2>/dev/null)" ] &&
-    ok "unset: the cache is \$XDG_CACHE_HOME/scene/textures" || bad "no entry under \$XDG_CACHE_HOME"
 [ "$failures" -eq 0 ] && echo "texture_cache: all passed"
 exit "$failures"
