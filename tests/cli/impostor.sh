@@ -44,6 +44,11 @@ psnr_of() {
     if grep -q '^identical' "$1"; then echo inf; return; fi
     sed -n 's/.*PSNR \([0-9.]*\) dB.*/\1/p' "$1"
 }
+# line_of REPORT ACTUAL: ACTUAL's line of a `scene compare` of several
+# ACTUALs, without its "ACTUAL: " prefix (as a compare of that one prints).
+line_of() {
+    grep -F "$2: " "$1" | sed "s|^$2: ||"
+}
 # at_least A B: A >= B (A may be "inf")
 at_least() { [ "$1" = inf ] || awk -v a="$1" -v b="$2" 'BEGIN { exit !(a >= b) }'; }
 
@@ -112,7 +117,19 @@ differ() {
 }
 
 # --- -v: which spheres are impostors, and why not ------------------------
-"$bin" render tests/scenes/impostor_mixed.json -o "$T/mixed_v.png" -v >"$T/v.log" 2>&1
+# The two -v renders (default options) as one batch, one process instead
+# of two: its log says scene by scene (vsection) which spheres are
+# impostors and why not; the earth comes second, after a scene with the
+# knob on.
+# vsection LOG N: the -v lines of a batch's Nth scene (each begins with its
+# "quality:" line).
+vsection() {
+    awk -v n="$2" '/^scene render: quality: / { k++ } k == n' "$1"
+}
+mkdir "$T/v"
+"$bin" render tests/scenes/impostor_mixed.json scenes/earth.json -q -v -o "$T/v/" >"$T/vv.log" 2>&1
+vsection "$T/vv.log" 1 >"$T/v.log"
+vsection "$T/vv.log" 2 >"$T/v2.log"
 if grep -qF "sphere impostors (quality.sphere_impostor): 1 of 2 spheres" "$T/v.log" &&
    grep -qF "object 0: ray-cast impostor (bounding cube, position only)" "$T/v.log" &&
    grep -qF "object 1: drawn as a mesh: effect bump does not declare FX_FLAG_SPHERE_IMPOSTOR" "$T/v.log"; then
@@ -120,8 +137,9 @@ if grep -qF "sphere impostors (quality.sphere_impostor): 1 of 2 spheres" "$T/v.l
 else
     bad "-v output: $(grep -i 'impostor\|mesh' "$T/v.log")"
 fi
-"$bin" render scenes/earth.json -o "$T/earth_v.png" -v >"$T/v2.log" 2>&1
-if grep -q "sphere impostors\|ray-cast" "$T/v2.log"; then
+if [ ! -s "$T/v2.log" ]; then
+    bad "-v said nothing of the earth: $(cat "$T/vv.log")"
+elif grep -q "sphere impostors\|ray-cast" "$T/v2.log"; then
     bad "-v mentions impostors with quality.sphere_impostor off: $(grep 'impostors\|ray-cast' "$T/v2.log")"
 else
     ok "-v says nothing of impostors when the knob is off"
@@ -156,10 +174,12 @@ differ "earth: a 16x8 mesh against the 1024x512 one" earth_fine earth_16
 # --- the CPU reference, where `scene reference` exists --------------------
 if "$bin" reference --help >/dev/null 2>&1; then
     "$bin" reference scenes/earth.json -o "$T/earth_ref.png" --samples 4 2>"$T/ref.log"
-    "$bin" compare "$T/earth_ref.png" "$T/earth_imp.png" --warn 0.5 --fail 1 --fraction 1 \
-        >"$T/ri.txt" 2>&1
-    "$bin" compare "$T/earth_ref.png" "$T/earth_fine.png" --warn 0.5 --fail 1 --fraction 1 \
-        >"$T/rf.txt" 2>&1
+    # Both against the reference by one `scene compare` (the reference read
+    # once), its line for each picture split off.
+    "$bin" compare "$T/earth_ref.png" "$T/earth_imp.png" "$T/earth_fine.png" --warn 0.5 --fail 1 \
+        --fraction 1 >"$T/r.txt" 2>&1
+    line_of "$T/r.txt" "$T/earth_imp.png" >"$T/ri.txt"
+    line_of "$T/r.txt" "$T/earth_fine.png" >"$T/rf.txt"
     pi=$(psnr_of "$T/ri.txt") pf=$(psnr_of "$T/rf.txt")
     # The floor of reference_vs_gl.sh (45 dB), and no worse than the fine
     # mesh by more than 1 dB (measured with llvmpipe: 49.8 dB each).
@@ -247,8 +267,11 @@ sed -i 's/frag_color\.a = alpha;/frag_color.a = 1.0;/' "$T/fx_alpha/phong/phong.
 grep -q 'frag_color.a = 1.0;' "$T/fx_alpha/phong/phong.frag" ||
     bad "could not force the alpha to 1 in the copy of phong.frag"
 render depth_msaa_noaa tests/scenes/impostor_depth.json --set quality.msaa=4 --effects "$T/fx_alpha"
-"$bin" compare "$T/depth_msaa_fine.png" "$T/depth_msaa_imp.png" >"$T/c1.txt" 2>&1
-"$bin" compare "$T/depth_msaa_fine.png" "$T/depth_msaa_noaa.png" >"$T/c2.txt" 2>&1
+# One `scene compare` for both (the 4x mesh read once), split by picture.
+"$bin" compare "$T/depth_msaa_fine.png" "$T/depth_msaa_imp.png" "$T/depth_msaa_noaa.png" \
+    >"$T/c.txt" 2>&1
+line_of "$T/c.txt" "$T/depth_msaa_imp.png" >"$T/c1.txt"
+line_of "$T/c.txt" "$T/depth_msaa_noaa.png" >"$T/c2.txt"
 p1=$(psnr_of "$T/c1.txt") p2=$(psnr_of "$T/c2.txt")
 if [ -n "$p1" ] && [ -n "$p2" ] && at_least "$p1" 44 &&
    at_least "$p1" "$(awk -v p="$p2" 'BEGIN { print p + 3 }')"; then
@@ -297,9 +320,15 @@ for e in old new; do
         -e "s|\"textures/planet.png\"|\"$(pwd)/scenes/textures/planet.png\"|" scenes/earth.json \
         >"$T/abi_$e.json"
     grep -q "\"effect\": \"$e\"" "$T/abi_$e.json" || bad "could not name effect $e in the scene"
-    "$bin" render "$T/abi_$e.json" -o "$T/abi_$e.png" --effects "$T/fx_abi" $IMP \
-        -v >"$T/abi_$e.log" 2>&1 || bad "render with the $e plugin: $(tail -3 "$T/abi_$e.log")"
 done
+# Both scenes in one batch (one process instead of two), its -v log split
+# by scene (vsection); each scene names its own plugin.
+mkdir "$T/abi"
+"$bin" render "$T/abi_old.json" "$T/abi_new.json" -q -o "$T/abi/" --effects "$T/fx_abi" $IMP \
+    -v >"$T/abi.log" 2>&1 || bad "render with the old and new plugins: $(tail -3 "$T/abi.log")"
+vsection "$T/abi.log" 1 >"$T/abi_old.log"
+vsection "$T/abi.log" 2 >"$T/abi_new.log"
+for e in old new; do mv "$T/abi/abi_$e.png" "$T/abi_$e.png" || bad "no image with the $e plugin"; done
 if grep -qF "object 0: drawn as a mesh: effect old does not declare FX_FLAG_SPHERE_IMPOSTOR" "$T/abi_old.log" &&
    grep -qF "object 0: ray-cast impostor" "$T/abi_new.log"; then
     ok "ABI 1.0 plugin (flags beyond its size) draws a mesh; the same built as 1.1 ray-casts"
@@ -329,7 +358,9 @@ if command -v Xvfb >/dev/null 2>&1; then
     # A broken save of the impostor snippet alone: reported, old programs kept.
     printf 'this is not glsl;\n' >>"$T/fx_reload/phong/impostor.glsl"
     line=$(wc -l <"$T/fx_reload/phong/impostor.glsl")
-    for _ in $(seq 1 50); do grep -qs "error" "$tmp/view.log" && break; sleep 0.2; done
+    # Polled every 0.05 s (within the same 10 s): the window renders without
+    # pause while the test waits, so each wait's slack costs its CPU.
+    for _ in $(seq 1 200); do grep -qs "error" "$tmp/view.log" && break; sleep 0.05; done
     if grep -q "impostor.glsl:$line:" "$tmp/view.log"; then
         ok "hot reload: a broken impostor.glsl is reported as impostor.glsl:$line"
     else
@@ -342,9 +373,9 @@ if command -v Xvfb >/dev/null 2>&1; then
     sed 's/float disc = (radius - fl) \* (radius + fl);/radius *= 0.5;\n    float disc = (radius - fl) * (radius + fl);/' \
         "$(dirname "$bin")/../lib/scene/glsl/impostor.glsl" | save "$T/fx_reload/phong/impostor.glsl"
     grep -q "radius \*= 0.5;" "$T/fx_reload/phong/impostor.glsl" || bad "hot reload: the edit did not apply"
-    for _ in $(seq 1 50); do
+    for _ in $(seq 1 200); do
         [ "$(grep -c "reloaded" "$tmp/view.log")" -gt "$reloads" ] && break
-        sleep 0.2
+        sleep 0.05
     done
     if grep -q "reloaded 2 programs" "$tmp/view.log" && shot "$T/shot-2.png" &&
        ! "$bin" compare "$T/shot.png" "$T/shot-2.png" >/dev/null 2>&1; then
