@@ -39,23 +39,29 @@ grep "programs: " "$T/v.log" >"$T/programs"
 ! grep -q -e "textures: " -e "programs: " "$T/none.log" && ok "--no-share: nothing shared, nothing said" ||
     bad "--no-share: $(grep -e "textures: " -e "programs: " "$T/none.log")"
 
+# The four cases below (a quality switch, a uniform's leak, a generated
+# texture, one file under two spellings) are one batch of their scenes
+# (one process instead of four; written first, rendered and checked after
+# the last): each check reads the -v lines of its own scenes (vsection),
+# and each pair of scenes follows the pair before it, so what the second of
+# a pair shares with the first is what is checked.
+# vsection LOG N: the -v lines of a batch's Nth scene (each begins with its
+# "quality:" line).
+vsection() { awk -v n="$2" '/^scene render: quality: / { k++ } k == n' "$1"; }
+
 # Another quality switch compiles other sources (per-vertex lighting is a
 # #define): the phong library is shared, its program is not.
 mkdir "$T/q"
 printf '{"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "fov": 40},\n "image": {"width": 16, "height": 16},\n "quality": {"lighting": "%s"},\n "lights": [{"position": [2, 2, 2]}],\n "materials": {"m": {"effect": "phong"}},\n "objects": [{"type": "sphere", "material": "m", "center": [0, 0, 0], "radius": 1}]}\n' \
     per_pixel >"$T/q/pixel.json"
 sed 's|"per_pixel"|"per_vertex"|' "$T/q/pixel.json" >"$T/q/vertex.json"
-"$bin" render "$T/q/pixel.json" "$T/q/vertex.json" -q -v -o "$T/q/" 2>"$T/q.log"
-[ "$(grep "programs: " "$T/q.log" | sed -n 2p)" = "scene render: programs: 0 of 1 shared with earlier scenes; effects: 1 of 1" ] &&
-    ok "another quality switch: the effect shared, its program not" ||
-    bad "quality switch: $(grep "programs: " "$T/q.log")"
 
 # A uniform one scene sets must not leak into the next through the shared
 # program: the test effect's bind sets u_tint (red) only where tint_once is
 # 1; elsewhere u_tint keeps its GLSL initializer (blue). The second scene,
 # drawn with the first one's program, must equal its render alone; as the
 # control, the first scene's image differs from it (the uniform shows).
-mkdir -p "$T/fx/tintonce" "$T/leak/batch"
+mkdir -p "$T/fx/tintonce" "$T/leak"
 cat >"$T/fx/tintonce/tintonce.c" <<'EOF'
 #include <stdlib.h>
 #include "effect.h"
@@ -111,40 +117,59 @@ tint_scene() {
 }
 tint_scene "$T/leak/set.json" ', "tint_once": 1'
 tint_scene "$T/leak/unset.json" ''
-"$bin" render "$T/leak/set.json" "$T/leak/unset.json" --effects "$T/fx" -q -v \
-    -o "$T/leak/batch/" 2>"$T/leak.log" &&
-    "$bin" render "$T/leak/unset.json" --effects "$T/fx" -o "$T/leak/alone.png" 2>>"$T/leak.log" ||
-    bad "the tint scenes: $(cat "$T/leak.log")"
-[ "$(grep "programs: " "$T/leak.log" | sed -n 2p)" = "scene render: programs: 1 of 1 shared with earlier scenes; effects: 1 of 1" ] &&
-    cmp -s "$T/leak/batch/unset.png" "$T/leak/alone.png" &&
-    ok "a reused program: the uniform the first scene set is back at its default" ||
-    bad "uniform leak: $(grep "programs: " "$T/leak.log"); $(cmp "$T/leak/batch/unset.png" "$T/leak/alone.png" 2>&1)"
-if cmp -s "$T/leak/batch/set.png" "$T/leak/alone.png"; then
-    bad "control: the scene that sets u_tint looks like the one that does not (the check sees nothing)"
-else
-    xfail "control: the scene that sets u_tint differs from the one that does not"
-fi
 
 # Generated textures by generator and size: the two bump planes make the
 # same bumps.
-mkdir "$T/g"
-"$bin" render tests/scenes/bump_plane_bumps.json tests/scenes/bump_plane_mirrored.json --size $size \
-    -q -v -o "$T/g/" 2>"$T/g.log"
-[ "$(grep "textures: " "$T/g.log" | sed -n 2p)" = "scene render: textures: 0 of 0 image files and 1 of 1 generated shared with earlier scenes" ] &&
-    ok "a generated texture: made once, shared with the next scene" || bad "generated: $(grep "textures: " "$T/g.log")"
+# (tests/scenes/bump_plane_bumps.json, bump_plane_mirrored.json)
 
 # Two scenes naming one file (by different spellings of its folder): the
 # second is handed the first's pixels. (A file rewritten between two scenes
 # is read anew: tests/unit/test_texshare.c, which can rewrite it in between.)
 mkdir -p "$T/w/sub"
-"$bin" render scenes/uvgrid.json --size 16x16 -o "$T/w/tex.png"
+# Any image file will do: a copy of one the build generated (rather than a
+# render made for it, one process less).
+cp scenes/textures/checker.png "$T/w/tex.png" || bad "no scenes/textures/checker.png (run make)"
 printf '{"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "fov": 40},\n "image": {"width": 32, "height": 32},\n "lights": [{"position": [2, 2, 2]}],\n "textures": {"t": "%s"},\n "materials": {"m": {"effect": "phong", "texture": "t"}},\n "objects": [{"type": "sphere", "material": "m", "center": [0, 0, 0], "radius": 1}]}\n' \
     tex.png >"$T/w/a.json"
 sed 's|"tex.png"|"../tex.png"|' "$T/w/a.json" >"$T/w/sub/b.json"
-mkdir "$T/w/out"
-"$bin" render "$T/w/a.json" "$T/w/sub/b.json" -q -v -o "$T/w/out/" 2>"$T/w.log" &&
-    grep -q "textures: 1 of 1 image files and 0 of 0 generated shared" "$T/w.log" &&
-    ok "one file under two spellings: the second scene shares it" || bad "one file: $(cat "$T/w.log")"
+
+# The batch of the four cases, at 16x16 (what the leak's scenes and the
+# quality switch's are; -v's lines do not depend on size, and the bump
+# planes' generated texture has its own size whatever the picture's), with
+# the test effect's folder for the leak's scenes.
+mkdir "$T/four"
+"$bin" render "$T/q/pixel.json" "$T/q/vertex.json" "$T/leak/set.json" "$T/leak/unset.json" \
+    tests/scenes/bump_plane_bumps.json tests/scenes/bump_plane_mirrored.json \
+    "$T/w/a.json" "$T/w/sub/b.json" --effects "$T/fx" --size 16x16 -q -v -o "$T/four/" 2>"$T/four.log" ||
+    bad "the batch of the four cases: $(tail -3 "$T/four.log")"
+i=0
+for c in pixel vertex set unset bumps mirrored a b; do
+    i=$((i + 1))
+    vsection "$T/four.log" $i >"$T/$c.log"
+done
+# The quality switch: the second scene (per-vertex) after the first.
+[ "$(grep "programs: " "$T/vertex.log")" = "scene render: programs: 0 of 1 shared with earlier scenes; effects: 1 of 1" ] &&
+    ok "another quality switch: the effect shared, its program not" ||
+    bad "quality switch: $(grep -h "programs: " "$T/pixel.log" "$T/vertex.log")"
+# The leak: the second tint scene against its render alone.
+"$bin" render "$T/leak/unset.json" --effects "$T/fx" --size 16x16 -o "$T/leak/alone.png" 2>"$T/leak.log" ||
+    bad "the tint scene alone: $(cat "$T/leak.log")"
+[ "$(grep "programs: " "$T/unset.log")" = "scene render: programs: 1 of 1 shared with earlier scenes; effects: 1 of 1" ] &&
+    cmp -s "$T/four/unset.png" "$T/leak/alone.png" &&
+    ok "a reused program: the uniform the first scene set is back at its default" ||
+    bad "uniform leak: $(grep "programs: " "$T/unset.log"); $(cmp "$T/four/unset.png" "$T/leak/alone.png" 2>&1)"
+if cmp -s "$T/four/set.png" "$T/leak/alone.png"; then
+    bad "control: the scene that sets u_tint looks like the one that does not (the check sees nothing)"
+else
+    xfail "control: the scene that sets u_tint differs from the one that does not"
+fi
+# The generated texture: the mirrored plane shares the bumps.
+[ "$(grep "textures: " "$T/mirrored.log")" = "scene render: textures: 0 of 0 image files and 1 of 1 generated shared with earlier scenes" ] &&
+    ok "a generated texture: made once, shared with the next scene" ||
+    bad "generated: $(grep -h "textures: " "$T/bumps.log" "$T/mirrored.log")"
+# One file: b.json's spelling of a.json's file.
+grep -q "textures: 1 of 1 image files and 0 of 0 generated shared" "$T/b.log" &&
+    ok "one file under two spellings: the second scene shares it" || bad "one file: $(cat "$T/a.log" "$T/b.log")"
 
 # Every scene: batch (shared) == batch (--no-share) == alone, byte for byte.
 # Small, since what is compared does not depend on size: --size, and the
