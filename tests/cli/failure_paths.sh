@@ -102,12 +102,15 @@ if [ "$(id -u)" -eq 0 ] && mkdir "$full" && mount -t tmpfs -o size=64k tmpfs "$f
     "$bin" reference "$scene" --samples 1 -o "$full/out.png" 2>"$T/err" >/dev/null
     expect_write_failure "reference on a full disk" "$full" $? 1 "No space left on device" \
         "$full/out.png"
-    # compare's difference image: two different images of its own first.
-    "$bin" render "$scene" -o "$T/a.png" --set camera.fov=50 2>"$T/err" &&
-        "$bin" render "$scene" -o "$T/b.png" --set camera.fov=70 2>>"$T/err" ||
-        bad "cannot render the images to compare: $(cat "$T/err")"
+    # compare's difference image: of two different images of one size, the
+    # build's generated sky faces (256x256, as the scene's picture; their
+    # difference is some 45 KiB as PNG, far over the room left), rather
+    # than two renders of the scene made for it (two processes less).
+    a=scenes/textures/sky_px.png b=scenes/textures/sky_nx.png
+    [ -f "$a" ] && [ -f "$b" ] && ! cmp -s "$a" "$b" ||
+        bad "no two different images to compare: $a, $b (run make)"
     printf '%s' "$old_bytes" > "$full/out.png"
-    "$bin" compare "$T/a.png" "$T/b.png" --diff "$full/out.png" 2>"$T/err" >/dev/null
+    "$bin" compare "$a" "$b" --diff "$full/out.png" 2>"$T/err" >/dev/null
     expect_write_failure "compare --diff on a full disk" "$full" $? 2 \
         "No space left on device" "$full/out.png"
     # With room again, the same render succeeds: the failure was the disk.
