@@ -26,18 +26,18 @@ T=$(mktemp -d "${TMPDIR:-/tmp}/impostor.XXXXXX") || exit 1
 trap 'kill $pid $xpid 2>/dev/null; rm -rf "$T" "$tmp"' EXIT INT TERM
 
 IMP="--set quality.sphere_impostor=true"
-MESH="--set quality.sphere_impostor=false"
-# The mesh the impostor must look like: 1024 x 512, whose chords lie within
+# The mesh the impostor must look like (the knobs of the batch's copies of
+# the scenes, below): fine, 1024 x 512, whose chords lie within
 # 0.003 px of the sphere at these image sizes (a sphere 300 px across:
 # 150 * (1 - cos(pi / 1024))), so the mesh's own error is far below one
 # 8-bit level; measured against 2048 x 1024, every PSNR below moved by
-# 0.6 dB or less. FINEST, 2048 x 1024, where the depth test between two
+# 0.6 dB or less. finest, 2048 x 1024, where the depth test between two
 # meshes decides pixels under the snapshot policy: in the depth scene, at
 # 1024 x 512 one pixel on the sphere/sphere curve flips (150/255). 1024 x 512 is 4 times cheaper to
 # build and draw (the bump sphere's tangents dominate: 2 s a render at
 # 2048 x 1024).
-FINE="--set quality.sphere_slices=1024 --set quality.sphere_stacks=512"
-FINEST="--set quality.sphere_slices=2048 --set quality.sphere_stacks=1024"
+fine="sphere_slices=1024 sphere_stacks=512"
+finest="sphere_slices=2048 sphere_stacks=1024"
 
 # PSNR in dB from `scene compare`'s report line ("inf" when identical).
 psnr_of() {
@@ -145,20 +145,67 @@ else
     ok "-v says nothing of impostors when the knob is off"
 fi
 
-# --- the renders that share their options, one batch each ---------------
-batch "$FINE" earth_fine=scenes/earth.json mixed_imp=tests/scenes/impostor_mixed.json \
-    extreme_inside_sphere_fine=tests/scenes/extreme_inside_sphere.json \
-    extreme_tiny_sphere_fine=tests/scenes/extreme_tiny_sphere.json \
-    extreme_huge_sphere_fine=tests/scenes/extreme_huge_sphere.json
-batch "$IMP" earth_imp=scenes/earth.json \
-    extreme_inside_sphere_imp=tests/scenes/extreme_inside_sphere.json \
-    extreme_tiny_sphere_imp=tests/scenes/extreme_tiny_sphere.json \
-    extreme_huge_sphere_imp=tests/scenes/extreme_huge_sphere.json
-batch "" depth_imp=tests/scenes/impostor_depth.json seam_imp=tests/scenes/impostor_seam.json \
-    near_imp=tests/scenes/impostor_near_clip.json earth_mesh=scenes/earth.json
-batch "$MESH $FINEST" depth_fine=tests/scenes/impostor_depth.json
-batch "$MESH $FINE" seam_fine=tests/scenes/impostor_seam.json \
-    near_fine=tests/scenes/impostor_near_clip.json mixed_fine=tests/scenes/impostor_mixed.json
+# --- the renders, one batch ----------------------------------------------
+# Each render's knobs written into a copy of its scene (variant) rather
+# than given by --set, so that all twenty go into one batch: one process
+# instead of eight (--set quality.K=V and the scene's "quality": {"K": V}
+# are one setting: the ABI checks below compare --set renders with two of
+# these copies, identical). The copies live in $T, the earth's texture by
+# its absolute path.
+# variant NAME SCENE K=V...: $T/sc/NAME.json, SCENE with its quality knobs
+# K set to V (the impostor scenes' own sphere_impostor kept unless K names
+# it), added to the batch's list (pairs).
+mkdir "$T/sc"
+pairs=
+variant() {
+    name=$1 src=$2
+    shift 2
+    q='' own='"sphere_impostor": true'
+    for kv in "$@"; do
+        q="$q${q:+, }\"${kv%%=*}\": ${kv#*=}"
+        case $kv in sphere_impostor=*) own='' ;; esac
+    done
+    out=$T/sc/$name.json
+    if grep -q '"quality": { "sphere_impostor": true }' "$src"; then
+        [ -n "$own" ] && q="$own${q:+, }$q"
+        sed "s|\"quality\": { \"sphere_impostor\": true }|\"quality\": { $q }|" "$src" >"$out"
+    elif [ -n "$q" ]; then
+        sed "1s|^{|{ \"quality\": { $q },|" "$src" >"$out"
+    else
+        cp "$src" "$out"
+    fi
+    sed -i "s|\"textures/planet.png\"|\"$root/scenes/textures/planet.png\"|" "$out"
+    for kv in "$@"; do
+        grep -qF "\"${kv%%=*}\": ${kv#*=}" "$out" || bad "variant $name: no ${kv%%=*} in the copy"
+    done
+    pairs="$pairs $name=$out"
+}
+earth=scenes/earth.json
+mixed=tests/scenes/impostor_mixed.json depth=tests/scenes/impostor_depth.json
+seam=tests/scenes/impostor_seam.json near=tests/scenes/impostor_near_clip.json
+# shellcheck disable=SC2086 # the knob lists are split on purpose
+{
+    variant earth_fine $earth $fine
+    variant mixed_imp $mixed $fine
+    for s in inside_sphere tiny_sphere huge_sphere; do
+        variant extreme_${s}_fine tests/scenes/extreme_$s.json $fine
+        variant extreme_${s}_imp tests/scenes/extreme_$s.json sphere_impostor=true
+    done
+    variant earth_imp $earth sphere_impostor=true
+    variant depth_imp $depth
+    variant seam_imp $seam
+    variant near_imp $near
+    variant earth_mesh $earth
+    variant depth_fine $depth sphere_impostor=false $finest
+    variant seam_fine $seam sphere_impostor=false $fine
+    variant near_fine $near sphere_impostor=false $fine
+    variant mixed_fine $mixed sphere_impostor=false $fine
+    variant earth_16 $earth sphere_slices=16 sphere_stacks=8
+    variant depth_msaa_fine $depth sphere_impostor=false $fine msaa=4
+    variant depth_msaa_imp $depth msaa=4
+}
+# shellcheck disable=SC2086 # NAME=FILE words (no blank in $T)
+batch "" $pairs
 batch "--float --check-finite $IMP" \
     extreme_inside_sphere.float=tests/scenes/extreme_inside_sphere.json \
     extreme_tiny_sphere.float=tests/scenes/extreme_tiny_sphere.json \
@@ -167,7 +214,6 @@ batch "--float --check-finite $IMP" \
 finite_log=$T/batch$batch_n.log
 
 # --- the earth: impostor against a 1024 x 512 mesh ------------------------
-render earth_16 scenes/earth.json --set quality.sphere_slices=16 --set quality.sphere_stacks=8
 same "earth: impostor against the 1024x512 mesh (snapshot policy)" earth_fine earth_imp
 differ "earth: a 16x8 mesh against the 1024x512 one" earth_fine earth_16
 
@@ -259,8 +305,7 @@ fi
 # The 4x mesh at 1024 x 512: this check bounds PSNR, not single pixels, and
 # against 2048 x 1024 the PSNR moved by 0.03 dB (46.01 against 45.98;
 # 3.97 s of CPU against 1.16 for the render).
-render depth_msaa_fine tests/scenes/impostor_depth.json $MESH $FINE --set quality.msaa=4
-render depth_msaa_imp tests/scenes/impostor_depth.json --set quality.msaa=4
+# (depth_msaa_fine and depth_msaa_imp: rendered in the batch above)
 mkdir -p "$T/fx_alpha"
 cp -rL "$built" "$T/fx_alpha/phong"
 sed -i 's/frag_color\.a = alpha;/frag_color.a = 1.0;/' "$T/fx_alpha/phong/phong.frag"
