@@ -49,13 +49,15 @@ same_file() {
     return 0
 }
 
+# File names by parameter expansion (${f##*/}), not basename: some 60
+# files, a process each fewer.
 n=0
 same_file "$prefix/bin/scene" "$build/bin/scene" && [ -x "$prefix/bin/scene" ] && n=$((n + 1))
 for m in "$build"/lib/scene/modules/*.so; do
-    same_file "$prefix/lib/scene/modules/$(basename "$m")" "$m" && n=$((n + 1))
+    same_file "$prefix/lib/scene/modules/${m##*/}" "$m" && n=$((n + 1))
 done
 for g in core/glsl/*.glsl; do
-    same_file "$prefix/lib/scene/glsl/$(basename "$g")" "$g" && n=$((n + 1))
+    same_file "$prefix/lib/scene/glsl/${g##*/}" "$g" && n=$((n + 1))
 done
 same_file "$prefix/include/scene/effect.h" core/effect.h && n=$((n + 1))
 same_file "$prefix/share/doc/scene/effects/README.md" effects/README.md && n=$((n + 1))
@@ -64,13 +66,13 @@ same_file "$prefix/share/doc/scene/effects/README.md" effects/README.md && n=$((
 # real copies of the sources (the build tree only links them).
 effects=""
 for c in effects/*/*.c; do
-    name=$(basename "$(dirname "$c")")
+    name=${c%/*} name=${name##*/}
     effects="$effects $name"
     same_file "$prefix/lib/scene/effects/$name/$name.so" "$build/lib/scene/effects/$name/$name.so" &&
         n=$((n + 1))
     for f in effects/"$name"/*.vert effects/"$name"/*.frag effects/"$name"/*.glsl effects/"$name"/README.md; do
         [ -f "$f" ] || continue
-        same_file "$prefix/lib/scene/effects/$name/$(basename "$f")" "$f" && n=$((n + 1))
+        same_file "$prefix/lib/scene/effects/$name/${f##*/}" "$f" && n=$((n + 1))
     done
 done
 ok "$n installed files are real copies equal to their sources (effects:$effects)"
