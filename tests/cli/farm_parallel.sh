@@ -6,7 +6,14 @@
 # missing; tools/install-deps.sh installs it.
 . "$(dirname "$0")/prelude.sh"
 [ -x "$bin" ] || { echo "farm_parallel: no $bin (run make)"; exit 1; }
-if ! command -v parallel >/dev/null 2>&1 || ! parallel --version 2>/dev/null | grep -q GNU; then
+# GNU parallel is a Perl script that names itself: read first, so that
+# the usual case starts no Perl just to ask (some 0.2 s of CPU); anything
+# else is asked for its --version as before.
+gnu_parallel() {
+    p=$(command -v parallel) || return 1
+    grep -q 'GNU parallel' "$p" 2>/dev/null || parallel --version 2>/dev/null | grep -q GNU
+}
+if ! gnu_parallel; then
     echo "skip: farm_parallel: GNU parallel is not installed (tools/install-deps.sh installs it)"
     exit 0
 fi
