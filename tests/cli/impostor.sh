@@ -26,23 +26,28 @@ T=$(mktemp -d "${TMPDIR:-/tmp}/impostor.XXXXXX") || exit 1
 trap 'kill $pid $xpid 2>/dev/null; rm -rf "$T" "$tmp"' EXIT INT TERM
 
 IMP="--set quality.sphere_impostor=true"
-MESH="--set quality.sphere_impostor=false"
-# The mesh the impostor must look like: 1024 x 512, whose chords lie within
+# The mesh the impostor must look like (the knobs of the batch's copies of
+# the scenes, below): fine, 1024 x 512, whose chords lie within
 # 0.003 px of the sphere at these image sizes (a sphere 300 px across:
 # 150 * (1 - cos(pi / 1024))), so the mesh's own error is far below one
 # 8-bit level; measured against 2048 x 1024, every PSNR below moved by
-# 0.6 dB or less. FINEST, 2048 x 1024, where the depth test between two
+# 0.6 dB or less. finest, 2048 x 1024, where the depth test between two
 # meshes decides pixels under the snapshot policy: in the depth scene, at
 # 1024 x 512 one pixel on the sphere/sphere curve flips (150/255). 1024 x 512 is 4 times cheaper to
 # build and draw (the bump sphere's tangents dominate: 2 s a render at
 # 2048 x 1024).
-FINE="--set quality.sphere_slices=1024 --set quality.sphere_stacks=512"
-FINEST="--set quality.sphere_slices=2048 --set quality.sphere_stacks=1024"
+fine="sphere_slices=1024 sphere_stacks=512"
+finest="sphere_slices=2048 sphere_stacks=1024"
 
 # PSNR in dB from `scene compare`'s report line ("inf" when identical).
 psnr_of() {
     if grep -q '^identical' "$1"; then echo inf; return; fi
     sed -n 's/.*PSNR \([0-9.]*\) dB.*/\1/p' "$1"
+}
+# line_of REPORT ACTUAL: ACTUAL's line of a `scene compare` of several
+# ACTUALs, without its "ACTUAL: " prefix (as a compare of that one prints).
+line_of() {
+    grep -F "$2: " "$1" | sed "s|^$2: ||"
 }
 # at_least A B: A >= B (A may be "inf")
 at_least() { [ "$1" = inf ] || awk -v a="$1" -v b="$2" 'BEGIN { exit !(a >= b) }'; }
@@ -112,7 +117,19 @@ differ() {
 }
 
 # --- -v: which spheres are impostors, and why not ------------------------
-"$bin" render tests/scenes/impostor_mixed.json -o "$T/mixed_v.png" -v >"$T/v.log" 2>&1
+# The two -v renders (default options) as one batch, one process instead
+# of two: its log says scene by scene (vsection) which spheres are
+# impostors and why not; the earth comes second, after a scene with the
+# knob on.
+# vsection LOG N: the -v lines of a batch's Nth scene (each begins with its
+# "quality:" line).
+vsection() {
+    awk -v n="$2" '/^scene render: quality: / { k++ } k == n' "$1"
+}
+mkdir "$T/v"
+"$bin" render tests/scenes/impostor_mixed.json scenes/earth.json -q -v -o "$T/v/" >"$T/vv.log" 2>&1
+vsection "$T/vv.log" 1 >"$T/v.log"
+vsection "$T/vv.log" 2 >"$T/v2.log"
 if grep -qF "sphere impostors (quality.sphere_impostor): 1 of 2 spheres" "$T/v.log" &&
    grep -qF "object 0: ray-cast impostor (bounding cube, position only)" "$T/v.log" &&
    grep -qF "object 1: drawn as a mesh: effect bump does not declare FX_FLAG_SPHERE_IMPOSTOR" "$T/v.log"; then
@@ -120,27 +137,75 @@ if grep -qF "sphere impostors (quality.sphere_impostor): 1 of 2 spheres" "$T/v.l
 else
     bad "-v output: $(grep -i 'impostor\|mesh' "$T/v.log")"
 fi
-"$bin" render scenes/earth.json -o "$T/earth_v.png" -v >"$T/v2.log" 2>&1
-if grep -q "sphere impostors\|ray-cast" "$T/v2.log"; then
+if [ ! -s "$T/v2.log" ]; then
+    bad "-v said nothing of the earth: $(cat "$T/vv.log")"
+elif grep -q "sphere impostors\|ray-cast" "$T/v2.log"; then
     bad "-v mentions impostors with quality.sphere_impostor off: $(grep 'impostors\|ray-cast' "$T/v2.log")"
 else
     ok "-v says nothing of impostors when the knob is off"
 fi
 
-# --- the renders that share their options, one batch each ---------------
-batch "$FINE" earth_fine=scenes/earth.json mixed_imp=tests/scenes/impostor_mixed.json \
-    extreme_inside_sphere_fine=tests/scenes/extreme_inside_sphere.json \
-    extreme_tiny_sphere_fine=tests/scenes/extreme_tiny_sphere.json \
-    extreme_huge_sphere_fine=tests/scenes/extreme_huge_sphere.json
-batch "$IMP" earth_imp=scenes/earth.json \
-    extreme_inside_sphere_imp=tests/scenes/extreme_inside_sphere.json \
-    extreme_tiny_sphere_imp=tests/scenes/extreme_tiny_sphere.json \
-    extreme_huge_sphere_imp=tests/scenes/extreme_huge_sphere.json
-batch "" depth_imp=tests/scenes/impostor_depth.json seam_imp=tests/scenes/impostor_seam.json \
-    near_imp=tests/scenes/impostor_near_clip.json earth_mesh=scenes/earth.json
-batch "$MESH $FINEST" depth_fine=tests/scenes/impostor_depth.json
-batch "$MESH $FINE" seam_fine=tests/scenes/impostor_seam.json \
-    near_fine=tests/scenes/impostor_near_clip.json mixed_fine=tests/scenes/impostor_mixed.json
+# --- the renders, one batch ----------------------------------------------
+# Each render's knobs written into a copy of its scene (variant) rather
+# than given by --set, so that all twenty go into one batch: one process
+# instead of eight (--set quality.K=V and the scene's "quality": {"K": V}
+# are one setting: the ABI checks below compare --set renders with two of
+# these copies, identical). The copies live in $T, the earth's texture by
+# its absolute path.
+# variant NAME SCENE K=V...: $T/sc/NAME.json, SCENE with its quality knobs
+# K set to V (the impostor scenes' own sphere_impostor kept unless K names
+# it), added to the batch's list (pairs).
+mkdir "$T/sc"
+pairs=
+variant() {
+    name=$1 src=$2
+    shift 2
+    q='' own='"sphere_impostor": true'
+    for kv in "$@"; do
+        q="$q${q:+, }\"${kv%%=*}\": ${kv#*=}"
+        case $kv in sphere_impostor=*) own='' ;; esac
+    done
+    out=$T/sc/$name.json
+    if grep -q '"quality": { "sphere_impostor": true }' "$src"; then
+        [ -n "$own" ] && q="$own${q:+, }$q"
+        sed "s|\"quality\": { \"sphere_impostor\": true }|\"quality\": { $q }|" "$src" >"$out"
+    elif [ -n "$q" ]; then
+        sed "1s|^{|{ \"quality\": { $q },|" "$src" >"$out"
+    else
+        cp "$src" "$out"
+    fi
+    sed -i "s|\"textures/planet.png\"|\"$root/scenes/textures/planet.png\"|" "$out"
+    for kv in "$@"; do
+        grep -qF "\"${kv%%=*}\": ${kv#*=}" "$out" || bad "variant $name: no ${kv%%=*} in the copy"
+    done
+    pairs="$pairs $name=$out"
+}
+earth=scenes/earth.json
+mixed=tests/scenes/impostor_mixed.json depth=tests/scenes/impostor_depth.json
+seam=tests/scenes/impostor_seam.json near=tests/scenes/impostor_near_clip.json
+# shellcheck disable=SC2086 # the knob lists are split on purpose
+{
+    variant earth_fine $earth $fine
+    variant mixed_imp $mixed $fine
+    for s in inside_sphere tiny_sphere huge_sphere; do
+        variant extreme_${s}_fine tests/scenes/extreme_$s.json $fine
+        variant extreme_${s}_imp tests/scenes/extreme_$s.json sphere_impostor=true
+    done
+    variant earth_imp $earth sphere_impostor=true
+    variant depth_imp $depth
+    variant seam_imp $seam
+    variant near_imp $near
+    variant earth_mesh $earth
+    variant depth_fine $depth sphere_impostor=false $finest
+    variant seam_fine $seam sphere_impostor=false $fine
+    variant near_fine $near sphere_impostor=false $fine
+    variant mixed_fine $mixed sphere_impostor=false $fine
+    variant earth_16 $earth sphere_slices=16 sphere_stacks=8
+    variant depth_msaa_fine $depth sphere_impostor=false $fine msaa=4
+    variant depth_msaa_imp $depth msaa=4
+}
+# shellcheck disable=SC2086 # NAME=FILE words (no blank in $T)
+batch "" $pairs
 batch "--float --check-finite $IMP" \
     extreme_inside_sphere.float=tests/scenes/extreme_inside_sphere.json \
     extreme_tiny_sphere.float=tests/scenes/extreme_tiny_sphere.json \
@@ -149,17 +214,18 @@ batch "--float --check-finite $IMP" \
 finite_log=$T/batch$batch_n.log
 
 # --- the earth: impostor against a 1024 x 512 mesh ------------------------
-render earth_16 scenes/earth.json --set quality.sphere_slices=16 --set quality.sphere_stacks=8
 same "earth: impostor against the 1024x512 mesh (snapshot policy)" earth_fine earth_imp
 differ "earth: a 16x8 mesh against the 1024x512 one" earth_fine earth_16
 
 # --- the CPU reference, where `scene reference` exists --------------------
 if "$bin" reference --help >/dev/null 2>&1; then
     "$bin" reference scenes/earth.json -o "$T/earth_ref.png" --samples 4 2>"$T/ref.log"
-    "$bin" compare "$T/earth_ref.png" "$T/earth_imp.png" --warn 0.5 --fail 1 --fraction 1 \
-        >"$T/ri.txt" 2>&1
-    "$bin" compare "$T/earth_ref.png" "$T/earth_fine.png" --warn 0.5 --fail 1 --fraction 1 \
-        >"$T/rf.txt" 2>&1
+    # Both against the reference by one `scene compare` (the reference read
+    # once), its line for each picture split off.
+    "$bin" compare "$T/earth_ref.png" "$T/earth_imp.png" "$T/earth_fine.png" --warn 0.5 --fail 1 \
+        --fraction 1 >"$T/r.txt" 2>&1
+    line_of "$T/r.txt" "$T/earth_imp.png" >"$T/ri.txt"
+    line_of "$T/r.txt" "$T/earth_fine.png" >"$T/rf.txt"
     pi=$(psnr_of "$T/ri.txt") pf=$(psnr_of "$T/rf.txt")
     # The floor of reference_vs_gl.sh (45 dB), and no worse than the fine
     # mesh by more than 1 dB (measured with llvmpipe: 49.8 dB each).
@@ -239,16 +305,18 @@ fi
 # The 4x mesh at 1024 x 512: this check bounds PSNR, not single pixels, and
 # against 2048 x 1024 the PSNR moved by 0.03 dB (46.01 against 45.98;
 # 3.97 s of CPU against 1.16 for the render).
-render depth_msaa_fine tests/scenes/impostor_depth.json $MESH $FINE --set quality.msaa=4
-render depth_msaa_imp tests/scenes/impostor_depth.json --set quality.msaa=4
+# (depth_msaa_fine and depth_msaa_imp: rendered in the batch above)
 mkdir -p "$T/fx_alpha"
 cp -rL "$built" "$T/fx_alpha/phong"
 sed -i 's/frag_color\.a = alpha;/frag_color.a = 1.0;/' "$T/fx_alpha/phong/phong.frag"
 grep -q 'frag_color.a = 1.0;' "$T/fx_alpha/phong/phong.frag" ||
     bad "could not force the alpha to 1 in the copy of phong.frag"
 render depth_msaa_noaa tests/scenes/impostor_depth.json --set quality.msaa=4 --effects "$T/fx_alpha"
-"$bin" compare "$T/depth_msaa_fine.png" "$T/depth_msaa_imp.png" >"$T/c1.txt" 2>&1
-"$bin" compare "$T/depth_msaa_fine.png" "$T/depth_msaa_noaa.png" >"$T/c2.txt" 2>&1
+# One `scene compare` for both (the 4x mesh read once), split by picture.
+"$bin" compare "$T/depth_msaa_fine.png" "$T/depth_msaa_imp.png" "$T/depth_msaa_noaa.png" \
+    >"$T/c.txt" 2>&1
+line_of "$T/c.txt" "$T/depth_msaa_imp.png" >"$T/c1.txt"
+line_of "$T/c.txt" "$T/depth_msaa_noaa.png" >"$T/c2.txt"
 p1=$(psnr_of "$T/c1.txt") p2=$(psnr_of "$T/c2.txt")
 if [ -n "$p1" ] && [ -n "$p2" ] && at_least "$p1" 44 &&
    at_least "$p1" "$(awk -v p="$p2" 'BEGIN { print p + 3 }')"; then
@@ -297,9 +365,15 @@ for e in old new; do
         -e "s|\"textures/planet.png\"|\"$(pwd)/scenes/textures/planet.png\"|" scenes/earth.json \
         >"$T/abi_$e.json"
     grep -q "\"effect\": \"$e\"" "$T/abi_$e.json" || bad "could not name effect $e in the scene"
-    "$bin" render "$T/abi_$e.json" -o "$T/abi_$e.png" --effects "$T/fx_abi" $IMP \
-        -v >"$T/abi_$e.log" 2>&1 || bad "render with the $e plugin: $(tail -3 "$T/abi_$e.log")"
 done
+# Both scenes in one batch (one process instead of two), its -v log split
+# by scene (vsection); each scene names its own plugin.
+mkdir "$T/abi"
+"$bin" render "$T/abi_old.json" "$T/abi_new.json" -q -o "$T/abi/" --effects "$T/fx_abi" $IMP \
+    -v >"$T/abi.log" 2>&1 || bad "render with the old and new plugins: $(tail -3 "$T/abi.log")"
+vsection "$T/abi.log" 1 >"$T/abi_old.log"
+vsection "$T/abi.log" 2 >"$T/abi_new.log"
+for e in old new; do mv "$T/abi/abi_$e.png" "$T/abi_$e.png" || bad "no image with the $e plugin"; done
 if grep -qF "object 0: drawn as a mesh: effect old does not declare FX_FLAG_SPHERE_IMPOSTOR" "$T/abi_old.log" &&
    grep -qF "object 0: ray-cast impostor" "$T/abi_new.log"; then
     ok "ABI 1.0 plugin (flags beyond its size) draws a mesh; the same built as 1.1 ray-casts"
@@ -329,7 +403,9 @@ if command -v Xvfb >/dev/null 2>&1; then
     # A broken save of the impostor snippet alone: reported, old programs kept.
     printf 'this is not glsl;\n' >>"$T/fx_reload/phong/impostor.glsl"
     line=$(wc -l <"$T/fx_reload/phong/impostor.glsl")
-    for _ in $(seq 1 50); do grep -qs "error" "$tmp/view.log" && break; sleep 0.2; done
+    # Polled every 0.05 s (within the same 10 s): the window renders without
+    # pause while the test waits, so each wait's slack costs its CPU.
+    for _ in $(seq 1 200); do grep -qs "error" "$tmp/view.log" && break; sleep 0.05; done
     if grep -q "impostor.glsl:$line:" "$tmp/view.log"; then
         ok "hot reload: a broken impostor.glsl is reported as impostor.glsl:$line"
     else
@@ -342,9 +418,9 @@ if command -v Xvfb >/dev/null 2>&1; then
     sed 's/float disc = (radius - fl) \* (radius + fl);/radius *= 0.5;\n    float disc = (radius - fl) * (radius + fl);/' \
         "$(dirname "$bin")/../lib/scene/glsl/impostor.glsl" | save "$T/fx_reload/phong/impostor.glsl"
     grep -q "radius \*= 0.5;" "$T/fx_reload/phong/impostor.glsl" || bad "hot reload: the edit did not apply"
-    for _ in $(seq 1 50); do
+    for _ in $(seq 1 200); do
         [ "$(grep -c "reloaded" "$tmp/view.log")" -gt "$reloads" ] && break
-        sleep 0.2
+        sleep 0.05
     done
     if grep -q "reloaded 2 programs" "$tmp/view.log" && shot "$T/shot-2.png" &&
        ! "$bin" compare "$T/shot.png" "$T/shot-2.png" >/dev/null 2>&1; then
