@@ -308,7 +308,7 @@ fi
 # (depth_msaa_fine and depth_msaa_imp: rendered in the batch above)
 mkdir -p "$T/fx_alpha"
 cp -rL "$built" "$T/fx_alpha/phong"
-sed -i 's/frag_color\.a = alpha;/frag_color.a = 1.0;/' "$T/fx_alpha/phong/phong.frag"
+sed -i 's/frag_color\.a \*= alpha;/frag_color.a = 1.0;/' "$T/fx_alpha/phong/phong.frag"
 grep -q 'frag_color.a = 1.0;' "$T/fx_alpha/phong/phong.frag" ||
     bad "could not force the alpha to 1 in the copy of phong.frag"
 render depth_msaa_noaa tests/scenes/impostor_depth.json --set quality.msaa=4 --effects "$T/fx_alpha"
