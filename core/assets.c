@@ -116,7 +116,10 @@ static int read_embedded(const struct scn_texture *tex, struct scn_image *img,
     if (scn_texcache_read_memory(tex->embedded, tex->embedded_size, tex->path,
                                  SCN_MAX_IMAGE_SIDE, img, mips, &outcome, err) < 0)
         return -1;
-    note_read(a, outcome, tex->path, outcome == SCN_TEXCACHE_HIT ? "texture cache" : "libpng");
+    note_read(a, outcome, tex->path,
+              outcome == SCN_TEXCACHE_HIT
+                  ? "texture cache"
+                  : scn_image_memory_decoder_name(tex->embedded, tex->embedded_size));
     if (shareable && scn_texshare_add(a->share, &key, img, mips, err) < 0) {
         scn_image_free(img);
         scn_mips_free(mips);

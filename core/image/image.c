@@ -130,7 +130,7 @@ static const struct scn_image_module *load_module_once(struct scn_error *err)
     }
     if (!table->read || !table->encode || !table->compare || !table->difference ||
         !table->side_by_side || !table->probe || !table->format_info ||
-        !table->writable_extensions) {
+        !table->writable_extensions || !table->read_memory) {
         fail_unload(handle, err, "image module %s: %s", path, "incomplete function table");
         return NULL;
     }
@@ -318,6 +318,17 @@ static void capture_stderr_end(struct stderr_capture *c, char *text, size_t size
             *p = ' ';
 }
 
+/* A module read's failure: -1, with what the decoder printed on stderr
+ * appended, unless OpenImageIO's message has it already. */
+static int with_decoder_words(struct scn_error *err, const char *printed)
+{
+    if (printed[0] && err && !strstr(err->message, printed)) {
+        size_t len = strlen(err->message);
+        snprintf(err->message + len, sizeof err->message - len, " (decoder: %s)", printed);
+    }
+    return -1;
+}
+
 /* A PNG through libpng (png_decode.h): loading OpenImageIO would cost more
  * than the render. */
 static int read_png(const char *path, bool as_float, int max_side, struct scn_image *img,
@@ -377,6 +388,13 @@ const char *scn_image_decoder_name(const char *path)
     return exr ? "OpenEXRCore" : "OpenImageIO";
 }
 
+static bool is_jpeg(const unsigned char *b, size_t n);
+
+const char *scn_image_memory_decoder_name(const void *bytes, size_t size)
+{
+    return bytes && is_jpeg(bytes, size) ? "OpenImageIO" : "libpng";
+}
+
 int scn_image_read(const char *path, bool as_float, int max_side, struct scn_image *img,
                    struct scn_error *err)
 {
@@ -425,14 +443,8 @@ int scn_image_read(const char *path, bool as_float, int max_side, struct scn_ima
     int rc = m->read(path, as_float, max_side, &host, &out, err);
     char printed[SCN_ERROR_SIZE / 2];
     capture_stderr_end(&capture, printed, sizeof printed);
-    if (rc != 0) {
-        /* The decoder's own words, unless OpenImageIO's message has them. */
-        if (printed[0] && err && !strstr(err->message, printed)) {
-            size_t len = strlen(err->message);
-            snprintf(err->message + len, sizeof err->message - len, " (decoder: %s)", printed);
-        }
-        return -1;
-    }
+    if (rc != 0)
+        return with_decoder_words(err, printed);
     /* A decoder's warnings about an image it read whole are dropped: the
      * image is accepted, and stderr keeps to our own messages. */
     *img = out;
@@ -457,15 +469,81 @@ static int memory_not_png(const unsigned char *b, size_t n, const char *name,
                                            '\r', '\n', 0x1A, '\n'};
     if (starts_with(b, n, ktx2, sizeof ktx2))
         return scn_fail(err, "%s: a KTX2 image (KHR_texture_basisu), which is not supported: "
-                        "only PNG", name);
+                        "only PNG and JPEG", name);
     if (starts_with(b, n, "sB", 2))
-        return scn_fail(err, "%s: a Basis Universal image, which is not supported: only PNG",
-                        name);
-    if (starts_with(b, n, "\xFF\xD8\xFF", 3))
-        return scn_fail(err, "%s: a JPEG image, which is decoded only from a file of its own "
-                        "for now: only PNG in memory", name);
-    return scn_fail(err, "%s: not a PNG image (glTF 2.0 §3.9.2 allows image/png and "
-                    "image/jpeg)", name);
+        return scn_fail(err, "%s: a Basis Universal image, which is not supported: only PNG "
+                        "and JPEG", name);
+    return scn_fail(err, "%s: neither a PNG nor a JPEG image (glTF 2.0 §3.9.2 allows "
+                    "image/png and image/jpeg)", name);
+}
+
+static bool is_jpeg(const unsigned char *b, size_t n)
+{
+    return starts_with(b, n, "\xFF\xD8\xFF", 3);
+}
+
+/* A JPEG's size from its frame header, before anything is decoded (for
+ * the side limit and the memory estimate): the marker segments from SOI
+ * (ITU-T T.81 §B.1.1.2: 0xFF, a code, a two-byte length counting itself)
+ * up to the first SOFn (codes 0xC0-0xCF but 0xC4 DHT, 0xC8 JPG and 0xCC
+ * DAC), whose segment holds the precision, then the height and width
+ * (§B.2.2). 0, or -1 when the bytes hold no such header. */
+static int jpeg_size(const unsigned char *b, size_t n, int *width, int *height)
+{
+    size_t at = 2;
+    while (at + 4 <= n) {
+        if (b[at] != 0xFF)
+            return -1;
+        unsigned code = b[at + 1];
+        if (code == 0xFF) { /* fill bytes before a marker (§B.1.1.2) */
+            at++;
+            continue;
+        }
+        if (code == 0xD8 || code == 0x01 || (code >= 0xD0 && code <= 0xD7)) {
+            at += 2; /* markers with no segment */
+            continue;
+        }
+        size_t len = (size_t)b[at + 2] << 8 | b[at + 3];
+        if (len < 2)
+            return -1;
+        if (code >= 0xC0 && code <= 0xCF && code != 0xC4 && code != 0xC8 && code != 0xCC) {
+            if (len < 7 || at + 2 + len > n)
+                return -1;
+            *height = b[at + 5] << 8 | b[at + 6];
+            *width = b[at + 7] << 8 | b[at + 8];
+            return *width > 0 && *height > 0 ? 0 : -1;
+        }
+        if (code == 0xD9 || code == 0xDA) /* the end, or scan data before any frame */
+            return -1;
+        at += 2 + len;
+    }
+    return -1;
+}
+
+/* An embedded JPEG through the image module's in-memory reader. */
+static int read_jpeg_memory(const unsigned char *bytes, size_t size, const char *name,
+                            bool as_float, int max_side, struct scn_image *img,
+                            struct scn_error *err)
+{
+    int w, h;
+    if (jpeg_size(bytes, size, &w, &h) < 0)
+        return scn_fail(err, "%s: corrupt JPEG (no frame header)", name);
+    if (w > max_side || h > max_side)
+        return scn_fail(err, "%s: %dx%d exceeds the %d limit", name, w, h, max_side);
+    const struct scn_image_module *m = load_module(err);
+    if (!m)
+        return scn_fail_prefix(err, "%s", name);
+    static const struct scn_image_host host = { scn_image_alloc, scn_image_free };
+    struct scn_image out = { 0 };
+    struct stderr_capture capture;
+    capture_stderr_begin(&capture);
+    int rc = m->read_memory(bytes, size, "jpg", name, as_float, max_side, &host, &out, err);
+    char printed[SCN_ERROR_SIZE / 2];
+    capture_stderr_end(&capture, printed, sizeof printed);
+    if (rc != 0)
+        return with_decoder_words(err, printed);
+    *img = out;
+    return 0;
 }
 
 int scn_image_read_memory(const void *bytes, size_t size, const char *name, bool as_float,
@@ -479,6 +557,8 @@ int scn_image_read_memory(const void *bytes, size_t size, const char *name, bool
         return scn_fail(err, "%s: empty image", name);
     if (max_side <= 0 || max_side > SCN_IMAGE_MAX_SIDE)
         max_side = SCN_IMAGE_MAX_SIDE;
+    if (is_jpeg(bytes, size))
+        return read_jpeg_memory(bytes, size, name, as_float, max_side, img, err);
     if (!scn_png_has_signature(bytes, size))
         return memory_not_png(bytes, size, name, err);
     /* "rb": fmemopen never writes through its (non-const) pointer. */
@@ -501,6 +581,11 @@ int scn_image_probe_memory(const void *bytes, size_t size, const char *name, int
     const unsigned char *head = bytes;
     if (!name)
         name = "image";
+    if (bytes && is_jpeg(head, size)) {
+        if (jpeg_size(head, size, width, height) < 0)
+            return scn_fail(err, "%s: corrupt JPEG (no frame header)", name);
+        return 0;
+    }
     if (!bytes || !scn_png_has_signature(head, size))
         return memory_not_png(head, bytes ? size : 0, name, err);
     bool ok = size >= 24 && be32(head + 8) == 13 && memcmp(head + 12, "IHDR", 4) == 0;

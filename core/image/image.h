@@ -39,6 +39,8 @@ int scn_image_read(const char *path, bool as_float, int max_side, struct scn_ima
  * one that starts with OpenEXR's, unless it is of a kind exr_decode.h
  * leaves to OpenImageIO, else "OpenImageIO". */
 const char *scn_image_decoder_name(const char *path);
+/* The same for an image in memory: "libpng" or (a JPEG) "OpenImageIO". */
+const char *scn_image_memory_decoder_name(const void *bytes, size_t size);
 
 /* scn_image_read of an image held in memory (a model's embedded image:
  * glTF 2.0 §3.9.2's bufferView, or a data: URI), named `name` in

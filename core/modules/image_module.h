@@ -28,7 +28,7 @@
 extern "C" {
 #endif
 
-#define SCN_IMAGE_MODULE_ABI 4
+#define SCN_IMAGE_MODULE_ABI 5
 #define SCN_IMAGE_MODULE_FILE "image_oiio.so"
 #define SCN_IMAGE_MODULE_SYMBOL "scn_image_module_v1"
 
@@ -97,6 +97,13 @@ struct scn_image_module {
     int (*format_info)(const char *format_name, bool *is_float, struct scn_error *err);
     /* ABI 4: every extension format_info accepts, space separated, sorted. */
     int (*writable_extensions)(char *text, size_t size, struct scn_error *err);
+
+    /* ABI 5: read() of an encoded image held in memory (a model's embedded
+     * JPEG), in the format `extension` names ("jpg"), through OpenImageIO's
+     * in-memory reader: no file is touched. `name` is for messages. */
+    int (*read_memory)(const void *bytes, size_t size, const char *extension, const char *name,
+                       bool as_float, int max_side, const struct scn_image_host *host,
+                       struct scn_image *out, struct scn_error *err);
 };
 
 typedef const struct scn_image_module *(*scn_image_module_entry)(void);

@@ -112,14 +112,23 @@ template<typename T> void expand_to_rgba(T *p, size_t count, int n, T one)
     }
 }
 
+// path: the file, or with `proxy` the name whose extension picks the
+// format of the bytes the proxy serves (OpenImageIO's IOProxy).
 int read_impl(const char *path, bool as_float, int max_side, const struct scn_image_host *host,
-              struct scn_image *out, struct scn_error *err)
+              struct scn_image *out, struct scn_error *err,
+              OIIO::Filesystem::IOProxy *proxy = nullptr)
 {
     // Pixels as stored: OpenImageIO would otherwise premultiply the colour
     // of formats with straight alpha (PNG, TGA, ...) by their alpha.
     ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = ImageInput::open(path, &config);
+    // With a configuration, OpenImageIO 2.4's readers take the proxy from
+    // it ("oiio:ioproxy"), not from open()'s argument (measured: given only
+    // as the argument, the JPEG reader looks for a file of that name).
+    void *proxy_ptr = proxy;
+    if (proxy)
+        config.attribute("oiio:ioproxy", TypeDesc::PTR, &proxy_ptr);
+    auto in = ImageInput::open(path, &config, proxy);
     if (!in) {
         std::string why = global_error();
         return fail(err, "%s: cannot open: %s", path, why.c_str());
@@ -450,6 +459,36 @@ int mod_read(const char *path, bool as_float, int max_side, const struct scn_ima
     return guarded(err, path, [&] { return read_impl(path, as_float, max_side, host, out, err); });
 }
 
+int mod_read_memory(const void *bytes, size_t size, const char *extension, const char *name,
+                    bool as_float, int max_side, const struct scn_image_host *host,
+                    struct scn_image *out, struct scn_error *err)
+{
+    return guarded(err, name, [&] {
+        // Only a format whose reader takes an IOProxy can read from memory;
+        // the others would open a file of that name instead.
+        std::string file = std::string("embedded.") + extension;
+        // create() by the bare extension: given a file name it would look
+        // for the file.
+        auto probe = ImageInput::create(extension);
+        if (!probe || !probe->supports("ioproxy"))
+            return fail(err, "%s: OpenImageIO cannot read a .%s image from memory", name,
+                        extension);
+        probe.reset();
+        OIIO::Filesystem::IOMemReader reader(bytes, size);
+        int rc = read_impl(file.c_str(), as_float, max_side, host, out, err, &reader);
+        if (rc != 0 && err) {
+            // Its messages name the made-up file: name the image instead.
+            std::string m = err->message;
+            // Once for read_impl's prefix, again in each decoder message.
+            for (size_t at = m.find(file); at != std::string::npos;
+                 at = m.find(file, at + strlen(name)))
+                m.replace(at, file.size(), name);
+            snprintf(err->message, sizeof err->message, "%s", m.c_str());
+        }
+        return rc;
+    });
+}
+
 int mod_encode(const char *format_name, const struct scn_image *img, int compression,
                void **bytes, size_t *size, struct scn_error *err)
 {
@@ -499,7 +538,7 @@ int mod_probe(const char *path, int *width, int *height, struct scn_error *err)
 const struct scn_image_module table = {
     SCN_IMAGE_MODULE_ABI, mod_read,         mod_encode, mod_compare,
     mod_difference,       mod_side_by_side, mod_probe,  mod_format_info,
-    mod_writable_extensions,
+    mod_writable_extensions, mod_read_memory,
 };
 
 } // namespace

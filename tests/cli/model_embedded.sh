@@ -98,7 +98,45 @@ refused() { # NAME EXPECTED-TAIL [options]
     fi
 }
 refused truncated "textures.base: $T/truncated.glb: embedded image *0: truncated PNG (the file ends inside chunk IDAT)"
-refused ktx2 "textures.base: $T/ktx2.glb: embedded image *0: a KTX2 image (KHR_texture_basisu), which is not supported: only PNG"
+refused ktx2 "textures.base: $T/ktx2.glb: embedded image *0: a KTX2 image (KHR_texture_basisu), which is not supported: only PNG and JPEG"
 refused bomb "TiB of memory (meshes"
 refused bomb "textures.base: $T/bomb.glb: embedded image *0: 1000000x1000000 exceeds the 16384 limit" --memory-limit 100000G
+
+# (6) An embedded JPEG (glTF 2.0 §3.9.2's other image type), decoded in
+# memory by the image module (OpenImageIO's in-memory reader): a JPEG our
+# own writer makes, as a data: URI, against the same JPEG as a file of its
+# own: byte-identical, -v naming the decoder; cut short, one line naming
+# the embedded image (and never the made-up name the reader is given).
+cat > "$T/jpeg_source.json" <<JSON
+{ "camera": { "position": [0, 0, 3], "look_at": [0, 0, 0] }, "image": { "width": 16, "height": 16 },
+  "ambient": [1, 1, 1], "textures": { "t": { "generate": "uvgrid", "width": 64, "height": 64 } },
+  "materials": { "m": { "ambient": [1, 1, 1], "diffuse": [0, 0, 0], "texture": "t" } },
+  "objects": [ { "type": "quad", "corner": [-1, -1, 0], "edge_u": [2, 0, 0], "edge_v": [0, 2, 0],
+                 "material": "m" } ] }
+JSON
+SCENE_TEXTURE_CACHE=off "$bin" render "$T/jpeg_source.json" -o "$T/base.jpg" 2>"$T/jpeg.log" ||
+    bad "(6) writing the JPEG: $(cat "$T/jpeg.log")"
+head -c 400 "$T/base.jpg" > "$T/cut.jpg"
+sed 's/"uri":"files-base.png"/"uri":"base.jpg"/' "$T/files.gltf" > "$T/jpegfile.gltf"
+for j in base cut; do
+    b64=$(base64 -w0 "$T/$j.jpg")
+    # The first image (the base colour) as a JPEG data: URI; base64 has no '|'.
+    sed "0,/data:image\/png;base64,[^\"]*/s||data:image/jpeg;base64,$b64|" "$T/data.gltf" \
+        > "$T/jpeg$j.gltf"
+done
+grep -q "image/jpeg" "$T/jpegbase.gltf" && grep -q '"uri":"base.jpg"' "$T/jpegfile.gltf" ||
+    bad "(6) the JPEG was not put into the glTF files"
+for m in jpegfile.gltf jpegbase.gltf jpegcut.gltf; do scene "$m" > "$T/${m%.*}.json"; done
+render jpegfile || bad "(6) jpegfile: $(cat "$T/jpegfile.log")"
+if ! render jpegbase -v; then
+    bad "(6) jpegbase: $(cat "$T/jpegbase.log")"
+elif ! cmp -s "$T/jpegfile.png" "$T/jpegbase.png"; then
+    bad "(6) the embedded JPEG differs from the file: $("$bin" compare "$T/jpegfile.png" "$T/jpegbase.png" 2>&1)"
+elif ! grep -q "jpegbase.gltf: embedded image \*0: read by OpenImageIO" "$T/jpegbase.log"; then
+    bad "(6) -v does not name OpenImageIO for the embedded JPEG: $(grep 'read by' "$T/jpegbase.log")"
+else
+    ok "(6) an embedded JPEG (data: URI) is byte-identical to the same JPEG as a file, read by OpenImageIO"
+fi
+refused jpegcut "textures.base: $T/jpegcut.gltf: embedded image *0: cannot open: JPEG error: Premature end of JPEG file"
+grep -q "embedded\.jpg" "$T/jpegcut.log" && bad "(6) the reader's made-up file name leaked: $(cat "$T/jpegcut.log")"
 [ "$failures" -eq 0 ]
