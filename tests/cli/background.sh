@@ -42,6 +42,24 @@ render() { # OUT SCENE [ARGS]
     bad "render $*: $(cat "$tmp/render.log")"
     return 1
 }
+# batch DIR "SCENE..." [ARGS]: the scenes $tmp/SCENE.json rendered in one
+# process (`scene render A.json B.json ... -o DIR/`: each scene read and
+# drawn as a render of its own would be) into $tmp/DIR/SCENE.png, sparing a
+# process start per scene (Mesa and LLVM loaded, about 0.15 s of CPU each).
+# When the batch fails, each scene is rendered alone to name the culprit.
+batch() {
+    dir=$1
+    names=$2
+    shift 2
+    mkdir -p "$tmp/$dir"
+    files=""
+    for n in $names; do files="$files $tmp/$n.json"; done
+    # shellcheck disable=SC2086 # one word a scene (mktemp's folder has no blanks)
+    "$bin" render $files "$@" -q -o "$tmp/$dir/" >"$tmp/render.log" 2>&1 && return 0
+    for n in $names; do
+        render "$tmp/$dir/$n.png" "$tmp/$n.json" "$@"
+    done
+}
 # mean_error A B: the mean absolute error in 1/255 units, from scene compare.
 mean_error() {
     "$bin" compare "$1" "$2" 2>/dev/null | sed -n 's/.* mean \([0-9.]*\)\/255.*/\1/p'
@@ -57,15 +75,17 @@ scene "$tmp/colour_fx.json" '{ "effect": "background", "color": [0.2, 0.4, 0.6],
 scene "$tmp/colour_clear.json" '[0.1, 0.2, 0.3]' "[0, 1, 1]" "[0, 1, 0]" 60
 scene "$tmp/black_fx.json" '{ "effect": "background" }' "[0, 1, 1]" "[0, 1, 0]" 60
 scene "$tmp/black_clear.json" '[0, 0, 0]' "[0, 1, 1]" "[0, 1, 0]" 60
-if render "$tmp/colour_fx.png" "$tmp/colour_fx.json" && render "$tmp/colour_clear.png" "$tmp/colour_clear.json" &&
-   render "$tmp/black_fx.png" "$tmp/black_fx.json" && render "$tmp/black_clear.png" "$tmp/black_clear.json"; then
-    if "$bin" compare "$tmp/colour_clear.png" "$tmp/colour_fx.png" | grep -q "^identical"; then
+batch colour "colour_fx colour_clear black_fx black_clear"
+c=$tmp/colour
+if [ -s "$c/colour_fx.png" ] && [ -s "$c/colour_clear.png" ] && [ -s "$c/black_fx.png" ] &&
+   [ -s "$c/black_clear.png" ]; then
+    if "$bin" compare "$c/colour_clear.png" "$c/colour_fx.png" | grep -q "^identical"; then
         ok "color [0.2,0.4,0.6] x intensity 0.5 is exactly the clear colour [0.1,0.2,0.3]"
     else
-        bad "colour background differs: $("$bin" compare "$tmp/colour_clear.png" "$tmp/colour_fx.png")"
+        bad "colour background differs: $("$bin" compare "$c/colour_clear.png" "$c/colour_fx.png")"
     fi
-    if "$bin" compare "$tmp/black_clear.png" "$tmp/black_fx.png" | grep -q "^identical" &&
-       ! "$bin" compare "$tmp/black_clear.png" "$tmp/colour_fx.png" >/dev/null 2>&1; then
+    if "$bin" compare "$c/black_clear.png" "$c/black_fx.png" | grep -q "^identical" &&
+       ! "$bin" compare "$c/black_clear.png" "$c/colour_fx.png" >/dev/null 2>&1; then
         ok "no environment and no colour: black, as a scene without a background"
     else
         bad "the default background is not black"
@@ -73,38 +93,49 @@ if render "$tmp/colour_fx.png" "$tmp/colour_fx.json" && render "$tmp/colour_clea
 fi
 
 # --- directions: three kinds of one sky agree ----------------------------
-# name look_at up fov limit(1/255) kinds-to-compare
-check_view() {
-    name=$1
-    scene "$tmp/$name.json" "$sky" "$2" "$3" "$4"
-    for kind in analytic $6; do
-        render "$tmp/${name}_$kind.png" "$tmp/$name.json" --set quality.environment=$kind || return 1
-    done
-    for kind in $6; do
-        e=$(mean_error "$tmp/${name}_analytic.png" "$tmp/${name}_$kind.png")
-        if below "$e" "$5"; then
-            ok "$name view: $kind agrees with the analytic sky (mean error $e/255 < $5)"
-        else
-            bad "$name view: $kind against analytic: mean error $e/255 (limit $5)"
-        fi
-    done
+# The views' scenes are written first, then each kind renders all of its
+# views in one batch (with the mirrored control view below among the cube
+# map's): $tmp/KIND/NAME.png.
+# view name look_at up fov limit(1/255) kinds-to-compare: one line of
+# $tmp/views, and the scene
+: >"$tmp/views"
+view() {
+    scene "$tmp/$1.json" "$sky" "$2" "$3" "$4"
+    echo "$1 $5 $6" >>"$tmp/views"
 }
 # The limits leave room for what filtering does to the sky's sharp lines
 # and window grids (the analytic sky is evaluated unfiltered); a frame
 # mixed up between kinds puts ground where the sky is, errors near 100.
-check_view horizon "[0.3, 1.2, 1]" "[0, 1, 0]" 100 6 "cubemap spheremap"
-check_view sun "[0.2, 1.35, 1]" "[0, 1, 0]" 20 2 "cubemap spheremap"
-check_view zenith "[0, 2, 0]" "[0, 0, 1]" 90 1 "cubemap spheremap"
+view horizon "[0.3, 1.2, 1]" "[0, 1, 0]" 100 6 "cubemap spheremap"
+view sun "[0.2, 1.35, 1]" "[0, 1, 0]" 20 2 "cubemap spheremap"
+view zenith "[0, 2, 0]" "[0, 0, 1]" 90 1 "cubemap spheremap"
 # Straight down: the sphere map's singular direction; it holds the whole
 # lower hemisphere in a thin ring and is blurry there by nature: checked
 # for finite pixels below, not compared.
-check_view nadir "[0, 0, 0]" "[0, 0, 1]" 90 10 "cubemap"
-
+view nadir "[0, 0, 0]" "[0, 0, 1]" 90 10 "cubemap"
 # The measure tells a mirrored world: the sun view against its mirror
 # image (the camera turned to the sun's reflection in the x = 0 plane).
 scene "$tmp/mirror.json" "$sky" "[-0.2, 1.35, 1]" "[0, 1, 0]" 20
-if render "$tmp/mirror_cubemap.png" "$tmp/mirror.json" --set quality.environment=cubemap; then
-    e=$(mean_error "$tmp/sun_analytic.png" "$tmp/mirror_cubemap.png")
+# The sphere map baked for the camera (below): its view toward the sun.
+scene "$tmp/eye.json" "$sky" "[0.2, 1.35, 1]" "[0, 1, 0]" 20 ""
+batch analytic "horizon sun zenith nadir" --set quality.environment=analytic
+batch cubemap "horizon sun zenith nadir mirror" --set quality.environment=cubemap
+batch spheremap "horizon sun zenith eye" --set quality.environment=spheremap
+while read -r name limit kinds; do
+    [ -s "$tmp/analytic/$name.png" ] || continue
+    for kind in $kinds; do
+        [ -s "$tmp/$kind/$name.png" ] || continue
+        e=$(mean_error "$tmp/analytic/$name.png" "$tmp/$kind/$name.png")
+        if below "$e" "$limit"; then
+            ok "$name view: $kind agrees with the analytic sky (mean error $e/255 < $limit)"
+        else
+            bad "$name view: $kind against analytic: mean error $e/255 (limit $limit)"
+        fi
+    done
+done <"$tmp/views"
+
+if [ -s "$tmp/cubemap/mirror.png" ]; then
+    e=$(mean_error "$tmp/analytic/sun.png" "$tmp/cubemap/mirror.png")
     if below "$e" 2; then
         bad "a mirrored view passes the measure (mean error $e/255): it cannot tell"
     else
@@ -117,29 +148,46 @@ fi
 # onto the eye-space sphere map it shows the rim's thin annulus (measured,
 # not bounded: the view toward the sun looks straight at the singular
 # point), and every pixel is finite.
-scene "$tmp/eye.json" "$sky" "[0.2, 1.35, 1]" "[0, 1, 0]" 20 ""
 if "$bin" render "$tmp/eye.json" -v -o "$tmp/eye_default.png" >"$tmp/eye.log" 2>&1 &&
    grep -qx "scene render:   environment sky: cubemap" "$tmp/eye.log"; then
     ok "a generated sky behind the scene: the background samples its cube map"
 else
     bad "the background of a generated sky: $(cat "$tmp/eye.log")"
 fi
-if "$bin" render "$tmp/eye.json" --set quality.environment=spheremap --float --check-finite \
-       -o "$tmp/eye_spheremap_float.png" >"$tmp/eye_finite.log" 2>&1 &&
-   render "$tmp/eye_spheremap.png" "$tmp/eye.json" --set quality.environment=spheremap; then
-    e=$(mean_error "$tmp/sun_analytic.png" "$tmp/eye_spheremap.png")
-    ok "sun view on the sphere map baked for the camera: every pixel finite (mean error $e/255 against the analytic sky, at the singular rim)"
-else
-    bad "sun view on the sphere map baked for the camera: $(cat "$tmp/eye_finite.log")"
-fi
-
 # --- no NaN or Inf, the sphere map's singularity included ---------------
 # --check-finite tests the float target's pixels before anything is written,
-# whatever the file's format: these files (and eye_spheremap_float.png
-# above) are PNG, read by nothing: any format would do.
-for kind in spheremap cubemap analytic; do
-    if "$bin" render "$tmp/nadir.json" --set quality.environment=$kind --float --check-finite \
-           -o "$tmp/nadir_${kind}_float.png" >"$tmp/finite.log" 2>&1; then
+# whatever the file's format: these files are PNG, read by nothing: any
+# format would do. The two sphere-map views in one batch, each alone when
+# it fails, to name the one.
+# finite NAME KIND: $tmp/NAME.json with the KIND has only finite pixels
+finite() {
+    "$bin" render "$tmp/$1.json" --set quality.environment=$2 --float --check-finite \
+        -o "$tmp/$1_$2_float.png" >"$tmp/finite.log" 2>&1
+}
+mkdir "$tmp/float_spheremap"
+if "$bin" render "$tmp/eye.json" "$tmp/nadir.json" --set quality.environment=spheremap --float \
+       --check-finite -q -o "$tmp/float_spheremap/" >"$tmp/finite.log" 2>&1; then
+    eye_finite=0 nadir_finite=0
+else
+    finite eye spheremap
+    eye_finite=$?
+    cp "$tmp/finite.log" "$tmp/eye_finite.log"
+    finite nadir spheremap
+    nadir_finite=$?
+fi
+if [ "$eye_finite" -eq 0 ] && [ -s "$tmp/spheremap/eye.png" ]; then
+    e=$(mean_error "$tmp/analytic/sun.png" "$tmp/spheremap/eye.png")
+    ok "sun view on the sphere map baked for the camera: every pixel finite (mean error $e/255 against the analytic sky, at the singular rim)"
+else
+    bad "sun view on the sphere map baked for the camera: $(cat "$tmp/eye_finite.log" 2>/dev/null)"
+fi
+if [ "$nadir_finite" -eq 0 ]; then
+    ok "straight down with the spheremap: every pixel finite"
+else
+    bad "straight down with the spheremap: $(cat "$tmp/finite.log")"
+fi
+for kind in cubemap analytic; do
+    if finite nadir $kind; then
         ok "straight down with the $kind: every pixel finite"
     else
         bad "straight down with the $kind: $(cat "$tmp/finite.log")"
