@@ -30,7 +30,7 @@ start_xvfb 90 140
 start_view "$tmp/scene.json" --effects "$tmp/fx" --screenshot "$tmp/shot.png"
 shot "$tmp/shot.png"
 # Edit the fragment shader: everything lit turns red.
-sed -i 's/frag_color = vec4(color \* attenuation, 1.0);/frag_color = vec4(color.r, 0.0, 0.0, 1.0);/' \
+sed -i 's/frag_color = vec4(color \* attenuation, u_alpha_mode == 2 ? material_alpha : 1.0);/frag_color = vec4(color.r, 0.0, 0.0, 1.0);/' \
     "$tmp/fx/phong/phong.frag"
 grep -q 'color.r, 0.0, 0.0' "$tmp/fx/phong/phong.frag"
 for _ in $(seq 1 50); do grep -q "reloaded" "$tmp/view.log" && break; sleep 0.2; done
