@@ -59,7 +59,11 @@ wid=$(DISPLAY=$display xdotool search --name "scene.json" | head -n 1)
 DISPLAY=$display xdotool key --window "$wid" q
 for _ in $(seq 1 50); do grep -q "quality: high" "$tmp/view.log" && break; sleep 0.2; done
 grep -q "quality: high" "$tmp/view.log" || { echo "window: the Q key did nothing"; cat "$tmp/view.log"; exit 1; }
-sleep 1
+# No pause: "quality: high" is printed in the loop's turn that rebuilds the
+# renderer for the preset, before its frame is drawn, and the screenshot
+# asked for after it is taken in a later turn, so it shows the high preset
+# (a second of waiting here was a second of the window drawing flat out,
+# about 0.9 s of CPU).
 shot "$tmp/shot-5.png"
 if "$bin" compare "$tmp/shot-4.png" "$tmp/shot-5.png" >/dev/null; then
     echo "window: the picture did not change with the high preset"; exit 1
