@@ -53,13 +53,15 @@ open(out + '/truncated.tif', 'wb').write(tiff[:strip + len(pixels) // 3])
 EOF
 [ -s "$tmp/img/truncated.tif" ] || { echo "decoder_errors: python3 wrote nothing"; exit 1; }
 
-# JPEG, OpenEXR, HDR: a small render written in each format by compare's
-# side-by-side sheet, then cut.
-"$bin" render tests/bad_input/base.json --size 64x48 -o "$tmp/img/render.png" 2>"$tmp/err" ||
-    { echo "decoder_errors: cannot render the source image: $(cat "$tmp/err")"; exit 1; }
+# JPEG, OpenEXR, HDR: a small render written in each format by one render
+# (`--format jpg,exr,hdr` writes every format from the one picture: a
+# process that loads OpenImageIO costs about 0.4 s of CPU), then cut.
+mkdir "$tmp/src" || exit 1
+"$bin" render tests/bad_input/base.json --size 64x48 --format jpg,exr,hdr -o "$tmp/src/" \
+    2>"$tmp/err" || { echo "decoder_errors: cannot render the source images: $(cat "$tmp/err")"; exit 1; }
 for ext in jpg exr hdr; do
-    "$bin" compare "$tmp/img/render.png" "$tmp/img/render.png" --sheet "$tmp/img/good.$ext" \
-        >/dev/null 2>"$tmp/err" || { echo "decoder_errors: cannot write a .$ext: $(cat "$tmp/err")"; exit 1; }
+    mv "$tmp/src/base.$ext" "$tmp/img/good.$ext" ||
+        { echo "decoder_errors: no .$ext written: $(cat "$tmp/err")"; exit 1; }
     size=$(wc -c < "$tmp/img/good.$ext")
     head -c $((size * 2 / 3)) "$tmp/img/good.$ext" > "$tmp/img/truncated.$ext"
 done
@@ -91,17 +93,46 @@ for good in good.png good.tif good.jpg good.exr good.hdr; do
     fi
 done
 
-for damaged in badzlib.png shortidat.png truncated.tif truncated.jpg truncated.exr truncated.hdr; do
+# The damaged ones as textures in one batch too: each scene's message is its
+# own line naming its file (a batch reports a bad scene and goes on), then
+# the batch's count. Each must have exactly one line, naming the image, no
+# libpng text, and no picture. When the batch does not add up (its exit,
+# its count, its number of lines), each is rendered alone, for its own exit
+# and lines.
+damaged_all="badzlib.png shortidat.png truncated.tif truncated.jpg truncated.exr truncated.hdr"
+scenes=""
+for damaged in $damaged_all; do
     scene_with "$damaged"
-    out=$tmp/out/$damaged.png
-    "$bin" render "$tmp/scene_$damaged.json" -o "$out" >/dev/null 2>"$tmp/err"
-    rc=$?
+    scenes="$scenes $tmp/scene_$damaged.json"
+done
+# shellcheck disable=SC2086 # one word a scene (mktemp's folder has no blanks)
+"$bin" render $scenes -o "$tmp/out/" >/dev/null 2>"$tmp/batch.err"
+rc=$?
+alone=0
+[ "$rc" -eq 1 ] && [ "$(wc -l < "$tmp/batch.err")" -eq 7 ] &&
+    [ "$(tail -n 1 "$tmp/batch.err")" = "scene render: 6 of 6 scenes failed" ] || alone=1
+[ "$alone" -eq 1 ] && echo "the damaged textures' batch: exit $rc: $(cat "$tmp/batch.err"); each alone:"
+for damaged in $damaged_all; do
+    out=$tmp/out/scene_$damaged.png
+    if [ "$alone" -eq 1 ]; then
+        out=$tmp/out/$damaged.png
+        "$bin" render "$tmp/scene_$damaged.json" -o "$out" >/dev/null 2>"$tmp/err"
+        rc=$?
+    else
+        # Its lines of the batch's messages, found in the shell.
+        : >"$tmp/err"
+        while IFS= read -r line; do
+            case $line in *"/scene_$damaged.json:"*) echo "$line" >>"$tmp/err" ;; esac
+        done <"$tmp/batch.err"
+    fi
     if [ $rc -eq 1 ] && [ "$(lines)" -eq 1 ] && [ ! -e "$out" ] &&
        grep -q "img/$damaged: " "$tmp/err" && ! grep -q "^libpng" "$tmp/err"; then
         ok "texture $damaged: exit 1, one line, no output: $(cut -c 1-160 "$tmp/err")"
     else
         bad "texture $damaged: exit $rc, $(lines) line(s), output $( [ -e "$out" ] && echo written || echo none): $(cat "$tmp/err")"
     fi
+done
+for damaged in $damaged_all; do
     good=good.${damaged##*.}
     "$bin" compare "$tmp/img/$good" "$tmp/img/$damaged" >"$tmp/stdout" 2>"$tmp/err"
     rc=$?
