@@ -30,7 +30,7 @@ start_xvfb 90 140
 start_view "$tmp/scene.json" --effects "$tmp/fx" --screenshot "$tmp/shot.png"
 shot "$tmp/shot.png"
 # Edit the fragment shader: everything lit turns red.
-sed -i 's/frag_color = vec4(color \* attenuation, 1.0);/frag_color = vec4(color.r, 0.0, 0.0, 1.0);/' \
+sed -i 's/frag_color = vec4(color \* attenuation, u_alpha_mode == 2 ? material_alpha : 1.0);/frag_color = vec4(color.r, 0.0, 0.0, 1.0);/' \
     "$tmp/fx/phong/phong.frag"
 grep -q 'color.r, 0.0, 0.0' "$tmp/fx/phong/phong.frag"
 for _ in $(seq 1 50); do grep -q "reloaded" "$tmp/view.log" && break; sleep 0.2; done
@@ -59,7 +59,11 @@ wid=$(DISPLAY=$display xdotool search --name "scene.json" | head -n 1)
 DISPLAY=$display xdotool key --window "$wid" q
 for _ in $(seq 1 50); do grep -q "quality: high" "$tmp/view.log" && break; sleep 0.2; done
 grep -q "quality: high" "$tmp/view.log" || { echo "window: the Q key did nothing"; cat "$tmp/view.log"; exit 1; }
-sleep 1
+# No pause: "quality: high" is printed in the loop's turn that rebuilds the
+# renderer for the preset, before its frame is drawn, and the screenshot
+# asked for after it is taken in a later turn, so it shows the high preset
+# (a second of waiting here was a second of the window drawing flat out,
+# about 0.9 s of CPU).
 shot "$tmp/shot-5.png"
 if "$bin" compare "$tmp/shot-4.png" "$tmp/shot-5.png" >/dev/null; then
     echo "window: the picture did not change with the high preset"; exit 1
