@@ -80,7 +80,8 @@ static void *grow(void **array, int count, size_t size)
 /* The scene texture for role of file material `index` of model `path`:
  * one already made for it, else a new one; its index, or -1. */
 static int role_texture(struct scene *s, const char *path, unsigned index, const char *role,
-                        const struct scn_model_texture_use *use, const char *owner,
+                        const struct scn_model_texture_use *use,
+                        const struct scn_model_material_ext *ext, const char *owner,
                         struct scn_pos pos)
 {
     for (int t = 0; t < s->texture_count; t++) {
@@ -98,6 +99,11 @@ static int role_texture(struct scene *s, const char *path, unsigned index, const
     t->model_material = (int)index;
     t->wrap_s = wrap_of(use->wrap_s);
     t->wrap_t = wrap_of(use->wrap_t);
+    /* The identity, or (the base colour) KHR_texture_transform as our own
+     * reading of the file found it. */
+    static const double offset0[2] = {0, 0}, scale1[2] = {1, 1};
+    scn_texture_transform_matrix(ext ? ext->offset : offset0, ext ? ext->rotation : 0,
+                                 ext ? ext->scale : scale1, t->uv_transform);
     t->pos = pos;
     s->texture_count++;
     if (!t->name || !t->model_path || !t->model_role)
@@ -120,7 +126,7 @@ static struct scn_param_value *add_param(struct scn_material *m, const char *key
 /* Notes for what the file's material gives that phong and bump do not
  * draw (model_materials.h). */
 static void note_unused(FILE *log, const char *path, const struct scn_model_material *fm,
-                        unsigned index)
+                        const struct scn_model_material_ext *ext, unsigned index)
 {
     if (!log)
         return;
@@ -139,9 +145,16 @@ static void note_unused(FILE *log, const char *path, const struct scn_model_mate
             fprintf(log, "%s: note: material %s: its %s texture reads TEXCOORD_%u, drawn with "
                     "TEXCOORD_0 instead (only the first set is read)\n", path, name, roles[r],
                     u->uv_set);
-        if (u->transformed)
+        /* The base colour's transform is applied (our own reading of
+         * KHR_texture_transform); another role's is not. */
+        bool applied = r == SCN_MODEL_ROLE_BASE_COLOR && ext->has_transform;
+        if (u->transformed && !applied)
             fprintf(log, "%s: note: material %s: its %s texture's transform is not applied\n",
                     path, name, roles[r]);
+        if (r == SCN_MODEL_ROLE_BASE_COLOR && ext->tex_coord > 0)
+            fprintf(log, "%s: note: material %s: its base colour texture's transform reads "
+                    "TEXCOORD_%d, drawn with TEXCOORD_0 instead (only the first set is read)\n",
+                    path, name, ext->tex_coord);
     }
 }
 
@@ -153,7 +166,10 @@ static void note_unused(FILE *log, const char *path, const struct scn_model_mate
  * per file and scene (the first object naming it). */
 static void note_extensions(FILE *log, const char *path, const char *used)
 {
-    static const char *const drawn[] = {"KHR_materials_emissive_strength", NULL};
+    /* KHR_texture_transform: drawn on the base colour texture; on any
+     * other, note_unused says so. */
+    static const char *const drawn[] = {"KHR_materials_emissive_strength",
+                                        "KHR_texture_transform", NULL};
     if (!log || !*used)
         return;
     char names[512];
@@ -228,14 +244,15 @@ static int file_material(struct scene *s, const char *path,
     const char *mname = m->name;
     if (fm->textures[SCN_MODEL_ROLE_BASE_COLOR].present) {
         int t = role_texture(s, path, e->index, "base_color",
-                             &fm->textures[SCN_MODEL_ROLE_BASE_COLOR], mname, pos);
+                             &fm->textures[SCN_MODEL_ROLE_BASE_COLOR],
+                             e->ext.has_transform ? &e->ext : NULL, mname, pos);
         if (t < 0)
             return -1;
         m->texture = t;
     }
     if (fm->textures[SCN_MODEL_ROLE_NORMAL].present) {
         int t = role_texture(s, path, e->index, "normal", &fm->textures[SCN_MODEL_ROLE_NORMAL],
-                             mname, pos);
+                             NULL, mname, pos);
         if (t < 0 || !(m->effect.name = strdup("bump")))
             return -1;
         struct scn_param_value *p;
@@ -254,7 +271,7 @@ static int file_material(struct scene *s, const char *path,
         p->num[0] = 0;
         p->n = 1;
     }
-    note_unused(log, path, fm, e->index);
+    note_unused(log, path, fm, &e->ext, e->index);
     return mi;
 }
 

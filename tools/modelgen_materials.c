@@ -26,8 +26,13 @@
  * the paint quad's four vertices have COLOR_0 (0.2, 0.4, 0.8, 1) (51, 102,
  * 204 of 255), float VEC4; colortexture (.gltf only): instead the paint
  * material has a 1x1 base colour texture of that colour. glTF 2.0 §3.9.2
- * multiplies factor, texture and COLOR_0 alike, so the two draw the same. Values a test needs are in
- * tests/cli/model_materials.sh too, written out independently. */
+ * multiplies factor, texture and COLOR_0 alike, so the two draw the same.
+ * transform: the cut-out's texture has KHR_texture_transform offset (0.2,
+ * -0.1), rotation 0.3, scale (1.5, 0.8); transformbaked: none, its uvs put
+ * through that transform instead (by the extension's formula, in glTF's uv
+ * space). Values a test needs are in tests/cli/model_materials.sh too,
+ * written out independently. */
+#include <math.h>
 #include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -55,10 +60,23 @@ static void put_u32(unsigned char *p, uint32_t v)
         p[k] = (unsigned char)(v >> (8 * k));
 }
 
+/* The transform variants' KHR_texture_transform on the cut-out's texture,
+ * and the same applied to its uvs by the extension's own formula (its
+ * README's GLSL: translation * rotation * scale, in glTF's uv space). */
+static const double tt_offset[2] = {0.2, -0.1}, tt_rotation = 0.3, tt_scale[2] = {1.5, 0.8};
+static void tt_apply(double *u, double *v)
+{
+    double x = tt_scale[0] * *u, y = tt_scale[1] * *v;
+    double c = cos(tt_rotation), s = sin(tt_rotation);
+    *u = c * x - s * y + tt_offset[0];
+    *v = s * x + c * y + tt_offset[1];
+}
+
 /* Quad k's data at p (glTF's little-endian layout, §3.6.2.1). glTF's uv
  * origin is the image's top-left, so v is written as 1 - v (the bottom
- * row of the quad samples the bottom of the image). */
-static void quad_data(int k, unsigned char *p)
+ * row of the quad samples the bottom of the image). baked: the cut-out's
+ * uvs through tt_apply. */
+static void quad_data(int k, unsigned char *p, bool baked)
 {
     float cx = 2.5f * ((float)k - 2.5f);
     static const float corner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
@@ -69,8 +87,11 @@ static void quad_data(int k, unsigned char *p)
         put_f32(p + 48 + 12 * i, 0);
         put_f32(p + 48 + 12 * i + 4, 0);
         put_f32(p + 48 + 12 * i + 8, 1);
-        put_f32(p + 96 + 8 * i, (corner[i][0] + 1) / 2);
-        put_f32(p + 96 + 8 * i + 4, 1 - (corner[i][1] + 1) / 2);
+        double u = (corner[i][0] + 1) / 2, v = 1 - (corner[i][1] + 1) / 2;
+        if (baked && k == 2)
+            tt_apply(&u, &v);
+        put_f32(p + 96 + 8 * i, (float)u);
+        put_f32(p + 96 + 8 * i + 4, (float)v);
     }
     static const uint32_t index[6] = {0, 1, 2, 0, 2, 3};
     for (int i = 0; i < 6; i++)
@@ -125,7 +146,9 @@ int modelgen_write_materials(const char *out, int glb, const char *variant)
     bool occlusion = variant && strcmp(variant, "occlusion") == 0;
     bool colors = variant && strcmp(variant, "colors") == 0;
     bool colortexture = variant && strcmp(variant, "colortexture") == 0;
-    if ((variant && !split && !occlusion && !colors && !colortexture) ||
+    bool transform = variant && strcmp(variant, "transform") == 0;
+    bool baked = variant && strcmp(variant, "transformbaked") == 0;
+    if ((variant && !split && !occlusion && !colors && !colortexture && !transform && !baked) ||
         (glb && (colors || colortexture)))
         return -2;
     size_t png_size;
@@ -142,7 +165,7 @@ int modelgen_write_materials(const char *out, int glb, const char *variant)
         return -1;
     }
     for (int k = 0; k < QUADS; k++)
-        quad_data(k, bin + (size_t)k * QUAD_BYTES);
+        quad_data(k, bin + (size_t)k * QUAD_BYTES, baked);
     for (int i = 0; colors && i < 4; i++) {
         static const float rgba[4] = {51.0f / 255, 102.0f / 255, 204.0f / 255, 1};
         for (int c = 0; c < 4; c++)
@@ -150,7 +173,8 @@ int modelgen_write_materials(const char *out, int glb, const char *variant)
     }
     memcpy(bin + quads, png, png_size);
     fprintf(f, "{\"asset\":{\"version\":\"2.0\",\"generator\":\"tools/modelgen_materials.c\"},"
-               "\"extensionsUsed\":[\"KHR_materials_emissive_strength\"],\"scene\":0,");
+               "\"extensionsUsed\":[\"KHR_materials_emissive_strength\"%s],\"scene\":0,",
+            transform ? ",\"KHR_texture_transform\"" : "");
     if (split) {
         fprintf(f, "\"scenes\":[{\"nodes\":[0,1,2,3,4,5]}],\"nodes\":[");
         for (int k = 0; k < QUADS; k++)
@@ -173,6 +197,21 @@ int modelgen_write_materials(const char *out, int glb, const char *variant)
     }
     const char *materials = materials_json;
     char *swapped = NULL;
+    if (transform) {
+        /* The cut-out's texture with the transform. */
+        const char *cut = "\"baseColorTexture\":{\"index\":0}";
+        const char *at = strstr(materials_json, cut);
+        size_t n = strlen(materials_json) + 256;
+        swapped = at ? malloc(n) : NULL;
+        if (swapped) {
+            snprintf(swapped, n, "%.*s\"baseColorTexture\":{\"index\":0,\"extensions\":"
+                     "{\"KHR_texture_transform\":{\"offset\":[%.17g,%.17g],\"rotation\":%.17g,"
+                     "\"scale\":[%.17g,%.17g]}}}%s",
+                     (int)(at - materials_json), materials_json, tt_offset[0], tt_offset[1],
+                     tt_rotation, tt_scale[0], tt_scale[1], at + strlen(cut));
+            materials = swapped;
+        }
+    }
     if (colortexture) {
         /* The paint material with the colour's texture (texture 1). */
         const char *paint = "\"baseColorFactor\":[0.8,0.2,0.1,1],";

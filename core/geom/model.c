@@ -491,13 +491,13 @@ int scn_model_open_file(const char *path, struct scn_model_file *out, struct scn
     }
     /* Kept with the import: model_share.c scales each material's emissive
      * factor by it. */
-    f.emissive_strength = facts.gltf.emissive_strength;
-    f.emissive_strength_count = facts.gltf.emissive_strength_count;
+    f.material_ext = facts.gltf.material_ext;
+    f.material_ext_count = facts.gltf.material_ext_count;
     memcpy(f.extensions_used, facts.gltf.extensions_used, sizeof f.extensions_used);
-    facts.gltf.emissive_strength = NULL;
+    facts.gltf.material_ext = NULL;
     scn_gltf_facts_free(&facts.gltf);
     if (rc < 0)
-        free(f.emissive_strength);
+        free(f.material_ext);
     if (rc < 0)
         return -1;
     *out = f;
@@ -525,7 +525,7 @@ void scn_model_file_close(struct scn_model_file *f)
         f->mod->close(f->import);
     if (f->has_own)
         scn_model_free_own(&f->own);
-    free(f->emissive_strength);
+    free(f->material_ext);
     memset(f, 0, sizeof *f);
 }
 

@@ -28,12 +28,12 @@
 
 #define NONE UINT64_MAX
 
-/* The extensions a file may require. Assimp 5.2 reads each of these, and
- * none changes what we draw: they are material models and parameters,
- * and a mesh object is drawn with the scene's material (the file's
- * textures are named by role only). Not here, so refused when required:
- * KHR_texture_transform (Assimp keeps it as a material property, we would
- * draw the untransformed uvs), KHR_mesh_quantization (Assimp 5.2 copies
+/* The extensions a file may require. Assimp 5.2 reads the material ones;
+ * with the scene's material they change nothing drawn, with the file's
+ * they get a note (model_materials.c) except the two we read ourselves:
+ * KHR_materials_emissive_strength and KHR_texture_transform (on the base
+ * colour texture; elsewhere it gets the note). Not here, so refused when
+ * required: KHR_mesh_quantization (Assimp 5.2 copies
  * quantized attributes as floats), KHR_draco_mesh_compression (Debian's
  * Assimp links a decoder, but its output is not bounded by this check
  * and is untested here), KHR_texture_basisu, EXT_meshopt_compression and
@@ -41,14 +41,14 @@
 static const char *const supported[] = {
     "KHR_materials_pbrSpecularGlossiness", "KHR_materials_unlit", "KHR_materials_clearcoat",
     "KHR_materials_sheen", "KHR_materials_transmission", "KHR_materials_volume",
-    "KHR_materials_ior", NULL,
+    "KHR_materials_ior", "KHR_materials_emissive_strength", "KHR_texture_transform", NULL,
 };
 
 const char *scn_gltf_supported_extensions(void)
 {
     return "KHR_materials_pbrSpecularGlossiness, KHR_materials_unlit, KHR_materials_clearcoat, "
            "KHR_materials_sheen, KHR_materials_transmission, KHR_materials_volume, "
-           "KHR_materials_ior";
+           "KHR_materials_ior, KHR_materials_emissive_strength, KHR_texture_transform";
 }
 
 /* --- what is collected ------------------------------------------------- */
@@ -87,11 +87,13 @@ struct primitive {
 struct ref {
     uint64_t primitive, accessor; /* an attribute or morph target of a primitive */
 };
-/* What we read of a material ourselves: KHR_materials_emissive_strength,
- * which Assimp 5.2 does not. NaN (list_at's all-ones bytes) when the
- * material gives none. */
+/* What we read of a material ourselves (model.h's scn_model_material_ext):
+ * every field NaN (list_at's all-ones bytes) until the file gives it;
+ * tex_coord NONE likewise. */
 struct material {
     double strength;
+    double offset[2], rotation, scale[2];
+    uint64_t tex_coord;
 };
 
 /* A growable array of one of the above. */
@@ -331,6 +333,58 @@ static int element_member(struct ctx *c, const struct scn_json_value *v)
     return 0;
 }
 
+/* A material's number (for messages: its member's name): finite, within
+ * the scene format's magnitude bound. */
+static int material_number(struct ctx *c, const struct scn_json_value *v, const char *what,
+                           double *out)
+{
+    char num[64];
+    char *end;
+    const struct scn_json_frame *f = v->frames;
+    if (v->token != SCN_JSON_NUMBER || v->size >= sizeof num)
+        return fail_at(c, v->at, "materials[%llu]: %s must be a number",
+                       (unsigned long long)f[1].index, what);
+    memcpy(num, c->text + v->at, v->size);
+    num[v->size] = 0;
+    double x = strtod(num, &end);
+    if (*end || !(fabs(x) <= SCN_MAX_ABS_VALUE))
+        return fail_at(c, v->at, "materials[%llu]: %s must be a finite number of magnitude at "
+                       "most %g, got %s", (unsigned long long)f[1].index, what,
+                       SCN_MAX_ABS_VALUE, num);
+    *out = x;
+    return 0;
+}
+
+/* A member of a base colour texture's KHR_texture_transform (depth 7, or
+ * 8 for an element of offset and scale). */
+static int texture_transform(struct ctx *c, const struct scn_json_value *v)
+{
+    const struct scn_json_frame *f = v->frames;
+    struct material *m = list_at(&c->materials, f[1].index, c);
+    if (!m)
+        return -1;
+    if (v->depth == 7 && key_is(&f[6], "rotation"))
+        return material_number(c, v, "KHR_texture_transform.rotation", &m->rotation);
+    if (v->depth == 7 && key_is(&f[6], "texCoord")) {
+        uint64_t n = as_index(c, v);
+        if (n == NONE || n > 7)
+            return fail_at(c, v->at, "materials[%llu]: KHR_texture_transform.texCoord must be "
+                           "an integer in [0, 7]", (unsigned long long)f[1].index);
+        m->tex_coord = n;
+        return 0;
+    }
+    bool offset = key_is(&f[6], "offset"), scale = key_is(&f[6], "scale");
+    if (v->depth == 8 && (offset || scale) && !f[7].object) {
+        if (f[7].index > 1)
+            return fail_at(c, v->at, "materials[%llu]: KHR_texture_transform.%s has 2 numbers",
+                           (unsigned long long)f[1].index, offset ? "offset" : "scale");
+        return material_number(c, v, offset ? "KHR_texture_transform.offset"
+                                            : "KHR_texture_transform.scale",
+                               offset ? &m->offset[f[7].index] : &m->scale[f[7].index]);
+    }
+    return 0;
+}
+
 static int visit(const struct scn_json_value *v, void *user)
 {
     struct ctx *c = user;
@@ -356,23 +410,24 @@ static int visit(const struct scn_json_value *v, void *user)
      * .emissiveStrength: a number >= 0 (the extension's schema). */
     if (d == 5 && key_is(&f[0], "materials") && !f[1].object && key_is(&f[2], "extensions") &&
         key_is(&f[3], "KHR_materials_emissive_strength") && key_is(&f[4], "emissiveStrength")) {
-        char num[64];
-        char *end;
-        if (v->token != SCN_JSON_NUMBER || v->size >= sizeof num)
-            return fail_at(c, v->at, "materials[%llu]: emissiveStrength must be a number",
-                           (unsigned long long)f[1].index);
-        memcpy(num, c->text + v->at, v->size);
-        num[v->size] = 0;
-        double x = strtod(num, &end);
-        if (*end || !(x >= 0) || !isfinite(x))
-            return fail_at(c, v->at, "materials[%llu]: emissiveStrength must be a finite "
-                           "number >= 0, got %s", (unsigned long long)f[1].index, num);
+        double x;
+        if (material_number(c, v, "emissiveStrength", &x) < 0)
+            return -1;
+        if (!(x >= 0))
+            return fail_at(c, v->at, "materials[%llu]: emissiveStrength must be >= 0, got %g",
+                           (unsigned long long)f[1].index, x);
         struct material *m = list_at(&c->materials, f[1].index, c);
         if (!m)
             return -1;
         m->strength = x;
         return 0;
     }
+    /* materials[i].pbrMetallicRoughness.baseColorTexture.extensions
+     * .KHR_texture_transform: offset[2], rotation, scale[2], texCoord. */
+    if ((d == 7 || d == 8) && key_is(&f[0], "materials") && !f[1].object &&
+        key_is(&f[2], "pbrMetallicRoughness") && key_is(&f[3], "baseColorTexture") &&
+        key_is(&f[4], "extensions") && key_is(&f[5], "KHR_texture_transform"))
+        return texture_transform(c, v);
     if (d == 2) {
         if (key_is(&f[0], "extensionsUsed") && !f[1].object && v->token == SCN_JSON_STRING) {
             /* Kept for the notes on what a file's materials use that is
@@ -882,19 +937,30 @@ int scn_gltf_check(const char *path, struct scn_gltf_facts *out, struct scn_erro
     free(c.primitives.items);
     free(c.refs.items);
     if (rc == 0 && c.materials.count > 0) {
-        out->emissive_strength = malloc(c.materials.count * sizeof *out->emissive_strength);
-        if (!out->emissive_strength)
+        out->material_ext = malloc(c.materials.count * sizeof *out->material_ext);
+        if (!out->material_ext)
             rc = scn_fail(err, "%s: out of memory", path);
         for (size_t i = 0; rc == 0 && i < c.materials.count; i++) {
             const struct material *m = (const struct material *)c.materials.items + i;
-            out->emissive_strength[i] = isnan(m->strength) ? 1.0 : m->strength;
+            struct scn_model_material_ext *e = &out->material_ext[i];
+            /* KHR_texture_transform's defaults: offset 0, rotation 0, scale 1. */
+            e->emissive_strength = isnan(m->strength) ? 1.0 : m->strength;
+            e->has_transform = !isnan(m->offset[0]) || !isnan(m->offset[1]) ||
+                               !isnan(m->rotation) || !isnan(m->scale[0]) ||
+                               !isnan(m->scale[1]) || m->tex_coord != NONE;
+            for (int k = 0; k < 2; k++) {
+                e->offset[k] = isnan(m->offset[k]) ? 0 : m->offset[k];
+                e->scale[k] = isnan(m->scale[k]) ? 1 : m->scale[k];
+            }
+            e->rotation = isnan(m->rotation) ? 0 : m->rotation;
+            e->tex_coord = m->tex_coord == NONE ? -1 : (int)m->tex_coord;
         }
-        out->emissive_strength_count = (int)c.materials.count;
+        out->material_ext_count = (int)c.materials.count;
     }
     free(c.materials.items);
     if (rc != 0) {
         free(c.patches.items);
-        free(out->emissive_strength);
+        free(out->material_ext);
         memset(out, 0, sizeof *out);
         return -1;
     }
@@ -907,6 +973,6 @@ int scn_gltf_check(const char *path, struct scn_gltf_facts *out, struct scn_erro
 void scn_gltf_facts_free(struct scn_gltf_facts *facts)
 {
     free(facts->patches);
-    free(facts->emissive_strength);
+    free(facts->material_ext);
     memset(facts, 0, sizeof *facts);
 }

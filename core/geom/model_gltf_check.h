@@ -33,6 +33,7 @@
 #include <stdint.h>
 
 #include "error.h"
+#include "model.h"
 #include "model_module.h"
 
 /* Real glTF JSON nests about 8 levels (root, meshes, a mesh, primitives, a
@@ -59,11 +60,10 @@ struct scn_gltf_facts {
     /* Bytes of the file that the model module serves as '_' (model_module.h). */
     struct scn_model_patch *patches;
     int patch_count;
-    /* Per material (up to the last that gives one; 1 for those that do
-     * not): KHR_materials_emissive_strength's emissiveStrength, which
-     * Assimp 5.2 ignores. NULL when no material gives it. */
-    double *emissive_strength;
-    int emissive_strength_count;
+    /* Per material, up to the last that gives any (model.h's struct):
+     * what Assimp 5.2 ignores. NULL when no material gives any. */
+    struct scn_model_material_ext *material_ext;
+    int material_ext_count;
     /* extensionsUsed, comma-separated ("" when none). */
     char extensions_used[SCN_GLTF_USED_SIZE];
 };

@@ -20,9 +20,9 @@ struct scn_model_file {
     bool flat;            /* an OBJ without vn or smoothing groups: the import
                              was made with SCN_MODEL_OPEN_FLAT_NORMALS */
     bool smoothing_mixed; /* model.h's report */
-    /* model_gltf_check.h's emissive strengths, per material (NULL: none). */
-    double *emissive_strength;
-    int emissive_strength_count;
+    /* model_gltf_check.h's per-material findings (NULL: none). */
+    struct scn_model_material_ext *material_ext;
+    int material_ext_count;
     char extensions_used[SCN_GLTF_USED_SIZE]; /* model_gltf_check.h's */
 };
 

@@ -264,11 +264,14 @@ int scn_model_materials_shared(struct scn_model_share *share, const char *path,
         if (f->mod->material(f->import, m, &e->material, message, sizeof message) != 0) {
             rc = scn_fail(err, "%s: cannot read the model: %s", path, message);
         } else {
-            /* KHR_materials_emissive_strength, as our own reading of the
-             * file found it (model_gltf_check.h). */
-            if (f->emissive_strength && m < (unsigned)f->emissive_strength_count)
-                for (int k = 0; k < 3; k++)
-                    e->material.emissive[k] *= (float)f->emissive_strength[m];
+            /* What our own reading of the file found (model_gltf_check.h):
+             * KHR_materials_emissive_strength, KHR_texture_transform. */
+            e->ext = (struct scn_model_material_ext){.emissive_strength = 1, .tex_coord = -1,
+                                                     .scale = {1, 1}};
+            if (f->material_ext && m < (unsigned)f->material_ext_count)
+                e->ext = f->material_ext[m];
+            for (int k = 0; k < 3; k++)
+                e->material.emissive[k] *= (float)e->ext.emissive_strength;
             list.count++;
         }
     }

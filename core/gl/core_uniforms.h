@@ -34,6 +34,7 @@
     X(alpha_cutoff, "float", "alpha_mode mask: the least alpha drawn")                    \
     X(double_sided, "bool/int", "light a back face with the reversed normal")             \
     X(texture, "sampler2D", "the material's texture, unit 0")                             \
+    X(texture_transform, "mat3", "the material's texture's uv transform")                 \
     X(has_texture, "bool/int", "whether the material names a texture")                    \
     X(time, "float", "scene time, seconds")                                               \
     X(viewport, "vec2", "the render target's size in pixels")                             \

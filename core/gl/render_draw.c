@@ -392,6 +392,16 @@ static void draw_objects(struct scn_renderer *r, int e, bool impostor, bool blen
                 glUniform1f(u->alpha_cutoff, (float)mat->alpha_cutoff);
             if (u->double_sided >= 0)
                 glUniform1i(u->double_sided, mat->sides == SCN_SIDES_TWO);
+            if (u->texture_transform >= 0) {
+                /* The texture's uv map (scene.h's layout) as a GLSL mat3,
+                 * column-major: uv' = (M * vec3(uv, 1)).xy; the identity
+                 * without a texture or a transform. */
+                static const double identity[6] = {1, 0, 0, 0, 1, 0};
+                const double *tr =
+                    mat->texture >= 0 ? s->textures[mat->texture].uv_transform : identity;
+                double m3[9] = {tr[0], tr[3], 0, tr[1], tr[4], 0, tr[2], tr[5], 1};
+                uniform_mat3(u->texture_transform, m3);
+            }
             glActiveTexture(GL_TEXTURE0);
             glBindTexture(GL_TEXTURE_2D, mat->texture >= 0 ? r->textures[mat->texture] : r->white);
             bind_params(r, plugin, gp, r->plan->materials[m].params);

@@ -99,8 +99,18 @@ struct scn_texture {
     int gen_width, gen_height; /* generated size; 0 = the generator's default */
     enum scn_filter filter;
     enum scn_wrap wrap_s, wrap_t; /* outside [0, 1]: default repeat */
+    /* "transform" (KHR_texture_transform's offset, rotation, scale) as the
+     * map of our uv space (v up) it makes: u' = m[0] u + m[1] v + m[2],
+     * v' = m[3] u + m[4] v + m[5]; the identity when not given. */
+    double uv_transform[6];
     struct scn_pos pos;
 };
+
+/* The uv map of KHR_texture_transform's offset, rotation (radians) and
+ * scale, which the extension defines in glTF's uv space (v down), as the
+ * map of ours (v up) into out (scn_texture.uv_transform's layout). */
+void scn_texture_transform_matrix(const double offset[2], double rotation,
+                                  const double scale[2], double out[6]);
 
 /* The roles of a model's textures a scene may name, in the order of
  * model_module.h's enum scn_model_role, NULL-terminated: "base_color",

@@ -1,6 +1,7 @@
 /* scene_materials.c -- the named sections of a scene: "textures",
  * "environments" and "materials", and effect references with their raw
  * parameters (checked against each effect's table later, by plugin.c). */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -224,6 +225,8 @@ static int check_texture(const struct scn_check *c, const struct scn_doc_node *n
     const char *s;
     t->pos = scn_chk_pos(n);
     t->model_material = -1;
+    static const double identity[6] = {1, 0, 0, 0, 1, 0};
+    memcpy(t->uv_transform, identity, sizeof identity);
     if (n->type != SCN_DOC_MAP) {
         if (scn_doc_kind(n) != SCN_KIND_STRING)
             return scn_chk_fail(c, n, false, path,
@@ -288,6 +291,21 @@ static int check_texture(const struct scn_check *c, const struct scn_doc_node *n
         return -1;
     t->wrap_s = (enum scn_wrap)ws;
     t->wrap_t = (enum scn_wrap)wt;
+    const struct scn_doc_node *tr = scn_doc_get(n, "transform");
+    if (tr) {
+        const struct scn_section *T = &scn_schema_texture_transform;
+        double offset[2], rotation, scale[2];
+        scn_chk_path_key(sub, path, "transform");
+        if (tr->type != SCN_DOC_MAP)
+            return scn_chk_fail(c, tr, false, sub, "expected a mapping, got %s",
+                                scn_doc_kind_name(scn_doc_kind(tr)));
+        if (scn_chk_section_keys(c, tr, sub, T) != 0 ||
+            scn_chk_key(c, tr, sub, T, "offset", offset) < 0 ||
+            scn_chk_key(c, tr, sub, T, "rotation", &rotation) < 0 ||
+            scn_chk_key(c, tr, sub, T, "scale", scale) < 0)
+            return -1;
+        scn_texture_transform_matrix(offset, rotation, scale, t->uv_transform);
+    }
     return 0;
 }
 
@@ -316,6 +334,23 @@ int scn_scene_check_textures(const struct scn_check *c, const struct scn_doc_nod
     int rc = index_names(c, n, "textures", list, i, names);
     free(list);
     return rc;
+}
+
+/* KHR_texture_transform's matrix, translation x rotation x scale, is
+ *   g' = (sx cos r gx - sy sin r gy + ox, sx sin r gx + sy cos r gy + oy)
+ * in glTF's uv space, g = (u, 1 - v) of ours; with v' = 1 - g'y:
+ *   u' = sx cos r u + sy sin r v + (ox - sy sin r)
+ *   v' = -sx sin r u + sy cos r v + (1 - oy - sy cos r). */
+void scn_texture_transform_matrix(const double offset[2], double rotation,
+                                  const double scale[2], double out[6])
+{
+    double c = cos(rotation), s = sin(rotation);
+    out[0] = scale[0] * c;
+    out[1] = scale[1] * s;
+    out[2] = offset[0] - scale[1] * s;
+    out[3] = -scale[0] * s;
+    out[4] = scale[1] * c;
+    out[5] = 1 - offset[1] - scale[1] * c;
 }
 
 /* "spheremap_axes": {"center": [x, y, z], "up": [x, y, z]}, both world

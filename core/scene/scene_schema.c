@@ -152,6 +152,9 @@ static const struct scn_key texture_keys[] = {
             "GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT)"},
     {.name = "wrap_t", .type = SCN_KEY_ENUM, .names = scn_schema_wrap_names,
      .default_text = "repeat", .doc = "v outside [0, 1], as wrap_s"},
+    {.name = "transform", .type = SCN_KEY_OTHER, .shape = "a mapping",
+     .default_text = "none",
+     .doc = "the uvs' offset, rotation and scale (section textures.NAME.transform)"},
     {.name = "model", .type = SCN_KEY_STRING,
      .doc = "a model file (OBJ, PLY, glTF): the texture is the image its material names "
             "for role, relative to the model (not one embedded in a .glb)"},
@@ -162,6 +165,22 @@ static const struct scn_key texture_keys[] = {
      .doc = "with model: the node (or, failing that, the mesh) whose material is meant, "
             "as a mesh object's node"},
 };
+
+static const struct scn_key texture_transform_keys[] = {
+    {.name = "offset", .type = SCN_KEY_VEC, .dim = 2, DFLT(0, 0),
+     .doc = "added to the uvs, last"},
+    {.name = "rotation", .type = SCN_KEY_NUMBER, DFLT(0),
+     .doc = "radians, counter-clockwise, after the scale"},
+    {.name = "scale", .type = SCN_KEY_VEC, .dim = 2, DFLT(1, 1), .doc = "applied first"},
+};
+
+const struct scn_section scn_schema_texture_transform = {
+    .name = "transform", .path = "textures.NAME.transform",
+    .doc = "A texture's uv transform as glTF's KHR_texture_transform defines it (in glTF's "
+           "uv space, v down: uv' = offset + rotation(scale uv)), so the values of a glTF "
+           "file carry over as they are; applied to the material's texture by phong and "
+           "bump.",
+    SECTION_KEYS(texture_transform_keys)};
 
 const struct scn_section scn_schema_texture = {
     .name = "textures", .path = "textures.NAME",

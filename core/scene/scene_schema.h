@@ -90,6 +90,7 @@ extern const struct scn_section scn_schema_light;
 extern const struct scn_section scn_schema_texture;
 extern const struct scn_section scn_schema_environment;
 extern const struct scn_section scn_schema_spheremap_axes;
+extern const struct scn_section scn_schema_texture_transform;
 extern const struct scn_section scn_schema_material;
 extern const struct scn_section scn_schema_effect;
 extern const struct scn_section scn_schema_object_common;

@@ -49,6 +49,7 @@ uniform vec3 u_material_diffuse;
 uniform vec3 u_material_specular;
 uniform float u_material_shininess;
 uniform sampler2D u_texture;     // the diffuse map b
+uniform mat3 u_texture_transform; // texture space -> texture space: its uv transform
 uniform vec3 u_material_emission; // added after the texture (phong.frag's rule)
 uniform float u_material_alpha;  // the material's opacity, times the texture's alpha
 uniform int u_alpha_mode;        // 0 opaque, 1 mask, 2 blend (phong.frag's rule)
@@ -72,7 +73,9 @@ layout(location = 0) out vec4 frag_color;
 
 void main()
 {
-    vec4 texel = texture(u_texture, v_uv) * v_color; // glTF: factor x texture x COLOR_0
+    // glTF: factor x texture x COLOR_0; the texture at its transformed uv
+    // (KHR_texture_transform; the normal map keeps the plain uv).
+    vec4 texel = texture(u_texture, (u_texture_transform * vec3(v_uv, 1.0)).xy) * v_color;
     vec3 b = texel.rgb;
     // Alpha and emission as phong.frag (scene-format.md alpha_mode,
     // emission; glTF 2.0 §3.9.3-4).

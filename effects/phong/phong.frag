@@ -108,6 +108,7 @@ uniform vec3 u_material_diffuse;
 uniform vec3 u_material_specular;
 uniform float u_material_shininess;
 uniform sampler2D u_texture;     // the material's texture, or 1x1 white
+uniform mat3 u_texture_transform; // texture space -> texture space: its uv transform
 uniform vec3 u_material_emission; // added after the texture (above)
 uniform float u_material_alpha;  // the material's opacity, times the texture's alpha
 uniform int u_alpha_mode;        // 0 opaque, 1 mask, 2 blend
@@ -144,6 +145,11 @@ void main()
     vec3 normal_eye = u_normal_matrix * h.normal_object;
     // Explicit gradients: the seam-free ones of scn_impostor_uv_analytic,
     // kept within one hemisphere at the poles (no bleed across them).
+    // The texture's uv transform (KHR_texture_transform; the identity
+    // without one), on the point and, linear part only, on its gradients.
+    uv = (u_texture_transform * vec3(uv, 1.0)).xy;
+    duv_dx = mat2(u_texture_transform) * duv_dx;
+    duv_dy = mat2(u_texture_transform) * duv_dy;
     scn_impostor_limit_footprint(vec2(textureSize(u_texture, 0)), duv_dx, duv_dy);
     vec4 texel = textureGrad(u_texture, uv, duv_dx, duv_dy);
 #else
@@ -153,7 +159,7 @@ void main()
     vec3 normal_eye = scn_water_normal_eye(u_normal_matrix, v_position_object, v_normal_eye);
     // glTF 2.0 §3.9.2: the base colour is the factor times the texture
     // times COLOR_0; here the vertex colour joins the texture's b.
-    vec4 texel = texture(u_texture, v_uv) * v_color;
+    vec4 texel = texture(u_texture, (u_texture_transform * vec3(v_uv, 1.0)).xy) * v_color;
     // Eye space still: the back of a double-sided surface faces the other way.
     if (u_double_sided && !gl_FrontFacing)
         normal_eye = -normal_eye;

@@ -38,6 +38,11 @@
 #     texture of that colour (glTF 2.0 §3.9.2 multiplies them alike):
 #     byte-identical; the same file under a scene material (no vertex
 #     colours: its pictures stay as they were) must differ (control).
+# (9) KHR_texture_transform (on the base colour texture): the cut-out with
+#     the transform, read by our own glTF reading, against the same quad
+#     whose uvs the generator put through the extension's own formula
+#     (tools/modelgen_materials.c: translation x rotation x scale in glTF's
+#     uv space): byte-identical; without the transform (control) it differs.
 # (7) -v names each file material and what it was made into; the
 #     occlusion texture phong cannot draw gets its note, and so does a
 #     material extension the file uses (once per file).
@@ -313,7 +318,17 @@ colour_scene colors.gltf '' > "$tmp/colors.json"
 colour_scene colortex.gltf '' > "$tmp/colortex.json"
 colour_scene colors.gltf ', "node": "panels", "material": "paint"' > "$tmp/colors_scene.json"
 
-set -- colors colortex colors_scene sheen mask mask_opaque mask_ref blend blend_ref1 blend_ref0 front back back_one back_unset \
+# --- (9) KHR_texture_transform == the same transform baked into the uvs --
+"$gen" materials-gltf "$tmp/tt.gltf" transform && "$gen" materials-gltf "$tmp/ttb.gltf" transformbaked ||
+    die "modelgen failed (transform)"
+for v in tt ttb mat; do
+    printf '{ "camera": { "position": [-1.25, 0, 4], "look_at": [-1.25, 0, 0] },
+  "image": { "width": 96, "height": 96 }, "background": [1, 0, 1],
+  "lights": [ { "position": [-1, 1, 4] } ], "objects": [ { "type": "mesh", "file": "%s.gltf" } ] }\n' \
+        "$v" > "$tmp/cut_$v.json"
+done
+
+set -- cut_tt cut_ttb cut_mat colors colortex colors_scene sheen mask mask_opaque mask_ref blend blend_ref1 blend_ref0 front back back_one back_unset \
     front_two back_two empty mtl_file mtl_written mirror mirror_ref clamp clamp_ref repeat
 files=""
 for n in "$@"; do files="$files $tmp/$n.json"; done
@@ -329,6 +344,13 @@ else
     bad "(7) $n notes on KHR_materials_sheen, expected 1:"
     sed 's/^/    | /' "$tmp/batch2.log" | head -n 8
 fi
+
+c=$(compare out/cut_tt.png out/cut_ttb.png)
+case $c in identical*) ok "(9) KHR_texture_transform == the transform baked into the uvs (byte-identical)" ;;
+*) bad "(9) the texture transform against the baked uvs: $c" ;; esac
+c=$(compare out/cut_tt.png out/cut_mat.png)
+case $c in identical*) bad "(9) control: the transform changed nothing" ;;
+*) xfail "(9) control: without the transform the cut-out differs ($(psnr_of "$c") dB)" ;; esac
 
 c=$(compare out/colors.png out/colortex.png)
 case $c in identical*) ok "(8) COLOR_0 == a base colour texture of the same colour (byte-identical)" ;;
