@@ -305,6 +305,40 @@ static void tangent_frame(const struct bench_reference_hit *h, double T[3], doub
             B[i] = -B[i];
 }
 
+/* Light l at hit h as core/glsl/lights.glsl sees it (that file gives the
+ * formulas): the unit vector toward it, the light arriving, and the gate. */
+static void light_as_seen(const struct scn_light *l, const double eye[3],
+                          const struct bench_reference_hit *h, double toward[3], double color[3],
+                          double *gate)
+{
+    if (l->type == SCN_LIGHT_DIRECTIONAL) {
+        const double minus[3] = {-l->direction[0], -l->direction[1], -l->direction[2]};
+        scn_unit_or(minus, h->normal, toward);
+        for (int k = 0; k < 3; k++)
+            color[k] = l->color[k] * l->intensity;
+        *gate = 1e-5; /* phong.glsl's SCN_LIGHT_GATE_RELATIVE */
+        return;
+    }
+    double tl[3];
+    scn_sub3(l->position, h->point, tl);
+    double d = scn_length3(tl);
+    scn_unit_or(tl, h->normal, toward);
+    double cone = 1.0;
+    if (l->type == SCN_LIGHT_SPOT) {
+        /* KHR_lights_punctual's angular attenuation. */
+        double ci = cos(l->inner_angle * M_PI / 180), co = cos(l->outer_angle * M_PI / 180);
+        double scale = 1.0 / fmax(0.001, ci - co);
+        double from[3] = {-toward[0], -toward[1], -toward[2]};
+        double c = scn_dot3(l->direction, from) * scale - co * scale;
+        c = c < 0 ? 0 : c > 1 ? 1 : c;
+        cone = c * c;
+    }
+    double falloff = l->attenuation[0] + l->attenuation[1] * d + l->attenuation[2] * d * d;
+    for (int k = 0; k < 3; k++)
+        color[k] = l->color[k] * l->intensity / falloff * cone;
+    *gate = light_gate(eye, l->position, h->point);
+}
+
 /* The input every twin gets for a ray along dir: the ray itself. */
 static void input_init(struct fx_reference_input *in, const struct shade_call *call,
                        const struct bench_ref_effect_values *params, const double dir[3])
@@ -336,14 +370,16 @@ void bench_ref_shade(const struct scene *s, const double eye[3], const struct be
     scn_sub3(eye, h->point, tv);
     scn_unit_or(tv, h->normal, in.view);
     in.light_count = s->light_count;
+    in.lights_count = s->light_count < FX_MAX_LIGHTS ? s->light_count : FX_MAX_LIGHTS;
+    for (int l = 0; l < in.lights_count; l++)
+        light_as_seen(&s->lights[l], eye, h, in.lights_toward[l], in.lights_color[l],
+                      &in.lights_gate[l]);
     if (s->light_count > 0) {
-        /* The first light only, positional, as the effects light. */
-        const struct scn_light *light = &s->lights[0];
-        double tl[3];
-        scn_sub3(light->position, h->point, tl);
-        scn_unit_or(tl, h->normal, in.light);
-        memcpy(in.light_color, light->color, sizeof in.light_color);
-        in.light_gate = light_gate(eye, light->position, h->point);
+        /* Light 0's own fields, for twins that know only it: its colour
+         * as written (they light with it as the GLSL's u_light_color). */
+        memcpy(in.light, in.lights_toward[0], sizeof in.light);
+        memcpy(in.light_color, s->lights[0].color, sizeof in.light_color);
+        in.light_gate = in.lights_gate[0];
     }
     for (int i = 0; i < 3; i++) {
         in.ambient[i] = s->ambient[i];

@@ -59,6 +59,10 @@
  *        vertex colour of a model drawn with its file's materials, and
  *        with constant white everywhere else; nothing to declare, and a
  *        plugin that never reads it draws as before.
+ *   1.5  Every light: the core uniforms u_lights_* (core/glsl/lights.glsl)
+ *        and, appended to struct fx_reference_input, the lights_* arrays
+ *        (FX_REFERENCE_HAS_LIGHTS). Light 0 keeps its own fields, so a
+ *        plugin that knows only it keeps drawing it.
  */
 #ifndef FX_EFFECT_H
 #define FX_EFFECT_H
@@ -71,7 +75,9 @@ extern "C" {
 #endif
 
 #define FX_ABI_MAJOR 1
-#define FX_ABI_MINOR 4
+#define FX_ABI_MINOR 5
+/* The most lights a scene has (scene.h SCN_MAX_LIGHTS, lights.glsl). */
+#define FX_MAX_LIGHTS 8
 /* The first minor whose `flags` declare FX_CAP_WATER_PER_PIXEL. */
 #define FX_ABI_MINOR_CAPABILITIES 3
 /* The exported entry point; the digit is FX_ABI_MAJOR. */
@@ -305,7 +311,22 @@ struct fx_reference_input {
     int quality_fresnel_exact;
 
     const void *host_data; /* the host's, opaque */
+
+    /* ABI 1.5 -- every light of the scene, light 0 too, as the point sees
+     * it (core/glsl/lights.glsl's twin); read only when `size` covers
+     * lights_gate (FX_REFERENCE_HAS_LIGHTS). lights_toward: unit, from the
+     * point toward the light (a directional one: against its direction);
+     * lights_color: the light arriving, colour x intensity / GL's falloff
+     * x the spot's cone; lights_gate: phong.glsl's margin for it. */
+    int lights_count;
+    double lights_toward[FX_MAX_LIGHTS][3];
+    double lights_color[FX_MAX_LIGHTS][3];
+    double lights_gate[FX_MAX_LIGHTS];
 };
+
+/* Whether the host filled the ABI 1.5 light arrays. */
+#define FX_REFERENCE_HAS_LIGHTS(in)                                                           \
+    ((in)->size >= offsetof(struct fx_reference_input, lights_gate) + sizeof (in)->lights_gate)
 
 /* Capability bits of fx_effect.flags (ABI 1.1). Unknown bits are ignored
  * by hosts that do not know them. */

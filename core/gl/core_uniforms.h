@@ -21,6 +21,11 @@
     X(light_position, "vec3", "eye space, light 0")                                       \
     X(light_color, "vec3", "light 0's colour")                                            \
     X(light_count, "int", "how many lights the scene has")                                \
+    X(lights_position, "vec4[]", "lights.glsl: every light, eye space")                  \
+    X(lights_color, "vec3[]", "lights.glsl: every light's colour x intensity")           \
+    X(lights_attenuation, "vec3[]", "lights.glsl: every light's falloff")                \
+    X(lights_spot, "vec4[]", "lights.glsl: every spot's axis, eye space")                \
+    X(lights_cone, "vec2[]", "lights.glsl: every spot's cone")                           \
     X(ambient, "vec3", "the scene's ambient light")                                       \
     X(material_ambient, "vec3", "the material's ambient colour")                          \
     X(material_diffuse, "vec3", "the material's diffuse colour")                          \

@@ -4,6 +4,7 @@
 #include "render_internal.h"
 
 #include "envframe.h"
+#include "vec3.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -62,6 +63,65 @@ static void env_from_eye(const struct scn_renderer *r, int e, int kind, double o
     scn_spheremap_from_eye(m->frame, e2w, out);
 }
 
+/* lights.glsl's uniforms: every light of the scene, eye space (that
+ * file says what each holds). */
+static void bind_lights(struct scn_renderer *r, const struct core_uniforms *u)
+{
+    const struct scene *s = r->scene;
+    if (u->lights_position < 0 && u->lights_color < 0)
+        return;
+    int n = s->light_count < SCN_MAX_LIGHTS ? s->light_count : SCN_MAX_LIGHTS;
+    float position[4 * SCN_MAX_LIGHTS], color[3 * SCN_MAX_LIGHTS], falloff[3 * SCN_MAX_LIGHTS],
+        spot[4 * SCN_MAX_LIGHTS], cone[2 * SCN_MAX_LIGHTS];
+    for (int i = 0; i < n; i++) {
+        const struct scn_light *l = &s->lights[i];
+        double eye[3], axis[3] = {0, 0, -1};
+        bool directional = l->type == SCN_LIGHT_DIRECTIONAL;
+        if (directional) {
+            double toward[3] = {-l->direction[0], -l->direction[1], -l->direction[2]};
+            scn_mat4_apply(r->view.view, toward, 0.0, eye);
+            scn_unit_or(eye, (const double[3]){0, 0, 1}, eye);
+        } else {
+            scn_mat4_apply(r->view.view, l->position, 1.0, eye);
+        }
+        if (l->type == SCN_LIGHT_SPOT) {
+            scn_mat4_apply(r->view.view, l->direction, 0.0, axis);
+            scn_unit_or(axis, (const double[3]){0, 0, -1}, axis);
+        }
+        for (int k = 0; k < 3; k++) {
+            position[4 * i + k] = (float)eye[k];
+            color[3 * i + k] = (float)(l->color[k] * l->intensity);
+            falloff[3 * i + k] = directional ? (k == 0 ? 1.0f : 0.0f) : (float)l->attenuation[k];
+            spot[4 * i + k] = (float)axis[k];
+        }
+        position[4 * i + 3] = directional ? 0.0f : 1.0f;
+        spot[4 * i + 3] = 0.0f;
+        if (l->type == SCN_LIGHT_SPOT) {
+            /* KHR_lights_punctual's angular attenuation, its floor of
+             * 0.001 on the cosines' difference included. */
+            double ci = cos(l->inner_angle * M_PI / 180), co = cos(l->outer_angle * M_PI / 180);
+            double scale = 1.0 / fmax(0.001, ci - co);
+            cone[2 * i] = (float)scale;
+            cone[2 * i + 1] = (float)(-co * scale);
+        } else {
+            cone[2 * i] = 0.0f;
+            cone[2 * i + 1] = 1.0f;
+        }
+    }
+    if (n == 0)
+        return;
+    if (u->lights_position >= 0)
+        glUniform4fv(u->lights_position, n, position);
+    if (u->lights_color >= 0)
+        glUniform3fv(u->lights_color, n, color);
+    if (u->lights_attenuation >= 0)
+        glUniform3fv(u->lights_attenuation, n, falloff);
+    if (u->lights_spot >= 0)
+        glUniform4fv(u->lights_spot, n, spot);
+    if (u->lights_cone >= 0)
+        glUniform2fv(u->lights_cone, n, cone);
+}
+
 static void bind_frame_uniforms(struct scn_renderer *r, const struct gpu_program *gp, double t)
 {
     const struct scene *s = r->scene;
@@ -78,11 +138,23 @@ static void bind_frame_uniforms(struct scn_renderer *r, const struct gpu_program
             uniform_mat4(u->inverse_view_projection, inv);
     }
     uniform_vec3(u->camera_position, r->view.eye_world);
+    bind_lights(r, u);
     if (s->light_count > 0) {
         double eye[3];
-        scn_mat4_apply(r->view.view, s->lights[0].position, 1.0, eye);
+        const struct scn_light *l0 = &s->lights[0];
+        if (l0->type == SCN_LIGHT_DIRECTIONAL) {
+            /* For effects that know light 0 as a point only: one far
+             * along the way toward it (1e6 eye-space units), whose rays
+             * at the scene are parallel to within its size over 1e6. */
+            double toward[3] = {-l0->direction[0], -l0->direction[1], -l0->direction[2]};
+            scn_mat4_apply(r->view.view, toward, 0.0, eye);
+            for (int k = 0; k < 3; k++)
+                eye[k] *= 1e6;
+        } else {
+            scn_mat4_apply(r->view.view, l0->position, 1.0, eye);
+        }
         uniform_vec3(u->light_position, eye);
-        uniform_vec3(u->light_color, s->lights[0].color);
+        uniform_vec3(u->light_color, l0->color);
     } else {
         const double zero[3] = {0, 0, 0};
         uniform_vec3(u->light_position, zero);

@@ -191,10 +191,63 @@ static int check_lights(const struct scn_check *c, const struct scn_doc_node *n,
         char path[SCN_CHECK_PATH_SIZE];
         scn_chk_path_index(path, "lights", i);
         struct scn_light *light = &s->lights[i];
+        int type = 0, has_position, has_direction;
         if (scn_chk_section_keys(c, l, path, S) != 0 ||
-            scn_chk_key(c, l, path, S, "position", light->position) < 0 ||
-            scn_chk_key(c, l, path, S, "color", light->color) < 0)
+            scn_chk_key(c, l, path, S, "type", &type) < 0 ||
+            (has_position = scn_chk_key(c, l, path, S, "position", light->position)) < 0 ||
+            (has_direction = scn_chk_key(c, l, path, S, "direction", light->direction)) < 0 ||
+            scn_chk_key(c, l, path, S, "color", light->color) < 0 ||
+            scn_chk_key(c, l, path, S, "intensity", &light->intensity) < 0 ||
+            scn_chk_key(c, l, path, S, "attenuation", light->attenuation) < 0 ||
+            scn_chk_key(c, l, path, S, "inner_angle", &light->inner_angle) < 0 ||
+            scn_chk_key(c, l, path, S, "outer_angle", &light->outer_angle) < 0)
             return -1;
+        light->type = (enum scn_light_type)type;
+        bool wants_position = light->type != SCN_LIGHT_DIRECTIONAL;
+        bool wants_direction = light->type != SCN_LIGHT_POINT;
+        static const char *const types[] = {"point", "directional", "spot"};
+        if (wants_position && !has_position)
+            return scn_chk_fail(c, l, false, path, "missing required key 'position' (a %s light "
+                                "has one)", types[type]);
+        if (wants_direction && !has_direction)
+            return scn_chk_fail(c, l, false, path, "missing required key 'direction' (a %s "
+                                "light has one)", types[type]);
+        const struct scn_doc_node *v;
+        char sub[SCN_CHECK_PATH_SIZE];
+        if (!wants_position && (v = scn_doc_get(l, "position"))) {
+            scn_chk_path_key(sub, path, "position");
+            return scn_chk_fail(c, v, true, sub, "a directional light has no position (it "
+                                "shines from infinitely far along 'direction')");
+        }
+        if (!wants_direction && (v = scn_doc_get(l, "direction"))) {
+            scn_chk_path_key(sub, path, "direction");
+            return scn_chk_fail(c, v, true, sub, "a point light has no direction (use "
+                                "\"type\": \"spot\" for one that has)");
+        }
+        if (wants_direction) {
+            double len = scn_length3(light->direction);
+            if (!(len > 1e-12)) {
+                scn_chk_path_key(sub, path, "direction");
+                return scn_chk_fail(c, scn_doc_get(l, "direction"), false, sub,
+                                    "must not be zero");
+            }
+            for (int k = 0; k < 3; k++)
+                light->direction[k] /= len;
+        }
+        const double *a = light->attenuation;
+        if (!(a[0] > 0) || !(a[1] >= 0) || !(a[2] >= 0)) {
+            scn_chk_path_key(sub, path, "attenuation");
+            return scn_chk_fail(c, scn_doc_get(l, "attenuation"), false, sub,
+                                "must be [kc, kl, kq] with kc > 0 and kl, kq >= 0, got [%g, "
+                                "%g, %g]", a[0], a[1], a[2]);
+        }
+        if (light->type == SCN_LIGHT_SPOT && !(light->inner_angle < light->outer_angle)) {
+            scn_chk_path_key(sub, path, "inner_angle");
+            return scn_chk_fail(c, scn_doc_get(l, "inner_angle") ? scn_doc_get(l, "inner_angle")
+                                                                 : l,
+                                false, sub, "must be below outer_angle (%g), got %g",
+                                light->outer_angle, light->inner_angle);
+        }
         s->light_count = i + 1;
     }
     return 0;

@@ -59,9 +59,22 @@ struct scn_camera {
     double near_plane, far_plane; /* defaults 0.1, 100 */
 };
 
+/* A light (lights.glsl draws them): a point light shines from `position`
+ * every way; a directional one along `direction` from infinitely far; a
+ * spot from `position` along `direction`, fully inside inner_angle of its
+ * axis, fading to nothing at outer_angle (KHR_lights_punctual's cone:
+ * ((cos a - cos outer) / (cos inner - cos outer))^2, clamped). Point and
+ * spot lights fall off as GL's 1 / (kc + kl d + kq d^2) (OpenGL 2.1
+ * §2.14.1; the default (1, 0, 0) is no falloff, as every scene before). */
+enum scn_light_type { SCN_LIGHT_POINT = 0, SCN_LIGHT_DIRECTIONAL, SCN_LIGHT_SPOT };
 struct scn_light {
-    double position[3]; /* world space, positional */
-    double color[3];    /* diffuse and specular colour */
+    enum scn_light_type type;
+    double position[3];  /* world space: point and spot */
+    double direction[3]; /* world space, unit: the way the light travels */
+    double color[3];     /* diffuse and specular colour */
+    double intensity;    /* multiplies color; default 1 */
+    double attenuation[3]; /* GL's constant, linear, quadratic; default 1 0 0 */
+    double inner_angle, outer_angle; /* spot, degrees from the axis; 0 and 45 */
 };
 
 enum scn_filter {

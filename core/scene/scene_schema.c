@@ -117,11 +117,30 @@ const struct scn_section scn_schema_background = {
 
 /* ---------------------------------------------------------------- lights */
 
+static const char *const light_type_names[] = {"point", "directional", "spot", NULL};
+
 static const struct scn_key light_keys[] = {
-    {.name = "position", .type = SCN_KEY_VEC, .dim = 3, .required = true,
-     .doc = "where the light is, in world space"},
+    {.name = "type", .type = SCN_KEY_ENUM, .names = light_type_names, .default_text = "point",
+     .doc = "point: from position every way; directional: along direction from infinitely "
+            "far; spot: from position along direction, within a cone"},
+    {.name = "position", .type = SCN_KEY_VEC, .dim = 3,
+     .default_text = "required for point and spot", .doc = "where the light is, in world space"},
+    {.name = "direction", .type = SCN_KEY_VEC, .dim = 3,
+     .default_text = "required for directional and spot",
+     .doc = "the way the light travels, in world space (not zero; any length)"},
     {.name = "color", .type = SCN_KEY_COLOR, DFLT(1, 1, 1),
      .doc = "its diffuse and specular colour"},
+    {.name = "intensity", .type = SCN_KEY_NUMBER, .range = SCN_RANGE_CLOSED, .min = 0,
+     .max = SCN_MAX_ABS_VALUE, DFLT(1), .doc = "multiplies color"},
+    {.name = "attenuation", .type = SCN_KEY_VEC, .dim = 3, DFLT(1, 0, 0),
+     .doc = "point and spot: GL's constant, linear and quadratic falloff, the light divided "
+            "by kc + kl d + kq d^2 at distance d (each >= 0, kc > 0; 1 0 0: none)"},
+    {.name = "inner_angle", .type = SCN_KEY_NUMBER, .range = SCN_RANGE_CLOSED, .min = 0,
+     .max = 90, DFLT(0), .doc = "spot: degrees from its axis lit fully"},
+    {.name = "outer_angle", .type = SCN_KEY_NUMBER, .range = SCN_RANGE_CLOSED, .min = 0,
+     .max = 90, DFLT(45),
+     .doc = "spot: degrees from its axis where its light ends (above inner_angle; the fade "
+            "between is KHR_lights_punctual's)"},
 };
 
 const struct scn_section scn_schema_light = {

@@ -71,17 +71,24 @@ static void bump_reference(const struct fx_reference_input *in, double rgb[3])
         for (int i = 0; i < 3; i++)
             nw[i] = nt[0] * T[i] + nt[1] * B[i] + nt[2] * in->normal[i];
         host->unit_or(nw, in->normal, N);
-        /* The self-shadow ramp on the geometric N.L (README). */
-        double shadow = 1.0, lz = dot3(in->light, in->normal);
+        /* Every light (ABI 1.5; light 0 alone from an older host), each
+         * with the self-shadow ramp on the geometric N.L (README). */
+        int all = FX_REFERENCE_HAS_LIGHTS(in);
+        int lights = all ? in->lights_count : 1;
         double self_shadow = in->values[BUMP_SELF_SHADOW].v[0];
-        if (self_shadow > 0.0)
-            shadow = lz > in->light_gate ? min_of(max_of(lz * self_shadow, 0.0), 1.0) : 0.0;
-        double d, sp;
-        host->light_terms(N, in->light, in->view, in->material_shininess, in->light_gate, &d,
-                          &sp);
-        for (int i = 0; i < 3; i++) {
-            diffuse[i] = shadow * in->light_color[i] * in->material_diffuse[i] * d;
-            specular[i] = shadow * in->light_color[i] * in->material_specular[i] * sp;
+        for (int l = 0; l < lights; l++) {
+            const double *toward = all ? in->lights_toward[l] : in->light;
+            const double *color = all ? in->lights_color[l] : in->light_color;
+            double gate = all ? in->lights_gate[l] : in->light_gate;
+            double shadow = 1.0, lz = dot3(toward, in->normal);
+            if (self_shadow > 0.0)
+                shadow = lz > gate ? min_of(max_of(lz * self_shadow, 0.0), 1.0) : 0.0;
+            double d, sp;
+            host->light_terms(N, toward, in->view, in->material_shininess, gate, &d, &sp);
+            for (int i = 0; i < 3; i++) {
+                diffuse[i] += shadow * color[i] * in->material_diffuse[i] * d;
+                specular[i] += shadow * color[i] * in->material_specular[i] * sp;
+            }
         }
     }
     for (int i = 0; i < 3; i++)

@@ -34,8 +34,11 @@
 // Output: linear RGB, alpha 1.
 #include "common.glsl"
 #include "phong.glsl"
+#include "lights.glsl"
 
 in vec3 v_light_tangent;
+in vec3 v_position_eye;          // eye space
+in vec3 v_frame_t, v_frame_b, v_frame_n; // eye space: T, B, N (interpolated)
 in vec3 v_view_tangent;
 in vec2 v_uv;
 in vec4 v_color;                 // the vertex colour (white unless a model gives one)
@@ -104,23 +107,36 @@ void main()
         N = -N;
 
     vec3 color = u_ambient * u_material_ambient * b;    // v_a b
-    if (u_light_count > 0) {
-        // L and V tangent space, unit. The geometric normal is (0, 0, 1)
-        // here, which is the fallback where a vector vanishes.
-        vec3 L = scn_safe_normalize(v_light_tangent, vec3(0.0, 0.0, 1.0));
-        vec3 V = scn_safe_normalize(v_view_tangent, vec3(0.0, 0.0, 1.0));
+    // V tangent space, unit. The geometric normal is (0, 0, 1) here, which
+    // is the fallback where a vector vanishes.
+    vec3 V = scn_safe_normalize(v_view_tangent, vec3(0.0, 0.0, 1.0));
+    // Every light (lights.glsl), summed. A positional light 0 keeps the
+    // vertex shader's tangent-space vector and gate (the pictures drawn
+    // before the other lights existed, bit for bit); every other light,
+    // and a directional light 0, is taken to tangent space here: its
+    // eye-space vector's dot products with the interpolated frame.
+    for (int i = 0; i < u_light_count && i < SCN_MAX_LIGHTS; i++) {
+        scn_light_ray ray = scn_light_ray_at(i, v_position_eye);
+        bool vertex_light = i == 0 && u_lights_position[0].w != 0.0;
+        vec3 to_light = vertex_light ? v_light_tangent
+                                     : vec3(dot(ray.to_light, v_frame_t),
+                                            dot(ray.to_light, v_frame_b),
+                                            dot(ray.to_light, v_frame_n));
+        float gate = vertex_light ? v_light_gate : ray.gate;
+        // L tangent space, unit.
+        vec3 L = scn_safe_normalize(to_light, vec3(0.0, 0.0, 1.0));
         // (max(N.L, 0), max(R.V, 0)^shininess), with N, L, V all tangent space.
-        vec2 terms = scn_phong_terms(N, L, V, u_material_shininess, v_light_gate);
+        vec2 terms = scn_phong_terms(N, L, V, u_material_shininess, gate);
         // L.z is the cosine between the light and the GEOMETRIC normal
         // (0, 0, 1); behind or in the plane of the real surface (up to the
         // rounding gate) the ramp is 0 and only the ambient term is left.
         // On the back of a double-sided surface its geometric normal is -z.
         float lz = u_double_sided && !gl_FrontFacing ? -L.z : L.z;
         float ramp = self_shadow > 0.0
-                         ? (lz > v_light_gate ? clamp(lz * self_shadow, 0.0, 1.0) : 0.0)
+                         ? (lz > gate ? clamp(lz * self_shadow, 0.0, 1.0) : 0.0)
                          : 1.0;
-        color += ramp * u_light_color * u_material_diffuse * b * terms.x;  // s v_d b
-        color += ramp * u_light_color * u_material_specular * terms.y;     // s v_s
+        color += ramp * ray.color * u_material_diffuse * b * terms.x;  // s v_d b
+        color += ramp * ray.color * u_material_specular * terms.y;     // s v_s
     }
     color += u_material_emission;
     frag_color = vec4(color * attenuation, u_alpha_mode == 2 ? material_alpha : 1.0);

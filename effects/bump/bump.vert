@@ -43,6 +43,8 @@ uniform mat3 u_normal_matrix;
 uniform vec3 u_light_position;   // eye space
 
 out vec3 v_light_tangent;
+out vec3 v_position_eye;       // eye space, for every light but 0 (lights.glsl)
+out vec3 v_frame_t, v_frame_b, v_frame_n; // eye space: the tangent frame, eye -> tangent by dot products
 out vec3 v_view_tangent;
 out vec2 v_uv;
 out vec4 v_color;              // the vertex colour, interpolated
@@ -99,6 +101,10 @@ void main()
     v_view_tangent = vec3(dot(view_eye, T), dot(view_eye, B), dot(view_eye, N));
     v_uv = a_uv;
     v_color = a_color;
+    v_position_eye = position_eye.xyz;
+    v_frame_t = T;
+    v_frame_b = B;
+    v_frame_n = N;
     // The smallest cosine between a normal and the light that counts as
     // facing it (phong.glsl's rounding margin), from the eye-space
     // magnitudes; a cosine is the same in tangent space.

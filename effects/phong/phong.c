@@ -23,7 +23,7 @@ static double min_of(double a, double b)
 }
 
 /* The CPU twin, from the formula above (world space, double precision):
- * c = min(ambient k_a + light k_d N.L + light k_s (R.V)^n, 1) b
+ * c = min(ambient k_a + sum over lights of (light k_d N.L + light k_s (R.V)^n), 1) b
  * (GL_SINGLE_COLOR), or with separate_specular
  * c = min(min(ambient k_a + light k_d N.L, 1) b + min(light k_s (R.V)^n, 1), 1),
  * either times the attenuation a; b the material's texture (white without). */
@@ -35,13 +35,19 @@ static void phong_reference(const struct fx_reference_input *in, double rgb[3])
     double ambient[3], diffuse[3] = {0, 0, 0}, specular[3] = {0, 0, 0};
     for (int i = 0; i < 3; i++)
         ambient[i] = in->ambient[i] * in->material_ambient[i];
-    if (in->light_count > 0) {
+    /* Every light (ABI 1.5), summed before the clamp as the GLSL sums
+     * them; a host without the arrays gives light 0 alone. */
+    int lights = FX_REFERENCE_HAS_LIGHTS(in) ? in->lights_count : in->light_count > 0;
+    for (int l = 0; l < lights; l++) {
+        const double *toward = FX_REFERENCE_HAS_LIGHTS(in) ? in->lights_toward[l] : in->light;
+        const double *color = FX_REFERENCE_HAS_LIGHTS(in) ? in->lights_color[l] : in->light_color;
+        double gate = FX_REFERENCE_HAS_LIGHTS(in) ? in->lights_gate[l] : in->light_gate;
         double d, sp;
-        in->host->light_terms(in->normal, in->light, in->view, in->material_shininess,
-                              in->light_gate, &d, &sp);
+        in->host->light_terms(in->normal, toward, in->view, in->material_shininess, gate, &d,
+                              &sp);
         for (int i = 0; i < 3; i++) {
-            diffuse[i] = in->light_color[i] * in->material_diffuse[i] * d;
-            specular[i] = in->light_color[i] * in->material_specular[i] * sp;
+            diffuse[i] += color[i] * in->material_diffuse[i] * d;
+            specular[i] += color[i] * in->material_specular[i] * sp;
         }
     }
     int separate = in->values[PHONG_SEPARATE_SPECULAR].v[0] != 0.0;

@@ -71,6 +71,7 @@
 //   eye), u_normal_matrix (object -> eye, normals).
 #include "common.glsl"
 #include "phong.glsl"
+#include "lights.glsl"
 // Included in both programs (the mesh one just leaves it unused): inside an
 // inactive #if the driver would also skip the #line directives the core
 // puts around an included file, and every error line after it would be
@@ -174,15 +175,17 @@ void main()
 #else
     vec3 ambient = u_ambient * u_material_ambient;
     vec3 diffuse = vec3(0.0), specular = vec3(0.0);
-    if (u_light_count > 0) {
-        // All in eye space: the camera sits at the origin.
-        vec3 N = scn_safe_normalize(normal_eye, vec3(0.0, 0.0, 1.0));
-        vec3 L = scn_safe_normalize(u_light_position - position_eye, N);
-        vec3 V = scn_safe_normalize(-position_eye, N);
-        vec2 terms = scn_phong_terms(N, L, V, u_material_shininess,
-                                     scn_light_gate(u_light_position, position_eye));
-        diffuse = u_light_color * u_material_diffuse * terms.x;
-        specular = u_light_color * u_material_specular * terms.y;
+    // Every light (lights.glsl), its terms summed before the clamp, as
+    // fixed-function GL sums its lights (OpenGL 2.1 §2.14.1). All in eye
+    // space: the camera sits at the origin.
+    vec3 N = scn_safe_normalize(normal_eye, vec3(0.0, 0.0, 1.0));
+    vec3 V = scn_safe_normalize(-position_eye, N);
+    for (int i = 0; i < u_light_count && i < SCN_MAX_LIGHTS; i++) {
+        scn_light_ray ray = scn_light_ray_at(i, position_eye);
+        vec3 L = scn_safe_normalize(ray.to_light, N);
+        vec2 terms = scn_phong_terms(N, L, V, u_material_shininess, ray.gate);
+        diffuse += ray.color * u_material_diffuse * terms.x;
+        specular += ray.color * u_material_specular * terms.y;
     }
     // GL_SINGLE_COLOR: one lit colour, clamped; GL_SEPARATE_SPECULAR_COLOR:
     // the specular kept apart, clamped on its own.

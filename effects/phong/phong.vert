@@ -32,6 +32,7 @@
 //                      u_model_view), for the hit's depth (flat)
 #include "common.glsl"
 #include "phong.glsl"
+#include "lights.glsl"
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -95,9 +96,9 @@ void main()
     v_secondary = vec3(0.0);
 #if SCN_LIGHTING_PER_VERTEX
     // Fixed-function GL's per-vertex lighting (OpenGL 2.1 section 2.14.1),
-    // term by term, for one positional light with GL's defaults: emission
-    // 0, light ambient 0, no attenuation or spotlight, non-local viewer.
-    //   c = a_cm * a_cs + (n (.) VP) d_cm * d_cl + f (n (.) h)^s s_cm * s_cl
+    // term by term, summed over the lights, with GL's defaults otherwise:
+    // emission 0, light ambient 0, non-local viewer.
+    //   c = a_cm * a_cs + sum_i att_i spot_i ((n (.) VP) d_cm * d_cl + f (n (.) h)^s s_cm * s_cl)
     // with a_cs = GL_LIGHT_MODEL_AMBIENT (the scene's ambient), a_cm, d_cm,
     // s_cm the material's ambient, diffuse and specular, d_cl = s_cl the
     // light's colour, s the shininess. Every vector in EYE space. The sum
@@ -112,13 +113,16 @@ void main()
     vec3 n = scn_safe_normalize(v_normal_eye, vec3(0.0, 0.0, 1.0));
     vec3 ambient = u_ambient * u_material_ambient;
     vec3 diffuse = vec3(0.0), specular = vec3(0.0);
-    if (u_light_count > 0) {
+    // Every light (lights.glsl), summed as GL sums its lights, each with
+    // its falloff (GL's attenuation factor) and, for a spot, the cone of
+    // lights.glsl (KHR_lights_punctual's, not GL's spot exponent).
+    for (int i = 0; i < u_light_count && i < SCN_MAX_LIGHTS; i++) {
+        scn_light_ray ray = scn_light_ray_at(i, v_position_eye);
         // VP: the unit vector from the vertex to the light.
-        vec3 VP = scn_safe_normalize(u_light_position - v_position_eye, n);
-        vec2 terms = scn_fixed_function_terms(
-            n, VP, u_material_shininess, scn_light_gate(u_light_position, v_position_eye));
-        diffuse = u_light_color * u_material_diffuse * terms.x;
-        specular = u_light_color * u_material_specular * terms.y;
+        vec3 VP = scn_safe_normalize(ray.to_light, n);
+        vec2 terms = scn_fixed_function_terms(n, VP, u_material_shininess, ray.gate);
+        diffuse += ray.color * u_material_diffuse * terms.x;
+        specular += ray.color * u_material_specular * terms.y;
     }
     if (separate_specular) {
         v_primary = min(ambient + diffuse, 1.0);
