@@ -96,32 +96,42 @@ mkdir "$W/fifofx"
 cp -R "$build/lib/scene/effects/phong" "$W/fifofx/phong"
 rm -f "$W/fifofx/phong/phong.glsl"
 mkfifo "$W/fifofx/phong/phong.glsl"
+# The empty output folder every case starts from, made before the wait
+# below so that its own time is past as well.
+mkdir "$OUTDIR"
 # Past the clock tick of the setup's last write (see state()).
 sleep 0.02
 
 # The state of every name under the inputs' and the output's folders, a
 # case must leave it as it found it: a regular file's name, size, inode
 # number, mtime and ctime (to the nanosecond), anything else's (folders,
-# FIFOs) type and name. This is as strong as the checksum it replaces for
-# what it must catch, a write: every change of a file's bytes (write(2),
-# a truncation, O_TRUNC, a store through mmap) sets its mtime and ctime to
-# the current time, a file replaced by another (a rename over it, or an
-# unlink and a new file, which may get the old inode number) has the new
-# file's ctime, and no process can set a ctime back (utimensat(2) restores
+# FIFOs) type, name, mtime and ctime. This is as strong as the checksum it
+# replaces for what it must catch, a write: every change of a file's bytes
+# (write(2), a truncation, O_TRUNC, a store through mmap) sets its mtime
+# and ctime to the current time, a file replaced by another (a rename over
+# it, or an unlink and a new file, which may get the old inode number) has
+# the new file's ctime, a name made or removed in a folder sets the
+# folder's ctime (so a file made by one run and removed by a later one
+# still shows), and no process can set a ctime back (utimensat(2) restores
 # an mtime, never a ctime). Only a change within one clock tick of the
 # previous one could keep the same time: Linux 6.13+ (multigrain timestamps
 # on ext4, xfs, btrfs, tmpfs) gives a changed file a fine-grained time
 # once its time was read, as find reads it here, and for older kernels,
-# whose tick is at most 10 ms, the setup's last write is followed by a
-# wait of 20 ms (below) before the first state is taken. It is stricter
-# where it differs: bytes rewritten the same still count as a change.
-# About 7 ms a call instead of the checksums' ~20 ms (a find, a cksum of
-# every file and a sort), and it runs after each of ~350 runs. No sort:
-# find lists a folder in its readdir order, the same each time while its
-# names stay the same (and a changed name is a change anyway). Called only
-# as $(state), whose subshell keeps the cd.
+# whose tick is at most 10 ms, every write of this script under in/ and
+# out/ is followed by a wait of 20 ms before the state that a run is
+# compared with is taken. It is stricter where it differs: bytes rewritten
+# the same still count as a change. No sort: find lists a folder in its
+# readdir order, the same each time while its names stay the same (and a
+# changed name is a change anyway). Called only as $(state), whose
+# subshell keeps the cd. About 8 ms a call, so it is not taken after each
+# of the ~370 runs but around a stretch of them that this script writes
+# nothing into (all first runs; the runs with one planted output): since
+# no time can go back, the stretch left the folders untouched if and only
+# if each of its runs did. When a stretch's state differs, its cases are
+# run again one at a time, each with its own state before and after, to
+# name the one that wrote.
 state() {
-    cd "$T" && find in out -type f -printf '%p %s %i %T@ %C@\n' -o -printf '%y %p\n'
+    cd "$T" && find in out -type f -printf '%p %s %i %T@ %C@\n' -o -printf '%y %p %T@ %C@\n'
 }
 
 # 0 when $1 matches the pattern $2, in which only '*' is special. Most
@@ -146,7 +156,7 @@ glob_match() {
 }
 
 # replace_all TEXT FROM TO: TEXT with every FROM replaced by TO (literally),
-# into $replaced; in the shell, since it runs twice for each of the ~180
+# into $replaced; in the shell, since it runs twice for each of the ~210
 # cases.
 replace_all() {
     replaced="" rest_=$1
@@ -176,11 +186,12 @@ fail() {
     failures=$((failures + 1))
 }
 
-# One run of the case: exit status, exactly the one expected line on
-# stderr, nothing on stdout, nothing under $T changed: the output planted
-# before the run ($planted, when set) byte for byte as it was, and once it
-# is removed, everything else as in $clean.
-run_case() {
+# One run of case $i (its args_$i, want_rc_$i, want_msg_$i): exit status,
+# exactly the one expected line on stderr, nothing on stdout. $1 is what the
+# messages add to the case's name. The folders' state is checked by the
+# caller.
+run_once() {
+    eval "where=\$where_$i args=\$args_$i want_rc=\$want_rc_$i want_msg=\$want_msg_$i"
     set -f
     # shellcheck disable=SC2086 # the arguments are split on purpose
     "$bin" $args >"$T/stdout" 2>"$T/stderr"
@@ -188,11 +199,6 @@ run_case() {
     set +f
     runs=$((runs + 1))
     ok=1
-    if [ -n "$planted" ]; then
-        cmp -s "$planted" "$T/expected_output" || { fail "the existing output changed$1"; ok=0; }
-        rm -f "$planted"
-    fi
-    after=$(state)
     # The lines on stderr (as wc -l counts them), the first of them, and
     # whatever follows the last newline (as tail -c 1 would see it), read
     # by the shell itself.
@@ -215,21 +221,59 @@ run_case() {
         ok=0
     fi
     [ -s "$T/stdout" ] && { fail "wrote to stdout$1: $(head -c 200 "$T/stdout")"; ok=0; }
-    if [ "$clean" != "$after" ]; then
-        fail "files changed$1:"
-        printf '%s\n' "$clean" > "$T/before"
-        printf '%s\n' "$after" > "$T/after"
-        diff "$T/before" "$T/after" | sed 's/^/    | /' | head -n 20
-        ok=0
-        # What is there now is the next case's starting state.
-        clean=""
-    fi
+    [ "$ok" -eq 1 ] || eval "passed_$i=0"
     return $((1 - ok))
 }
 
-# The state of the inputs with an empty output folder, which every case
-# starts from: taken once, and again only after a case changed something.
-clean=""
+# The folders as $1 (a state) or else say what changed ($2: which runs),
+# into $T/diff; 1 when they differ.
+same_state() {
+    now=$(state)
+    [ "$1" = "$now" ] && return 0
+    printf '%s\n' "$1" > "$T/before"
+    printf '%s\n' "$now" > "$T/after"
+    diff "$T/before" "$T/after" | sed 's/^/    | /' | head -n 20 > "$T/diff"
+    return 1
+}
+
+# An empty output folder again, past the clock tick of its making; its
+# state into $clean.
+fresh_outdir() {
+    rm -rf "$OUTDIR"
+    mkdir "$OUTDIR"
+    sleep 0.02
+    clean=$(state)
+}
+
+# Case $i alone, as a stretch of its own: the first run (planted empty) or
+# the run with the output $planted already there, which must stay byte for
+# byte as it was; nothing else under $T changed (the state before and after).
+run_alone() {
+    if [ -n "$planted" ]; then
+        printf 'an older image: case %d\n' "$i" > "$planted"
+        printf 'an older image: case %d\n' "$i" > "$T/expected_output"
+        sleep 0.02
+    fi
+    before=$(state)
+    run_once "$1"
+    if [ -n "$planted" ]; then
+        cmp -s "$planted" "$T/expected_output" || { fail "the existing output changed$1"; eval "passed_$i=0"; }
+    fi
+    if ! same_state "$before" "a run"; then
+        fail "files changed$1:"
+        cat "$T/diff"
+        eval "passed_$i=0"
+    fi
+    [ -n "$planted" ] && rm -f "$planted"
+    # What is there now is the next case's starting state: an empty output
+    # folder made anew, whatever else the run changed kept.
+    fresh_outdir
+}
+
+# --- the first run of every case, in one stretch
+# (p_, q_ and the case's fields are set through eval.)
+p_=0 q_="" want_msg=""
+clean=$(state)
 while IFS= read -r line; do
     case $line in '' | '#'*) continue ;; esac
     # The four fields between " | " (as awk -F ' [|] ' splits them).
@@ -242,7 +286,9 @@ while IFS= read -r line; do
     done
     case $rest_ in ?*) raw_msg="" ;; esac # more than four fields: malformed
     cases=$((cases + 1))
+    i=$cases
     where="case $cases ($input | $raw_args)"
+    eval "where_$i=\$where passed_$i=0 planted_$i= okline_$i=\"\$input | \$raw_args -> \$want_rc\""
     if [ -z "$raw_msg" ] || [ -z "$want_rc" ]; then
         fail "malformed table line: $line"
         continue
@@ -253,19 +299,11 @@ while IFS= read -r line; do
     subst "$raw_args"
     args=$replaced
     subst "$raw_msg"
-    want_msg=$replaced
-    # An empty output folder: the last case left it so, unless its check of
-    # the files failed (then made anew, and the state taken again).
-    if [ -z "$clean" ]; then
-        rm -rf "$OUTDIR"
-        mkdir "$OUTDIR"
-        clean=$(state)
-    fi
-
-    planted=""
-    run_case "" || continue
-    # The same with the output already there: it must stay byte for byte.
-    # (The last word after each -o or --output, as awk's fields give it.)
+    eval "args_$i=\$args want_rc_$i=\$want_rc want_msg_$i=\$replaced passed_$i=1"
+    run_once "" || continue
+    # The same with the output already there (in a later stretch): it must
+    # stay byte for byte. (The last word after each -o or --output, as
+    # awk's fields give it.)
     out="" prev_=""
     set -f
     # shellcheck disable=SC2086 # split into words on purpose
@@ -277,13 +315,83 @@ while IFS= read -r line; do
     case $out in *%*) out="" ;; esac
     case $out in */*) out_dir=${out%/*} ;; *) out_dir=. ;; esac # dirname, no trailing /
     if [ -n "$out" ] && [ -d "$out_dir" ] && [ ! -e "$out" ]; then
-        printf 'an older image: case %d\n' "$cases" > "$out"
-        printf 'an older image: case %d\n' "$cases" > "$T/expected_output"
-        planted=$out
-        run_case " (with $out already there)" || continue
+        eval "planted_$i=\$out"
     fi
-    echo "ok   $input | $raw_args -> $want_rc"
 done < "$table"
+if ! same_state "$clean" "the first runs"; then
+    echo "FAIL: files changed in the first runs of the cases:"
+    cat "$T/diff"
+    failures=$((failures + 1))
+    echo "    (each case run again alone:)"
+    fresh_outdir
+    i=1
+    while [ "$i" -le "$cases" ]; do
+        eval "p_=\$passed_$i"
+        planted=""
+        [ "$p_" -eq 1 ] && run_alone ""
+        i=$((i + 1))
+    done
+fi
+
+# --- the runs with the output already there: one stretch for each planted
+# path (in the order of its first case), that file made before it and
+# compared after it, the same for each of its cases. A case whose first run
+# failed has no second (as before: one failure a case is enough).
+[ -d "$OUTDIR" ] || mkdir "$OUTDIR"
+paths=""
+i=1
+while [ "$i" -le "$cases" ]; do
+    eval "p_=\$passed_$i q_=\$planted_$i"
+    if [ "$p_" -eq 1 ] && [ -n "$q_" ]; then
+        case " $paths " in *" $q_ "*) ;; *) paths="$paths $q_" ;; esac
+    fi
+    i=$((i + 1))
+done
+set -f
+# shellcheck disable=SC2086 # the paths have no blanks ($T's names)
+for path in $paths; do
+    set +f
+    printf 'an older image: %s\n' "$path" > "$path"
+    printf 'an older image: %s\n' "$path" > "$T/expected_output"
+    sleep 0.02
+    before=$(state)
+    members=""
+    i=1
+    while [ "$i" -le "$cases" ]; do
+        eval "p_=\$passed_$i q_=\$planted_$i"
+        if [ "$p_" -eq 1 ] && [ "$q_" = "$path" ]; then
+            members="$members $i"
+            run_once " (with $path already there)"
+        fi
+        i=$((i + 1))
+    done
+    changed=0
+    : > "$T/diff"
+    cmp -s "$path" "$T/expected_output" || changed=1
+    same_state "$before" || changed=1
+    rm -f "$path"
+    if [ "$changed" -eq 1 ]; then
+        echo "FAIL: files changed in the runs with $path already there:"
+        cat "$T/diff" 2>/dev/null
+        failures=$((failures + 1))
+        echo "    (each case run again alone:)"
+        fresh_outdir
+        for i in $members; do
+            eval "p_=\$passed_$i"
+            planted=$path
+            [ "$p_" -eq 1 ] && run_alone " (with $path already there)"
+        done
+    fi
+    set -f
+done
+set +f
+
+i=1
+while [ "$i" -le "$cases" ]; do
+    eval "p_=\$passed_$i"
+    [ "$p_" -eq 1 ] && eval "echo \"ok   \$okline_$i\""
+    i=$((i + 1))
+done
 
 if [ "$failures" -ne 0 ]; then
     echo "bad inputs: $cases cases, $failures failures ($runs runs)"
