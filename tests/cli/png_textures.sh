@@ -48,10 +48,28 @@ put('zerowidth.png', png(0, h, zlib.compress(rows)))
 put('depth3.png', png(w, h, zlib.compress(rows), depth=3))
 put('wrongsig.png', b'\x89PNH' + good[4:])
 put('trailing.png', good + b'garbage' * 1000)
+# N zero bytes as a zlib stream, without compressing N bytes (256 MiB at
+# level 9 took most of this script's 2 s of CPU): a MiB of zeros compressed
+# and ended by a full flush, which leaves the next block byte-aligned and
+# free of references to anything before it, so the block that a second MiB
+# gives is the same for every later MiB and is repeated; then an empty
+# final block (fixed codes) and the Adler-32 of N zeros (a = 1, b = N mod
+# 65521). About as long as zlib.compress(bytes(N), 9) (within 2 %), and
+# inflating to the same N zeros: checked here on 2 MiB, which exercises
+# each piece (first, repeated, end).
+def zeros_z(n, unit=1 << 20):
+    c = zlib.compressobj(9)
+    z = bytes(unit)
+    first = c.compress(z) + c.flush(zlib.Z_FULL_FLUSH)
+    again = c.compress(z) + c.flush(zlib.Z_FULL_FLUSH)
+    assert n % unit == 0 and n >= 2 * unit
+    return (first + again * (n // unit - 1)
+            + b'\x03\x00' + ((n % 65521) << 16 | 1).to_bytes(4, 'big'))
+assert zlib.decompress(zeros_z(2 << 20)) == bytes(2 << 20)
 put('ztxtbomb.png', png(w, h, zlib.compress(rows),
-                        extra=chunk(b'zTXt', b'bomb\x00\x00' + zlib.compress(bytes(64 << 20), 9))))
-put('idatbomb.png', png(1, 1, zlib.compress(bytes(16 << 20), 9)))
-put('idatbomb_big.png', png(1, 1, zlib.compress(bytes(256 << 20), 9)))
+                        extra=chunk(b'zTXt', b'bomb\x00\x00' + zeros_z(64 << 20))))
+put('idatbomb.png', png(1, 1, zeros_z(16 << 20)))
+put('idatbomb_big.png', png(1, 1, zeros_z(256 << 20)))
 put('big.png', png(16384, 16384, zlib.compress(rows)))
 EOF
 [ -s "$tmp/img/big.png" ] || { echo "png_textures: python3 wrote nothing"; exit 1; }
@@ -63,25 +81,76 @@ scene_with() { # image -> a scene whose sphere is textured with it
 }
 lines() { wc -l < "$tmp/err" | tr -d ' '; }
 
-for good in good.png trailing.png ztxtbomb.png idatbomb.png; do
+# The readable ones in one batch (`scene render a.json b.json ... -o DIR/`:
+# each scene read and drawn as a render of its own would be, its -v lines
+# a block of their own that starts with its "quality:" line): a picture
+# for each, its own block naming libpng for its file and the image module
+# not loaded, and no libpng text or warning anywhere.
+goods="good.png trailing.png ztxtbomb.png idatbomb.png"
+mkdir "$tmp/good" || exit 1
+scenes=""
+for good in $goods; do
     scene_with "$good"
+    scenes="$scenes $tmp/scene_$good.json"
+done
+# shellcheck disable=SC2086 # one word a scene (mktemp's folder has no blanks)
+"$bin" render -v $scenes -o "$tmp/good/" >/dev/null 2>"$tmp/batch.err"
+rc=$?
+# Each scene's block into $tmp/err.N, in the shell.
+n=0
+while IFS= read -r line; do
+    case $line in "scene render: quality: "*) n=$((n + 1)); : >"$tmp/err.$n" ;; esac
+    [ "$n" -gt 0 ] && printf '%s\n' "$line" >>"$tmp/err.$n"
+done <"$tmp/batch.err"
+n=0
+for good in $goods; do
+    n=$((n + 1))
     # -v writes its lines to stderr: none of them may be libpng's.
-    if "$bin" render -v "$tmp/scene_$good.json" -o "$tmp/out/$good.png" >/dev/null 2>"$tmp/err" &&
-       [ -s "$tmp/out/$good.png" ] && ! grep -qi "^libpng\|warning" "$tmp/err" &&
-       grep -q "image file .*img/$good: read by libpng" "$tmp/err" &&
-       grep -q "image module not loaded" "$tmp/err"; then
+    if [ "$rc" -eq 0 ] && [ -s "$tmp/good/scene_$good.png" ] && [ -f "$tmp/err.$n" ] &&
+       ! grep -qi "^libpng\|warning" "$tmp/batch.err" &&
+       grep -q "image file .*img/$good: read by libpng" "$tmp/err.$n" &&
+       grep -q "image module not loaded" "$tmp/err.$n"; then
         ok "$good is a texture, read by libpng, OpenImageIO not loaded"
     else
-        bad "$good: $(cat "$tmp/err")"
+        bad "$good (batch exit $rc): $(cat "$tmp/err.$n" 2>/dev/null || cat "$tmp/batch.err")"
     fi
 done
 
-for damaged in badzlib.png shortidat.png truncated.png badcrc.png zerowidth.png depth3.png \
-               wrongsig.png idatbomb_big.png; do
+# The damaged ones in one batch too: each scene's message is its own line
+# naming its file (a batch reports a bad scene and goes on), then the
+# batch's count. Each must have exactly one line, naming the image, no
+# libpng text, and no picture. When the batch does not add up (its exit,
+# its count, its number of lines), each is rendered alone, for its own
+# exit and lines.
+damaged_all="badzlib.png shortidat.png truncated.png badcrc.png zerowidth.png depth3.png
+             wrongsig.png idatbomb_big.png"
+scenes=""
+count=0
+for damaged in $damaged_all; do
     scene_with "$damaged"
-    out=$tmp/out/$damaged.png
-    "$bin" render "$tmp/scene_$damaged.json" -o "$out" >/dev/null 2>"$tmp/err"
-    rc=$?
+    scenes="$scenes $tmp/scene_$damaged.json"
+    count=$((count + 1))
+done
+# shellcheck disable=SC2086 # one word a scene (mktemp's folder has no blanks)
+"$bin" render $scenes -o "$tmp/out/" >/dev/null 2>"$tmp/batch.err"
+rc=$?
+alone=0
+[ "$rc" -eq 1 ] && [ "$(wc -l < "$tmp/batch.err")" -eq $((count + 1)) ] &&
+    [ "$(tail -n 1 "$tmp/batch.err")" = "scene render: $count of $count scenes failed" ] || alone=1
+[ "$alone" -eq 1 ] && echo "the damaged PNGs' batch: exit $rc: $(cat "$tmp/batch.err"); each alone:"
+for damaged in $damaged_all; do
+    out=$tmp/out/scene_$damaged.png
+    if [ "$alone" -eq 1 ]; then
+        out=$tmp/out/$damaged.png
+        "$bin" render "$tmp/scene_$damaged.json" -o "$out" >/dev/null 2>"$tmp/err"
+        rc=$?
+    else
+        # Its lines of the batch's messages, found in the shell.
+        : >"$tmp/err"
+        while IFS= read -r line; do
+            case $line in *"/scene_$damaged.json:"*) echo "$line" >>"$tmp/err" ;; esac
+        done <"$tmp/batch.err"
+    fi
     if [ $rc -eq 1 ] && [ "$(lines)" -eq 1 ] && [ ! -e "$out" ] &&
        grep -q "img/$damaged: " "$tmp/err" && ! grep -qi "libpng" "$tmp/err"; then
         ok "$damaged: exit 1, one line: $(sed 's|.*textures.t: ||' "$tmp/err")"
@@ -89,6 +158,10 @@ for damaged in badzlib.png shortidat.png truncated.png badcrc.png zerowidth.png 
         bad "$damaged: exit $rc, $(lines) line(s), output $( [ -e "$out" ] && echo written || echo none): $(cat "$tmp/err")"
     fi
 done
+if [ "$alone" -eq 0 ] && grep -qi "libpng" "$tmp/batch.err"; then
+    bad "libpng text in the damaged PNGs' batch: $(cat "$tmp/batch.err")"
+fi
+[ -z "$(ls "$tmp/out")" ] || bad "files written for damaged PNGs: $(ls "$tmp/out")"
 
 # 16384 x 16384 RGBA: 1 GiB decoded, 2.67 GiB as budget.c counts a texture
 # file (the image, its CPU levels, the GL copy with its chain), from the
