@@ -123,13 +123,32 @@ expect fail "strength 1 = phong" "$tmp/phong.png" "$tmp/bumps.png" "$flat_tol"
 
 # (5) texels that are no unit normals stay finite. --check-finite looks at
 # the float target itself, before any file is encoded, so the picture is
-# written as PNG: any format would do.
+# written as PNG: any format would do. The six variants are copies of the
+# scene with the map and the strength written in (what the --set of each
+# would set), rendered as one batch (each scene drawn as if alone, every
+# one checked); when the batch reports a non-finite pixel or fails, each is
+# rendered alone to name it.
+mkdir "$tmp/finite" "$tmp/finite_out" || exit 1
+finite=""
 for map in bumps_height checker; do
     for strength in 0 1 4; do
-        if "$bin" render "$scene" -o "$tmp/finite.png" --check-finite \
-            --set "textures.odd={generate: $map}" \
-            --set "materials.plane.effect={name: bump, normal_map: odd, strength: $strength}" \
-            >"$tmp/finite.log" 2>&1; then
+        sed -e "s|\"textures\": { \"bumps\": { \"generate\": \"bumps_normal\" } }|\"textures\": { \"bumps\": { \"generate\": \"bumps_normal\" }, \"odd\": { \"generate\": \"$map\" } }|" \
+            -e "s|\"effect\": { \"name\": \"bump\", \"normal_map\": \"bumps\" }|\"effect\": { \"name\": \"bump\", \"normal_map\": \"odd\", \"strength\": $strength }|" \
+            "$scene" >"$tmp/finite/${map}_$strength.json"
+        finite="$finite $tmp/finite/${map}_$strength.json"
+    done
+done
+# shellcheck disable=SC2086 # one word a scene (mktemp's folder has no blanks)
+missing=$(grep -L '"odd": { "generate": "[a-z_]*" } }' $finite; grep -L '"normal_map": "odd", "strength": [014] }' $finite)
+[ -z "$missing" ] || { echo "FAIL the finite checks' copies were not edited: $missing"; failures=$((failures + 1)); }
+# shellcheck disable=SC2086
+"$bin" render $finite -o "$tmp/finite_out/" --check-finite >"$tmp/finite.log" 2>&1
+batch_rc=$?
+for map in bumps_height checker; do
+    for strength in 0 1 4; do
+        f=$tmp/finite/${map}_$strength.json
+        if [ "$batch_rc" -eq 0 ] && [ -s "$tmp/finite_out/${map}_$strength.png" ] ||
+           "$bin" render "$f" -o "$tmp/finite.png" --check-finite >"$tmp/finite.log" 2>&1; then
             echo "ok   $map as a normal map, strength $strength: every pixel finite"
         else
             echo "FAIL $map as a normal map, strength $strength: $(cat "$tmp/finite.log")"
