@@ -83,10 +83,18 @@ expect_refusal unknown_environment '{ "effect": { "name": "fresnel", "environmen
     "$sky" "no environment named 'nope'"
 # Exact Fresnel: the parameter and the quality knob (the core's
 # SCN_FRESNEL_EXACT define) give the same picture, and it is not Schlick's.
+# Schlick's and the parameter's pictures as one batch (each scene drawn as
+# if alone; the parameter written into a copy of the scene, where --set
+# would put it), the knob's with its --set alone.
 w=tests/scenes/fresnel_water.json
-"$bin" render "$w" -o "$tmp/schlick.png" >/dev/null 2>&1
+mkdir "$tmp/w" "$tmp/wout" || exit 1
+sed 's|"effect": { "name": "fresnel", "environment": "sky" }|"effect": { "name": "fresnel", "environment": "sky", "exact": true }|' \
+    "$w" >"$tmp/w/exact_p.json"
+grep -q '"exact": true' "$tmp/w/exact_p.json" || bad "the exact parameter was not written into the copy"
+"$bin" render "$w" "$tmp/w/exact_p.json" -o "$tmp/wout/" >/dev/null 2>&1
+mv "$tmp/wout/fresnel_water.png" "$tmp/schlick.png"
+mv "$tmp/wout/exact_p.png" "$tmp/exact_p.png"
 "$bin" render "$w" -o "$tmp/exact_q.png" --set quality.fresnel=exact >/dev/null 2>&1
-"$bin" render "$w" -o "$tmp/exact_p.png" --set materials.water.effect.exact=true >/dev/null 2>&1
 if "$bin" compare "$tmp/exact_q.png" "$tmp/exact_p.png" --warn 0 --fail 0 --fraction 0 >"$tmp/c1.log" 2>&1; then
     ok "quality.fresnel=exact and \"exact\": true render the same"
 else
@@ -109,8 +117,12 @@ if [ -f scenes/pool.json ] && [ -f scenes/pool_cubemap.json ]; then
     fi
     "$bin" render scenes/pool.json -o "$tmp/pool_set.png" --size 200x150 \
         --set materials.water.effect.name=cubemap >"$tmp/p1.log" 2>&1
-    "$bin" render scenes/pool_cubemap.json -o "$tmp/pool_cube.png" --size 200x150 >"$tmp/p2.log" 2>&1
-    "$bin" render scenes/pool.json -o "$tmp/pool_fresnel.png" --size 200x150 >"$tmp/p3.log" 2>&1
+    # The two files as they are, in one batch (each scene drawn as if alone).
+    mkdir "$tmp/pools" || exit 1
+    "$bin" render scenes/pool_cubemap.json scenes/pool.json -o "$tmp/pools/" --size 200x150 >"$tmp/p2.log" 2>&1
+    cp "$tmp/p2.log" "$tmp/p3.log"
+    mv "$tmp/pools/pool_cubemap.png" "$tmp/pool_cube.png"
+    mv "$tmp/pools/pool.png" "$tmp/pool_fresnel.png"
     if "$bin" compare "$tmp/pool_cube.png" "$tmp/pool_set.png" --warn 0 --fail 0 --fraction 0 >"$tmp/c3.log" 2>&1; then
         ok "--set materials.water.effect.name=cubemap renders pool_cubemap.json"
     else
