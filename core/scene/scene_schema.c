@@ -39,7 +39,8 @@ static const struct scn_key top_keys[] = {
      .doc = "what is drawn where no object is"},
     {.name = "lights", .type = SCN_KEY_OTHER, .shape = "an array of lights",
      .default_text = "none",
-     .doc = "positional lights, at most " TEXT(SCN_MAX_LIGHTS) " (section lights[i])"},
+     .doc = "point, directional and spot lights, at most " TEXT(SCN_MAX_LIGHTS)
+            " (section lights[i]); phong and bump light with all of them"},
     {.name = "textures", .type = SCN_KEY_OTHER, .shape = "a mapping of names",
      .default_text = "none", .doc = "named images, read or generated (section textures.NAME)"},
     {.name = "environments", .type = SCN_KEY_OTHER, .shape = "a mapping of names",
@@ -145,7 +146,9 @@ static const struct scn_key light_keys[] = {
 
 const struct scn_section scn_schema_light = {
     .name = "lights", .path = "lights[i]",
-    .doc = "An array of at most " TEXT(SCN_MAX_LIGHTS) " positional lights.",
+    .doc = "An array of at most " TEXT(SCN_MAX_LIGHTS) " lights (more are refused). phong and "
+           "bump sum them all (core/glsl/lights.glsl); the fresnel, cubemap and thinfilm "
+           "effects take their highlight from the first.",
     SECTION_KEYS(light_keys)};
 
 /* -------------------------------------------------------------- textures */
