@@ -2,7 +2,9 @@
  * camera, GLSL hot reload, quality and environment cycling, screenshots. */
 #include <errno.h>
 #include <limits.h>
+#include <pthread.h>
 #include <signal.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -30,7 +32,8 @@ static const struct app_command_spec view_spec = {
     "Keys: Q cycle quality presets (draft, default, high, reference); E cycle the\n"
     "environment kind (as the effect asks, sphere map, cube map, analytic);\n"
     "S screenshot; R reset the camera; Space pause the animation; Esc quit.\n"
-    "The title shows the frame time (ms, smoothed).\n"
+    "The title shows the frame time (ms, smoothed). A frame is drawn only when the\n"
+    "picture can change (input, a reload, a screenshot, an animated scene running).\n"
     "The scene file is reloaded when it changes on disk: a valid new scene replaces\n"
     "the old one (its camera too, when that changed), an invalid one is reported\n"
     "(stderr and the title) and the old scene keeps drawing. An effect's GLSL is\n"
@@ -67,13 +70,65 @@ static int screenshot(int w, int h, const char *path, struct scn_error *err)
 
 /* SIGUSR1 asks for a screenshot, as the S key does: lets a script (the
  * hot-reload test) take pictures of a running window without an input
- * injector. */
-static volatile sig_atomic_t screenshot_requested;
+ * injector. The signal is blocked in every thread (from the start of the
+ * command, so every thread made later inherits the mask) and taken by
+ * sigwait in a thread of its own, which raises the flag and wakes the
+ * frame loop from its wait for events: a screenshot of an idle window is
+ * taken at once. A handler could not wake it: GLFW's wait polls again
+ * when a signal interrupts it, and none of its calls is async-signal-safe.
+ * A signal that comes before the window is open stays pending until the
+ * thread starts. */
+static atomic_bool screenshot_requested;
 
-static void on_sigusr1(int sig)
+struct shot_listener {
+    pthread_t thread;
+    sigset_t set;
+    atomic_bool stop;
+    const struct scn_backend_api *backend;
+    void *ctx;
+};
+
+static void *listen_for_shots(void *arg)
 {
-    (void)sig;
-    screenshot_requested = 1;
+    struct shot_listener *l = arg;
+    for (;;) {
+        int sig;
+        if (sigwait(&l->set, &sig) != 0 || atomic_load(&l->stop))
+            return NULL;
+        atomic_store(&screenshot_requested, true);
+        if (l->backend->wake)
+            l->backend->wake(l->ctx);
+    }
+}
+
+/* Block SIGUSR1 before any thread exists; -1 (printed) on failure. */
+static int block_shot_signal(struct shot_listener *l)
+{
+    sigemptyset(&l->set);
+    sigaddset(&l->set, SIGUSR1);
+    int rc = pthread_sigmask(SIG_BLOCK, &l->set, NULL);
+    if (rc != 0)
+        app_message("cannot block SIGUSR1: %s", strerror(rc));
+    return rc != 0 ? -1 : 0;
+}
+
+static int start_shot_listener(struct shot_listener *l, const struct scn_session *s)
+{
+    atomic_store(&l->stop, false);
+    l->backend = s->backend;
+    l->ctx = s->ctx;
+    int rc = pthread_create(&l->thread, NULL, listen_for_shots, l);
+    if (rc != 0)
+        app_message("cannot start the screenshot signal's thread: %s", strerror(rc));
+    return rc != 0 ? -1 : 0;
+}
+
+/* Before the window goes: the thread must not wake a destroyed one. */
+static void stop_shot_listener(struct shot_listener *l)
+{
+    atomic_store(&l->stop, true);
+    pthread_kill(l->thread, SIGUSR1);
+    pthread_join(l->thread, NULL);
 }
 
 /* Seconds of sphere-map re-bake per frame while the camera moves: a third
@@ -180,6 +235,7 @@ struct view_state {
     bool paused;
     double t_scene, t_last;
     int preset, env, shots;
+    int drawn_width, drawn_height; /* the window's size at the last frame */
 };
 
 /* What this frame's keys asked for. */
@@ -281,6 +337,39 @@ static void take_numbered_screenshot(const struct scn_session *s, struct view_st
         app_message("screenshot: %s", path);
 }
 
+/* Whether this turn must draw. The window draws only when its picture can
+ * change: on llvmpipe a frame drawn flat out keeps a core busy the whole
+ * time the window is open, though a still scene shows the same pixels
+ * every frame. So: the first frame; input (a drag, the wheel, a key), a
+ * resize or the window system asking for the content again; a reload; a
+ * screenshot (read from the back buffer, which is undefined after a swap,
+ * so it always gets a frame of its own); a sphere-map re-bake still
+ * following the camera; time, when the scene depends on it and the
+ * animation runs; and every turn under --after and --max-frames, which
+ * count frames drawn back to back. Otherwise the loop waits (wait_for_turn). */
+static bool must_draw(const struct scn_session *s, const struct view_state *v,
+                      const struct view_args *args, const struct scn_input *in,
+                      const struct view_keys *keys, bool changed)
+{
+    return changed || args->after > 0 || args->max_frames > 0 || in->drag_dx != 0 ||
+           in->drag_dy != 0 || in->scroll != 0 || in->key_count > 0 || in->refresh ||
+           keys->want_shot || in->width != v->drawn_width || in->height != v->drawn_height ||
+           (!v->paused && scn_renderer_animated(s->renderer)) ||
+           scn_renderer_follow_pending(s->renderer, &v->camera);
+}
+
+/* Nothing to draw: sleep until an event, or until the scene file and GLSL
+ * are next looked at (so that a save is seen as soon as it was before),
+ * or until SIGUSR1 (its thread wakes the wait: a screenshot is not kept
+ * waiting). */
+static void wait_for_turn(struct scn_session *s, struct view_state *v)
+{
+    double now = s->backend->time(s->ctx);
+    app_view_live_idle(&v->live, s, now);
+    if (s->backend->wait && !atomic_load(&screenshot_requested))
+        s->backend->wait(s->ctx, app_view_live_wait_s(&v->live, now));
+}
+
 /* The frame loop until the window closes, Esc, --after or --max-frames.
  * Returns -1 when a frame could not be drawn (printed). */
 static int run_view_loop(struct scn_session *s, const struct view_args *args)
@@ -294,7 +383,10 @@ static int run_view_loop(struct scn_session *s, const struct view_args *args)
     v.t_last = s->backend->time(s->ctx);
     v.preset = 1;
     app_view_live_init(&v.live, args->o.scene_path, v.t_last);
-    for (long frame = 1;; frame++) {
+    bool drew_last_turn = true; /* so the first turn does not wait */
+    for (long frame = 1;;) {
+        if (!drew_last_turn)
+            wait_for_turn(s, &v);
         struct scn_input in;
         memset(&in, 0, sizeof in);
         s->backend->poll(s->ctx, &in);
@@ -305,10 +397,8 @@ static int run_view_loop(struct scn_session *s, const struct view_args *args)
                              in.scroll > 0 ? 0.9 : in.scroll < 0 ? 1.0 / 0.9 : 1.0);
         const struct scn_quality quality_before = s->scene->quality;
         const struct scn_quality base_before = s->base_quality;
-        if (screenshot_requested && in.key_count < SCN_MAX_KEYS_PER_POLL) {
-            screenshot_requested = 0;
+        if (in.key_count < SCN_MAX_KEYS_PER_POLL && atomic_exchange(&screenshot_requested, false))
             in.keys[in.key_count++] = 'S';
-        }
         struct view_keys keys = apply_keys(s, &v, &in);
         if (keys.quit)
             break;
@@ -318,8 +408,13 @@ static int run_view_loop(struct scn_session *s, const struct view_args *args)
         if (!v.paused)
             v.t_scene += now - v.t_last;
         v.t_last = now;
-        if (app_view_live_reload(&v.live, s, &args->o, now))
+        enum app_view_reload reload = app_view_live_reload(&v.live, s, &args->o, now);
+        if (reload == APP_VIEW_NEW_SCENE)
             adopt_new_scene(s, &v);
+        drew_last_turn = must_draw(s, &v, args, &in, &keys, frame == 1 || reload != APP_VIEW_UNCHANGED);
+        if (!drew_last_turn)
+            continue;
+        double start = s->backend->time(s->ctx);
         /* A generated sphere map follows the orbit: re-baked in slices of
          * at most VIEW_REBAKE_BUDGET_S a frame (render.h), so dragging never
          * stalls on a whole bake; the frames in between stay right. */
@@ -329,6 +424,8 @@ static int run_view_loop(struct scn_session *s, const struct view_args *args)
             return -1;
         }
         blit_to_window(s, &in);
+        v.drawn_width = in.width;
+        v.drawn_height = in.height;
         /* After the blit, before the swap: the back buffer holds this frame. */
         if (keys.want_shot)
             take_numbered_screenshot(s, &v, args->shot_path, &in);
@@ -340,9 +437,11 @@ static int run_view_loop(struct scn_session *s, const struct view_args *args)
             break;
         }
         s->backend->present(s->ctx);
-        app_view_live_frame(&v.live, s, s->backend->time(s->ctx));
+        double end = s->backend->time(s->ctx);
+        app_view_live_frame(&v.live, s, end - start, end);
         if (args->max_frames > 0 && frame >= args->max_frames)
             break;
+        frame++;
     }
     return 0;
 }
@@ -354,7 +453,9 @@ int app_cmd_view(int argc, char **argv)
     if (parsed != APP_PARSE_GO_ON)
         return app_parse_exit_status(parsed);
     /* Before anything slow: a screenshot request must never kill us. */
-    signal(SIGUSR1, on_sigusr1);
+    struct shot_listener listener;
+    if (block_shot_signal(&listener) < 0)
+        return SCN_EXIT_FAILURE;
     args.o.backend = "glfw";
     args.o.window_visible = true;
     args.o.keep_assets = true;
@@ -363,7 +464,12 @@ int app_cmd_view(int argc, char **argv)
     if (open_view_session(&s, &args.o, args.shot_path) < 0)
         return SCN_EXIT_FAILURE;
     app_message("%s (drag to orbit, scroll to zoom, Esc to quit)", s.scene->path);
+    if (start_shot_listener(&listener, &s) < 0) {
+        scn_session_close(&s);
+        return SCN_EXIT_FAILURE;
+    }
     int rc = run_view_loop(&s, &args);
+    stop_shot_listener(&listener);
     scn_session_close(&s);
     return rc < 0 ? SCN_EXIT_FAILURE : SCN_EXIT_OK;
 }

@@ -11,8 +11,9 @@
 
 struct app_view_live {
     struct app_file_watch scene_file;
-    double last_check, last_title, last_frame;
-    double frame_ms;                /* smoothed; 0 before the second frame */
+    double last_check, last_title;
+    double frame_ms;                /* smoothed; 0 before the first frame */
+    double shown_ms;                /* the frame time the title shows */
     char error[SCN_ERROR_SIZE];     /* the last reload's error; "" once one succeeds */
 };
 
@@ -20,14 +21,31 @@ struct app_view_live {
  * reload (the scene's own copy does not). */
 void app_view_live_init(struct app_view_live *l, const char *scene_path, double now);
 
+/* What a reload check did to the picture. */
+enum app_view_reload {
+    APP_VIEW_UNCHANGED,     /* nothing new, or a refused change (the old draws on) */
+    APP_VIEW_PROGRAMS,      /* programs rebuilt: the same scene, drawn anew */
+    APP_VIEW_NEW_SCENE,     /* s holds a new scene */
+};
+
 /* At most four times a second: read the scene file again when its content
  * changed (o: the options it was opened with), and rebuild the programs
- * whose GLSL changed. True when s now holds a new scene; a refused one is
- * printed once, kept in the title, and the old scene draws on. */
-bool app_view_live_reload(struct app_view_live *l, struct scn_session *s,
-                          const struct scn_session_options *o, double now);
+ * whose GLSL changed. A refused change is printed once, kept in the
+ * title, and the old scene draws on. */
+enum app_view_reload app_view_live_reload(struct app_view_live *l, struct scn_session *s,
+                                          const struct scn_session_options *o, double now);
 
-/* Once a frame: the frame time, and the title twice a second. */
-void app_view_live_frame(struct app_view_live *l, const struct scn_session *s, double now);
+/* Seconds from now until app_view_live_reload next looks at the files
+ * (0 when due): how long a window with nothing to draw may wait. */
+double app_view_live_wait_s(const struct app_view_live *l, double now);
+
+/* Once a frame: its time (draw to present, seconds), and the title twice
+ * a second. */
+void app_view_live_frame(struct app_view_live *l, const struct scn_session *s,
+                         double frame_s, double now);
+
+/* Before the window waits with nothing to draw: the title's frame time
+ * made the last one's, since no later frame will rewrite it. */
+void app_view_live_idle(struct app_view_live *l, const struct scn_session *s, double now);
 
 #endif /* APP_VIEW_LIVE_H */

@@ -81,6 +81,19 @@ int scn_renderer_draw(struct scn_renderer *r, double t, const struct scn_camera 
 int scn_renderer_follow_camera(struct scn_renderer *r, const struct scn_camera *camera,
                                double budget_seconds, struct scn_error *err);
 
+/* Whether scn_renderer_follow_camera would bake anything for this camera
+ * now: a re-bake is under way, or a generated sphere map was baked for
+ * another camera. A window that draws only on change keeps drawing while
+ * this holds, so that a bake started by a drag finishes. */
+bool scn_renderer_follow_pending(const struct scn_renderer *r, const struct scn_camera *camera);
+
+/* Whether frames drawn at different times t may differ: a program that
+ * reads u_time (the compiler kept it), water with a wave whose time_rate
+ * is not 0, or an effect with a bind callback (it is handed the time, and
+ * what it does with it cannot be seen from here). False: every t gives
+ * the same pixels, so a window need not redraw as time passes. */
+bool scn_renderer_animated(const struct scn_renderer *r);
+
 /* Read the last frame back (rows top first). img is allocated. */
 int scn_renderer_read(struct scn_renderer *r, struct scn_image *img, struct scn_error *err);
 

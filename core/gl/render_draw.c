@@ -230,6 +230,28 @@ static void impostor_state(struct scn_renderer *r, bool on)
     }
 }
 
+bool scn_renderer_animated(const struct scn_renderer *r)
+{
+    /* Every use of a frame's t in this file: u_time (bind_frame_uniforms),
+     * an effect's bind callback (call_bind), the water's phases and mesh
+     * (bind_water_waves, scn_render_update_water). */
+    for (int i = 0; i < r->program_cache.count; i++) {
+        const struct gpu_program *gp = r->program_cache.entries[i].value;
+        if (gp && gp->program && gp->u.time >= 0)
+            return true;
+    }
+    for (int e = 0; e < r->plan->effect_count; e++)
+        if (r->plan->effects[e].fx.bind)
+            return true;
+    const struct scene *s = r->scene;
+    for (int o = 0; o < s->object_count; o++)
+        if (s->objects[o].type == SCN_OBJECT_WATER)
+            for (int w = 0; w < s->objects[o].wave_count; w++)
+                if (s->objects[o].waves[w].time_rate != 0.0)
+                    return true;
+    return false;
+}
+
 /* water.glsl's uniforms for one object: its waves when it is water shaded
  * with per-pixel normals, else a wave count of 0 (the interpolated vertex
  * normal). The time phase omega t is reduced modulo 2 pi in double here so

@@ -53,6 +53,21 @@ static bool frames_differ(const double a[9], const double b[9])
     return false;
 }
 
+bool scn_renderer_follow_pending(const struct scn_renderer *r, const struct scn_camera *camera)
+{
+    double eye_to_world[9];
+    camera_eye_to_world(camera ? camera : &r->scene->camera, eye_to_world);
+    /* The same tests as scn_renderer_follow_camera's, which this answers for. */
+    for (int e = 0; e < r->scene->environment_count; e++) {
+        const struct env_spheremap *m = &r->env_maps[e];
+        if (m->mode != SCN_SPHEREMAP_BAKED || !r->env_sphere[e] || m->size <= 0)
+            continue;
+        if (m->staging.width || frames_differ(m->frame, eye_to_world))
+            return true;
+    }
+    return false;
+}
+
 int scn_renderer_follow_camera(struct scn_renderer *r, const struct scn_camera *camera,
                                double budget_seconds, struct scn_error *err)
 {

@@ -32,6 +32,7 @@ struct scn_input {
     int key_count;
     int close_requested;
     int width, height; /* current framebuffer size */
+    int refresh;       /* the window's content was lost (exposed, say): draw it again */
 };
 enum { SCN_KEY_ESCAPE = 256, SCN_KEY_F5 = 257 };
 
@@ -57,6 +58,12 @@ struct scn_backend_api {
     void (*present)(void *ctx); /* swap buffers */
     double (*time)(void *ctx);  /* seconds since create */
     void (*set_title)(void *ctx, const char *title);
+    /* Sleep until an event arrives for the window, wake is called or
+     * timeout_seconds pass; the next poll gathers what came. Lets a window
+     * that has nothing new to draw stay idle. */
+    void (*wait)(void *ctx, double timeout_seconds);
+    /* From any thread: end the current or next wait now. */
+    void (*wake)(void *ctx);
 };
 
 typedef const struct scn_backend_api *(*scn_backend_entry_fn)(void);

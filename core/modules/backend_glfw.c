@@ -31,6 +31,7 @@ struct glfw_ctx {
     int dragging;          /* left button held */
     int keys[SCN_MAX_KEYS_PER_POLL];
     int key_count;
+    int refresh; /* the window system asked for the content again */
     char description[160];
 };
 
@@ -110,6 +111,15 @@ static void on_scroll(GLFWwindow *window, double xoffset, double yoffset)
         c->scroll += yoffset;
 }
 
+/* Exposed, uncovered, restored: the viewer, which draws only on change,
+ * must draw again (its back buffer after a swap is undefined). */
+static void on_refresh(GLFWwindow *window)
+{
+    struct glfw_ctx *c = glfwGetWindowUserPointer(window);
+    if (c)
+        c->refresh = 1;
+}
+
 static int resolve_options(const struct scn_backend_options *options, int *width, int *height,
                            const char **title, int *visible, char *err, size_t err_size)
 {
@@ -169,6 +179,7 @@ static void *glfw_create(const struct scn_backend_options *options, char *err, s
     glfwSetMouseButtonCallback(c->window, on_mouse_button);
     glfwSetCursorPosCallback(c->window, on_cursor_pos);
     glfwSetScrollCallback(c->window, on_scroll);
+    glfwSetWindowRefreshCallback(c->window, on_refresh);
     glfwGetCursorPos(c->window, &c->last_x, &c->last_y);
     snprintf(c->description, sizeof c->description, "GLFW window (GLFW %.120s)", glfwGetVersionString());
     c->start = glfwGetTime();
@@ -201,11 +212,31 @@ static void glfw_poll(void *ctx, struct scn_input *input)
         input->scroll = c->scroll;
         memcpy(input->keys, c->keys, (size_t)c->key_count * sizeof c->keys[0]);
         input->key_count = c->key_count;
+        input->refresh = c->refresh;
         input->close_requested = glfwWindowShouldClose(c->window) != 0;
         glfwGetFramebufferSize(c->window, &input->width, &input->height);
     }
     c->drag_dx = c->drag_dy = c->scroll = 0.0;
     c->key_count = 0;
+    c->refresh = 0;
+}
+
+/* glfwWaitEventsTimeout also processes what came (the callbacks above
+ * gather it for the next poll). A signal does not end it (GLFW 3.3.7 and
+ * later poll again on EINTR): glfw_wake does. */
+static void glfw_wait(void *ctx, double timeout_seconds)
+{
+    struct glfw_ctx *c = ctx;
+    if (c && timeout_seconds > 0)
+        glfwWaitEventsTimeout(timeout_seconds);
+}
+
+/* glfwPostEmptyEvent may be called from any thread; an event posted
+ * before the wait starts ends it as soon as it starts. */
+static void glfw_wake(void *ctx)
+{
+    if (ctx)
+        glfwPostEmptyEvent();
 }
 
 static void glfw_present(void *ctx)
@@ -250,6 +281,8 @@ static const struct scn_backend_api glfw_api = {
     .present = glfw_present,
     .time = glfw_time,
     .set_title = glfw_set_title,
+    .wait = glfw_wait,
+    .wake = glfw_wake,
 };
 
 /* The one exported symbol (backend.h). */
