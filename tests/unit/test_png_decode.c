@@ -400,22 +400,79 @@ static void fix_ihdr_crc(unsigned char *file)
     put_be32(file + 29, (uint32_t)crc32(0, file + 12, 17));
 }
 
+/* A zlib stream of n zeros (n a whole number of ZERO_CHUNKs) at level 9,
+ * into malloc'd *out: the bombs below. Deflating the 16 to 256 MiB whole
+ * cost most of this runner's CPU (the zeros' pages, then deflate over
+ * every byte); instead each chunk is deflated with a full flush, which
+ * byte-aligns the output and forgets the window, so every chunk after the
+ * first (which follows the zlib header) comes out as the same bytes:
+ * three are deflated, the third checked equal to the second, and the
+ * second repeated. Then an empty final block (fixed codes: 0x03 0x00) and
+ * the Adler-32 of n zeros (a = 1, b = n mod 65521). The stream is about
+ * as long as compress2's (1 KiB a MiB) and inflates to the same n zeros. */
+#define ZERO_CHUNK (1u << 20)
+
+static void deflate_zeros(size_t n, unsigned char **out, size_t *out_n)
+{
+    assert_true(n >= 3 * (size_t)ZERO_CHUNK && n % ZERO_CHUNK == 0);
+    static unsigned char zeros[ZERO_CHUNK];
+    unsigned char *piece[3];
+    size_t piece_n[3];
+    z_stream z;
+    memset(&z, 0, sizeof z);
+    assert_int_equal(deflateInit(&z, 9), Z_OK);
+    for (int i = 0; i < 3; i++) {
+        size_t room = deflateBound(&z, ZERO_CHUNK) + 64;
+        piece[i] = malloc(room);
+        assert_non_null(piece[i]);
+        z.next_in = zeros;
+        z.avail_in = ZERO_CHUNK;
+        z.next_out = piece[i];
+        z.avail_out = (uInt)room;
+        assert_int_equal(deflate(&z, Z_FULL_FLUSH), Z_OK);
+        assert_int_equal(z.avail_in, 0);
+        assert_true(z.avail_out > 0); /* all of it was flushed */
+        piece_n[i] = room - z.avail_out;
+    }
+    deflateEnd(&z);
+    assert_int_equal(piece_n[2], piece_n[1]);
+    assert_memory_equal(piece[2], piece[1], piece_n[1]);
+    size_t chunks = n / ZERO_CHUNK;
+    *out_n = piece_n[0] + (chunks - 1) * piece_n[1] + 2 + 4;
+    unsigned char *p = *out = malloc(*out_n);
+    assert_non_null(p);
+    memcpy(p, piece[0], piece_n[0]);
+    p += piece_n[0];
+    for (size_t c = 1; c < chunks; c++, p += piece_n[1])
+        memcpy(p, piece[1], piece_n[1]);
+    *p++ = 0x03; /* BFINAL, fixed codes, end of block */
+    *p++ = 0x00;
+    put_be32(p, (uint32_t)((n % 65521u) << 16 | 1u));
+    for (int i = 0; i < 3; i++)
+        free(piece[i]);
+}
+
 /* A PNG of w x h (bit depth, colour type) whose one IDAT holds `raw`
  * (n bytes; NULL: n zeros) compressed at level 9, then IEND. */
 static void write_single_idat(const char *path, uint32_t w, uint32_t h, int depth,
                               int color_type, const unsigned char *raw, size_t n)
 {
-    unsigned char *zeros = NULL;
-    if (!raw) {
-        zeros = calloc(n, 1);
-        assert_non_null(zeros);
-        raw = zeros;
+    unsigned char *stream = NULL;
+    uLongf packed_n;
+    if (raw) {
+        packed_n = compressBound(n);
+        stream = malloc(packed_n);
+        assert_non_null(stream);
+        assert_int_equal(compress2(stream, &packed_n, raw, n, 9), Z_OK);
+    } else {
+        size_t zn;
+        deflate_zeros(n, &stream, &zn);
+        packed_n = zn;
     }
-    uLongf packed_n = compressBound(n);
     unsigned char *file = malloc(packed_n + 57);
     assert_non_null(file);
-    assert_int_equal(compress2(file + 41, &packed_n, raw, n, 9), Z_OK);
-    free(zeros);
+    memcpy(file + 41, stream, packed_n);
+    free(stream);
     static const unsigned char head[16] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n',
                                            0, 0, 0, 13, 'I', 'H', 'D', 'R'};
     memcpy(file, head, sizeof head);
@@ -510,14 +567,9 @@ static void test_hostile_pngs(void **state)
 
     /* A zTXt bomb before IDAT: 64 MiB of zeros in 64 KiB. Skipped unread. */
     snprintf(p, sizeof p, "%s/ztxt_bomb.png", tmpdir);
-    size_t zero_n = 64u << 20;
-    unsigned char *zeros = calloc(zero_n, 1);
-    assert_non_null(zeros);
-    uLongf packed_n = compressBound(zero_n);
-    unsigned char *packed = malloc(packed_n);
-    assert_non_null(packed);
-    assert_int_equal(compress2(packed, &packed_n, zeros, zero_n, 9), Z_OK);
-    free(zeros);
+    unsigned char *packed;
+    size_t packed_n;
+    deflate_zeros(64u << 20, &packed, &packed_n);
     assert_true(packed_n + 33 + n < sizeof bad);
     memcpy(bad, good, 33);
     size_t at = 33, len = 6 + packed_n;
