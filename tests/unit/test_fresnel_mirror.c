@@ -290,7 +290,10 @@ static int render_all(void)
         }
         n += snprintf(cmd + n, sizeof cmd - (size_t)n, " '%s'", scene_path);
     }
-    snprintf(cmd + n, sizeof cmd - (size_t)n, " --float --format exr -q -o '%s/' >'%s' 2>&1",
+    /* --compression 0: uncompressed EXR, the same half values as ZIP's
+     * (lossless either way), without zlib's time on both sides. */
+    snprintf(cmd + n, sizeof cmd - (size_t)n,
+             " --float --format exr --compression 0 -q -o '%s/' >'%s' 2>&1",
              out_dir, log_path);
     int status = system(cmd);
     if (status != 0) {

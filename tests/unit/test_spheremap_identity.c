@@ -141,7 +141,10 @@ static void render_batch(int n, const char *const tags[], const char *const text
         scratch_write_text(scene_paths[k], texts[k]);
         len += snprintf(cmd + len, sizeof cmd - (size_t)len, " '%s'", scene_paths[k]);
     }
-    snprintf(cmd + len, sizeof cmd - (size_t)len, " --float --format exr -q -o '%s/' >'%s' 2>&1",
+    /* --compression 0: uncompressed EXR, the same half values as ZIP's
+     * (lossless either way), without zlib's time on both sides. */
+    snprintf(cmd + len, sizeof cmd - (size_t)len,
+             " --float --format exr --compression 0 -q -o '%s/' >'%s' 2>&1",
              out_dir, log_path);
     int status = system(cmd);
     if (status != 0) {
