@@ -76,6 +76,9 @@ int app_cmd_reference(int argc, char **argv)
         app_message("%s: the output must end in .png or .exr", output);
         return SCN_EXIT_USAGE;
     }
+    /* A PNG's pixels are what an 8-bit framebuffer resolves: each sample
+     * clamped, then averaged (bench/reference.h). */
+    bool eight_bit = strcmp(ext, ".png") == 0;
 
     struct scn_session s;
     struct scn_error err;
@@ -96,8 +99,8 @@ int app_cmd_reference(int argc, char **argv)
     struct scn_image img;
     struct bench_reference_info info;
     if (rc == 0)
-        rc = bench_reference_render(s.scene, &s.plan, &s.assets, s.width, s.height, samples,
-                                  &img, &info, &err);
+        rc = bench_reference_render_as(s.scene, &s.plan, &s.assets, s.width, s.height, samples,
+                                       eight_bit, &img, &info, &err);
     if (rc == 0) {
         if (info.unsupported_objects)
             app_message("warning: %s: skipped %d object%s the reference "

@@ -298,6 +298,7 @@ struct ref_context {
     const struct scene *scene;
     struct scn_view_matrices view;
     int width, height, spp_axis;
+    bool clamp_samples; /* each sample into [0, 1] before the average */
     struct bench_ref_material *materials; /* per scene material */
     unsigned char *skip;                /* per object: not rendered */
     struct bench_ref_background background;
@@ -338,7 +339,8 @@ static void render_row(const struct ref_context *c, int y)
                                          y + ((double)j + 0.5) * inv_n, origin, dir);
                 trace(c, origin, dir, rgb);
                 for (int k = 0; k < 3; k++)
-                    sum[k] += rgb[k];
+                    sum[k] += c->clamp_samples ? (rgb[k] < 0 ? 0 : rgb[k] > 1 ? 1 : rgb[k])
+                                               : rgb[k];
             }
         for (int k = 0; k < 3; k++)
             row[4 * x + k] = (float)(sum[k] * weight);
@@ -431,6 +433,15 @@ int bench_reference_render(const struct scene *scene, const struct scn_plan *pla
                          int samples_per_axis, struct scn_image *out,
                          struct bench_reference_info *info, struct scn_error *err)
 {
+    return bench_reference_render_as(scene, plan, assets, width, height, samples_per_axis,
+                                     false, out, info, err);
+}
+
+int bench_reference_render_as(const struct scene *scene, const struct scn_plan *plan,
+                              const struct scn_assets *assets, int width, int height,
+                              int samples_per_axis, bool clamp_samples, struct scn_image *out,
+                              struct bench_reference_info *info, struct scn_error *err)
+{
     double start = now_seconds();
     if (!scene || !plan || !assets || !out)
         return scn_fail(err, "reference: missing scene, plan, assets or output");
@@ -454,6 +465,7 @@ int bench_reference_render(const struct scene *scene, const struct scn_plan *pla
     c->width = width;
     c->height = height;
     c->spp_axis = samples_per_axis;
+    c->clamp_samples = clamp_samples;
     scn_camera_matrices(&scene->camera, (double)width / (double)height, &c->view);
     int rc = context_setup(c, scene, plan, assets, &local, err);
     struct scn_image img;

@@ -57,6 +57,16 @@ int bench_reference_render(const struct scene *scene, const struct scn_plan *pla
                          const struct scn_assets *assets, int width, int height,
                          int samples_per_axis, struct scn_image *out,
                          struct bench_reference_info *info, struct scn_error *err);
+/* The same, with clamp_samples: each sample's colour clamped into [0, 1]
+ * before the pixel's average, as an 8-bit framebuffer stores each sample
+ * and its multisample resolve averages what was stored (a pixel the rim of
+ * a surface brighter than 1 cuts is then its coverage, not the clipped
+ * average of an unclamped sum). `scene reference` asks for it for an 8-bit
+ * output, and not for a float one (whose GL target keeps values above 1). */
+int bench_reference_render_as(const struct scene *scene, const struct scn_plan *plan,
+                              const struct scn_assets *assets, int width, int height,
+                              int samples_per_axis, bool clamp_samples, struct scn_image *out,
+                              struct bench_reference_info *info, struct scn_error *err);
 
 /* --- the pieces, for tests and for callers that want single rays -------- */
 

@@ -1,0 +1,111 @@
+/* pbr.c -- the glTF 2.0 metallic-roughness BRDF (its specification's
+ * Appendix B: GGX distribution, height-correlated Smith visibility, Schlick
+ * Fresnel, Lambert diffuse mixed by metallic) lit by every light of the
+ * scene; pbr.frag gives the formulas. The material's diffuse is the base
+ * colour (times its texture and the vertex colour); metallic and roughness
+ * are parameters. Its callback is its CPU twin for `scene reference`. */
+#include "effect.h"
+
+enum { PBR_METALLIC, PBR_ROUGHNESS };
+
+static const struct fx_param pbr_params[] = {
+    [PBR_METALLIC] = {.name = "metallic", .type = FX_PARAM_FLOAT, .def = {0}, .min = 0, .max = 1,
+     .doc = "glTF's metallicFactor: 0 a dielectric (F0 0.04, the base colour diffuse), 1 a "
+            "metal (F0 the base colour, no diffuse)"},
+    [PBR_ROUGHNESS] = {.name = "roughness", .type = FX_PARAM_FLOAT, .def = {0.5}, .min = 0,
+     .max = 1, .doc = "glTF's roughnessFactor: the GGX alpha is its square"},
+};
+
+static double sqrt_of(double x)
+{
+    /* Newton's iteration from above: the twin stays free of libm, as the
+     * other effects' are (a plugin links nothing but the C library). */
+    if (!(x > 0))
+        return 0;
+    double r = x > 1 ? x : 1;
+    for (int i = 0; i < 64; i++) {
+        double next = 0.5 * (r + x / r);
+        if (next >= r)
+            break;
+        r = next;
+    }
+    return r;
+}
+
+static double dot3(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static double pow5(double x)
+{
+    double x2 = x * x;
+    return x2 * x2 * x;
+}
+
+/* The CPU twin: pbr.frag's formulas in double precision, world space. */
+static void pbr_reference(const struct fx_reference_input *in, double rgb[3])
+{
+    const struct fx_reference_host *host = in->host;
+    const double pi = 3.14159265358979323846;
+    double t[3] = {1, 1, 1};
+    if (in->material_texture)
+        host->sample_texture(in, in->material_texture, in->uv[0], in->uv[1], t);
+    double metallic = in->values[PBR_METALLIC].v[0], roughness = in->values[PBR_ROUGHNESS].v[0];
+    double base[3], c_diff[3], f0[3];
+    for (int i = 0; i < 3; i++) {
+        base[i] = in->material_diffuse[i] * t[i];
+        c_diff[i] = base[i] * (1 - metallic);
+        f0[i] = 0.04 + (base[i] - 0.04) * metallic;
+        rgb[i] = in->ambient[i] * base[i];
+    }
+    double a = roughness * roughness, a2 = a * a;
+    const double *N = in->normal, *V = in->view;
+    double n_dot_v = dot3(N, V);
+    if (n_dot_v < 0)
+        n_dot_v = -n_dot_v;
+    int all = FX_REFERENCE_HAS_LIGHTS(in);
+    int lights = all ? in->lights_count : in->light_count > 0;
+    for (int l = 0; l < lights; l++) {
+        const double *L = all ? in->lights_toward[l] : in->light;
+        const double *light = all ? in->lights_color[l] : in->light_color;
+        double gate = all ? in->lights_gate[l] : in->light_gate;
+        double n_dot_l = dot3(N, L);
+        if (!(n_dot_l > gate))
+            continue;
+        double h[3] = {L[0] + V[0], L[1] + V[1], L[2] + V[2]}, H[3];
+        host->unit_or(h, N, H);
+        double n_dot_h = dot3(N, H), v_dot_h = dot3(V, H);
+        if (n_dot_h < 0)
+            n_dot_h = 0;
+        if (v_dot_h < 0)
+            v_dot_h = -v_dot_h;
+        double d = n_dot_h * n_dot_h * (a2 - 1) + 1;
+        double D = a2 > 0 ? a2 / (pi * d * d) : 0;
+        double vis = 1.0 / ((n_dot_l + sqrt_of(a2 + (1 - a2) * n_dot_l * n_dot_l)) *
+                            (n_dot_v + sqrt_of(a2 + (1 - a2) * n_dot_v * n_dot_v)));
+        double s = pow5(1 - v_dot_h);
+        for (int i = 0; i < 3; i++) {
+            double F = f0[i] + (1 - f0[i]) * s;
+            double f = (1 - F) * c_diff[i] / pi + F * D * vis;
+            rgb[i] += f * light[i] * n_dot_l;
+        }
+    }
+}
+
+static const struct fx_effect pbr_effect = FX_EFFECT_DESCRIPTOR(
+    .name = "pbr",
+    .summary = "the glTF 2.0 metallic-roughness BRDF (GGX, height-correlated Smith, Schlick) "
+               "lit by every light",
+    .kind = FX_KIND_SURFACE,
+    .attributes = FX_ATTR_NORMAL | FX_ATTR_UV,
+    .params = pbr_params,
+    .param_count = sizeof pbr_params / sizeof pbr_params[0],
+    .vertex_shader = "pbr.vert",
+    .fragment_shader = "pbr.frag",
+    .reference = pbr_reference);
+
+FX_EXPORT const struct fx_effect *fx_effect_v1(void)
+{
+    return &pbr_effect;
+}

@@ -1,0 +1,43 @@
+// pbr.vert -- the glTF 2.0 metallic-roughness BRDF (pbr.frag), vertex stage.
+//
+// Inputs (effect.h's fixed locations):
+//   a_position  object space
+//   a_normal    object space, unit length
+//   a_uv        texture space, v = 0 at the image's bottom row
+//   a_color     RGBA: a model's COLOR_0 under its file's material, else white
+// Uniforms (the core's): u_model_view (object -> eye), u_projection (eye ->
+//   clip), u_normal_matrix (object -> eye for normals: the inverse
+//   transpose, so normals stay perpendicular under non-uniform scales).
+// Outputs:
+//   v_position_eye  eye space (the camera at the origin, looking down -z)
+//   v_normal_eye    eye space, not yet renormalised
+//   v_uv            texture space
+//   v_color         the vertex colour
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_uv;
+layout(location = 4) in vec4 a_color;
+
+uniform mat4 u_model_view;
+uniform mat4 u_projection;
+uniform mat3 u_normal_matrix;
+
+// centroid: with multisampling, a pixel the silhouette cuts is shaded at a
+// point inside the triangle, not at the pixel's centre outside it (there
+// the extrapolated normal turns past the rim, N.V < 0, and the Fresnel
+// and visibility terms, which grow toward grazing, blow up: measured 170/255
+// on a sphere's lit rim before).
+centroid out vec3 v_position_eye;
+centroid out vec3 v_normal_eye;
+out vec2 v_uv;
+out vec4 v_color;
+
+void main()
+{
+    vec4 position_eye = u_model_view * vec4(a_position, 1.0);
+    v_position_eye = position_eye.xyz;
+    v_normal_eye = u_normal_matrix * a_normal;
+    v_uv = a_uv;
+    v_color = a_color;
+    gl_Position = u_projection * position_eye;
+}
