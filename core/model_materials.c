@@ -33,12 +33,12 @@ static double clamp_to(double v, double lo, double hi)
 
 /* "A#N", a material's name: the model file's name and the material's
  * index there. */
-static char *material_name(const char *file, unsigned n)
+static char *material_name(const char *file, unsigned n, bool pbr)
 {
-    size_t size = strlen(file) + 16;
+    size_t size = strlen(file) + 24;
     char *t = malloc(size);
     if (t)
-        snprintf(t, size, "%s#%u", file, n);
+        snprintf(t, size, "%s#%u%s", file, n, pbr ? ".pbr" : "");
     return t;
 }
 
@@ -188,12 +188,15 @@ static void note_extensions(FILE *log, const char *path, const char *used)
 /* The scene material for file material e of model path: one already made
  * for it, else a new one; its index, or -1 (out of memory). */
 static int file_material(struct scene *s, const char *path,
-                         const struct scn_model_material_entry *e, struct scn_pos pos, FILE *log)
+                         const struct scn_model_material_entry *e, int effect, struct scn_pos pos,
+                         FILE *log)
 {
+    bool pbr = effect == 1;
     for (int m = 0; m < s->material_count; m++) {
         const struct scn_material *x = &s->materials[m];
+        bool x_pbr = x->effect.name && strcmp(x->effect.name, "pbr") == 0;
         if (x->model_path && x->model_material == (int)e->index &&
-            strcmp(x->model_path, path) == 0)
+            strcmp(x->model_path, path) == 0 && x_pbr == pbr)
             return m;
     }
     const struct scn_model_material *fm = &e->material;
@@ -201,7 +204,7 @@ static int file_material(struct scene *s, const char *path,
     if (!m)
         return -1;
     int mi = s->material_count++;
-    m->name = material_name(base_name(path), e->index);
+    m->name = material_name(base_name(path), e->index, pbr);
     m->model_path = strdup(path);
     m->model_material = (int)e->index;
     m->model_material_name = strdup(fm->name);
@@ -250,7 +253,34 @@ static int file_material(struct scene *s, const char *path,
             return -1;
         m->texture = t;
     }
-    if (fm->textures[SCN_MODEL_ROLE_NORMAL].present) {
+    if (pbr) {
+        /* glTF's own BRDF: the base colour factor is pbr's diffuse (its
+         * base colour), metallic and roughness its parameters. */
+        for (int c = 0; c < 3; c++)
+            m->diffuse[c] = m->ambient[c];
+        if (!(m->effect.name = strdup("pbr")))
+            return -1;
+        struct scn_param_value *p;
+        if (!(p = add_param(m, "metallic", pos)))
+            return -1;
+        p->kind = SCN_VALUE_NUMBER;
+        p->num[0] = fm->metal_rough ? clamp_to(fm->metallic, 0, 1) : 0;
+        p->n = 1;
+        if (!(p = add_param(m, "roughness", pos)))
+            return -1;
+        p->kind = SCN_VALUE_NUMBER;
+        /* .mtl: Ns read as a Blinn-Phong exponent n, the Beckmann alpha of
+         * the same lobe sqrt(2 / (n + 2)) (Walter et al. 2007, eq. 33,
+         * inverted), its square root the roughness. */
+        p->num[0] = fm->metal_rough ? clamp_to(fm->roughness, 0, 1)
+                    : fm->has_specular
+                        ? clamp_to(sqrt(sqrt(2.0 / (clamp_to(fm->shininess, 0, 1e6) + 2.0))), 0, 1)
+                        : 1;
+        p->n = 1;
+        if (fm->textures[SCN_MODEL_ROLE_NORMAL].present && log)
+            fprintf(log, "%s: note: material %u: its normal texture is not drawn by pbr (no "
+                    "normal mapping yet)\n", path, e->index);
+    } else if (fm->textures[SCN_MODEL_ROLE_NORMAL].present) {
         int t = role_texture(s, path, e->index, "normal", &fm->textures[SCN_MODEL_ROLE_NORMAL],
                              NULL, mname, pos);
         if (t < 0 || !(m->effect.name = strdup("bump")))
@@ -339,7 +369,8 @@ int scn_scene_use_model_materials(struct scene *s, struct scn_model_share *model
         if (!noted)
             note_extensions(log, obj->model_path, list.extensions_used);
         for (int i = 0; i < list.count && rc == 0; i++) {
-            int mi = file_material(s, obj->model_path, &list.items[i], obj->pos, log);
+            int mi = file_material(s, obj->model_path, &list.items[i], obj->file_effect,
+                                   obj->pos, log);
             struct scn_object *copy =
                 mi < 0 ? NULL : grow((void **)&objects, count, sizeof *copy);
             if (!copy) {

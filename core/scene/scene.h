@@ -251,6 +251,9 @@ struct scn_object {
      * file; -1: every part, the object's material for all). */
     bool file_materials;
     int model_material;
+    /* "materials_effect": 1 draws the file's materials with pbr (0: phong,
+     * or bump with a normal texture). */
+    int file_effect;
 };
 
 /* How the water's normals are found. analytic and finite_difference: per

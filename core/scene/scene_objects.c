@@ -273,8 +273,15 @@ static int check_mesh(const struct scn_check *c, const struct scn_doc_node *n,
     if (scn_chk_key(c, n, path, S, "position", o->position) < 0 ||
         scn_chk_key(c, n, path, S, "rotation", o->rotation) < 0 ||
         scn_chk_key(c, n, path, S, "scale", o->scale) < 0 ||
-        check_scale(c, scn_doc_get(n, "scale"), sub, o->scale) != 0)
+        check_scale(c, scn_doc_get(n, "scale"), sub, o->scale) != 0 ||
+        scn_chk_key(c, n, path, S, "materials_effect", &o->file_effect) < 0)
         return -1;
+    const struct scn_doc_node *e = scn_doc_get(n, "materials_effect");
+    if (e && scn_doc_get(n, "material")) {
+        scn_chk_path_key(sub, path, "materials_effect");
+        return scn_chk_fail(c, e, true, sub, "only without 'material': it says how the file's "
+                            "own materials are drawn");
+    }
     return 0;
 }
 

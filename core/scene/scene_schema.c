@@ -13,6 +13,7 @@ const char *const scn_schema_filter_names[] = {"nearest", "bilinear", "trilinear
                                                "anisotropic", NULL};
 const char *const scn_schema_wrap_names[] = {"repeat", "clamp", "mirror", NULL};
 const char *const scn_schema_alpha_mode_names[] = {"opaque", "mask", "blend", NULL};
+const char *const scn_schema_file_effect_names[] = {"phong", "pbr", NULL};
 
 #define COUNT(a) ((int)(sizeof(a) / sizeof((a)[0])))
 #define SECTION_KEYS(k) .keys = (k), .key_count = COUNT(k)
@@ -380,6 +381,10 @@ static const struct scn_key mesh_keys[] = {
      .doc = "degrees about x, then y, then z (model to world: translate Rz Ry Rx scale)"},
     {.name = "scale", .type = SCN_KEY_VEC, .dim = 3, DFLT(1, 1, 1),
      .doc = "scales the model about its origin; no component zero"},
+    {.name = "materials_effect", .type = SCN_KEY_ENUM, .names = scn_schema_file_effect_names,
+     .default_text = "phong",
+     .doc = "without material: the effect the file's own materials are drawn with (phong, "
+            "or bump where one has a normal texture; pbr: the glTF BRDF itself)"},
 };
 
 const struct scn_section scn_schema_object_types[] = {

@@ -81,6 +81,7 @@ struct scn_section {
 extern const char *const scn_schema_filter_names[];
 extern const char *const scn_schema_wrap_names[];
 extern const char *const scn_schema_alpha_mode_names[];
+extern const char *const scn_schema_file_effect_names[];
 
 extern const struct scn_section scn_schema_top;
 extern const struct scn_section scn_schema_camera;

@@ -43,6 +43,10 @@
 #     whose uvs the generator put through the extension's own formula
 #     (tools/modelgen_materials.c: translation x rotation x scale in glTF's
 #     uv space): byte-identical; without the transform (control) it differs.
+# (10) the file's materials drawn with pbr ("materials_effect": "pbr")
+#     against scene materials with pbr and the file's values written out
+#     (the base colour factor as pbr's diffuse, metallic and roughness its
+#     parameters): byte-identical.
 # (7) -v names each file material and what it was made into; the
 #     occlusion texture phong cannot draw gets its note, and so does a
 #     material extension the file uses (once per file).
@@ -318,6 +322,31 @@ colour_scene colors.gltf '' > "$tmp/colors.json"
 colour_scene colortex.gltf '' > "$tmp/colortex.json"
 colour_scene colors.gltf ', "node": "panels", "material": "paint"' > "$tmp/colors_scene.json"
 
+# --- (10) the file's materials drawn with pbr == written with pbr --------
+pbr_material() { # NAME R G B A METALLIC ROUGHNESS [EXTRA]
+    printf '"%s": { "diffuse": [%s, %s, %s], "alpha": %s, "effect": { "name": "pbr", "metallic": %s, "roughness": %s }%s }' \
+        "$1" "$2" "$3" "$4" "$5" "$6" "$7" "${8:-}"
+}
+{
+    printf '{ %s,\n  "textures": { "cut": { "model": "split.gltf", "node": "cutout", "role": "base_color", "wrap_s": "clamp", "wrap_t": "mirror" } },\n  "materials": {\n' "$camera"
+    pbr_material paint 0.8 0.2 0.1 1 0 0.5 ', "double_sided": false'; echo ,
+    pbr_material gold 1 0.766 0.336 1 1 0.3 ', "double_sided": false'; echo ,
+    pbr_material cutout 1 1 1 1 0 1 ', "double_sided": false, "texture": "cut", "alpha_mode": "mask", "alpha_cutoff": 0.5'; echo ,
+    pbr_material leaf 0.2 0.7 0.2 1 0 0.6 ', "double_sided": true'; echo ,
+    pbr_material lamp 0 0 0 1 0 1 ', "double_sided": false, "emission": [1, 0.5, 0.25]'; echo ,
+    pbr_material glass 0.2 0.4 1 0.4 0 0.1 ', "double_sided": false, "alpha_mode": "blend"'
+    printf '  },\n  "objects": [\n'
+    sep=""
+    for n in paint gold cutout leaf lamp glass; do
+        printf '%s    { "type": "mesh", "file": "split.gltf", "node": "%s", "material": "%s" }\n' \
+            "$sep" "$n" "$n"
+        sep=,
+    done
+    echo "  ] }"
+} > "$tmp/pbr_written.json"
+printf '{ %s,\n  "objects": [ { "type": "mesh", "file": "mat.gltf", "materials_effect": "pbr" } ] }\n' \
+    "$camera" > "$tmp/pbr_file.json"
+
 # --- (9) KHR_texture_transform == the same transform baked into the uvs --
 "$gen" materials-gltf "$tmp/tt.gltf" transform && "$gen" materials-gltf "$tmp/ttb.gltf" transformbaked ||
     die "modelgen failed (transform)"
@@ -328,7 +357,7 @@ for v in tt ttb mat; do
         "$v" > "$tmp/cut_$v.json"
 done
 
-set -- cut_tt cut_ttb cut_mat colors colortex colors_scene sheen mask mask_opaque mask_ref blend blend_ref1 blend_ref0 front back back_one back_unset \
+set -- pbr_file pbr_written cut_tt cut_ttb cut_mat colors colortex colors_scene sheen mask mask_opaque mask_ref blend blend_ref1 blend_ref0 front back back_one back_unset \
     front_two back_two empty mtl_file mtl_written mirror mirror_ref clamp clamp_ref repeat
 files=""
 for n in "$@"; do files="$files $tmp/$n.json"; done
@@ -344,6 +373,10 @@ else
     bad "(7) $n notes on KHR_materials_sheen, expected 1:"
     sed 's/^/    | /' "$tmp/batch2.log" | head -n 8
 fi
+
+c=$(compare out/pbr_file.png out/pbr_written.png)
+case $c in identical*) ok "(10) the file's materials drawn with pbr == the same values written with pbr (byte-identical)" ;;
+*) bad "(10) pbr from the file against pbr written: $c" ;; esac
 
 c=$(compare out/cut_tt.png out/cut_ttb.png)
 case $c in identical*) ok "(9) KHR_texture_transform == the transform baked into the uvs (byte-identical)" ;;
