@@ -259,8 +259,12 @@ static bool samples_texture(const struct scene *scene, const struct scn_plan *pl
  * they always drew). */
 static uint32_t object_attributes(const struct scene *scene, const struct scn_plan *plan, int o)
 {
+    const struct scn_object *obj = &scene->objects[o];
+    int t = obj->material >= 0 ? scene->materials[obj->material].texture : -1;
+    /* The second uv set only for a material texture that reads it. */
+    bool uvs1 = t >= 0 && scene->textures[t].uv_set == 1;
     return mesh_attributes(plan->object_attributes[o]) |
-           (scene->objects[o].model_material >= 0 ? SCN_MESH_COLORS : 0);
+           (obj->model_material >= 0 ? SCN_MESH_COLORS : 0) | (uvs1 ? SCN_MESH_UVS1 : 0);
 }
 
 static uint32_t model_attributes(const struct scene *scene, const struct scn_plan *plan, int o)

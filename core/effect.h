@@ -62,7 +62,8 @@
  *   1.5  Every light: the core uniforms u_lights_* (core/glsl/lights.glsl)
  *        and, appended to struct fx_reference_input, the lights_* arrays
  *        (FX_REFERENCE_HAS_LIGHTS). Light 0 keeps its own fields, so a
- *        plugin that knows only it keeps drawing it.
+ *        plugin that knows only it keeps drawing it. FX_LOCATION_UV1, a
+ *        model's second uv set, with u_texture_uv_set.
  */
 #ifndef FX_EFFECT_H
 #define FX_EFFECT_H
@@ -101,6 +102,10 @@ enum fx_attribute_location {
      * file's materials (glTF's COLOR_0, which multiplies the base colour),
      * else constant white (1, 1, 1, 1): always fed, never declared. */
     FX_LOCATION_COLOR = 4,
+    /* ABI 1.5: vec2, a model's second uv set (TEXCOORD_1), (0, 0) where a
+     * mesh has none; fed always, like the colour. u_texture_uv_set says
+     * which set the material's texture reads. */
+    FX_LOCATION_UV1 = 5,
 };
 
 /* Which vertex attributes an effect needs; the core builds only these. */

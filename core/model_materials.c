@@ -104,6 +104,10 @@ static int role_texture(struct scene *s, const char *path, unsigned index, const
     static const double offset0[2] = {0, 0}, scale1[2] = {1, 1};
     scn_texture_transform_matrix(ext ? ext->offset : offset0, ext ? ext->rotation : 0,
                                  ext ? ext->scale : scale1, t->uv_transform);
+    /* The set the file names (KHR_texture_transform's texCoord overrides
+     * it); sets past 1 are not read (note_unused says so). */
+    int set = ext && ext->tex_coord >= 0 ? ext->tex_coord : (int)use->uv_set;
+    t->uv_set = set == 1 ? 1 : 0;
     t->pos = pos;
     s->texture_count++;
     if (!t->name || !t->model_path || !t->model_role)
@@ -141,19 +145,19 @@ static void note_unused(FILE *log, const char *path, const struct scn_model_mate
         if (r == SCN_MODEL_ROLE_EMISSIVE || r == SCN_MODEL_ROLE_OCCLUSION)
             fprintf(log, "%s: note: material %s: its %s texture is not drawn (phong and bump "
                     "use the base colour and normal textures only)\n", path, name, roles[r]);
-        else if (u->uv_set != 0)
+        else if (u->uv_set > 1 || (u->uv_set == 1 && r != SCN_MODEL_ROLE_BASE_COLOR))
             fprintf(log, "%s: note: material %s: its %s texture reads TEXCOORD_%u, drawn with "
-                    "TEXCOORD_0 instead (only the first set is read)\n", path, name, roles[r],
-                    u->uv_set);
+                    "TEXCOORD_0 instead (the base colour texture reads sets 0 and 1, the "
+                    "others set 0)\n", path, name, roles[r], u->uv_set);
         /* The base colour's transform is applied (our own reading of
          * KHR_texture_transform); another role's is not. */
         bool applied = r == SCN_MODEL_ROLE_BASE_COLOR && ext->has_transform;
         if (u->transformed && !applied)
             fprintf(log, "%s: note: material %s: its %s texture's transform is not applied\n",
                     path, name, roles[r]);
-        if (r == SCN_MODEL_ROLE_BASE_COLOR && ext->tex_coord > 0)
+        if (r == SCN_MODEL_ROLE_BASE_COLOR && ext->tex_coord > 1)
             fprintf(log, "%s: note: material %s: its base colour texture's transform reads "
-                    "TEXCOORD_%d, drawn with TEXCOORD_0 instead (only the first set is read)\n",
+                    "TEXCOORD_%d, drawn with TEXCOORD_0 instead (sets 0 and 1 are read)\n",
                     path, name, ext->tex_coord);
     }
 }

@@ -59,7 +59,7 @@
  *   textured-glb files|embedded|bomb|truncated|ktx2
  *                              the same as .glb, the images files, or in
  *                              its BIN chunk (hostile ones for the checks)
- *   materials-gltf [split|occlusion|colors|colortexture|transform|transformbaked]
+ *   materials-gltf [split|occlusion|colors|colortexture|transform|transformbaked|uv1]
  *   materials-glb [split|occlusion]
  *                              six quads in a row, one material each, as the
  *                              primitives of one mesh (split: six meshes and

@@ -30,7 +30,9 @@
  * transform: the cut-out's texture has KHR_texture_transform offset (0.2,
  * -0.1), rotation 0.3, scale (1.5, 0.8); transformbaked: none, its uvs put
  * through that transform instead (by the extension's formula, in glTF's uv
- * space). Values a test needs are in tests/cli/model_materials.sh too,
+ * space). uv1 (.gltf only): the cut-out's uvs as TEXCOORD_1, its
+ * TEXCOORD_0 all (0.9, 0.1), its texture's texCoord 1. Values a test needs
+ * are in tests/cli/model_materials.sh too,
  * written out independently. */
 #include <math.h>
 #include <stdbool.h>
@@ -76,7 +78,7 @@ static void tt_apply(double *u, double *v)
  * origin is the image's top-left, so v is written as 1 - v (the bottom
  * row of the quad samples the bottom of the image). baked: the cut-out's
  * uvs through tt_apply. */
-static void quad_data(int k, unsigned char *p, bool baked)
+static void quad_data(int k, unsigned char *p, bool baked, bool uv1)
 {
     float cx = 2.5f * ((float)k - 2.5f);
     static const float corner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
@@ -90,6 +92,10 @@ static void quad_data(int k, unsigned char *p, bool baked)
         double u = (corner[i][0] + 1) / 2, v = 1 - (corner[i][1] + 1) / 2;
         if (baked && k == 2)
             tt_apply(&u, &v);
+        if (uv1 && k == 2) { /* the real uvs go to TEXCOORD_1 */
+            u = 0.9;
+            v = 0.1;
+        }
         put_f32(p + 96 + 8 * i, (float)u);
         put_f32(p + 96 + 8 * i + 4, (float)v);
     }
@@ -148,13 +154,16 @@ int modelgen_write_materials(const char *out, int glb, const char *variant)
     bool colortexture = variant && strcmp(variant, "colortexture") == 0;
     bool transform = variant && strcmp(variant, "transform") == 0;
     bool baked = variant && strcmp(variant, "transformbaked") == 0;
-    if ((variant && !split && !occlusion && !colors && !colortexture && !transform && !baked) ||
-        (glb && (colors || colortexture)))
+    bool uv1 = variant && strcmp(variant, "uv1") == 0;
+    if ((variant && !split && !occlusion && !colors && !colortexture && !transform && !baked &&
+         !uv1) ||
+        (glb && (colors || colortexture || uv1)))
         return -2;
     size_t png_size;
     unsigned char *png = cutout_png(&png_size);
     /* colors: 4 RGBA floats after the quads (64 bytes, bufferView 24). */
-    size_t quads = (size_t)QUADS * QUAD_BYTES + (colors ? 64 : 0), total = quads + png_size;
+    size_t quads = (size_t)QUADS * QUAD_BYTES + (colors ? 64 : 0) + (uv1 ? 32 : 0),
+           total = quads + png_size;
     unsigned char *bin = png ? malloc(total) : NULL;
     char *json = NULL;
     size_t json_len = 0;
@@ -165,7 +174,13 @@ int modelgen_write_materials(const char *out, int glb, const char *variant)
         return -1;
     }
     for (int k = 0; k < QUADS; k++)
-        quad_data(k, bin + (size_t)k * QUAD_BYTES, baked);
+        quad_data(k, bin + (size_t)k * QUAD_BYTES, baked, uv1);
+    /* uv1: the cut-out's own uvs as TEXCOORD_1 (bufferView 24). */
+    for (int i = 0; uv1 && i < 4; i++) {
+        static const float corner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+        put_f32(bin + (size_t)QUADS * QUAD_BYTES + 8 * i, (corner[i][0] + 1) / 2);
+        put_f32(bin + (size_t)QUADS * QUAD_BYTES + 8 * i + 4, 1 - (corner[i][1] + 1) / 2);
+    }
     for (int i = 0; colors && i < 4; i++) {
         static const float rgba[4] = {51.0f / 255, 102.0f / 255, 204.0f / 255, 1};
         for (int c = 0; c < 4; c++)
@@ -192,11 +207,24 @@ int modelgen_write_materials(const char *out, int glb, const char *variant)
             fprintf(f, "%s{\"attributes\":{\"POSITION\":%d,\"NORMAL\":%d,\"TEXCOORD_0\":%d%s},"
                        "\"indices\":%d,\"material\":%d}",
                     k ? "," : "", 4 * k, 4 * k + 1, 4 * k + 2,
-                    colors && k == 0 ? ",\"COLOR_0\":24" : "", 4 * k + 3, k);
+                    colors && k == 0 ? ",\"COLOR_0\":24" : uv1 && k == 2 ? ",\"TEXCOORD_1\":24" : "",
+                    4 * k + 3, k);
         fprintf(f, "]}],");
     }
     const char *materials = materials_json;
     char *swapped = NULL;
+    if (uv1) {
+        /* The cut-out's texture read from TEXCOORD_1. */
+        const char *cut = "\"baseColorTexture\":{\"index\":0}";
+        const char *at = strstr(materials_json, cut);
+        size_t n = strlen(materials_json) + 64;
+        swapped = at ? malloc(n) : NULL;
+        if (swapped) {
+            snprintf(swapped, n, "%.*s\"baseColorTexture\":{\"index\":0,\"texCoord\":1}%s",
+                     (int)(at - materials_json), materials_json, at + strlen(cut));
+            materials = swapped;
+        }
+    }
     if (transform) {
         /* The cut-out's texture with the transform. */
         const char *cut = "\"baseColorTexture\":{\"index\":0}";
@@ -260,6 +288,8 @@ int modelgen_write_materials(const char *out, int glb, const char *variant)
     }
     if (colors)
         fprintf(f, ",{\"bufferView\":24,\"componentType\":5126,\"count\":4,\"type\":\"VEC4\"}");
+    if (uv1)
+        fprintf(f, ",{\"bufferView\":24,\"componentType\":5126,\"count\":4,\"type\":\"VEC2\"}");
     fprintf(f, "],\"bufferViews\":[");
     static const int view_size[4] = {48, 48, 32, 24};
     for (int k = 0, at = 0; k < QUADS; k++)
@@ -269,9 +299,9 @@ int modelgen_write_materials(const char *out, int glb, const char *variant)
                     v == 3 ? ",\"target\":34963" : ",\"target\":34962");
             at += view_size[v];
         }
-    if (colors)
-        fprintf(f, ",{\"buffer\":0,\"byteOffset\":%d,\"byteLength\":64,\"target\":34962}",
-                QUADS * QUAD_BYTES);
+    if (colors || uv1)
+        fprintf(f, ",{\"buffer\":0,\"byteOffset\":%d,\"byteLength\":%d,\"target\":34962}",
+                QUADS * QUAD_BYTES, colors ? 64 : 32);
     if (glb)
         fprintf(f, ",{\"buffer\":0,\"byteOffset\":%zu,\"byteLength\":%zu}", quads, png_size);
     fprintf(f, "],\"buffers\":[{\"byteLength\":%zu", glb ? total : quads);

@@ -496,6 +496,7 @@ void scn_mesh_free(struct scn_mesh *mesh)
     free(mesh->uvs);
     free(mesh->tangents);
     free(mesh->colors);
+    free(mesh->uvs1);
     free(mesh->indices);
     memset(mesh, 0, sizeof *mesh);
 }

@@ -21,6 +21,9 @@
 /* Vertex colours where the mesh has them (a model file's COLOR_0); a mesh
  * without them draws with constant white (render_meshes.c). */
 #define SCN_MESH_COLORS (1u << 3)
+/* The second uv set where the mesh has one (a model's TEXCOORD_1), for a
+ * texture that reads it; a mesh without gets (0, 0) (render_meshes.c). */
+#define SCN_MESH_UVS1 (1u << 4)
 
 struct scn_mesh {
     uint32_t vertex_count;
@@ -30,6 +33,7 @@ struct scn_mesh {
     float *uvs;           /* 2 * vertex_count or NULL */
     float *tangents;      /* 4 * vertex_count or NULL: xyz + handedness w */
     float *colors;        /* 4 * vertex_count or NULL: RGBA in [0, 1] */
+    float *uvs1;          /* 2 * vertex_count or NULL: the second uv set */
     uint32_t *indices;    /* index_count */
     /* Water only: per vertex and wave, the time-independent factors of the
      * height (amplitude * exp(-falloff r), sin and cos of frequency * r, the

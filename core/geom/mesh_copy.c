@@ -31,7 +31,8 @@ int scn_mesh_copy(const struct scn_mesh *src, uint32_t attributes, struct scn_me
                           tangents || (attributes & SCN_MESH_NORMALS)) &&
               copy_floats(&m.uvs, src->uvs, 2 * n, tangents || (attributes & SCN_MESH_UVS)) &&
               copy_floats(&m.tangents, src->tangents, 4 * n, tangents) &&
-              copy_floats(&m.colors, src->colors, 4 * n, attributes & SCN_MESH_COLORS);
+              copy_floats(&m.colors, src->colors, 4 * n, attributes & SCN_MESH_COLORS) &&
+              copy_floats(&m.uvs1, src->uvs1, 2 * n, attributes & SCN_MESH_UVS1);
     if (ok && (m.indices = malloc((size_t)src->index_count * sizeof *m.indices + 1)))
         memcpy(m.indices, src->indices, (size_t)src->index_count * sizeof *m.indices);
     if (!ok || !m.indices) {

@@ -71,7 +71,8 @@ int scn_mesh_split_mirror_seams(struct scn_mesh *m, uint32_t max_vertices, uint3
     size_t n = (size_t)vc + extra;
     uint32_t *copy_of = malloc((size_t)vc * sizeof *copy_of + 1);
     if (!copy_of || !grow(&m->positions, vc * 3, n * 3) || !grow(&m->normals, vc * 3, n * 3) ||
-        !grow(&m->uvs, vc * 2, n * 2) || !grow(&m->colors, vc * 4, n * 4)) {
+        !grow(&m->uvs, vc * 2, n * 2) || !grow(&m->colors, vc * 4, n * 4) ||
+        !grow(&m->uvs1, vc * 2, n * 2)) {
         free(seen);
         free(copy_of);
         return scn_fail(err, "out of memory splitting mirror seams");
@@ -88,6 +89,8 @@ int scn_mesh_split_mirror_seams(struct scn_mesh *m, uint32_t max_vertices, uint3
         memcpy(&m->uvs[2 * (size_t)next], &m->uvs[2 * (size_t)v], 2 * sizeof(float));
         if (m->colors)
             memcpy(&m->colors[4 * (size_t)next], &m->colors[4 * (size_t)v], 4 * sizeof(float));
+        if (m->uvs1)
+            memcpy(&m->uvs1[2 * (size_t)next], &m->uvs1[2 * (size_t)v], 2 * sizeof(float));
         next++;
     }
     for (uint32_t t = 0; t + 2 < m->index_count; t += 3)

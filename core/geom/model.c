@@ -190,7 +190,8 @@ static int check_parts(const char *path, const struct scn_model_data *d, uint32_
                             SCN_MAX_ABS_VALUE);
         if ((p->normals && !finite_all(p->normals, 3 * (size_t)p->vertex_count, HUGE_VAL)) ||
             (p->uvs && !finite_all(p->uvs, 2 * (size_t)p->vertex_count, SCN_MAX_ABS_VALUE)) ||
-            (p->tangents && !finite_all(p->tangents, 4 * (size_t)p->vertex_count, HUGE_VAL)))
+            (p->tangents && !finite_all(p->tangents, 4 * (size_t)p->vertex_count, HUGE_VAL)) ||
+            (p->uvs1 && !finite_all(p->uvs1, 2 * (size_t)p->vertex_count, SCN_MAX_ABS_VALUE)))
             return scn_fail(err, "%s: mesh %d: a normal, uv or tangent is not finite", path, i);
     }
     if (ic == 0)
@@ -255,7 +256,7 @@ static float unit_interval(float x)
 
 static int place_part(const char *path, int index, const struct scn_model_part *p,
                       struct scn_mesh *m, uint32_t base, uint32_t at, bool keep_normals,
-                      bool keep_uvs, bool keep_tangents, bool keep_colors,
+                      bool keep_uvs, bool keep_tangents, bool keep_colors, bool keep_uvs1,
                       struct scn_error *err)
 {
     const double *t = p->transform;
@@ -282,6 +283,10 @@ static int place_part(const char *path, int index, const struct scn_model_part *
         if (keep_uvs) { /* without uvs (SCN_MODEL_UVS_IF_ANY): (0, 0) */
             m->uvs[2 * (base + v)] = p->uvs ? p->uvs[2 * v] : 0;
             m->uvs[2 * (base + v) + 1] = p->uvs ? p->uvs[2 * v + 1] : 0;
+        }
+        if (keep_uvs1) { /* a part without a second set: (0, 0) */
+            m->uvs1[2 * (base + v)] = p->uvs1 ? p->uvs1[2 * v] : 0;
+            m->uvs1[2 * (base + v) + 1] = p->uvs1 ? p->uvs1[2 * v + 1] : 0;
         }
         if (keep_colors) /* a part without colours: white, which changes nothing */
             for (int c = 0; c < 4; c++)
@@ -382,13 +387,15 @@ static int build(const char *path, const struct scn_model_data *d, uint32_t attr
     bool want_normals = want_tangents || (attributes & SCN_MESH_NORMALS);
     bool need_uvs = want_tangents || (attributes & SCN_MESH_UVS);
     bool want_uvs = need_uvs || (attributes & SCN_MODEL_UVS_IF_ANY);
-    int normals = 0, uvs = 0, tangents = 0, colors = 0;
+    int normals = 0, uvs = 0, tangents = 0, colors = 0, uvs1 = 0;
     for (int i = 0; i < d->part_count; i++) {
         normals += d->parts[i].normals != NULL;
         uvs += d->parts[i].uvs != NULL;
         tangents += d->parts[i].tangents != NULL;
         colors += d->parts[i].colors != NULL;
+        uvs1 += d->parts[i].uvs1 != NULL;
     }
+    bool want_uvs1 = (attributes & SCN_MESH_UVS1) && uvs1 > 0;
     /* Only where the file gives some: a mesh without draws white. */
     bool want_colors = (attributes & SCN_MESH_COLORS) && colors > 0;
     if (need_uvs && uvs < d->part_count) {
@@ -412,14 +419,16 @@ static int build(const char *path, const struct scn_model_data *d, uint32_t attr
         m->tangents = calloc((size_t)vc * 4, sizeof(float));
     if (want_colors)
         m->colors = malloc((size_t)vc * 4 * sizeof(float));
+    if (want_uvs1)
+        m->uvs1 = malloc((size_t)vc * 2 * sizeof(float));
     if (!m->positions || !m->indices || (want_normals && !m->normals) ||
         (want_uvs && !m->uvs) || (want_tangents && !m->tangents) ||
-        (want_colors && !m->colors))
+        (want_colors && !m->colors) || (want_uvs1 && !m->uvs1))
         return scn_fail(err, "%s: out of memory for %u vertices", path, vc);
     uint32_t base = 0, at = 0;
     for (int i = 0; i < d->part_count; i++) {
         if (place_part(path, i, &d->parts[i], m, base, at, want_normals, want_uvs,
-                       want_tangents, want_colors, err) < 0)
+                       want_tangents, want_colors, want_uvs1, err) < 0)
             return -1;
         base += d->parts[i].vertex_count;
         at += d->parts[i].index_count;

@@ -40,6 +40,7 @@
     X(double_sided, "bool/int", "light a back face with the reversed normal")             \
     X(texture, "sampler2D", "the material's texture, unit 0")                             \
     X(texture_transform, "mat3", "the material's texture's uv transform")                 \
+    X(texture_uv_set, "int", "the uv set the material's texture reads (0 or 1)")           \
     X(has_texture, "bool/int", "whether the material names a texture")                    \
     X(time, "float", "scene time, seconds")                                               \
     X(viewport, "vec2", "the render target's size in pixels")                             \

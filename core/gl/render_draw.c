@@ -486,6 +486,9 @@ static void draw_objects(struct scn_renderer *r, int e, bool impostor, bool blen
                 glUniform1f(u->alpha_cutoff, (float)mat->alpha_cutoff);
             if (u->double_sided >= 0)
                 glUniform1i(u->double_sided, mat->sides == SCN_SIDES_TWO);
+            if (u->texture_uv_set >= 0)
+                glUniform1i(u->texture_uv_set,
+                            mat->texture >= 0 ? s->textures[mat->texture].uv_set : 0);
             if (u->texture_transform >= 0) {
                 /* The texture's uv map (scene.h's layout) as a GLSL mat3,
                  * column-major: uv' = (M * vec3(uv, 1)).xy; the identity
@@ -529,6 +532,8 @@ static void draw_objects(struct scn_renderer *r, int e, bool impostor, bool blen
             glVertexAttrib4f(FX_LOCATION_TANGENT, 1, 0, 0, 1);
         if (!gm->cpu.colors) /* white: multiplies nothing */
             glVertexAttrib4f(FX_LOCATION_COLOR, 1, 1, 1, 1);
+        if (!gm->cpu.uvs1)
+            glVertexAttrib4f(FX_LOCATION_UV1, 0, 0, 0, 1);
         enum scn_sides sides = s->materials[m].sides;
         bool cull = !impostor && ((obj->type == SCN_OBJECT_SPHERE &&
                                    sphere_cull_safe(r, mv, obj->radius)) ||

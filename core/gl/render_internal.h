@@ -52,7 +52,7 @@ struct gpu_program {
 };
 
 struct gpu_mesh {
-    GLuint vao, buffers[5], index_buffer; /* position, normal, uv, tangent, colour */
+    GLuint vao, buffers[6], index_buffer; /* position, normal, uv, tangent, colour, uv1 */
     GLsizei index_count;
     struct scn_mesh cpu; /* kept for water, which changes every frame */
     double model[16];

@@ -23,7 +23,7 @@ static void upload_mesh(struct gpu_mesh *gm, bool dynamic)
     const struct scn_mesh *m = &gm->cpu;
     glGenVertexArrays(1, &gm->vao);
     glBindVertexArray(gm->vao);
-    glGenBuffers(5, gm->buffers);
+    glGenBuffers(6, gm->buffers);
     upload_attribute(gm->buffers[0], FX_LOCATION_POSITION, 3, m->positions, m->vertex_count,
                      dynamic);
     if (m->normals)
@@ -36,6 +36,8 @@ static void upload_mesh(struct gpu_mesh *gm, bool dynamic)
                          dynamic);
     if (m->colors)
         upload_attribute(gm->buffers[4], FX_LOCATION_COLOR, 4, m->colors, m->vertex_count, false);
+    if (m->uvs1)
+        upload_attribute(gm->buffers[5], FX_LOCATION_UV1, 2, m->uvs1, m->vertex_count, false);
     glGenBuffers(1, &gm->index_buffer);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gm->index_buffer);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)((size_t)m->index_count * sizeof(uint32_t)),
@@ -175,7 +177,8 @@ int scn_render_build_mesh(struct scn_renderer *r, int index, struct scn_error *e
          * while gm->cpu lives as long as the renderer. */
         /* Its vertex colours too where assets.c read them (an object
          * drawn with its file's material). */
-        rc = scn_mesh_copy(&r->assets->models[index], attrs | SCN_MESH_COLORS, &gm->cpu, err);
+        rc = scn_mesh_copy(&r->assets->models[index], attrs | SCN_MESH_COLORS | SCN_MESH_UVS1,
+                           &gm->cpu, err);
         attrs &= ~SCN_MESH_TANGENTS; /* supplied or computed by model.c already */
         scn_mat4_translate_rotate_scale(o->position, o->rotation, o->scale, gm->model);
         break;
@@ -199,7 +202,7 @@ void scn_render_free_mesh(struct gpu_mesh *gm)
 {
     if (gm->vao) {
         glDeleteVertexArrays(1, &gm->vao);
-        glDeleteBuffers(5, gm->buffers);
+        glDeleteBuffers(6, gm->buffers);
         glDeleteBuffers(1, &gm->index_buffer);
     }
     scn_mesh_free(&gm->cpu);

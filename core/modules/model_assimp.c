@@ -417,6 +417,7 @@ static void free_part(struct scn_model_part *p)
     free(p->uvs);
     free(p->tangents);
     free(p->colors);
+    free(p->uvs1);
     free(p->indices);
     memset(p, 0, sizeof *p);
 }
@@ -453,6 +454,14 @@ static int copy_mesh(const struct aiMesh *m, struct scn_model_part *p)
             p->colors[4 * i + 1] = (float)m->mColors[0][i].g;
             p->colors[4 * i + 2] = (float)m->mColors[0][i].b;
             p->colors[4 * i + 3] = (float)m->mColors[0][i].a;
+        }
+    }
+    if (m->mTextureCoords[1]) {
+        if (!(p->uvs1 = malloc((size_t)m->mNumVertices * 2 * sizeof *p->uvs1 + 1)))
+            return -1;
+        for (unsigned i = 0; i < m->mNumVertices; i++) {
+            p->uvs1[2 * i] = (float)m->mTextureCoords[1][i].x;
+            p->uvs1[2 * i + 1] = (float)m->mTextureCoords[1][i].y;
         }
     }
     if (m->mTextureCoords[0]) {

@@ -47,6 +47,7 @@ struct scn_model_part {
                               w = +1 or -1 so that w * cross(N, T) is the
                               file's bitangent (glTF's TANGENT.w) */
     float *colors;         /* 4 per vertex (COLOR_0 as Assimp gives it: RGBA) or NULL */
+    float *uvs1;           /* 2 per vertex: the second uv set (TEXCOORD_1), as uvs, or NULL */
     uint32_t *indices;     /* index_count; NOT range-checked here */
     unsigned material;     /* the file's material index */
     char node_name[64];    /* the node placing it and the mesh's own name, cut */

@@ -116,6 +116,7 @@ struct scn_texture {
      * map of our uv space (v up) it makes: u' = m[0] u + m[1] v + m[2],
      * v' = m[3] u + m[4] v + m[5]; the identity when not given. */
     double uv_transform[6];
+    int uv_set; /* "uv_set": 0, or 1 for a model's second set (TEXCOORD_1) */
     struct scn_pos pos;
 };
 

@@ -291,6 +291,8 @@ static int check_texture(const struct scn_check *c, const struct scn_doc_node *n
         return -1;
     t->wrap_s = (enum scn_wrap)ws;
     t->wrap_t = (enum scn_wrap)wt;
+    if (scn_chk_key(c, n, path, S, "uv_set", &t->uv_set) < 0)
+        return -1;
     const struct scn_doc_node *tr = scn_doc_get(n, "transform");
     if (tr) {
         const struct scn_section *T = &scn_schema_texture_transform;

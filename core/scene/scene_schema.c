@@ -175,6 +175,9 @@ static const struct scn_key texture_keys[] = {
             "GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT)"},
     {.name = "wrap_t", .type = SCN_KEY_ENUM, .names = scn_schema_wrap_names,
      .default_text = "repeat", .doc = "v outside [0, 1], as wrap_s"},
+    {.name = "uv_set", .type = SCN_KEY_INT, .min = 0, .max = 1, DFLT(0),
+     .doc = "which texture coordinates it is read with: 0, or 1 for a model's second set "
+            "(glTF's TEXCOORD_1; (0, 0) where a mesh has none); phong, bump and pbr"},
     {.name = "transform", .type = SCN_KEY_OTHER, .shape = "a mapping",
      .default_text = "none",
      .doc = "the uvs' offset, rotation and scale (section textures.NAME.transform)"},

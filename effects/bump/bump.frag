@@ -42,6 +42,7 @@ in vec3 v_frame_t, v_frame_b, v_frame_n; // eye space: T, B, N (interpolated)
 in vec3 v_view_tangent;
 in vec2 v_uv;
 in vec4 v_color;                 // the vertex colour (white unless a model gives one)
+in vec2 v_uv1;                   // texture space: a model's second uv set
 in float v_light_gate;
 
 uniform vec3 u_light_color;
@@ -53,6 +54,7 @@ uniform vec3 u_material_specular;
 uniform float u_material_shininess;
 uniform sampler2D u_texture;     // the diffuse map b
 uniform mat3 u_texture_transform; // texture space -> texture space: its uv transform
+uniform int u_texture_uv_set;    // 1: the diffuse map reads the second uv set
 uniform vec3 u_material_emission; // added after the texture (phong.frag's rule)
 uniform float u_material_alpha;  // the material's opacity, times the texture's alpha
 uniform int u_alpha_mode;        // 0 opaque, 1 mask, 2 blend (phong.frag's rule)
@@ -78,7 +80,8 @@ void main()
 {
     // glTF: factor x texture x COLOR_0; the texture at its transformed uv
     // (KHR_texture_transform; the normal map keeps the plain uv).
-    vec4 texel = texture(u_texture, (u_texture_transform * vec3(v_uv, 1.0)).xy) * v_color;
+    vec2 texture_uv = u_texture_uv_set == 1 ? v_uv1 : v_uv; // texture space
+    vec4 texel = texture(u_texture, (u_texture_transform * vec3(texture_uv, 1.0)).xy) * v_color;
     vec3 b = texel.rgb;
     // Alpha and emission as phong.frag (scene-format.md alpha_mode,
     // emission; glTF 2.0 §3.9.3-4).

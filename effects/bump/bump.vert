@@ -36,6 +36,8 @@ layout(location = 3) in vec4 a_tangent;
 // RGBA: a model's vertex colour under its file's material, else white
 // (effect.h, FX_LOCATION_COLOR).
 layout(location = 4) in vec4 a_color;
+// Texture space: a model's second uv set, (0, 0) without (FX_LOCATION_UV1).
+layout(location = 5) in vec2 a_uv1;
 
 uniform mat4 u_model_view;
 uniform mat4 u_projection;
@@ -48,6 +50,7 @@ out vec3 v_frame_t, v_frame_b, v_frame_n; // eye space: the tangent frame, eye -
 out vec3 v_view_tangent;
 out vec2 v_uv;
 out vec4 v_color;              // the vertex colour, interpolated
+out vec2 v_uv1;                // texture space: the second uv set
 out float v_light_gate;
 
 // A unit vector perpendicular to the unit vector n (any one): n crossed
@@ -101,6 +104,7 @@ void main()
     v_view_tangent = vec3(dot(view_eye, T), dot(view_eye, B), dot(view_eye, N));
     v_uv = a_uv;
     v_color = a_color;
+    v_uv1 = a_uv1;
     v_position_eye = position_eye.xyz;
     v_frame_t = T;
     v_frame_b = B;

@@ -35,6 +35,7 @@ centroid in vec3 v_position_eye;   // eye space (pbr.vert: why centroid)
 centroid in vec3 v_normal_eye;     // eye space
 in vec2 v_uv;
 in vec4 v_color;
+in vec2 v_uv1;                     // texture space: a model's second uv set
 
 uniform int u_light_count;
 uniform vec3 u_ambient;
@@ -46,6 +47,7 @@ uniform float u_alpha_cutoff;
 uniform bool u_double_sided;
 uniform sampler2D u_texture;       // the base colour texture, or 1x1 white
 uniform mat3 u_texture_transform;  // texture space -> texture space
+uniform int u_texture_uv_set;      // 1: the base colour texture reads the second set
 uniform float metallic;            // parameter
 uniform float roughness;           // parameter
 
@@ -55,7 +57,8 @@ const float PI = 3.14159265358979;
 
 void main()
 {
-    vec4 texel = texture(u_texture, (u_texture_transform * vec3(v_uv, 1.0)).xy) * v_color;
+    vec2 texture_uv = u_texture_uv_set == 1 ? v_uv1 : v_uv; // texture space
+    vec4 texel = texture(u_texture, (u_texture_transform * vec3(texture_uv, 1.0)).xy) * v_color;
     vec3 base = u_material_diffuse * texel.rgb;
     float material_alpha = u_material_alpha * texel.a;
     if (u_alpha_mode == 1 && material_alpha < u_alpha_cutoff)

@@ -13,10 +13,12 @@
 //   v_normal_eye    eye space, not yet renormalised
 //   v_uv            texture space
 //   v_color         the vertex colour
+//   v_uv1           texture space: the second uv set ((0, 0) without)
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
 layout(location = 4) in vec4 a_color;
+layout(location = 5) in vec2 a_uv1;   // texture space: a model's second uv set
 
 uniform mat4 u_model_view;
 uniform mat4 u_projection;
@@ -31,6 +33,7 @@ centroid out vec3 v_position_eye;
 centroid out vec3 v_normal_eye;
 out vec2 v_uv;
 out vec4 v_color;
+out vec2 v_uv1;
 
 void main()
 {
@@ -39,5 +42,6 @@ void main()
     v_normal_eye = u_normal_matrix * a_normal;
     v_uv = a_uv;
     v_color = a_color;
+    v_uv1 = a_uv1;
     gl_Position = u_projection * position_eye;
 }

@@ -97,6 +97,7 @@ in vec3 v_primary;
 in vec3 v_secondary;
 in vec3 v_position_object;       // object space: on per-pixel water, water.glsl's normal
 in vec4 v_color;                 // the vertex colour (white unless a model gives one)
+in vec2 v_uv1;                   // texture space: a model's second uv set
 uniform mat3 u_normal_matrix;    // object -> eye, for normals (water.glsl)
 #endif
 
@@ -110,6 +111,7 @@ uniform vec3 u_material_specular;
 uniform float u_material_shininess;
 uniform sampler2D u_texture;     // the material's texture, or 1x1 white
 uniform mat3 u_texture_transform; // texture space -> texture space: its uv transform
+uniform int u_texture_uv_set;    // 1: the texture reads the second uv set
 uniform vec3 u_material_emission; // added after the texture (above)
 uniform float u_material_alpha;  // the material's opacity, times the texture's alpha
 uniform int u_alpha_mode;        // 0 opaque, 1 mask, 2 blend
@@ -160,7 +162,8 @@ void main()
     vec3 normal_eye = scn_water_normal_eye(u_normal_matrix, v_position_object, v_normal_eye);
     // glTF 2.0 §3.9.2: the base colour is the factor times the texture
     // times COLOR_0; here the vertex colour joins the texture's b.
-    vec4 texel = texture(u_texture, (u_texture_transform * vec3(v_uv, 1.0)).xy) * v_color;
+    vec2 texture_uv = u_texture_uv_set == 1 ? v_uv1 : v_uv; // texture space
+    vec4 texel = texture(u_texture, (u_texture_transform * vec3(texture_uv, 1.0)).xy) * v_color;
     // Eye space still: the back of a double-sided surface faces the other way.
     if (u_double_sided && !gl_FrontFacing)
         normal_eye = -normal_eye;

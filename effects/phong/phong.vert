@@ -40,6 +40,8 @@ layout(location = 2) in vec2 a_uv;
 // RGBA: a model's vertex colour under its file's material (glTF COLOR_0),
 // else the core's constant white (effect.h, FX_LOCATION_COLOR).
 layout(location = 4) in vec4 a_color;
+// Texture space: a model's second uv set, (0, 0) without (FX_LOCATION_UV1).
+layout(location = 5) in vec2 a_uv1;
 
 uniform mat4 u_model_view;
 uniform mat4 u_projection;
@@ -81,10 +83,12 @@ out vec3 v_primary;
 out vec3 v_secondary;
 out vec3 v_position_object;   // object space, for water.glsl's per-pixel water normal
 out vec4 v_color;             // the vertex colour, interpolated
+out vec2 v_uv1;               // texture space: the second uv set
 
 void main()
 {
     v_color = a_color;
+    v_uv1 = a_uv1;
     vec4 position_eye = u_model_view * vec4(a_position, 1.0);
     v_position_eye = position_eye.xyz;
     // Normals transform with the inverse transpose so they stay

@@ -43,6 +43,9 @@
 #     whose uvs the generator put through the extension's own formula
 #     (tools/modelgen_materials.c: translation x rotation x scale in glTF's
 #     uv space): byte-identical; without the transform (control) it differs.
+# (11) TEXCOORD_1: the cut-out read from its second uv set (its first set
+#     all one point) against the plain file: byte-identical; the control
+#     (the same file without its texCoord 1, so read from set 0) differs.
 # (10) the file's materials drawn with pbr ("materials_effect": "pbr")
 #     against scene materials with pbr and the file's values written out
 #     (the base colour factor as pbr's diffuse, metallic and roughness its
@@ -348,16 +351,22 @@ printf '{ %s,\n  "objects": [ { "type": "mesh", "file": "mat.gltf", "materials_e
     "$camera" > "$tmp/pbr_file.json"
 
 # --- (9) KHR_texture_transform == the same transform baked into the uvs --
-"$gen" materials-gltf "$tmp/tt.gltf" transform && "$gen" materials-gltf "$tmp/ttb.gltf" transformbaked ||
-    die "modelgen failed (transform)"
-for v in tt ttb mat; do
+"$gen" materials-gltf "$tmp/tt.gltf" transform && "$gen" materials-gltf "$tmp/ttb.gltf" transformbaked &&
+    "$gen" materials-gltf "$tmp/uv1.gltf" uv1 || die "modelgen failed (transform, uv1)"
+for v in tt ttb mat uv1; do
     printf '{ "camera": { "position": [-1.25, 0, 4], "look_at": [-1.25, 0, 0] },
   "image": { "width": 96, "height": 96 }, "background": [1, 0, 1],
   "lights": [ { "position": [-1, 1, 4] } ], "objects": [ { "type": "mesh", "file": "%s.gltf" } ] }\n' \
         "$v" > "$tmp/cut_$v.json"
 done
 
-set -- pbr_file pbr_written cut_tt cut_ttb cut_mat colors colortex colors_scene sheen mask mask_opaque mask_ref blend blend_ref1 blend_ref0 front back back_one back_unset \
+# The control: the same file without "texCoord": 1 (so read with set 0,
+# the constant (0.9, 0.1)).
+sed 's/,"texCoord":1//' "$tmp/uv1.gltf" > "$tmp/uv1_set0.gltf"
+grep -q '"texCoord"' "$tmp/uv1_set0.gltf" && die "texCoord was not removed from uv1_set0.gltf"
+sed 's/uv1.gltf/uv1_set0.gltf/' "$tmp/cut_uv1.json" > "$tmp/cut_uv1_set0.json"
+
+set -- cut_uv1 cut_uv1_set0 pbr_file pbr_written cut_tt cut_ttb cut_mat colors colortex colors_scene sheen mask mask_opaque mask_ref blend blend_ref1 blend_ref0 front back back_one back_unset \
     front_two back_two empty mtl_file mtl_written mirror mirror_ref clamp clamp_ref repeat
 files=""
 for n in "$@"; do files="$files $tmp/$n.json"; done
@@ -373,6 +382,13 @@ else
     bad "(7) $n notes on KHR_materials_sheen, expected 1:"
     sed 's/^/    | /' "$tmp/batch2.log" | head -n 8
 fi
+
+c=$(compare out/cut_uv1.png out/cut_mat.png)
+case $c in identical*) ok "(11) a texture read from TEXCOORD_1 == the plain file (byte-identical)" ;;
+*) bad "(11) TEXCOORD_1 against the plain file: $c" ;; esac
+c=$(compare out/cut_uv1_set0.png out/cut_mat.png)
+case $c in identical*) bad "(11) control: the texture read from set 0 drew the same" ;;
+*) xfail "(11) control: the same texture read from set 0 differs ($(psnr_of "$c") dB)" ;; esac
 
 c=$(compare out/pbr_file.png out/pbr_written.png)
 case $c in identical*) ok "(10) the file's materials drawn with pbr == the same values written with pbr (byte-identical)" ;;
