@@ -15,30 +15,6 @@ T=$(mktemp -d "${TMPDIR:-/tmp}/batch_sharing.XXXXXX") || exit 1
 trap 'rm -rf "$T"' EXIT INT TERM
 size=64x48
 
-# pool, pool_sky and pool_cubemap name the same tiles and swirl.
-mkdir "$T/v"
-"$bin" render scenes/pool.json scenes/pool_sky.json scenes/pool_cubemap.json --size $size -q -v \
-    -o "$T/v/" 2>"$T/v.log"
-grep "textures: " "$T/v.log" >"$T/shared"
-first=$(sed -n 1p "$T/shared") second=$(sed -n 2p "$T/shared")
-[ "$(wc -l <"$T/shared")" -eq 3 ] &&
-    [ "$first" = "scene render: textures: 0 of 4 image files and 0 of 0 generated shared with earlier scenes" ] &&
-    [ "$second" = "scene render: textures: 4 of 4 image files and 0 of 0 generated shared with earlier scenes" ] &&
-    ok "-v: the first scene shares none, the second all 4 of its files" ||
-    bad "sharing lines: $(cat "$T/shared")"
-# Their programs and effects: pool's bump, phong and fresnel programs are
-# pool_sky's too (the same sources), its background is new.
-grep "programs: " "$T/v.log" >"$T/programs"
-[ "$(wc -l <"$T/programs")" -eq 3 ] &&
-    [ "$(sed -n 1p "$T/programs")" = "scene render: programs: 0 of 3 shared with earlier scenes; effects: 0 of 3" ] &&
-    [ "$(sed -n 2p "$T/programs")" = "scene render: programs: 3 of 4 shared with earlier scenes; effects: 3 of 4" ] &&
-    ok "-v: the second scene reuses 3 of its 4 programs and 3 of its 4 effects" ||
-    bad "program sharing lines: $(cat "$T/programs")"
-"$bin" render scenes/pool.json scenes/pool_sky.json --size $size -q -v --no-share -o "$T/v/" \
-    2>"$T/none.log"
-! grep -q -e "textures: " -e "programs: " "$T/none.log" && ok "--no-share: nothing shared, nothing said" ||
-    bad "--no-share: $(grep -e "textures: " -e "programs: " "$T/none.log")"
-
 # The four cases below (a quality switch, a uniform's leak, a generated
 # texture, one file under two spellings) are one batch of their scenes
 # (one process instead of four; written first, rendered and checked after
@@ -177,20 +153,53 @@ grep -q "textures: 1 of 1 image files and 0 of 0 generated shared" "$T/b.log" &&
 # analytic sky's bake was most of the check's cost, about 0.7 s a process):
 # the same bake, sampling and sharing code runs on fewer texels, in all
 # three renders alike.
-scenes=""
+# pool, pool_sky and pool_cubemap come first: they name the same tiles and
+# swirl, and the two batches' -v lines for them are the sharing checks
+# below (once a batch of their own and one of two with --no-share: two
+# processes fewer; -v's lines do not depend on the picture's or the
+# environments' size, and a batch's order changes no scene's pixels, each
+# being rendered as if alone, which is what the renders alone check).
+scenes="scenes/pool.json scenes/pool_sky.json scenes/pool_cubemap.json"
 for s in scenes/*.json scenes/*.yaml tests/scenes/*.json; do
+    case $s in scenes/pool.json | scenes/pool_sky.json | scenes/pool_cubemap.json) continue ;; esac
     [ -f "$s" ] && scenes="$scenes $s"
 done
 small_env="--set quality.environment_size=32"
 mkdir "$T/shared_out" "$T/plain_out" "$T/alone"
 # shellcheck disable=SC2086 # the list is split on purpose (no spaces in names)
-"$bin" render $scenes --size $size $small_env -q -o "$T/shared_out/" 2>"$T/b1.log" || bad "batch: $(cat "$T/b1.log")"
+"$bin" render $scenes --size $size $small_env -q -v -o "$T/shared_out/" 2>"$T/b1.log" ||
+    bad "batch: $(tail -5 "$T/b1.log")"
 # shellcheck disable=SC2086
-"$bin" render $scenes --size $size $small_env -q --no-share -o "$T/plain_out/" 2>"$T/b2.log" ||
-    bad "batch --no-share: $(cat "$T/b2.log")"
+"$bin" render $scenes --size $size $small_env -q -v --no-share -o "$T/plain_out/" 2>"$T/b2.log" ||
+    bad "batch --no-share: $(tail -5 "$T/b2.log")"
+
+# The pools' -v lines (the batch's first three scenes).
+vsection "$T/b1.log" 1 >"$T/v.log" && vsection "$T/b1.log" 2 >>"$T/v.log" &&
+    vsection "$T/b1.log" 3 >>"$T/v.log"
+grep "textures: " "$T/v.log" >"$T/shared"
+first=$(sed -n 1p "$T/shared") second=$(sed -n 2p "$T/shared")
+[ "$(wc -l <"$T/shared")" -eq 3 ] &&
+    [ "$first" = "scene render: textures: 0 of 4 image files and 0 of 0 generated shared with earlier scenes" ] &&
+    [ "$second" = "scene render: textures: 4 of 4 image files and 0 of 0 generated shared with earlier scenes" ] &&
+    ok "-v: the first scene shares none, the second all 4 of its files" ||
+    bad "sharing lines: $(cat "$T/shared")"
+# Their programs and effects: pool's bump, phong and fresnel programs are
+# pool_sky's too (the same sources), its background is new.
+grep "programs: " "$T/v.log" >"$T/programs"
+[ "$(wc -l <"$T/programs")" -eq 3 ] &&
+    [ "$(sed -n 1p "$T/programs")" = "scene render: programs: 0 of 3 shared with earlier scenes; effects: 0 of 3" ] &&
+    [ "$(sed -n 2p "$T/programs")" = "scene render: programs: 3 of 4 shared with earlier scenes; effects: 3 of 4" ] &&
+    ok "-v: the second scene reuses 3 of its 4 programs and 3 of its 4 effects" ||
+    bad "program sharing lines: $(cat "$T/programs")"
+# --no-share: no scene of the whole batch says it shared anything.
+! grep -q -e "textures: " -e "programs: " "$T/b2.log" && ok "--no-share: nothing shared, nothing said" ||
+    bad "--no-share: $(grep -e "textures: " -e "programs: " "$T/b2.log")"
+
 same=0 total=0
 for s in $scenes; do
-    n=$(basename "$s" | sed 's|\.[^.]*$||')
+    # The file name without folder and extension, as the batch names it.
+    n=${s##*/}
+    n=${n%.*}
     total=$((total + 1))
     # shellcheck disable=SC2086
     "$bin" render "$s" --size $size $small_env -o "$T/alone/$n.png" 2>>"$T/alone.log"
