@@ -15,8 +15,6 @@ trap 'rm -rf "$T"' EXIT INT TERM
 scene=scenes/pool.json
 size=64x48
 "$bin" render "$scene" --size $size -o "$T/ref.png" || { bad "reference render"; exit 1; }
-# Float formats (EXR, HDR) render into a float target: their reference too.
-"$bin" render "$scene" --size $size --float -o "$T/ref_float.png" || { bad "float reference"; exit 1; }
 
 # The unknown extension's message lists what is supported.
 if "$bin" render "$scene" --size $size -o "$T/x.nosuchformat" 2>"$T/unknown.log"; then
@@ -38,7 +36,10 @@ list=$(echo "$msg" | sed 's/.*supported: images \(.*\); videos.*/\1/')
 # `scene compare` per reference (several ACTUALs against one EXPECTED).
 # Every process that writes or reads a non-PNG file loads OpenImageIO once:
 # 4 renders and 2 comparisons instead of one render and one comparison per
-# format.
+# format. Float formats (EXR, HDR) render into a float target, and so does
+# their reference: the PNG the float list's render also writes (a list
+# with a float format renders into a float target, its PNG the same bytes
+# as a render --float to one PNG file: one render fewer).
 int_exts=
 float_exts=
 for ext in $list; do
@@ -50,7 +51,7 @@ done
 mkdir "$T/int" "$T/float"
 "$bin" render "$scene" --size $size -q --format "${int_exts#,}" -o "$T/int/" 2>"$T/fmt.log" ||
     bad "the 8-bit formats: render failed: $(cat "$T/fmt.log")"
-"$bin" render "$scene" --size $size -q --format "${float_exts#,}" -o "$T/float/" 2>"$T/fmt.log" ||
+"$bin" render "$scene" --size $size -q --format "${float_exts#,},png" -o "$T/float/" 2>"$T/fmt.log" ||
     bad "the float formats: render failed: $(cat "$T/fmt.log")"
 "$bin" render "$scene" --size $size -o "$T/file.tif" 2>"$T/fmt.log" ||
     bad "-o file.tif: render failed: $(cat "$T/fmt.log")"
@@ -72,11 +73,24 @@ mkdir "$T/int" "$T/float"
 # shellcheck disable=SC2046 # word lists on purpose (no blank in $T's names)
 {
     "$bin" compare "$T/ref.png" $(awk '$2 !~ /\/float\/|\.hdr$/ { print $2 }' "$T/files")
-    "$bin" compare "$T/ref_float.png" $(awk '$2 ~ /\/float\/|\.hdr$/ { print $2 }' "$T/files")
+    "$bin" compare "$T/float/pool.png" $(awk '$2 ~ /\/float\/|\.hdr$/ { print $2 }' "$T/files")
 } >"$T/compare.log" 2>&1
 count=0
-while read -r ext out; do
-    result=$(grep -F "$out: " "$T/compare.log" | sed "s|^$out: ||")
+# Each file's line of the comparisons, "EXT FILE RESULT" (its "FILE: "
+# dropped; every line naming it, an error's too, in one awk for all files
+# rather than a grep and a sed per file).
+awk 'NR == FNR { log_[++n] = $0; next }
+    {
+        out = $2; r = ""
+        for (i = 1; i <= n; i++)
+            if (index(log_[i], out ": ")) {
+                l = log_[i]
+                if (index(l, out ": ") == 1) l = substr(l, length(out) + 3)
+                r = r == "" ? l : r " " l
+            }
+        print $1, out, r
+    }' "$T/compare.log" "$T/files" >"$T/results"
+while read -r ext out result; do
     # Float files keep highlights above 1 that the PNG clamps: a closer
     # PSNR bound than the lossy formats', not the snapshot policy.
     floor=
@@ -86,8 +100,22 @@ while read -r ext out; do
     esac
     case $floor in
     ?*)
-        psnr=$(echo "$result" | sed -n 's/.*PSNR \([0-9.inf]*\) .*/\1/p')
-        if [ -n "$psnr" ] && echo "$psnr" | awk -v f="$floor" '{exit !($1 == "inf" || $1 > f)}'; then
+        # The figure after the last "PSNR " (inf, or digits with at most
+        # one point), above the floor: by its whole part, or equal to it
+        # with a fraction that is not all zeros.
+        psnr=
+        case $result in *"PSNR "*) psnr=${result##*PSNR }; psnr=${psnr%% *} ;; esac
+        whole=${psnr%%.*} frac=
+        case $psnr in *.*) frac=${psnr#*.} ;; esac
+        above=0
+        case $psnr in
+        inf) above=1 ;;
+        '' | .* | *. | *.*.* | *[!0-9.]*) ;;
+        *) if [ "$whole" -gt "$floor" ]; then above=1
+           elif [ "$whole" -eq "$floor" ]; then case $frac in *[1-9]*) above=1 ;; esac
+           fi ;;
+        esac
+        if [ "$above" -eq 1 ]; then
             count=$((count + 1))
         else
             bad "$ext (lossy): ${result:-not read back: $(grep -F "$out" "$T/compare.log")}"
@@ -98,7 +126,7 @@ while read -r ext out; do
         *) bad "$ext: ${result:-not read back: $(grep -F "$out" "$T/compare.log")}" ;;
         esac ;;
     esac
-done <"$T/files"
+done <"$T/results"
 # The list's PNG is the one render's, byte for byte; a list that names an
 # extension twice, or an empty one, is a usage error that writes nothing.
 cmp -s "$T/ref.png" "$T/int/pool.png" && ok "--format LIST: its .png is a single render's, byte for byte" ||
