@@ -1,8 +1,11 @@
 #!/bin/sh
 # bench_sweep_smoke.sh -- the machinery of `scene bench --sweep` on tiny
-# images (--size 64x48, 2 frames a row): the earth (CPU reference) and a
-# small water-and-sphere scene (the GL path's converged reference, since
-# the ray caster cannot render water). Checks the CSV's header, its rows
+# images (--size 64x48): the earth (CPU reference; 2 frames a row, one in
+# each of the sweep's two passes) and a small water-and-sphere scene (the
+# GL path's converged reference, since the ray caster cannot render water;
+# 1 frame a row, so one pass: the second pass is the earth's machinery as
+# much as the water's, and the water's repeated its reference-preset row,
+# a 480-cell water, and its sessions for some 1.7 s of CPU). Checks the CSV's header, its rows
 # (one per knob setting the scene can use, and none it cannot), that PSNR
 # agrees with RMSE, that 8 slices score worse than 512, that the Pareto
 # column is what an independent recomputation (awk) gives, that the prose
@@ -146,7 +149,7 @@ fi
 
 # Water: the GL reference.
 start=$(date +%s)
-if "$bin" bench "$tmp/tiny.json" --sweep "$tmp/tiny" --size 64x48 --frames 2 --warmup 0 \
+if "$bin" bench "$tmp/tiny.json" --sweep "$tmp/tiny" --size 64x48 --frames 1 --warmup 0 \
         >"$tmp/tiny.log" 2>&1; then
     ok "tiny water scene: the sweep ran ($(($(date +%s) - start)) s)"
     check_sweep tiny "$tmp/tiny" "$tiny_rows" "gl converged"
