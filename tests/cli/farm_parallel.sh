@@ -45,9 +45,10 @@ done
 [ "$(ls "$T/farm" | wc -l)" -eq 8 ] || bad "the farm wrote $(ls "$T/farm" | wc -l) files, expected 8"
 cmp -s "$T/one/pool_0000.png" "$T/one/pool_0007.png" &&
     bad "frames 0 and 7 are equal: the pool does not animate, the comparison proves nothing"
-# An output path with a space reaches scene render as one argument.
+# An output path with a space reaches scene render as one argument (one
+# chunk: the path is every chunk's alike; the chunking is checked above).
 # shellcheck disable=SC2086
-if tools/farm/parallel.sh -j 2 -n 2 -b "$bin" "$scene" 6:7 "$T/with space/p_%04d.png" $opts \
+if tools/farm/parallel.sh -j 2 -n 1 -b "$bin" "$scene" 6:7 "$T/with space/p_%04d.png" $opts \
        2>"$T/log" && cmp -s "$T/one/pool_0007.png" "$T/with space/p_0007.png"; then
     ok "an output path with a space works"
 else
@@ -65,7 +66,8 @@ fi
 # the scene, the output and an --effects folder; parallel would rewrite
 # {} to the chunk and {#} to the job number if they reached its template
 # (the scene and the effects folder would then not be found, the frames
-# would land elsewhere).
+# would land elsewhere). Two chunks of two frames: two jobs, so {#} would
+# differ between them, in two scene processes rather than four.
 water='{
   "camera": { "position": [0, 3, 4], "look_at": [0, 0, 0] },
   "lights": [ { "position": [5, 5, 5] } ],
@@ -82,7 +84,7 @@ small="--size 32x24 --fps 24"
 "$bin" render "$braces/w{#}.json" --frames 0:3 -o "$T/ref/w_%04d.png" $small 2>"$T/log" ||
     bad "scene render of the water scene: $(cat "$T/log")"
 # shellcheck disable=SC2086
-if tools/farm/parallel.sh -j 2 -n 4 -b "$bin" "$braces/w{#}.json" 0:3 "$braces/w{}_%04d.png" \
+if tools/farm/parallel.sh -j 2 -n 2 -b "$bin" "$braces/w{#}.json" 0:3 "$braces/w{}_%04d.png" \
        --effects "$braces/fx" $small 2>"$T/log"; then
     n=0
     for f in 0 1 2 3; do
@@ -108,11 +110,12 @@ else
 fi
 
 # A scene named '-x.json' is a scene, not an option of scene render (the
-# '--' before it); parallel.sh's own '--' lets the name through getopts.
+# '--' before it); parallel.sh's own '--' lets the name through getopts
+# (one chunk: the name is every chunk's alike).
 mkdir "$T/dash"
 printf '%s\n' "$water" > "$T/dash/-x.json"
 # shellcheck disable=SC2086
-if (cd "$T/dash" && "$root/tools/farm/parallel.sh" -j 2 -n 2 -b "$bin" -- -x.json 0:3 'x_%04d.png' \
+if (cd "$T/dash" && "$root/tools/farm/parallel.sh" -j 2 -n 1 -b "$bin" -- -x.json 0:3 'x_%04d.png' \
         $small) 2>"$T/log" &&
        cmp -s "$T/ref/w_0000.png" "$T/dash/x_0000.png" && cmp -s "$T/ref/w_0003.png" "$T/dash/x_0003.png"
 then
