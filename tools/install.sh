@@ -37,7 +37,11 @@ die() {
 [ $# -eq 2 ] || die "usage: tools/install.sh DEST BUILD_DIR"
 dest=$1
 build=$2
-src=$(cd "$(dirname "$0")/.." && pwd)
+# The script's folder by parameter expansion (dirname's answer for any
+# path a shell runs it by), as are the file names below (basename's): the
+# installer forks only to copy, and copies a folder's files in one go.
+case $0 in */*) here=${0%/*} ;; *) here=. ;; esac
+src=$(cd "$here/.." && pwd)
 [ -n "$dest" ] || die "empty destination"
 
 # Validate before copying anything: a half-installed tree helps no one.
@@ -59,11 +63,12 @@ set -- "$build"/lib/libscene.so.*.*.*
 [ -f "$1" ] && [ ! -L "$1" ] && [ $# -eq 1 ] ||
     die "$build/lib: not one libscene.so.<version> (run make first)"
 solib=$1
+solib_name=${solib##*/}
 soname=""
 for l in "$build"/lib/libscene.so.*; do
-    [ -L "$l" ] && [ "$(readlink "$l")" = "$(basename "$solib")" ] && soname=$(basename "$l")
+    [ -L "$l" ] && [ "$(readlink "$l")" = "$solib_name" ] && soname=${l##*/}
 done
-[ -n "$soname" ] || die "$build/lib: no soname link to $(basename "$solib") (run make first)"
+[ -n "$soname" ] || die "$build/lib: no soname link to $solib_name (run make first)"
 set -- "$lib"/modules/*.so
 [ -f "$1" ] || die "$lib/modules: no modules (run make first)"
 set -- "$lib"/effects/*/
@@ -81,6 +86,28 @@ copy() {
     chmod "$1" "$3.tmp.$$"
     mv -f "$3.tmp.$$" "$3"
 }
+# copy_all MODE DIR FILE...: copy's real files for several FILEs, all into
+# DIR under their own names: copied together into a folder beside their
+# targets (DIR/.install.tmp.PID, on DIR's file system), given MODE together
+# and renamed into DIR together (mv renames each, so a reader still never
+# sees half a file): one cp, chmod and mv for them all. Nothing to do for
+# no FILE.
+copy_all() {
+    mode=$1 dir=$2
+    shift 2
+    [ $# -gt 0 ] || return 0
+    stage=$dir/.install.tmp.$$
+    mkdir -p "$stage"
+    cp -L "$@" "$stage/"
+    # The staged names, in place of the sources (the shell's own loop): a
+    # file a killed earlier run may have left there is never installed.
+    n=$#
+    for f in "$@"; do set -- "$@" "$stage/${f##*/}"; done
+    shift "$n"
+    chmod "$mode" "$@"
+    mv -f "$@" "$dir/"
+    rm -rf "$stage"
+}
 
 mkdir -p "$dest/bin" "$dest/lib/scene/modules" "$dest/lib/scene/effects" \
     "$dest/lib/scene/glsl" "$dest/include/scene" "$dest/lib/pkgconfig" \
@@ -89,55 +116,68 @@ mkdir -p "$dest/bin" "$dest/lib/scene/modules" "$dest/lib/scene/effects" \
 copy 755 "$build/bin/scene" "$dest/bin/scene"
 echo "  bin/scene"
 
-copy 755 "$solib" "$dest/lib/$(basename "$solib")"
+copy 755 "$solib" "$dest/lib/$solib_name"
 # Relative links, so the prefix can move as a whole; written beside their
 # name and renamed, as the files are.
 for l in "$soname" libscene.so; do
-    ln -sf "$(basename "$solib")" "$dest/lib/$l.tmp.$$"
+    ln -sf "$solib_name" "$dest/lib/$l.tmp.$$"
     mv -f "$dest/lib/$l.tmp.$$" "$dest/lib/$l"
 done
-echo "  lib/$(basename "$solib") (and lib/$soname, lib/libscene.so)"
+echo "  lib/$solib_name (and lib/$soname, lib/libscene.so)"
 copy 644 "$build/lib/libscene.a" "$dest/lib/libscene.a"
 echo "  lib/libscene.a"
 
+copy_all 755 "$dest/lib/scene/modules" "$lib"/modules/*.so
 for m in "$lib"/modules/*.so; do
-    copy 755 "$m" "$dest/lib/scene/modules/$(basename "$m")"
-    echo "  lib/scene/modules/$(basename "$m")"
+    echo "  lib/scene/modules/${m##*/}"
 done
 
 for dir in "$lib"/effects/*/; do
-    name=$(basename "$dir")
+    name=${dir%/} name=${name##*/}
     [ -f "$dir/$name.so" ] || die "$dir: no $name.so"
     out=$dest/lib/scene/effects/$name
-    mkdir -p "$out"
     # The plugin, its shaders and snippets, its README; not the build's
-    # dependency files (.d).
+    # dependency files (.d). All of them staged as copy_all does, in one
+    # cp (the folder and its stage made by one mkdir), then 644 and the
+    # plugins (*.so) 755, and renamed into place by one mv.
+    set --
     for f in "$dir"/*; do
-        base=$(basename "$f")
-        case $base in
-        *.so) copy 755 "$f" "$out/$base" ;;
-        *.vert | *.frag | *.glsl | *.md) copy 644 "$f" "$out/$base" ;;
-        *) continue ;;
+        case ${f##*/} in
+        *.so | *.vert | *.frag | *.glsl | *.md) set -- "$@" "$f" ;;
         esac
     done
+    stage=$out/.install.tmp.$$
+    mkdir -p "$stage"
+    cp -L "$@" "$stage/"
+    n=$#
+    for f in "$@"; do set -- "$@" "$stage/${f##*/}"; done
+    shift "$n"
+    chmod 644 "$@"
+    chmod 755 "$stage"/*.so
+    mv -f "$@" "$out/"
+    rm -rf "$stage"
     echo "  lib/scene/effects/$name/"
 done
 
+set --
 for g in "$lib"/glsl/*.glsl; do
     [ -e "$g" ] || continue
-    copy 644 "$g" "$dest/lib/scene/glsl/$(basename "$g")"
+    set -- "$@" "$g"
 done
+copy_all 644 "$dest/lib/scene/glsl" "$@"
 echo "  lib/scene/glsl/"
 
 copy 644 "$header" "$dest/include/scene/effect.h"
 echo "  include/scene/effect.h"
 # The library's public header and the headers it reaches (the Makefile
 # puts exactly those in the build's include/scene).
+set --
 for h in "$build"/include/scene/*.h; do
     [ -f "$h" ] || continue
-    [ "$(basename "$h")" = effect.h ] && continue
-    copy 644 "$h" "$dest/include/scene/$(basename "$h")"
+    [ "${h##*/}" = effect.h ] && continue
+    set -- "$@" "$h"
 done
+copy_all 644 "$dest/include/scene" "$@"
 [ -f "$build/include/scene/libscene.h" ] && echo "  include/scene/libscene.h (and the headers it includes)"
 
 # pkg-config: the prefix the files will live at once DESTDIR is gone.
