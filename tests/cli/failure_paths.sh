@@ -168,10 +168,15 @@ interrupt() {
     "$bin" render "$scene" --size 48x48 --frames 0:100000 -q -o "$dir/f_%06d.png" \
         2>"$T/err" >/dev/null &
     pid=$!
+    # Frames are written in order, so the third is there once
+    # f_000002.png is: a test of the shell's, not an ls and a grep a
+    # poll, so the poll can be finer and the render (busy on every core
+    # while it runs) is stopped sooner after its third frame. (Were a frame
+    # written before an earlier one, the checks below would see the gap.)
     tries=0
-    while [ "$(ls "$dir" | grep -c '^f_.*\.png$')" -lt 3 ] && [ "$tries" -lt 600 ] &&
+    while [ ! -e "$dir/f_000002.png" ] && [ "$tries" -lt 3000 ] &&
         kill -0 "$pid" 2>/dev/null; do
-        sleep 0.1
+        sleep 0.02
         tries=$((tries + 1))
     done
     kill -"$sig" "$pid" 2>/dev/null
