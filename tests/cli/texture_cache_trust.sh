@@ -13,14 +13,27 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 identical() { case "$("$bin" compare "$1" "$2" 2>&1)" in identical*) return 0 ;; esac; return 1; }
 mode() { stat -c %a "$1"; }
-earth() { # OUT [ENV...]: scenes/earth.json at 64x48 with -v, its log in OUT.log
+# The scene: a sphere with one image file, the build's 512x512 checker
+# (named by its absolute path, so that a copy of the scene elsewhere finds
+# it), rather than the earth's 2048x1024 planet: what is checked is which
+# entries and folders are trusted, whatever the image's size, and every
+# render here that does not take the entry reads the file anew (about
+# 0.1 s of CPU a render less).
+tex_scene() {
+    printf '{"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "fov": 40},\n "lights": [{"position": [2, 2, 2]}],\n "textures": {"t": "%s"},\n "materials": {"m": {"effect": "phong", "texture": "t"}},\n "objects": [{"type": "sphere", "material": "m", "center": [0, 0, 0], "radius": 1}]}\n' \
+        "$root/scenes/textures/checker.png"
+}
+[ -f "$root/scenes/textures/checker.png" ] || bad "no scenes/textures/checker.png (run make)"
+scene="$tmp/checker.json"
+tex_scene >"$scene"
+tex() { # OUT [ENV...]: the scene at 64x48 with -v, its log in OUT.log
     out=$1
     shift
-    env "$@" "$bin" render -v scenes/earth.json --size 64x48 -o "$out" 2>"$out.log"
+    env "$@" "$bin" render -v "$scene" --size 64x48 -o "$out" 2>"$out.log"
 }
-earth "$tmp/off.png" SCENE_TEXTURE_CACHE=off || bad "render with the cache off failed"
+tex "$tmp/off.png" SCENE_TEXTURE_CACHE=off || bad "render with the cache off failed"
 cache="$tmp/made/cache"
-(umask 000 && earth "$tmp/cold.png" SCENE_TEXTURE_CACHE="$cache") || bad "cold render failed"
+(umask 000 && tex "$tmp/cold.png" SCENE_TEXTURE_CACHE="$cache") || bad "cold render failed"
 entry=$(ls "$cache"/*.tex 2>/dev/null | head -1)
 if [ -n "$entry" ] && [ "$(mode "$entry")" = 600 ] && [ "$(mode "$cache")" = 700 ] &&
    [ "$(mode "$tmp/made")" = 700 ]; then
@@ -36,7 +49,7 @@ if [ "$(id -u)" -ne 0 ]; then
 else
     # Another user's entry in our folder: not read, replaced by ours.
     chown 65534:65534 "$entry"
-    earth "$tmp/planted.png" SCENE_TEXTURE_CACHE="$cache" || bad "render over a planted entry failed"
+    tex "$tmp/planted.png" SCENE_TEXTURE_CACHE="$cache" || bad "render over a planted entry failed"
     if note_once "$tmp/planted.png.log" "^scene render: texture cache: 1 entries not used: not this user's own, or writable by others (made again)$" &&
        grep -q "^scene render: texture cache: 0 of 1 image files from $cache$" "$tmp/planted.png.log" &&
        identical "$tmp/off.png" "$tmp/planted.png" && [ "$(stat -c %u "$entry")" = 0 ] &&
@@ -47,7 +60,7 @@ else
     fi
     # Ours, but writable by others.
     chmod 666 "$entry"
-    earth "$tmp/open.png" SCENE_TEXTURE_CACHE="$cache"
+    tex "$tmp/open.png" SCENE_TEXTURE_CACHE="$cache"
     note_once "$tmp/open.png.log" "texture cache: 1 entries not used" && [ "$(mode "$entry")" = 600 ] &&
         ok "an entry others may write is not read either" ||
         bad "0666 entry: $(grep 'texture cache' "$tmp/open.png.log")"
@@ -57,7 +70,7 @@ else
     cp "$entry" "$shared/"
     chown 65534:65534 "$shared"/*.tex
     chmod 1777 "$shared"
-    earth "$tmp/shared.png" SCENE_TEXTURE_CACHE="$shared" || bad "render with a shared folder failed"
+    tex "$tmp/shared.png" SCENE_TEXTURE_CACHE="$shared" || bad "render with a shared folder failed"
     if note_once "$tmp/shared.png.log" "^scene render: texture cache: not used: $shared is writable by its group or others$" &&
        identical "$tmp/off.png" "$tmp/shared.png" && [ "$(ls "$shared" | wc -l)" -eq 1 ]; then
         ok "a 1777 folder is not used: one note, nothing written to it"
@@ -69,7 +82,7 @@ else
     home="$tmp/alice"
     mkdir -m 755 "$home"
     chown 65534:65534 "$home"
-    earth "$tmp/home.png" HOME="$home" XDG_CACHE_HOME= SCENE_TEXTURE_CACHE= ||
+    tex "$tmp/home.png" HOME="$home" XDG_CACHE_HOME= SCENE_TEXTURE_CACHE= ||
         bad "render with another user's HOME failed"
     if note_once "$tmp/home.png.log" "^scene render: texture cache: not used: HOME ($home) is owned by uid 65534, not by this user: no folder is made in it$" &&
        [ -z "$(ls -A "$home")" ] && identical "$tmp/off.png" "$tmp/home.png"; then
@@ -79,7 +92,7 @@ else
     fi
     # (Mesa's shader cache, not ours, makes $XDG_CACHE_HOME/mesa_shader_cache
     # there all the same: only our folder is checked.)
-    earth "$tmp/xdg.png" HOME="$tmp" XDG_CACHE_HOME="$home/.cache" SCENE_TEXTURE_CACHE= ||
+    tex "$tmp/xdg.png" HOME="$tmp" XDG_CACHE_HOME="$home/.cache" SCENE_TEXTURE_CACHE= ||
         bad "render with XDG_CACHE_HOME in another user's HOME failed"
     if note_once "$tmp/xdg.png.log" "^scene render: texture cache: not used: $home/.cache/scene/textures would be made in $home, which is owned by uid 65534, not by this user$" &&
        [ ! -e "$home/.cache/scene" ]; then
@@ -98,8 +111,11 @@ else
         mkdir "$out"
         chown 65534:65534 "$out"
         # shellcheck disable=SC2086 # as_user is a command and its arguments
+        # The scene too, beside the output (the test's own copy is
+        # under the 0700 scratch folder).
+        tex_scene >"$out/checker.json"
         (exec 8<"$out" 9<"$cache" &&
-            $as_user env SCENE_TEXTURE_CACHE=/proc/self/fd/9 "$bin" render -v scenes/earth.json \
+            $as_user env SCENE_TEXTURE_CACHE=/proc/self/fd/9 "$bin" render -v /proc/self/fd/8/checker.json \
                 --size 64x48 -o /proc/self/fd/8/nobody.png 2>"$tmp/nobody.log")
         if note_once "$tmp/nobody.log" "^scene render: texture cache: not used: /proc/self/fd/9 is owned by uid 0, not by this user (uid 65534)$" &&
            identical "$tmp/off.png" "$out/nobody.png"; then
