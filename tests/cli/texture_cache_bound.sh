@@ -21,7 +21,15 @@ render_size() { # SIZE OUT [ENV...]: the generated planet at SIZE, 64x48 pixels
     env "$@" "$bin" render tests/scenes/earth_generated.json --size 64x48 \
         --set "textures.earth.width=${size%x*}" --set "textures.earth.height=${size#*x}" -o "$out"
 }
-# The cache-off images, and the earth's (below), by one batch: one process
+# A sphere with one image file, the build's 512x512 checker (an entry of
+# 1.4 MB with its levels), for the cases of one image file below: what they
+# check (an entry over a quarter of the bound; a bound that cannot be read)
+# does not depend on the image's size, and the earth's 2048x1024 planet
+# (an 11 MB entry, 16M as the bound) cost some 0.1 s of CPU a render more.
+[ -f "$root/scenes/textures/checker.png" ] || bad "no scenes/textures/checker.png (run make)"
+printf '{"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "fov": 40},\n "lights": [{"position": [2, 2, 2]}],\n "textures": {"t": "%s"},\n "materials": {"m": {"effect": "phong", "texture": "t"}},\n "objects": [{"type": "sphere", "material": "m", "center": [0, 0, 0], "radius": 1}]}\n' \
+    "$root/scenes/textures/checker.png" >"$tmp/checker.json"
+# The cache-off images, and the checker's, by one batch: one process
 # instead of eleven, each size a copy of the scene with the planet's size
 # written in (what the --set of render_size says); an image of the batch
 # is byte for byte the scene's render alone (tests/cli/render_batch.sh),
@@ -35,12 +43,12 @@ for s in $sizes; do
 done
 grep -q '"width": 12, "height": 6' "$tmp/off/off-12x6.json" || bad "could not write the planet's size in"
 # shellcheck disable=SC2086 # the list is split on purpose (no blank in $tmp)
-SCENE_TEXTURE_CACHE=off "$bin" render $off_scenes scenes/earth.json --size 64x48 -q -o "$tmp/off/" ||
+SCENE_TEXTURE_CACHE=off "$bin" render $off_scenes "$tmp/checker.json" --size 64x48 -q -o "$tmp/off/" ||
     bad "the renders with the cache off failed"
 for s in $sizes; do
     mv "$tmp/off/off-$s.png" "$tmp/off-$s.png" || bad "$s: no render with the cache off"
 done
-mv "$tmp/off/earth.png" "$tmp/earth-off.png" || bad "earth: no render with the cache off"
+mv "$tmp/off/checker.png" "$tmp/checker-off.png" || bad "checker: no render with the cache off"
 cache="$tmp/shared"
 bound=8K
 # LOOP ORDER: renders every size in that order, each compared with its
@@ -80,11 +88,11 @@ else
 fi
 # An image over a quarter of the bound: rendered, not kept, said under -v.
 big="$tmp/big"
-SCENE_TEXTURE_CACHE=$big SCENE_TEXTURE_CACHE_MAX=16M "$bin" render -v scenes/earth.json --size 64x48 \
-    -o "$tmp/earth-big.png" 2>"$tmp/big.log" || bad "earth with a 16M bound: render failed"
-if grep -q "^scene render: texture cache: 1 images not kept: larger than 4.00 MiB, a quarter of SCENE_TEXTURE_CACHE_MAX$" "$tmp/big.log" &&
-   [ -z "$(ls "$big" 2>/dev/null)" ] && identical "$tmp/earth-off.png" "$tmp/earth-big.png"; then
-    ok "an 11 MB entry is not kept under a 16M bound (4 MiB an entry), the render unchanged"
+SCENE_TEXTURE_CACHE=$big SCENE_TEXTURE_CACHE_MAX=4M "$bin" render -v "$tmp/checker.json" --size 64x48 \
+    -o "$tmp/checker-big.png" 2>"$tmp/big.log" || bad "checker with a 4M bound: render failed"
+if grep -q "^scene render: texture cache: 1 images not kept: larger than 1.00 MiB, a quarter of SCENE_TEXTURE_CACHE_MAX$" "$tmp/big.log" &&
+   [ -z "$(ls "$big" 2>/dev/null)" ] && identical "$tmp/checker-off.png" "$tmp/checker-big.png"; then
+    ok "a 1.4 MB entry is not kept under a 4M bound (1 MiB an entry), the render unchanged"
 else
     bad "too large: $(grep 'texture cache' "$tmp/big.log"); $(ls "$big" 2>&1)"
 fi
@@ -102,10 +110,10 @@ else
     bad "old entry: $(ls -l "$old")"
 fi
 # A bound that cannot be read: the cache is not used, with one line.
-SCENE_TEXTURE_CACHE="$tmp/unread" SCENE_TEXTURE_CACHE_MAX=lots "$bin" render -v scenes/earth.json --size 64x48 \
-    -o "$tmp/earth-lots.png" 2>"$tmp/lots.log" || bad "render with a bad bound failed"
+SCENE_TEXTURE_CACHE="$tmp/unread" SCENE_TEXTURE_CACHE_MAX=lots "$bin" render -v "$tmp/checker.json" --size 64x48 \
+    -o "$tmp/checker-lots.png" 2>"$tmp/lots.log" || bad "render with a bad bound failed"
 if grep -q "^scene render: texture cache: not used: SCENE_TEXTURE_CACHE_MAX=lots: expected a size such as 512M or 2G$" "$tmp/lots.log" &&
-   [ ! -e "$tmp/unread" ] && identical "$tmp/earth-off.png" "$tmp/earth-lots.png"; then
+   [ ! -e "$tmp/unread" ] && identical "$tmp/checker-off.png" "$tmp/checker-lots.png"; then
     ok "SCENE_TEXTURE_CACHE_MAX=lots: the cache not used, one note"
 else
     bad "bad bound: $(grep 'texture cache' "$tmp/lots.log")"
