@@ -195,19 +195,32 @@ grep "programs: " "$T/v.log" >"$T/programs"
 ! grep -q -e "textures: " -e "programs: " "$T/b2.log" && ok "--no-share: nothing shared, nothing said" ||
     bad "--no-share: $(grep -e "textures: " -e "programs: " "$T/b2.log")"
 
-same=0 total=0
 for s in $scenes; do
     # The file name without folder and extension, as the batch names it.
     n=${s##*/}
     n=${n%.*}
-    total=$((total + 1))
     # shellcheck disable=SC2086
     "$bin" render "$s" --size $size $small_env -o "$T/alone/$n.png" 2>>"$T/alone.log"
-    if cmp -s "$T/shared_out/$n.png" "$T/alone/$n.png" && cmp -s "$T/plain_out/$n.png" "$T/alone/$n.png"; then
-        same=$((same + 1))
-    else
-        bad "$s: the batch's image differs from its render alone"
-    fi
+done
+# Each scene's three images byte for byte, by two diffs of the folders
+# instead of two cmp a scene (some 80 processes fewer): a file that differs
+# ("Files A/N.png and B/N.png differ") or that one folder lacks ("Only in
+# DIR: N.png") is named in their output; one missing from every folder is
+# caught by the test for the render alone's file.
+differ=$(diff -rq "$T/shared_out" "$T/alone" 2>&1; diff -rq "$T/plain_out" "$T/alone" 2>&1)
+differ="$differ
+"
+same=0 total=0
+for s in $scenes; do
+    n=${s##*/}
+    n=${n%.*}
+    total=$((total + 1))
+    case $differ in
+    *"/$n.png and "* | *": $n.png
+"*) bad "$s: the batch's image differs from its render alone" ;;
+    *) if [ -f "$T/alone/$n.png" ]; then same=$((same + 1)); else
+           bad "$s: the batch's image differs from its render alone"; fi ;;
+    esac
 done
 [ "$same" -eq "$total" ] && [ "$total" -gt 30 ] &&
     ok "all $total scenes: shared batch, unshared batch and renders alone byte-identical"
