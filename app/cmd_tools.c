@@ -366,13 +366,18 @@ static int compare_one(const struct scn_image *a, const char *actual, const char
         app_error(&err);
         return SCN_EXIT_USAGE;
     }
-    printf("%s%s%s: max error %.1f/255 at (%d, %d), mean %.4f/255, RMSE %.4f/255, PSNR %s%.2f dB, "
+    /* PSNR is infinite for identical images: "inf", not a number after it. */
+    char psnr[32];
+    if (isinf(r.psnr))
+        snprintf(psnr, sizeof psnr, "inf");
+    else
+        snprintf(psnr, sizeof psnr, "%.2f", r.psnr);
+    printf("%s%s%s: max error %.1f/255 at (%d, %d), mean %.4f/255, RMSE %.4f/255, PSNR %s dB, "
            "%.4f%% of pixels over %.1f/255, %ld over %.1f/255\n",
            label ? label : "", label ? ": " : "",
            r.identical ? "identical" : r.pass ? "pass" : "FAIL", r.max_error * 255, r.max_x,
-           r.max_y, r.mean_error * 255, r.rmse * 255, isinf(r.psnr) ? "inf " : "",
-           isinf(r.psnr) ? 0.0 : r.psnr, r.fraction_over * 100, policy->warn_threshold * 255,
-           r.pixels_over_fail, policy->fail_threshold * 255);
+           r.max_y, r.mean_error * 255, r.rmse * 255, psnr, r.fraction_over * 100,
+           policy->warn_threshold * 255, r.pixels_over_fail, policy->fail_threshold * 255);
     return r.pass ? SCN_EXIT_OK : SCN_EXIT_FAILURE;
 }
 

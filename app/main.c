@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "libscene.h"
+#include "suggest.h"
 
 static void usage(void)
 {
@@ -60,6 +61,13 @@ int main(int argc, char **argv)
             app_set_command(commands[i].name);
             return commands[i].run(argc - 1, argv + 1);
         }
-    app_message("unknown command '%s' (see scene --help)", cmd);
+    const char *names[sizeof commands / sizeof commands[0]];
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        names[i] = commands[i].name;
+    const char *near = scn_suggest(cmd, names, (int)(sizeof names / sizeof names[0]));
+    if (near)
+        app_message("unknown command '%s' (did you mean '%s'? see scene --help)", cmd, near);
+    else
+        app_message("unknown command '%s' (see scene --help)", cmd);
     return SCN_EXIT_USAGE;
 }

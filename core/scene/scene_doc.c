@@ -343,6 +343,20 @@ static int on_event(struct builder *b, struct fy_event *ev)
     }
 }
 
+/* Whether line (1-based) of text starts, after blanks, with a comment
+ * written as in C (two slashes, or a slash and a star), which neither JSON
+ * nor YAML has (libfyaml's message for it says nothing of comments). */
+static bool comment_line(const char *text, size_t len, int line)
+{
+    size_t at = 0;
+    for (int l = 1; l < line && at < len; at++)
+        if (text[at] == '\n')
+            l++;
+    while (at < len && (text[at] == ' ' || text[at] == '\t'))
+        at++;
+    return at + 1 < len && text[at] == '/' && (text[at + 1] == '/' || text[at + 1] == '*');
+}
+
 /* libfyaml's first collected error, as "syntax error: <its message>". */
 static int syntax_error(struct builder *b, struct fy_diag *diag, const char *text,
                         size_t len)
@@ -362,6 +376,9 @@ static int syntax_error(struct builder *b, struct fy_diag *diag, const char *tex
                            msg);
         if (pos.line <= 0)
             pos.line = pos.col = 0;
+        if (comment_line(text, len, pos.line))
+            return fail_at(b->err, b->w, pos, "syntax error: %s (JSON has no comments; YAML "
+                           "does, with '#': a .yaml file, or remove the comment)", msg);
         return fail_at(b->err, b->w, pos, "syntax error: %s", msg);
     }
     return fail_at(b->err, b->w, (struct scn_pos){0}, "syntax error");

@@ -153,7 +153,8 @@ run render --effects-f --help
 # refuses a second.
 expect_usage bench "a second SCENE" "scene bench: unexpected argument 'b.json'" bench a.json b.json
 expect_usage scene "no command" "scene: no command given (see scene --help)"
-expect_usage scene "an unknown command" "scene: unknown command 'rendr' (see scene --help)" rendr
+expect_usage scene "an unknown command, near one" "scene: unknown command 'rendr' (did you mean 'render'? see scene --help)" rendr
+expect_usage scene "an unknown command" "scene: unknown command 'frobnicate' (see scene --help)" frobnicate
 # What the user typed is echoed printable: a --set key that is not UTF-8
 # is refused as the parser refuses such a file; C0 and C1 controls (ESC,
 # U+009B, the one-character CSI) come out as '?'.
