@@ -4,6 +4,7 @@
 
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "video_pipe.h"
 
@@ -51,6 +52,16 @@ int render_output_classify(const char *output, const char *folder_ext,
         return 0;
     } else {
         out->kind = OUTPUT_IMAGE;
+        /* An existing folder named without its '/' and with no extension:
+         * the one hint, not the list of formats an extension could have
+         * been (a folder named like an image, "a.png", keeps the file
+         * check's "is a folder"). */
+        const char *last = strrchr(output, '/');
+        struct stat st;
+        if (!strchr(last ? last + 1 : output, '.') && stat(output, &st) == 0 &&
+            S_ISDIR(st.st_mode))
+            return scn_fail(err, "-o %s: is a folder: write -o %s/ to render into it", output,
+                            output);
     }
     /* PNG and EXR are answered here, without loading OpenImageIO before
      * the scene's assets (-v tells whether they needed it; generated

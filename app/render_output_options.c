@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <unistd.h>
 
 #include "commands.h"
@@ -65,9 +66,10 @@ int render_parse_format(const char *text, struct render_output_options *o)
             return -1;
         }
         snprintf(exts[count], sizeof exts[count], ".%.*s", (int)len, p);
-        /* Two equal extensions would write one file twice. */
+        /* Two equal extensions would write one file twice; png and PNG
+         * name one format, and on a case-blind file system one file. */
         for (int k = 0; k < count; k++)
-            if (strcmp(exts[k], exts[count]) == 0) {
+            if (strcasecmp(exts[k], exts[count]) == 0) {
                 app_message("--format %s: %s is listed twice", text, exts[count]);
                 return -1;
             }
