@@ -11,6 +11,7 @@
 #include "file_read.h"
 #include "gl.h"
 #include "plugin.h"
+#include "suggest.h"
 
 /* --- GLSL type names ------------------------------------------------------ */
 
@@ -373,6 +374,36 @@ static int check_core(const struct contract_ctx *c)
     return 0;
 }
 
+/* "u_" names the core's uniforms (effects/README.md): an active one the
+ * core does not set is a misspelling (u_light_postion, which GL would
+ * leave at 0, silently) or a name the core may take later. Refused with
+ * the nearest core name. */
+static int check_unknown(const struct contract_ctx *c)
+{
+    enum { CORE_COUNT = sizeof core_rules / sizeof core_rules[0] };
+    for (int i = 0; i < c->active.count; i++) {
+        const char *name = c->active.u[i].name;
+        if (strncmp(name, "u_", 2) != 0)
+            continue;
+        bool known = false;
+        for (size_t k = 0; k < CORE_COUNT && !known; k++)
+            known = strcmp(core_rules[k].name, name) == 0;
+        for (uint32_t k = 0; k < c->fx->param_count && !known; k++)
+            known = strcmp(c->fx->params[k].name, name) == 0;
+        if (known)
+            continue;
+        const char *names[CORE_COUNT];
+        for (size_t k = 0; k < CORE_COUNT; k++)
+            names[k] = core_rules[k].name;
+        const char *near = scn_suggest(name, names, CORE_COUNT);
+        return scn_fail(c->err, "effect '%s'%s: uniform '%s' is not one the core sets%s%s%s "
+                        "(\"u_\" names the core's uniforms, effects/README.md; an effect's "
+                        "own take another name)", c->effect, c->variant, name,
+                        near ? " (did you mean '" : "", near ? near : "", near ? "'?)" : "");
+    }
+    return 0;
+}
+
 int scn_program_contract_check(const struct fx_effect *fx, const char *effect_name,
                                const char *variant, unsigned int program,
                                const struct scn_shader_files *files, FILE *notes,
@@ -389,6 +420,8 @@ int scn_program_contract_check(const struct fx_effect *fx, const char *effect_na
     if (read_active(program, &c.active, err) < 0)
         return -1;
     int rc = check_core(&c);
+    if (rc == 0)
+        rc = check_unknown(&c);
     for (uint32_t i = 0; i < fx->param_count && rc == 0; i++)
         if (type_known(fx->params[i].type))
             rc = check_param(&c, &fx->params[i]);

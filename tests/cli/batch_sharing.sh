@@ -33,8 +33,8 @@ printf '{"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "fov": 40},\n "
 sed 's|"per_pixel"|"per_vertex"|' "$T/q/pixel.json" >"$T/q/vertex.json"
 
 # A uniform one scene sets must not leak into the next through the shared
-# program: the test effect's bind sets u_tint (red) only where tint_once is
-# 1; elsewhere u_tint keeps its GLSL initializer (blue). The second scene,
+# program: the test effect's bind sets tint_color (red) only where tint_once is
+# 1; elsewhere tint_color keeps its GLSL initializer (blue). The second scene,
 # drawn with the first one's program, must equal its render alone; as the
 # control, the first scene's image differs from it (the uniform shows).
 mkdir -p "$T/fx/tintonce" "$T/leak"
@@ -54,7 +54,7 @@ static void *tint_create(const struct fx_host *host, unsigned int program, char 
     struct tint *t = calloc(1, sizeof *t);
     location_fn location = (location_fn)host->gl_proc("glGetUniformLocation");
     t->uniform3f = (uniform3f_fn)host->gl_proc("glUniform3f");
-    t->location = location(program, "u_tint");
+    t->location = location(program, "tint_color");
     return t;
 }
 static void tint_bind(void *state, const struct fx_host *host, const struct fx_draw *draw)
@@ -71,9 +71,9 @@ static void tint_destroy(void *state, const struct fx_host *host)
 }
 static const struct fx_param params[] = {
     {.name = "tint_once", .type = FX_PARAM_FLOAT, .def = {0}, .min = 0, .max = 1,
-     .doc = "1: bind sets u_tint to red; 0: leaves it alone"}};
+     .doc = "1: bind sets tint_color to red; 0: leaves it alone"}};
 static const struct fx_effect effect = FX_EFFECT_DESCRIPTOR(
-    .name = "tintonce", .summary = "u_tint, set by bind only when asked",
+    .name = "tintonce", .summary = "tint_color, set by bind only when asked",
     .kind = FX_KIND_SURFACE, .params = params, .param_count = 1,
     .vertex_shader = "tintonce.vert", .fragment_shader = "tintonce.frag",
     .create = tint_create, .bind = tint_bind, .destroy = tint_destroy);
@@ -83,8 +83,8 @@ printf '%s\n' 'layout(location = 0) in vec3 a_position;' 'uniform mat4 u_model_v
     'uniform mat4 u_projection;' \
     'void main() { gl_Position = u_projection * (u_model_view * vec4(a_position, 1.0)); }' \
     >"$T/fx/tintonce/tintonce.vert"
-printf '%s\n' 'uniform vec3 u_tint = vec3(0.0, 0.0, 1.0);' 'out vec4 colour;' \
-    'void main() { colour = vec4(u_tint, 1.0); }' >"$T/fx/tintonce/tintonce.frag"
+printf '%s\n' 'uniform vec3 tint_color = vec3(0.0, 0.0, 1.0);' 'out vec4 colour;' \
+    'void main() { colour = vec4(tint_color, 1.0); }' >"$T/fx/tintonce/tintonce.frag"
 fx_compile "$T/fx" tintonce
 # tint_scene FILE EXTRA: the sphere of effect tintonce, EXTRA its parameters.
 tint_scene() {
@@ -135,9 +135,9 @@ done
     ok "a reused program: the uniform the first scene set is back at its default" ||
     bad "uniform leak: $(grep "programs: " "$T/unset.log"); $(cmp "$T/four/unset.png" "$T/leak/alone.png" 2>&1)"
 if cmp -s "$T/four/set.png" "$T/leak/alone.png"; then
-    bad "control: the scene that sets u_tint looks like the one that does not (the check sees nothing)"
+    bad "control: the scene that sets tint_color looks like the one that does not (the check sees nothing)"
 else
-    xfail "control: the scene that sets u_tint differs from the one that does not"
+    xfail "control: the scene that sets tint_color differs from the one that does not"
 fi
 # The generated texture: the mirrored plane shares the bumps.
 [ "$(grep "textures: " "$T/mirrored.log")" = "scene render: textures: 0 of 0 image files and 1 of 1 generated shared with earlier scenes" ] &&

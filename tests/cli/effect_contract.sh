@@ -306,6 +306,17 @@ mv "$tmp/variant.json" "$tmp/variant_impostor.json"
 refuse variant_impostor "effect 'variant' (sphere impostor program): parameter 'gain' is declared float but its uniform is int (expected float)" \
     "a mismatch in the impostor program only"
 
+# --- a misspelt core uniform: "u_" names the core's (effects/README.md), so
+# one the core does not set is refused with the nearest, never left at 0
+make_effect corespell '{ .name = "gain", .type = FX_PARAM_FLOAT, .def = {1}, .min = 0, .max = 2,
+    .doc = "a gain" }' 0 'uniform vec3 u_light_postion;
+uniform float gain;
+layout(location = 0) out vec4 frag_color;
+void main() { frag_color = vec4(u_light_postion * gain, 1.0); }'
+scene corespell
+refuse corespell "effect 'corespell': uniform 'u_light_postion' is not one the core sets (did you mean 'u_light_position'?) (\"u_\" names the core's uniforms, effects/README.md; an effect's own take another name)" \
+    "a misspelt core uniform"
+
 refused_all
 
 # --- no false alarms: every in-tree scene checks with no message at all,
