@@ -146,6 +146,18 @@ static unsigned char *color_png(size_t *size)
     return modelgen_png(1, 1, 3, px, size);
 }
 
+/* text with its first `anchor` replaced by `with`, malloc'd; NULL when
+ * out of memory or the anchor is not there. */
+static char *replaced_once(const char *text, const char *anchor, const char *with)
+{
+    const char *at = strstr(text, anchor);
+    size_t n = strlen(text) + strlen(with) + 1;
+    char *out = at ? malloc(n) : NULL;
+    if (out)
+        snprintf(out, n, "%.*s%s%s", (int)(at - text), text, with, at + strlen(anchor));
+    return out;
+}
+
 int modelgen_write_materials(const char *out, int glb, const char *variant)
 {
     bool split = variant && strcmp(variant, "split") == 0;
@@ -212,47 +224,25 @@ int modelgen_write_materials(const char *out, int glb, const char *variant)
         fprintf(f, "]}],");
     }
     const char *materials = materials_json;
-    char *swapped = NULL;
-    if (uv1) {
-        /* The cut-out's texture read from TEXCOORD_1. */
-        const char *cut = "\"baseColorTexture\":{\"index\":0}";
-        const char *at = strstr(materials_json, cut);
-        size_t n = strlen(materials_json) + 64;
-        swapped = at ? malloc(n) : NULL;
-        if (swapped) {
-            snprintf(swapped, n, "%.*s\"baseColorTexture\":{\"index\":0,\"texCoord\":1}%s",
-                     (int)(at - materials_json), materials_json, at + strlen(cut));
-            materials = swapped;
-        }
+    /* The variants change one member of the materials: the cut-out's
+     * texture reference, or the paint's factor followed by a texture. */
+    char insert[512] = "";
+    const char *anchor = "\"baseColorTexture\":{\"index\":0}";
+    if (uv1)
+        snprintf(insert, sizeof insert, "\"baseColorTexture\":{\"index\":0,\"texCoord\":1}");
+    else if (transform)
+        snprintf(insert, sizeof insert, "\"baseColorTexture\":{\"index\":0,\"extensions\":"
+                 "{\"KHR_texture_transform\":{\"offset\":[%.17g,%.17g],\"rotation\":%.17g,"
+                 "\"scale\":[%.17g,%.17g]}}}",
+                 tt_offset[0], tt_offset[1], tt_rotation, tt_scale[0], tt_scale[1]);
+    else if (colortexture) {
+        anchor = "\"baseColorFactor\":[0.8,0.2,0.1,1],";
+        snprintf(insert, sizeof insert, "\"baseColorFactor\":[0.8,0.2,0.1,1],"
+                 "\"baseColorTexture\":{\"index\":1},");
     }
-    if (transform) {
-        /* The cut-out's texture with the transform. */
-        const char *cut = "\"baseColorTexture\":{\"index\":0}";
-        const char *at = strstr(materials_json, cut);
-        size_t n = strlen(materials_json) + 256;
-        swapped = at ? malloc(n) : NULL;
-        if (swapped) {
-            snprintf(swapped, n, "%.*s\"baseColorTexture\":{\"index\":0,\"extensions\":"
-                     "{\"KHR_texture_transform\":{\"offset\":[%.17g,%.17g],\"rotation\":%.17g,"
-                     "\"scale\":[%.17g,%.17g]}}}%s",
-                     (int)(at - materials_json), materials_json, tt_offset[0], tt_offset[1],
-                     tt_rotation, tt_scale[0], tt_scale[1], at + strlen(cut));
-            materials = swapped;
-        }
-    }
-    if (colortexture) {
-        /* The paint material with the colour's texture (texture 1). */
-        const char *paint = "\"baseColorFactor\":[0.8,0.2,0.1,1],";
-        const char *at = strstr(materials_json, paint);
-        size_t n = strlen(materials_json) + 64;
-        swapped = at ? malloc(n) : NULL;
-        if (swapped) {
-            snprintf(swapped, n, "%.*s\"baseColorFactor\":[0.8,0.2,0.1,1],"
-                     "\"baseColorTexture\":{\"index\":1},%s",
-                     (int)(at - materials_json), materials_json, at + strlen(paint));
-            materials = swapped;
-        }
-    }
+    char *swapped = insert[0] ? replaced_once(materials_json, anchor, insert) : NULL;
+    if (swapped)
+        materials = swapped;
     fprintf(f, materials, occlusion ? "\"occlusionTexture\":{\"index\":0}," : "");
     free(swapped);
     if (colortexture)

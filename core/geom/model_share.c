@@ -122,6 +122,22 @@ static void let_go(struct scn_model_file *f, bool owned)
         scn_model_file_close(f);
 }
 
+/* acquire(), and the module's import of the file made if it has none: a
+ * strips PLY's materials are Assimp's reading (ours reads geometry only),
+ * made now and kept with the file. */
+static int acquire_module(struct scn_model_share *share, const char *path,
+                          struct scn_model_file *local, struct scn_model_file **f, bool *owned,
+                          struct scn_error *err)
+{
+    if (acquire(share, path, local, f, owned, err) < 0)
+        return -1;
+    if (scn_model_file_open_module(path, *f, err) < 0) {
+        let_go(*f, *owned);
+        return -1;
+    }
+    return 0;
+}
+
 /* The module's select() refusal as our message: a name that is not there
  * gets the nearest of the file's node and mesh names; a node that is
  * there but places no mesh says so (a joint, a camera, an empty). */
@@ -230,14 +246,8 @@ int scn_model_materials_shared(struct scn_model_share *share, const char *path,
 {
     struct scn_model_file local, *f;
     bool owned;
-    if (acquire(share, path, &local, &f, &owned, err) < 0)
+    if (acquire_module(share, path, &local, &f, &owned, err) < 0)
         return -1;
-    /* A strips PLY's materials are Assimp's reading (ours reads geometry
-     * only): the module's import, made now and kept with the file. */
-    if (scn_model_file_open_module(path, f, err) < 0) {
-        let_go(f, owned);
-        return -1;
-    }
     struct scn_model_data d = {0};
     char message[600] = "";
     int rc = f->has_own ? 0 : f->mod->select(f->import, select, &d, message, sizeof message);
@@ -329,14 +339,8 @@ static int role_texture(struct scn_model_share *share, const char *path, const c
         return scn_fail(err, "%s: unknown texture role '%s'", path, role);
     struct scn_model_file local, *f;
     bool owned;
-    if (acquire(share, path, &local, &f, &owned, err) < 0)
+    if (acquire_module(share, path, &local, &f, &owned, err) < 0)
         return -1;
-    /* A strips PLY's materials are Assimp's reading (ours reads geometry
-     * only): the module's import, made now and kept with the file. */
-    if (scn_model_file_open_module(path, f, err) < 0) {
-        let_go(f, owned);
-        return -1;
-    }
     const struct scn_model_module *mod = f->mod;
     struct scn_model_import *im = f->import;
     struct scn_model_texture_ref *ref = malloc(sizeof *ref); /* a PATH_MAX name inside */

@@ -67,6 +67,16 @@ compare() { "$bin" compare "$tmp/$1" "$tmp/$2" 2>&1; }
 psnr_of() { echo "$1" | sed -n 's/.*PSNR \([^ ]*\) .*/\1/p'; }
 max_of() { echo "$1" | sed -n 's/.*max error \([0-9.]*\)\/255.*/\1/p'; }
 at_least() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a == "inf" || a + 0 >= b + 0) }'; }
+# same A B WHAT: out/A.png and out/B.png byte-identical (an identity held).
+same() {
+    c=$(compare "out/$1.png" "out/$2.png")
+    case $c in identical*) ok "$3 (byte-identical)" ;; *) bad "$3: $c" ;; esac
+}
+# differs A B IF_SAME WHAT: a negative control, which must NOT be identical.
+differs() {
+    c=$(compare "out/$1.png" "out/$2.png")
+    case $c in identical*) bad "$3" ;; *) xfail "$4 ($(psnr_of "$c") dB)" ;; esac
+}
 
 camera='"camera": { "position": [0, 1, 12], "look_at": [0, 0, 0], "fov": 40 },
   "image": { "width": 240, "height": 80 }, "background": [0.3, 0.3, 0.35],
@@ -127,15 +137,9 @@ written_scene 0.45 > "$tmp/written_off.json"
 "$bin" render "$tmp/file_gltf.json" "$tmp/file_glb.json" "$tmp/written.json" \
     "$tmp/written_off.json" -o "$tmp/out/" -v 2>"$tmp/batch.log" ||
     die "the batch failed: $(cat "$tmp/batch.log")"
-c=$(compare out/file_gltf.png out/written.png)
-case $c in identical*) ok "(1) the file's six materials == the same values written in the scene (byte-identical)" ;;
-*) bad "(1) the file's materials differ from the written values: $c" ;; esac
-c=$(compare out/file_glb.png out/file_gltf.png)
-case $c in identical*) ok "(1) .glb (image in the BIN chunk) == .gltf (data: URI)" ;;
-*) bad "(1) .glb differs from .gltf: $c" ;; esac
-c=$(compare out/file_gltf.png out/written_off.png)
-case $c in identical*) bad "(1) control: the gold's roughness 0.45 instead of 0.3 went unseen" ;;
-*) xfail "(1) control: a roughness written wrong shows ($(psnr_of "$c") dB)" ;; esac
+same file_gltf written "(1) the file's six materials == the same values written in the scene"
+same file_glb file_gltf "(1) .glb (image in the BIN chunk) == .gltf (data: URI)"
+differs file_gltf written_off "(1) control: the gold's roughness 0.45 instead of 0.3 went unseen" "(1) control: a roughness written wrong shows"
 
 # --- (7) what -v says ---------------------------------------------------
 for want in "material mat.gltf#1: the file's material 1 'gold' (phong, back faces culled): diffuse 0 0 0, specular 1 0.766 0.336" \
@@ -383,30 +387,16 @@ else
     sed 's/^/    | /' "$tmp/batch2.log" | head -n 8
 fi
 
-c=$(compare out/cut_uv1.png out/cut_mat.png)
-case $c in identical*) ok "(11) a texture read from TEXCOORD_1 == the plain file (byte-identical)" ;;
-*) bad "(11) TEXCOORD_1 against the plain file: $c" ;; esac
-c=$(compare out/cut_uv1_set0.png out/cut_mat.png)
-case $c in identical*) bad "(11) control: the texture read from set 0 drew the same" ;;
-*) xfail "(11) control: the same texture read from set 0 differs ($(psnr_of "$c") dB)" ;; esac
+same cut_uv1 cut_mat "(11) a texture read from TEXCOORD_1 == the plain file"
+differs cut_uv1_set0 cut_mat "(11) control: the texture read from set 0 drew the same" "(11) control: the same texture read from set 0 differs"
 
-c=$(compare out/pbr_file.png out/pbr_written.png)
-case $c in identical*) ok "(10) the file's materials drawn with pbr == the same values written with pbr (byte-identical)" ;;
-*) bad "(10) pbr from the file against pbr written: $c" ;; esac
+same pbr_file pbr_written "(10) the file's materials drawn with pbr == the same values written with pbr"
 
-c=$(compare out/cut_tt.png out/cut_ttb.png)
-case $c in identical*) ok "(9) KHR_texture_transform == the transform baked into the uvs (byte-identical)" ;;
-*) bad "(9) the texture transform against the baked uvs: $c" ;; esac
-c=$(compare out/cut_tt.png out/cut_mat.png)
-case $c in identical*) bad "(9) control: the transform changed nothing" ;;
-*) xfail "(9) control: without the transform the cut-out differs ($(psnr_of "$c") dB)" ;; esac
+same cut_tt cut_ttb "(9) KHR_texture_transform == the transform baked into the uvs"
+differs cut_tt cut_mat "(9) control: the transform changed nothing" "(9) control: without the transform the cut-out differs"
 
-c=$(compare out/colors.png out/colortex.png)
-case $c in identical*) ok "(8) COLOR_0 == a base colour texture of the same colour (byte-identical)" ;;
-*) bad "(8) vertex colours against the texture: $c" ;; esac
-c=$(compare out/colors.png out/colors_scene.png)
-case $c in identical*) bad "(8) control: the scene's material drew the vertex colours too (or the file's ignored them)" ;;
-*) xfail "(8) control: the scene's material, no vertex colours, differs ($(psnr_of "$c") dB)" ;; esac
+same colors colortex "(8) COLOR_0 == a base colour texture of the same colour"
+differs colors colors_scene "(8) control: the scene's material drew the vertex colours too (or the file's ignored them)" "(8) control: the scene's material, no vertex colours, differs"
 
 c=$(compare out/mask.png out/mask_ref.png)
 p=$(psnr_of "$c")
@@ -451,9 +441,7 @@ if at_least "$p" 50; then
 else
     bad "(4) double_sided true, back against front: $c"
 fi
-c=$(compare out/back_one.png out/empty.png)
-case $c in identical*) ok "(4) double_sided false: nothing drawn from behind" ;;
-*) bad "(4) double_sided false drew a back face: $c" ;; esac
+same back_one empty "(4) double_sided false: nothing drawn from behind"
 c=$(compare out/back_unset.png out/front.png)
 if at_least "$(psnr_of "$c")" 50; then
     bad "(4) control: the front normal on the back passed as the reversed one"
@@ -461,19 +449,11 @@ else
     xfail "(4) control: double_sided unset (the front's normal) from behind differs ($(psnr_of "$c") dB)"
 fi
 
-c=$(compare out/mtl_file.png out/mtl_written.png)
-case $c in identical*) ok "(5) an OBJ's .mtl == the same values in the scene (byte-identical)" ;;
-*) bad "(5) the .mtl's material differs from the written one: $c" ;; esac
+same mtl_file mtl_written "(5) an OBJ's .mtl == the same values in the scene"
 
-c=$(compare out/mirror.png out/mirror_ref.png)
-case $c in identical*) ok "(6) wrap_s mirror over u in [1, 2] == repeat over 2 - u" ;;
-*) bad "(6) mirror against its definition: $c" ;; esac
-c=$(compare out/clamp.png out/clamp_ref.png)
-case $c in identical*) ok "(6) wrap_s clamp over u in [1, 2] == the edge texel" ;;
-*) bad "(6) clamp against its definition: $c" ;; esac
-c=$(compare out/repeat.png out/clamp.png)
-case $c in identical*) bad "(6) control: repeat drew what clamp draws" ;;
-*) xfail "(6) control: repeat is not clamp ($(psnr_of "$c") dB)" ;; esac
+same mirror mirror_ref "(6) wrap_s mirror over u in [1, 2] == repeat over 2 - u"
+same clamp clamp_ref "(6) wrap_s clamp over u in [1, 2] == the edge texel"
+differs repeat clamp "(6) control: repeat drew what clamp draws" "(6) control: repeat is not clamp"
 
 [ "$failures" -eq 0 ] || { echo "model_materials: $failures failed"; exit 1; }
 echo "model_materials: all checks passed"
