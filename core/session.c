@@ -425,13 +425,24 @@ int scn_session_reload_scene(struct scn_session *s, const struct scn_session_opt
         scn_scene_free(scene);
         return scn_fail(err, "out of memory");
     }
+    /* As scn_session_start: the file's materials before the plan, and
+     * every texture a model gives by role resolved after it, through one
+     * import per file. */
     int expanded = scn_scene_use_model_materials(scene, models, s->memory_budget, s->log, err);
-    scn_model_share_free(models);
     struct scn_plan plan;
     if (expanded < 0 || scn_plan_build(scene, &s->path, &plan, err) < 0) {
+        scn_model_share_free(models);
         scn_scene_free(scene);
         return -1;
     }
+    if (scn_budget_check_model_textures(scene, &plan, s->memory_budget, err) < 0 ||
+        scn_assets_resolve_model_textures(scene, &plan, models, err) < 0) {
+        scn_model_share_free(models);
+        scn_plan_free(&plan);
+        scn_scene_free(scene);
+        return -1;
+    }
+    scn_model_share_free(models);
     int width = o->width ? o->width : scene->width;
     int height = o->height ? o->height : scene->height;
     struct scn_estimate estimate;

@@ -130,6 +130,44 @@ static void test_valid_reload_replaces_the_scene(void **state)
     scn_session_close(&s);
 }
 
+/* A reload of a scene whose mesh is drawn with its file's material and
+ * that material's texture (an OBJ, its .mtl naming a PNG by role): the
+ * texture is resolved for the new scene as at the start, so the reload
+ * draws what a fresh session draws, byte for byte. */
+static void test_reload_with_file_materials(void **state)
+{
+    (void)state;
+    char png[4096], obj[160], mtl[160];
+    if (!realpath("scenes/textures/checker.png", png))
+        fail_msg("run from the repository root: no scenes/textures/checker.png");
+    snprintf(obj, sizeof obj, "%s/quad.obj", tmpdir);
+    snprintf(mtl, sizeof mtl, "%s/quad.mtl", tmpdir);
+    char text[4400];
+    snprintf(text, sizeof text, "newmtl painted\nKd 0.9 0.6 0.3\nmap_Kd %s\n", png);
+    scratch_write_text(mtl, text);
+    scratch_write_text(obj, "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n"
+                            "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nusemtl painted\n"
+                            "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n");
+    scratch_write_text(scene_path,
+                       "{ \"camera\": { \"position\": [0, 0, 4], \"look_at\": [0, 0, 0] },\n"
+                       "  \"image\": { \"width\": 48, \"height\": 32 },\n"
+                       "  \"lights\": [ { \"position\": [1, 2, 3] } ],\n"
+                       "  \"objects\": [ { \"type\": \"mesh\", \"file\": \"quad.obj\" } ] }\n");
+    struct scn_session s;
+    struct scn_session_options o;
+    open_session(&s, &o);
+    struct scn_image first, again;
+    draw_read(&s, &first);
+    struct scn_error err;
+    if (scn_session_reload_scene(&s, &o, &err) != 0)
+        fail_msg("reload with the file's material: %s", err.message);
+    draw_read(&s, &again);
+    assert_true(same_pixels(&first, &again));
+    scn_image_free(&first);
+    scn_image_free(&again);
+    scn_session_close(&s);
+}
+
 static void test_refused_reload_keeps_the_old_scene(void **state)
 {
     (void)state;
@@ -176,6 +214,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_valid_reload_replaces_the_scene),
         cmocka_unit_test(test_refused_reload_keeps_the_old_scene),
+        cmocka_unit_test(test_reload_with_file_materials),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
