@@ -75,7 +75,7 @@ CORE_LIB := $(B)/lib/libscene.a
 # modules are matched at run time by the library against the lib/scene it
 # ships with, and a program linking libscene never calls them. While the
 # major is 0 those structs may change in any release, so the soname names
-# the minor too (libscene.so.0.15); from 1.0 on it is the major alone.
+# the minor too (libscene.so.0.16); from 1.0 on it is the major alone.
 SCN_VERSION := $(shell sed -n 's/^\#define SCN_VERSION "\([0-9.]*\)".*/\1/p' core/base/version.h)
 SCN_VERSION_MAJOR := $(word 1,$(subst ., ,$(SCN_VERSION)))
 SCN_VERSION_MINOR := $(word 2,$(subst ., ,$(SCN_VERSION)))
@@ -191,6 +191,11 @@ $(CORE_LIB): $(CORE_OBJ)
 $(SHARED_LIB): $(CORE_OBJ) core/libscene.map
 	@mkdir -p $(dir $@)
 	@echo "  LINK    $@"
+	@# A build tree of an earlier version keeps its library and soname
+	@# link: only this version's may be there (tools/install.sh installs
+	@# exactly one).
+	$(Q)for old in $(B)/lib/libscene.so.*; do \
+	    case $$old in $@|$(B)/lib/libscene.so.$(SONAME_VERSION)) ;; *) rm -f "$$old" ;; esac; done
 	$(Q)$(CC) -shared -Wl,-soname,libscene.so.$(SONAME_VERSION) -Wl,--version-script,core/libscene.map \
 	    -o $@ $(CORE_OBJ) $(LDFLAGS_ALL) $(CORE_LIBS) -pthread -Wl,-z,defs
 # The soname's link (what ldconfig would make) and the one -lscene finds,

@@ -3,7 +3,7 @@
 #ifndef SCN_VERSION_H
 #define SCN_VERSION_H
 
-#define SCN_VERSION "0.15.0"
+#define SCN_VERSION "0.16.0"
 
 struct scn_version_info {
     const char *version;                   /* SCN_VERSION */
