@@ -58,6 +58,15 @@ int scn_plan_build(const struct scene *scene, const struct scn_effect_path *path
     /* Only materials that some object uses pull in their effect. */
     for (int o = 0; o < scene->object_count; o++) {
         int m = scene->objects[o].material;
+        /* A mesh drawn with its file's materials has none until
+         * scn_scene_use_model_materials gives it one (session.c calls it
+         * before the plan). */
+        if (m < 0 || m >= scene->material_count) {
+            scn_plan_free(&plan);
+            return scn_fail(err, "%s: objects[%d]: no material: a mesh drawn with its file's "
+                            "materials needs scn_scene_use_model_materials before the plan",
+                            scene->path ? scene->path : "scene", o);
+        }
         const struct scn_material *mat = &scene->materials[m];
         struct scn_material_plan *mp = &plan.materials[m];
         if (mp->effect < 0) {

@@ -46,7 +46,13 @@ static void check_one(const char *text, size_t length, const char *name,
         require(s->object_count >= 0 && s->object_count <= SCN_MAX_OBJECTS,
                 "object count out of bounds", name);
         for (int i = 0; i < s->object_count; i++)
-            require(s->objects[i].material >= 0 && s->objects[i].material < s->material_count,
+            /* -1 only for a mesh drawn with its file's materials (they
+             * are read with the file, after the parse). */
+            require(s->objects[i].file_materials
+                        ? s->objects[i].material == -1 &&
+                              s->objects[i].type == SCN_OBJECT_MESH
+                        : s->objects[i].material >= 0 &&
+                              s->objects[i].material < s->material_count,
                     "an object's material index out of range", name);
         for (int i = 0; i < s->material_count; i++)
             require(s->materials[i].texture >= -1 &&
