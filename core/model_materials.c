@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "budget.h"
+#include "utf8.h"
 
 /* The Phong exponent for a glTF roughness (model_materials.h): the
  * Blinn-Phong exponent matching a Beckmann lobe of alpha_b = roughness^2,
@@ -138,6 +139,7 @@ static void note_unused(FILE *log, const char *path, const struct scn_model_mate
                                                             "occlusion"};
     char name[96];
     snprintf(name, sizeof name, fm->name[0] ? "'%s'" : "%.0s%u", fm->name, index);
+    scn_utf8_printable(name, 0);
     for (int r = 0; r < SCN_MODEL_ROLE_COUNT; r++) {
         const struct scn_model_texture_use *u = &fm->textures[r];
         if (!u->present)
@@ -212,6 +214,10 @@ static int file_material(struct scene *s, const char *path,
     m->model_path = strdup(path);
     m->model_material = (int)e->index;
     m->model_material_name = strdup(fm->name);
+    /* The file's text goes into -v and notes: its controls shown as '?'
+     * (docs/conventions.md: what comes from outside is echoed printable). */
+    if (m->model_material_name)
+        scn_utf8_printable(m->model_material_name, 0);
     m->pos = pos;
     m->effect.pos = pos;
     m->texture = -1;
@@ -372,6 +378,10 @@ int scn_scene_use_model_materials(struct scene *s, struct scn_model_share *model
                     strcmp(objects[j].model_path, obj->model_path) == 0;
         if (!noted)
             note_extensions(log, obj->model_path, list.extensions_used);
+        if (list.count == 0)
+            rc = scn_fail(err, "%s: objects[%d].file: %s: no material for its meshes",
+                          scn_scene_where(s, obj->pos, where, sizeof where), o,
+                          obj->model_path);
         for (int i = 0; i < list.count && rc == 0; i++) {
             int mi = file_material(s, obj->model_path, &list.items[i], obj->file_effect,
                                    obj->pos, log);
