@@ -64,9 +64,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                     "message not terminated", path);
             require(err.message[0] != '\0', "failure without a message", path);
             /* A module that does not load would turn every input into the
-             * same refusal and the run into a test of nothing. */
-            require(strstr(err.message, "image module") == NULL, "the image module did not load",
-                    err.message);
+             * same refusal and the run into a test of nothing. Its
+             * messages start so after "PATH: " (image.c); the words alone
+             * may be the file's own, quoted by a decoder (an EXR header's
+             * attribute type read as "bimage module" once did). */
+            const char *rest = err.message;
+            size_t path_len = strlen(path);
+            if (strncmp(rest, path, path_len) == 0 && strncmp(rest + path_len, ": ", 2) == 0)
+                rest += path_len + 2;
+            require(strncmp(rest, "cannot load the image module", 28) != 0 &&
+                        strncmp(rest, "image module ", 13) != 0,
+                    "the image module did not load", err.message);
             require(strchr(err.message, '\n') == NULL && strchr(err.message, '\r') == NULL,
                     "message spans lines", err.message);
         }
