@@ -8,6 +8,7 @@
 # Needs python3 (the PNG and TIFF are written byte by byte). Run from the
 # repository root (tests/run-all.sh sets SCENE_BIN).
 . "$(dirname "$0")/prelude.sh"
+. "$(dirname "$0")/support/refusals.sh"
 # The decoders are under test, originals included: every read decodes, none
 # is taken from the run's texture cache.
 export SCENE_TEXTURE_CACHE=off
@@ -100,31 +101,11 @@ done
 # its count, its number of lines), each is rendered alone, for its own exit
 # and lines.
 damaged_all="badzlib.png shortidat.png truncated.tif truncated.jpg truncated.exr truncated.hdr"
-scenes=""
+for damaged in $damaged_all; do scene_with "$damaged"; done
+# shellcheck disable=SC2086 # the names, split on purpose
+refusals_render "the damaged textures" $damaged_all
 for damaged in $damaged_all; do
-    scene_with "$damaged"
-    scenes="$scenes $tmp/scene_$damaged.json"
-done
-# shellcheck disable=SC2086 # one word a scene (mktemp's folder has no blanks)
-"$bin" render $scenes -o "$tmp/out/" >/dev/null 2>"$tmp/batch.err"
-rc=$?
-alone=0
-[ "$rc" -eq 1 ] && [ "$(wc -l < "$tmp/batch.err")" -eq 7 ] &&
-    [ "$(tail -n 1 "$tmp/batch.err")" = "scene render: 6 of 6 scenes failed" ] || alone=1
-[ "$alone" -eq 1 ] && echo "the damaged textures' batch: exit $rc: $(cat "$tmp/batch.err"); each alone:"
-for damaged in $damaged_all; do
-    out=$tmp/out/scene_$damaged.png
-    if [ "$alone" -eq 1 ]; then
-        out=$tmp/out/$damaged.png
-        "$bin" render "$tmp/scene_$damaged.json" -o "$out" >/dev/null 2>"$tmp/err"
-        rc=$?
-    else
-        # Its lines of the batch's messages, found in the shell.
-        : >"$tmp/err"
-        while IFS= read -r line; do
-            case $line in *"/scene_$damaged.json:"*) echo "$line" >>"$tmp/err" ;; esac
-        done <"$tmp/batch.err"
-    fi
+    refusal_of "$damaged"
     if [ $rc -eq 1 ] && [ "$(lines)" -eq 1 ] && [ ! -e "$out" ] &&
        grep -q "img/$damaged: " "$tmp/err" && ! grep -q "^libpng" "$tmp/err"; then
         ok "texture $damaged: exit 1, one line, no output: $(cut -c 1-160 "$tmp/err")"

@@ -72,6 +72,12 @@ same() {
     c=$(compare "out/$1.png" "out/$2.png")
     case $c in identical*) ok "$3 (byte-identical)" ;; *) bad "$3: $c" ;; esac
 }
+# near A B FLOOR WHAT: out/A.png within FLOOR dB of out/B.png.
+near() {
+    c=$(compare "out/$1.png" "out/$2.png")
+    p=$(psnr_of "$c")
+    if at_least "$p" "$3"; then ok "$4 ($p dB)"; else bad "$4 (floor $3 dB): $c"; fi
+}
 # differs A B IF_SAME WHAT: a negative control, which must NOT be identical.
 differs() {
     c=$(compare "out/$1.png" "out/$2.png")
@@ -398,13 +404,7 @@ differs cut_tt cut_mat "(9) control: the transform changed nothing" "(9) control
 same colors colortex "(8) COLOR_0 == a base colour texture of the same colour"
 differs colors colors_scene "(8) control: the scene's material drew the vertex colours too (or the file's ignored them)" "(8) control: the scene's material, no vertex colours, differs"
 
-c=$(compare out/mask.png out/mask_ref.png)
-p=$(psnr_of "$c")
-if at_least "$p" 40; then
-    ok "(2) alpha mask == the quad over its analytic coverage ($p dB)"
-else
-    bad "(2) alpha mask against its coverage: $c"
-fi
+near mask mask_ref 40 "(2) alpha mask == the quad over its analytic coverage"
 c=$(compare out/mask_opaque.png out/mask_ref.png)
 if at_least "$(psnr_of "$c")" 40; then
     bad "(2) control: the same material opaque passed the coverage check"
@@ -427,20 +427,8 @@ else
     xfail "(3) control: nearest first is another colour (max error $m/255)"
 fi
 
-c=$(compare out/back.png out/front.png)
-p=$(psnr_of "$c")
-if at_least "$p" 50; then
-    ok "(4) the file's double-sided leaf from behind == its front turned ($p dB)"
-else
-    bad "(4) the double-sided back against the turned front: $c"
-fi
-c=$(compare out/back_two.png out/front_two.png)
-p=$(psnr_of "$c")
-if at_least "$p" 50; then
-    ok "(4) a scene material double_sided true: the same ($p dB)"
-else
-    bad "(4) double_sided true, back against front: $c"
-fi
+near back front 50 "(4) the file's double-sided leaf from behind == its front turned"
+near back_two front_two 50 "(4) a scene material double_sided true: back == front turned"
 same back_one empty "(4) double_sided false: nothing drawn from behind"
 c=$(compare out/back_unset.png out/front.png)
 if at_least "$(psnr_of "$c")" 50; then

@@ -10,6 +10,7 @@
 # is allocated. Needs python3 (the files are written byte by byte). Run
 # from the repository root (tests/run-all.sh sets SCENE_BIN).
 . "$(dirname "$0")/prelude.sh"
+. "$(dirname "$0")/support/refusals.sh"
 # The decoder itself is under test ("read by libpng"): with the run's
 # texture cache a second use of good.png would be "read by texture cache".
 export SCENE_TEXTURE_CACHE=off
@@ -124,33 +125,11 @@ done
 # exit and lines.
 damaged_all="badzlib.png shortidat.png truncated.png badcrc.png zerowidth.png depth3.png
              wrongsig.png idatbomb_big.png"
-scenes=""
-count=0
+for damaged in $damaged_all; do scene_with "$damaged"; done
+# shellcheck disable=SC2086 # the names, split on purpose
+refusals_render "the damaged PNGs" $damaged_all
 for damaged in $damaged_all; do
-    scene_with "$damaged"
-    scenes="$scenes $tmp/scene_$damaged.json"
-    count=$((count + 1))
-done
-# shellcheck disable=SC2086 # one word a scene (mktemp's folder has no blanks)
-"$bin" render $scenes -o "$tmp/out/" >/dev/null 2>"$tmp/batch.err"
-rc=$?
-alone=0
-[ "$rc" -eq 1 ] && [ "$(wc -l < "$tmp/batch.err")" -eq $((count + 1)) ] &&
-    [ "$(tail -n 1 "$tmp/batch.err")" = "scene render: $count of $count scenes failed" ] || alone=1
-[ "$alone" -eq 1 ] && echo "the damaged PNGs' batch: exit $rc: $(cat "$tmp/batch.err"); each alone:"
-for damaged in $damaged_all; do
-    out=$tmp/out/scene_$damaged.png
-    if [ "$alone" -eq 1 ]; then
-        out=$tmp/out/$damaged.png
-        "$bin" render "$tmp/scene_$damaged.json" -o "$out" >/dev/null 2>"$tmp/err"
-        rc=$?
-    else
-        # Its lines of the batch's messages, found in the shell.
-        : >"$tmp/err"
-        while IFS= read -r line; do
-            case $line in *"/scene_$damaged.json:"*) echo "$line" >>"$tmp/err" ;; esac
-        done <"$tmp/batch.err"
-    fi
+    refusal_of "$damaged"
     if [ $rc -eq 1 ] && [ "$(lines)" -eq 1 ] && [ ! -e "$out" ] &&
        grep -q "img/$damaged: " "$tmp/err" && ! grep -qi "libpng" "$tmp/err"; then
         ok "$damaged: exit 1, one line: $(sed 's|.*textures.t: ||' "$tmp/err")"
@@ -158,7 +137,7 @@ for damaged in $damaged_all; do
         bad "$damaged: exit $rc, $(lines) line(s), output $( [ -e "$out" ] && echo written || echo none): $(cat "$tmp/err")"
     fi
 done
-if [ "$alone" -eq 0 ] && grep -qi "libpng" "$tmp/batch.err"; then
+if [ "$refusals_alone" -eq 0 ] && grep -qi "libpng" "$tmp/batch.err"; then
     bad "libpng text in the damaged PNGs' batch: $(cat "$tmp/batch.err")"
 fi
 [ -z "$(ls "$tmp/out")" ] || bad "files written for damaged PNGs: $(ls "$tmp/out")"
